@@ -1,0 +1,9 @@
+//! sgim: Socially Guided Intrinsic Motivation with Procedure Babbling (SGIM-PB) on a
+//! simulated ABB YuMi arm and an interactive table.
+//!
+//! The core (world, learner, teachers, evaluation, session) knows nothing of the terminal;
+//! the `tui` feature adds the console on top of it.
+
+pub mod math;
+pub mod space;
+pub mod world;

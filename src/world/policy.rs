@@ -1,0 +1,51 @@
+//! Policies as the learner sees them: primitives of normalised parameters, and their
+//! sequences.
+
+use serde::{Deserialize, Serialize};
+
+use crate::math::Real;
+
+/// One primitive policy: its parameters normalised to `[-1, 1]`.
+///
+/// For the YuMi world a primitive holds, per joint in chain order, the DMP goal then the
+/// DMP weight (`[g1, w1, g2, w2, ...]`, 14 values); the world maps them to radians and to
+/// `[-K, K]` (SPEC 1.2).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Primitive(pub Vec<Real>);
+
+impl Primitive {
+    /// The parameters, each clipped to `[-1, 1]`.
+    pub fn clipped(mut self) -> Self {
+        for value in &mut self.0 {
+            *value = value.clamp(-1.0, 1.0);
+        }
+        self
+    }
+}
+
+/// A complex policy: any number of primitives executed one after the other.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ComplexPolicy(pub Vec<Primitive>);
+
+impl ComplexPolicy {
+    /// Number of primitives (`n` in the performance `d * gamma^n`).
+    pub fn len(&self) -> usize {
+        self.0.len()
+    }
+
+    /// Whether the policy holds no primitive.
+    pub fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+
+    /// The primitives in order.
+    pub fn primitives(&self) -> &[Primitive] {
+        &self.0
+    }
+}
+
+impl From<Vec<Primitive>> for ComplexPolicy {
+    fn from(primitives: Vec<Primitive>) -> Self {
+        Self(primitives)
+    }
+}

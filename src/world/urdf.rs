@@ -1,0 +1,384 @@
+//! The only user of urdf-rs: reads a URDF into an [`ArmModel`], refusing what the simulator
+//! cannot drive with a message naming the file and the problem.
+
+use std::collections::HashMap;
+
+use nalgebra::{Translation3, Unit};
+use thiserror::Error;
+use urdf_rs::{Geometry, JointType};
+
+use crate::math::{Isometry3, Point3, Real, UnitQuaternion, Vector3};
+use crate::world::arm::{ArmJoint, ArmModel, LinkShape, ShapeGeometry};
+
+/// The embedded default arm: the right arm of an ABB YuMi.
+pub const EMBEDDED_YUMI_URDF: &str = include_str!("../../assets/yumi_right_arm.urdf");
+/// The name under which the embedded URDF is reported.
+pub const EMBEDDED_YUMI_SOURCE: &str = "embedded:assets/yumi_right_arm.urdf";
+
+/// A URDF that cannot be used, with the file it came from.
+#[derive(Debug, Error)]
+pub enum UrdfError {
+    /// The file could not be read.
+    #[error("{file}: cannot read the URDF: {source}")]
+    Read {
+        /// The file.
+        file: String,
+        /// Why.
+        source: std::io::Error,
+    },
+    /// The XML is not a URDF urdf-rs can read.
+    #[error("{file}: not a readable URDF: {message}")]
+    Malformed {
+        /// The file.
+        file: String,
+        /// The parser's message.
+        message: String,
+    },
+    /// The named tip link is not in the file.
+    #[error("{file}: no link named `{tip_link}` (the scenario's tip link); links are: {links}")]
+    MissingTipLink {
+        /// The file.
+        file: String,
+        /// The link asked for.
+        tip_link: String,
+        /// The links present.
+        links: String,
+    },
+    /// The joint chain does not connect the base to the tip link.
+    #[error("{file}: the joint chain from the base link `{root}` does not reach the tip link `{tip_link}`")]
+    ChainBroken {
+        /// The file.
+        file: String,
+        /// The base link found.
+        root: String,
+        /// The tip link.
+        tip_link: String,
+    },
+    /// Not exactly one root link.
+    #[error("{file}: expected one base link (a link no joint moves), found {found}")]
+    Roots {
+        /// The file.
+        file: String,
+        /// The roots found, comma separated (or `none`).
+        found: String,
+    },
+    /// A moving joint of the chain lacks usable limits.
+    #[error("{file}: joint `{joint}` lacks limits (lower {lower}, upper {upper}); give it <limit lower=\"..\" upper=\"..\"/> with lower < upper")]
+    MissingLimits {
+        /// The file.
+        file: String,
+        /// The joint.
+        joint: String,
+        /// Its lower limit as read.
+        lower: Real,
+        /// Its upper limit as read.
+        upper: Real,
+    },
+    /// A joint of the chain is neither revolute nor fixed.
+    #[error("{file}: joint `{joint}` is {kind:?}; the chain to the tip may hold revolute and fixed joints only")]
+    UnsupportedJoint {
+        /// The file.
+        file: String,
+        /// The joint.
+        joint: String,
+        /// Its type.
+        kind: JointType,
+    },
+    /// A collision shape the simulator cannot test.
+    #[error("{file}: link `{link}` has a mesh collision shape; use box, cylinder, capsule or sphere")]
+    UnsupportedGeometry {
+        /// The file.
+        file: String,
+        /// The link.
+        link: String,
+    },
+    /// The chain to the tip has no moving joint.
+    #[error("{file}: the chain to `{tip_link}` has no revolute joint")]
+    NoJoints {
+        /// The file.
+        file: String,
+        /// The tip link.
+        tip_link: String,
+    },
+}
+
+/// Reads a URDF file and builds the arm from its base to `tip_link`.
+pub fn arm_from_file(
+    path: &std::path::Path,
+    tip_link: &str,
+    tip_offset: Vector3,
+) -> Result<ArmModel, UrdfError> {
+    let file = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|source| UrdfError::Read {
+        file: file.clone(),
+        source,
+    })?;
+    arm_from_str(&text, &file, tip_link, tip_offset)
+}
+
+/// Builds the arm from URDF text; `file` names it in messages.
+pub fn arm_from_str(
+    text: &str,
+    file: &str,
+    tip_link: &str,
+    tip_offset: Vector3,
+) -> Result<ArmModel, UrdfError> {
+    let robot = urdf_rs::read_from_string(text).map_err(|error| UrdfError::Malformed {
+        file: file.to_string(),
+        message: error.to_string(),
+    })?;
+    let file = file.to_string();
+    if !robot.links.iter().any(|link| link.name == tip_link) {
+        return Err(UrdfError::MissingTipLink {
+            file,
+            tip_link: tip_link.to_string(),
+            links: robot
+                .links
+                .iter()
+                .map(|l| l.name.as_str())
+                .collect::<Vec<_>>()
+                .join(", "),
+        });
+    }
+    let joint_of_child: HashMap<&str, &urdf_rs::Joint> = robot
+        .joints
+        .iter()
+        .map(|joint| (joint.child.link.as_str(), joint))
+        .collect();
+    let roots: Vec<&str> = robot
+        .links
+        .iter()
+        .map(|l| l.name.as_str())
+        .filter(|name| !joint_of_child.contains_key(name))
+        .collect();
+    if roots.len() != 1 {
+        let found = if roots.is_empty() {
+            "none".to_string()
+        } else {
+            roots.join(", ")
+        };
+        return Err(UrdfError::Roots { file, found });
+    }
+    let root = roots[0];
+
+    // Walk from the tip up to the base; a cycle or a dangling parent breaks the chain.
+    let mut chain: Vec<&urdf_rs::Joint> = Vec::new();
+    let mut link = tip_link;
+    while link != root {
+        let Some(joint) = joint_of_child.get(link) else {
+            return Err(UrdfError::ChainBroken {
+                file,
+                root: root.to_string(),
+                tip_link: tip_link.to_string(),
+            });
+        };
+        if chain.len() > robot.joints.len() {
+            return Err(UrdfError::ChainBroken {
+                file,
+                root: root.to_string(),
+                tip_link: tip_link.to_string(),
+            });
+        }
+        chain.push(joint);
+        link = joint.parent.link.as_str();
+    }
+    chain.reverse();
+
+    // Frame of every link rigidly attached to a chain frame: (frame index, offset).
+    let mut attachment: HashMap<&str, (usize, Isometry3)> = HashMap::new();
+    attachment.insert(root, (0, Isometry3::identity()));
+    let mut joints = Vec::new();
+    for joint in &chain {
+        let (frame, offset) = attachment[joint.parent.link.as_str()];
+        let origin = offset * pose_of(&joint.origin);
+        match &joint.joint_type {
+            JointType::Fixed => {
+                attachment.insert(joint.child.link.as_str(), (frame, origin));
+            }
+            JointType::Revolute => {
+                let limit = &joint.limit;
+                let usable = limit.lower.is_finite()
+                    && limit.upper.is_finite()
+                    && limit.lower < limit.upper;
+                if !usable {
+                    return Err(UrdfError::MissingLimits {
+                        file,
+                        joint: joint.name.clone(),
+                        lower: limit.lower,
+                        upper: limit.upper,
+                    });
+                }
+                let axis = Vector3::from(joint.axis.xyz.0);
+                joints.push(ArmJoint {
+                    name: joint.name.clone(),
+                    child_link: joint.child.link.clone(),
+                    origin,
+                    axis: Unit::new_normalize(axis),
+                    lower: limit.lower,
+                    upper: limit.upper,
+                });
+                attachment.insert(
+                    joint.child.link.as_str(),
+                    (joints.len(), Isometry3::identity()),
+                );
+            }
+            other => {
+                return Err(UrdfError::UnsupportedJoint {
+                    file,
+                    joint: joint.name.clone(),
+                    kind: other.clone(),
+                });
+            }
+        }
+    }
+    if joints.is_empty() {
+        return Err(UrdfError::NoJoints {
+            file,
+            tip_link: tip_link.to_string(),
+        });
+    }
+    let (tip_frame, tip_fixed) = attachment[tip_link];
+    debug_assert_eq!(tip_frame, joints.len());
+    let tip_in_last_frame = tip_fixed * Point3::from(tip_offset);
+
+    // Links hanging off the chain by fixed joints (the hand) move with their chain frame;
+    // links behind other moving joints (fingers, the other arm) are not simulated.
+    let mut grew = true;
+    while grew {
+        grew = false;
+        for joint in &robot.joints {
+            let child = joint.child.link.as_str();
+            if joint.joint_type != JointType::Fixed || attachment.contains_key(child) {
+                continue;
+            }
+            if let Some(&(frame, offset)) = attachment.get(joint.parent.link.as_str()) {
+                attachment.insert(child, (frame, offset * pose_of(&joint.origin)));
+                grew = true;
+            }
+        }
+    }
+
+    let mut link_shapes = Vec::new();
+    let mut base_shapes = Vec::new();
+    for link in &robot.links {
+        let Some(&(frame, offset)) = attachment.get(link.name.as_str()) else {
+            continue;
+        };
+        for collision in &link.collision {
+            let pose = offset * pose_of(&collision.origin);
+            let geometry = match &collision.geometry {
+                Geometry::Capsule { radius, length } | Geometry::Cylinder { radius, length } => {
+                    ShapeGeometry::Capsule {
+                        a: pose * Point3::new(0.0, 0.0, -length / 2.0),
+                        b: pose * Point3::new(0.0, 0.0, length / 2.0),
+                        radius: *radius,
+                    }
+                }
+                Geometry::Box { size } => ShapeGeometry::Cuboid {
+                    pose,
+                    half_extents: Vector3::from(size.0) / 2.0,
+                },
+                Geometry::Sphere { radius } => ShapeGeometry::Ball {
+                    centre: pose * Point3::origin(),
+                    radius: *radius,
+                },
+                Geometry::Mesh { .. } => {
+                    return Err(UrdfError::UnsupportedGeometry {
+                        file,
+                        link: link.name.clone(),
+                    });
+                }
+            };
+            let shape = LinkShape {
+                link: link.name.clone(),
+                frame,
+                geometry,
+            };
+            if frame == 0 {
+                base_shapes.push(shape);
+            } else {
+                link_shapes.push(shape);
+            }
+        }
+    }
+
+    Ok(ArmModel {
+        source: file,
+        joints,
+        tip_link: tip_link.to_string(),
+        tip_in_last_frame,
+        link_shapes,
+        base_shapes,
+    })
+}
+
+/// URDF origin (xyz, fixed-axis rpy) as an isometry: R = Rz(yaw) Ry(pitch) Rx(roll).
+fn pose_of(pose: &urdf_rs::Pose) -> Isometry3 {
+    let [x, y, z] = pose.xyz.0;
+    let [roll, pitch, yaw] = pose.rpy.0;
+    Isometry3::from_parts(
+        Translation3::new(x, y, z),
+        UnitQuaternion::from_euler_angles(roll, pitch, yaw),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn embedded() -> ArmModel {
+        arm_from_str(
+            EMBEDDED_YUMI_URDF,
+            EMBEDDED_YUMI_SOURCE,
+            "yumi_link_7_r",
+            Vector3::new(0.0, 0.0, 0.143),
+        )
+        .expect("the embedded URDF loads")
+    }
+
+    #[test]
+    fn embedded_yumi_has_seven_limited_joints_in_chain_order() {
+        let arm = embedded();
+        let names: Vec<&str> = arm.joints.iter().map(|j| j.name.as_str()).collect();
+        assert_eq!(
+            names,
+            [
+                "yumi_joint_1_r",
+                "yumi_joint_2_r",
+                "yumi_joint_7_r",
+                "yumi_joint_3_r",
+                "yumi_joint_4_r",
+                "yumi_joint_5_r",
+                "yumi_joint_6_r"
+            ]
+        );
+        assert_eq!(arm.joints[4].lower, -5.06145);
+        assert_eq!(arm.joints[1].upper, 0.75922);
+    }
+
+    #[test]
+    fn embedded_yumi_has_six_capsules_a_hand_box_and_a_torso() {
+        let arm = embedded();
+        let capsules = arm
+            .link_shapes
+            .iter()
+            .filter(|s| matches!(s.geometry, ShapeGeometry::Capsule { .. }))
+            .count();
+        assert_eq!(capsules, 6);
+        let hand = arm
+            .link_shapes
+            .iter()
+            .find(|s| s.link == "yumi_hand_r")
+            .expect("hand shape");
+        assert_eq!(hand.frame, 7);
+        assert_eq!(arm.base_shapes.len(), 1);
+        // The link-1 capsule runs from the link origin to joint 2's origin.
+        let link1 = &arm.link_shapes[0];
+        let ShapeGeometry::Capsule { a, b, radius } = link1.geometry else {
+            panic!("link 1 is a capsule");
+        };
+        assert!((a - Point3::origin()).norm() < 1e-12);
+        assert!((b - Point3::new(0.03, 0.0, 0.1)).norm() < 1e-12);
+        assert_eq!(radius, 0.065);
+    }
+}
