@@ -5,5 +5,7 @@
 //! the `tui` feature adds the console on top of it.
 
 pub mod math;
+pub mod range;
+pub mod session;
 pub mod space;
 pub mod world;

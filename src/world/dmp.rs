@@ -4,21 +4,29 @@
 use serde::{Deserialize, Serialize};
 
 use crate::math::Real;
+use crate::range;
 
 /// The DMP constants shared by every joint.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
 pub struct DmpConstants {
     /// Spring constant K; weights range over `[-K, K]`.
+    #[serde(deserialize_with = "range::positive")]
     pub stiffness: Real,
     /// Damping D.
+    #[serde(deserialize_with = "range::non_negative")]
     pub damping: Real,
     /// Decay of the canonical phase, alpha_s.
+    #[serde(deserialize_with = "range::positive")]
     pub alpha_s: Real,
     /// Time constant tau (seconds).
+    #[serde(deserialize_with = "range::positive")]
     pub tau: Real,
     /// Integration step (seconds).
+    #[serde(deserialize_with = "range::positive")]
     pub dt: Real,
     /// Steps per primitive.
+    #[serde(deserialize_with = "range::step_count")]
     pub steps: usize,
 }
 

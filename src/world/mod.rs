@@ -2,13 +2,19 @@
 //! table with its two disks and its sound.
 
 pub mod arm;
+pub mod collision;
 pub mod dmp;
 pub mod environment;
 pub mod kinematics;
 pub mod outcome;
 pub mod policy;
+pub mod table;
+pub mod table_state;
+pub mod trace;
 pub mod urdf;
+pub mod yumi_world;
 
 pub use environment::World;
 pub use outcome::{Cancellation, Outcome};
 pub use policy::{ComplexPolicy, Primitive};
+pub use yumi_world::YumiWorld;

@@ -1,0 +1,181 @@
+//! Scenarios: a RON file naming the world and its settings. Defaults live in code; a file
+//! patches them, and anything it gets wrong is refused with the file, line and column.
+
+use std::path::Path;
+
+use ron::extensions::Extensions;
+use serde::{Deserialize, Serialize};
+
+use crate::session::scenario_error::ScenarioError;
+use crate::session::yumi_settings::YumiSettings;
+use crate::world::YumiWorld;
+
+/// The embedded default scenario: the YuMi arm and the table, SGIM-PB.
+pub const DEFAULT_SCENARIO_RON: &str = include_str!("../../scenarios/yumi_sgim_pb.ron");
+/// The name the embedded default is reported under.
+pub const DEFAULT_SCENARIO_SOURCE: &str = "embedded:scenarios/yumi_sgim_pb.ron";
+
+/// Which world a scenario runs in, with its settings.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum WorldSettings {
+    /// The YuMi arm and the interactive table.
+    Yumi(YumiSettings),
+}
+
+impl Default for WorldSettings {
+    fn default() -> Self {
+        Self::Yumi(YumiSettings::default())
+    }
+}
+
+/// A scenario: everything a run is made from.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Scenario {
+    /// Short name, used for run folders.
+    pub name: String,
+    /// The world.
+    pub world: WorldSettings,
+    /// Where it was read from (for messages); not part of the file.
+    #[serde(skip)]
+    pub source: String,
+}
+
+impl Scenario {
+    /// The embedded default scenario.
+    pub fn embedded_default() -> Self {
+        Self::from_ron(DEFAULT_SCENARIO_RON, DEFAULT_SCENARIO_SOURCE, Path::new("."))
+            .expect("the embedded default scenario is valid")
+    }
+
+    /// Reads a scenario file; relative paths in it are taken from the file's folder.
+    pub fn from_file(path: &Path) -> Result<Self, ScenarioError> {
+        let file = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Read {
+            file: file.clone(),
+            source,
+        })?;
+        let base = path.parent().unwrap_or(Path::new("."));
+        Self::from_ron(&text, &file, base)
+    }
+
+    /// Parses scenario text; `file` names it in messages, `base` resolves relative paths.
+    pub fn from_ron(text: &str, file: &str, base: &Path) -> Result<Self, ScenarioError> {
+        let options =
+            ron::Options::default().with_default_extension(Extensions::UNWRAP_VARIANT_NEWTYPES);
+        let mut scenario: Scenario =
+            options
+                .from_str(text)
+                .map_err(|error| ScenarioError::Parse {
+                    file: file.to_string(),
+                    line: error.span.start.line,
+                    column: error.span.start.col,
+                    message: error.code.to_string(),
+                })?;
+        scenario.source = file.to_string();
+        let WorldSettings::Yumi(settings) = &mut scenario.world;
+        if let Some(problem) = settings.problem() {
+            return Err(ScenarioError::Invalid {
+                file: file.to_string(),
+                position: locate(text, &problem.field),
+                field: problem.field,
+                message: problem.message,
+            });
+        }
+        settings.resolve_paths(base);
+        Ok(scenario)
+    }
+
+    /// Builds the scenario's world (loading its URDF).
+    pub fn build_world(&self) -> Result<YumiWorld, ScenarioError> {
+        let WorldSettings::Yumi(settings) = &self.world;
+        settings.build()
+    }
+}
+
+/// Line and column (1-based) of a dotted field path in RON text: each key is looked for
+/// after the previous one, so `world.table.width` finds the `width` inside `table`.
+/// `None` when the file does not write the field (its value came from the defaults).
+fn locate(text: &str, field: &str) -> Option<(usize, usize)> {
+    let mut from = 0;
+    let mut found = None;
+    for key in field.split('.') {
+        let offset = find_key(&text[from..], key)?;
+        found = Some(from + offset);
+        from += offset + key.len();
+    }
+    let at = found?;
+    let before = &text[..at];
+    let line = before.matches('\n').count() + 1;
+    let column = at - before.rfind('\n').map_or(0, |i| i + 1) + 1;
+    Some((line, column))
+}
+
+/// Byte offset of `key` used as a field name (a whole word followed by `:`) or, for the
+/// world variant, as a name followed by `(`.
+fn find_key(text: &str, key: &str) -> Option<usize> {
+    let is_word = |c: char| c.is_alphanumeric() || c == '_';
+    text.match_indices(key).map(|(i, _)| i).find(|&i| {
+        let before_ok = text[..i].chars().next_back().is_none_or(|c| !is_word(c));
+        let after = text[i + key.len()..].trim_start();
+        before_ok && (after.starts_with(':') || after.starts_with('('))
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_embedded_default_is_the_specified_world() {
+        let scenario = Scenario::embedded_default();
+        assert_eq!(scenario.world, WorldSettings::Yumi(YumiSettings::default()));
+        assert_eq!(scenario.name, "yumi_sgim_pb");
+    }
+
+    #[test]
+    fn a_patch_changes_only_what_it_names() {
+        let text = "(name: \"small\", world: Yumi(table: (width: 0.5)))";
+        let scenario = Scenario::from_ron(text, "patch.ron", Path::new(".")).unwrap();
+        let WorldSettings::Yumi(settings) = scenario.world;
+        assert_eq!(settings.table.width, 0.5);
+        assert_eq!(settings.table.depth, 0.4);
+        assert_eq!(settings.start_posture_deg, YumiSettings::default().start_posture_deg);
+    }
+
+    #[test]
+    fn an_unknown_field_is_refused_with_its_line_and_column() {
+        let text = "(\n  name: \"x\",\n  world: Yumi(tabel: (width: 0.5)),\n)";
+        let error = Scenario::from_ron(text, "bad.ron", Path::new(".")).unwrap_err();
+        let message = error.to_string();
+        assert!(message.starts_with("bad.ron:3:"), "{message}");
+        assert!(message.contains("tabel"), "{message}");
+    }
+
+    #[test]
+    fn a_negative_width_is_refused_with_its_position() {
+        let text = "(world: Yumi(table: (width: -0.5)))";
+        let message = Scenario::from_ron(text, "neg.ron", Path::new("."))
+            .unwrap_err()
+            .to_string();
+        assert!(message.starts_with("neg.ron:1:"), "{message}");
+        assert!(message.contains("-0.5 is out of range"), "{message}");
+    }
+
+    #[test]
+    fn an_object_off_the_table_is_refused_naming_the_field_and_its_line() {
+        let text = "(\n world: Yumi(\n  table: (\n   object_starts: ((0.5, 0.0), (0.12, 0.0)),\n  ),\n ),\n)";
+        let message = Scenario::from_ron(text, "off.ron", Path::new("."))
+            .unwrap_err()
+            .to_string();
+        assert!(message.starts_with("off.ron:4:4: world.table.object_starts"), "{message}");
+        assert!(message.contains("(0.5, 0) lies off the table"), "{message}");
+    }
+
+    #[test]
+    fn locate_follows_the_dotted_path() {
+        let text = "(centre: 1, world: Yumi(table: (centre: (0.3, 0.1))))";
+        assert_eq!(locate(text, "world.table.centre"), Some((1, 33)));
+        assert_eq!(locate(text, "world.dmp"), None);
+    }
+}

@@ -1,0 +1,50 @@
+//! Why a scenario is refused, always naming the file and, where it can, the line and
+//! column.
+
+use thiserror::Error;
+
+use crate::world::urdf::UrdfError;
+use crate::world::yumi_world::WorldError;
+
+/// A scenario that cannot be used.
+#[derive(Debug, Error)]
+pub enum ScenarioError {
+    /// The file could not be read.
+    #[error("{file}: cannot read the scenario: {source}")]
+    Read {
+        /// The file.
+        file: String,
+        /// Why.
+        source: std::io::Error,
+    },
+    /// RON syntax, an unknown field, or an out-of-range value.
+    #[error("{file}:{line}:{column}: {message}")]
+    Parse {
+        /// The file.
+        file: String,
+        /// 1-based line.
+        line: usize,
+        /// 1-based column.
+        column: usize,
+        /// The reader's message.
+        message: String,
+    },
+    /// Values that are each in range but do not fit together.
+    #[error("{file}{position}: {field}: {message}", position = position.map(|(l, c)| format!(":{l}:{c}")).unwrap_or_default())]
+    Invalid {
+        /// The file.
+        file: String,
+        /// Line and column of the field, when it is written in the file.
+        position: Option<(usize, usize)>,
+        /// Dotted path of the field.
+        field: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// The scenario's URDF cannot be used.
+    #[error(transparent)]
+    Urdf(#[from] UrdfError),
+    /// The arm, the start posture and the obstacles do not make a usable world.
+    #[error("world: {0}")]
+    World(WorldError),
+}

@@ -1,0 +1,96 @@
+//! The YuMi world's settings as a scenario writes them; every field has its default in
+//! code, and a scenario patches only what it names.
+
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use crate::math::{Real, Vector3};
+use crate::world::YumiWorld;
+use crate::world::collision::BoxObstacle;
+use crate::world::dmp::DmpConstants;
+use crate::world::table::Table;
+use crate::world::urdf::{EMBEDDED_YUMI_SOURCE, EMBEDDED_YUMI_URDF, arm_from_file, arm_from_str};
+
+/// Settings of the YuMi world (SPEC 1): the arm, its start, the table, the DMPs, obstacles.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct YumiSettings {
+    /// A URDF file (relative to the scenario's folder); `None` uses the embedded YuMi arm.
+    pub urdf: Option<PathBuf>,
+    /// The link carrying the tool.
+    pub tip_link: String,
+    /// The tool tip in the tip link's frame, metres.
+    pub tip_offset: [Real; 3],
+    /// The start posture, degrees, chain order (for the YuMi: j1 j2 j7 j3 j4 j5 j6).
+    pub start_posture_deg: Vec<Real>,
+    /// Table placement, size and objects.
+    pub table: Table,
+    /// DMP constants.
+    pub dmp: DmpConstants,
+    /// Extra box obstacles, axis-aligned in the base frame.
+    pub obstacles: Vec<BoxObstacle>,
+}
+
+impl Default for YumiSettings {
+    fn default() -> Self {
+        Self {
+            urdf: None,
+            tip_link: "yumi_link_7_r".to_string(),
+            tip_offset: [0.0, 0.0, 0.143],
+            start_posture_deg: vec![0.0, -130.0, -135.0, 30.0, 0.0, 40.0, 0.0],
+            table: Table::default(),
+            dmp: DmpConstants::default(),
+            obstacles: Vec::new(),
+        }
+    }
+}
+
+/// Why the settings cannot make a world: a message and the field it concerns.
+pub struct SettingsProblem {
+    /// Dotted path of the field, e.g. `world.table.object_starts`.
+    pub field: String,
+    /// What is wrong, quoting the value.
+    pub message: String,
+}
+
+impl YumiSettings {
+    /// Checks what serde cannot check field by field (values that depend on each other).
+    pub fn problem(&self) -> Option<SettingsProblem> {
+        if let Some(message) = self.table.object_start_problem() {
+            return Some(SettingsProblem {
+                field: "world.table.object_starts".to_string(),
+                message,
+            });
+        }
+        if !self.tip_offset.iter().all(|v| v.is_finite()) {
+            return Some(SettingsProblem {
+                field: "world.tip_offset".to_string(),
+                message: format!("{:?} must be three finite numbers", self.tip_offset),
+            });
+        }
+        None
+    }
+
+    /// Resolves a relative URDF path against the scenario's folder.
+    pub fn resolve_paths(&mut self, base: &Path) {
+        if let Some(path) = self.urdf.as_mut()
+            && path.is_relative()
+        {
+            *path = base.join(&*path);
+        }
+    }
+
+    /// Loads the arm and builds the world.
+    pub fn build(&self) -> Result<YumiWorld, crate::session::ScenarioError> {
+        use crate::session::ScenarioError;
+        let offset = Vector3::from(self.tip_offset);
+        let arm = match &self.urdf {
+            None => arm_from_str(EMBEDDED_YUMI_URDF, EMBEDDED_YUMI_SOURCE, &self.tip_link, offset),
+            Some(path) => arm_from_file(path, &self.tip_link, offset),
+        }?;
+        let posture = self.start_posture_deg.iter().map(|d| d.to_radians()).collect();
+        YumiWorld::new(arm, posture, self.table.clone(), self.dmp, &self.obstacles)
+            .map_err(ScenarioError::World)
+    }
+}
