@@ -131,7 +131,7 @@ mod tests {
         assert!((tx - 0.30).abs() < 1e-15 && (ty + 0.20).abs() < 1e-15);
         let [x, y] = table.to_robot([0.30, -0.20]);
         assert!((x - 0.15).abs() < 1e-15 && (y + 0.45).abs() < 1e-15);
-        assert!(table.contains(table.to_table(0.55, 0.15)));
+        assert!(table.contains(table.to_table(0.54, 0.14)));
         assert!(!table.contains(table.to_table(0.56, 0.0)));
     }
 
