@@ -4,6 +4,8 @@
 //! The core (world, learner, teachers, evaluation, session) knows nothing of the terminal;
 //! the `tui` feature adds the console on top of it.
 
+pub mod bench;
+pub mod headless;
 pub mod math;
 pub mod range;
 pub mod session;

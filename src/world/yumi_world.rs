@@ -12,7 +12,7 @@ use crate::world::kinematics::{ArmPose, forward_kinematics, pose_at};
 use crate::world::table::Table;
 use crate::world::table_state::{TableState, TouchEffect};
 use crate::world::trace::{ExecutionTrace, PrimitiveTrace, SurfaceTouch};
-use crate::world::{Cancellation, ComplexPolicy, Outcome, World};
+use crate::world::{Cancellation, ComplexPolicy, Outcome, Primitive, World};
 
 /// Names of the five outcome spaces, in [`Outcome::points`] order.
 pub const YUMI_SPACE_NAMES: [&str; 5] = ["omega0", "omega1", "omega2", "omega3", "omega4"];
@@ -161,6 +161,19 @@ impl YumiWorld {
             weight.push(w * self.dmp.stiffness);
         }
         (goal, weight)
+    }
+
+    /// The primitive whose DMPs go straight to `posture` (radians) with no forcing term: the
+    /// inverse of [`YumiWorld::dmp_parameters`] at zero weights. Demonstrations and tests
+    /// build policies from postures with it.
+    pub fn primitive_to(&self, posture: &[Real]) -> Primitive {
+        let mut parameters = Vec::with_capacity(2 * posture.len());
+        for (j, angle) in posture.iter().enumerate() {
+            let span = self.upper[j] - self.lower[j];
+            parameters.push((2.0 * (angle - self.lower[j]) / span - 1.0).clamp(-1.0, 1.0));
+            parameters.push(0.0);
+        }
+        Primitive(parameters)
     }
 
     /// Executes `policy` and also returns what it did step by step.
