@@ -42,8 +42,8 @@ fn refused_urdf(name: &str) -> (UrdfError, String) {
 /// Reads a scenario fixture, expecting the file itself to be refused.
 fn refused_scenario(name: &str) -> (ScenarioError, String) {
     let path = scenario_fixture(name);
-    let error = Scenario::from_file(&path)
-        .expect_err(&format!("{} should be refused", path.display()));
+    let error =
+        Scenario::from_file(&path).expect_err(&format!("{} should be refused", path.display()));
     let message = error.to_string();
     (error, message)
 }
@@ -70,7 +70,10 @@ fn assert_contains(message: &str, part: &str) {
 #[test]
 fn a_revolute_joint_without_limit_is_refused_naming_the_joint() {
     let (error, message) = refused_urdf("missing_limits.urdf");
-    assert!(matches!(error, UrdfError::MissingLimits { .. }), "{error:?}");
+    assert!(
+        matches!(error, UrdfError::MissingLimits { .. }),
+        "{error:?}"
+    );
     assert_contains(&message, "joint `yumi_joint_4_r` lacks limits");
     assert_contains(&message, "<limit lower=");
 }
@@ -93,14 +96,20 @@ fn a_tip_link_not_connected_to_the_base_is_refused_as_a_broken_chain() {
 #[test]
 fn a_mesh_collision_shape_is_refused_naming_the_link() {
     let (error, message) = refused_urdf("mesh_collision.urdf");
-    assert!(matches!(error, UrdfError::UnsupportedGeometry { .. }), "{error:?}");
+    assert!(
+        matches!(error, UrdfError::UnsupportedGeometry { .. }),
+        "{error:?}"
+    );
     assert_contains(&message, "link `yumi_link_5_r` has a mesh collision shape");
 }
 
 #[test]
 fn a_continuous_joint_in_the_chain_is_refused_naming_the_joint() {
     let (error, message) = refused_urdf("continuous_joint.urdf");
-    assert!(matches!(error, UrdfError::UnsupportedJoint { .. }), "{error:?}");
+    assert!(
+        matches!(error, UrdfError::UnsupportedJoint { .. }),
+        "{error:?}"
+    );
     assert_contains(&message, "joint `yumi_joint_6_r` is Continuous");
     assert_contains(&message, "revolute and fixed joints only");
 }
@@ -128,7 +137,10 @@ fn a_valid_two_joint_arm_with_a_bare_base_loads() {
     assert_eq!((arm.joints[0].lower, arm.joints[0].upper), (-1.5, 1.5));
     assert_eq!((arm.joints[1].lower, arm.joints[1].upper), (-2.0, 2.0));
     assert_eq!(arm.tip_link, "tool");
-    assert!(arm.base_shapes.is_empty(), "the base has no collision shape");
+    assert!(
+        arm.base_shapes.is_empty(),
+        "the base has no collision shape"
+    );
     let links: Vec<(&str, usize)> = arm
         .link_shapes
         .iter()
@@ -137,7 +149,10 @@ fn a_valid_two_joint_arm_with_a_bare_base_loads() {
     assert_eq!(links, [("upper", 1), ("fore", 2), ("tool", 2)]);
     // The tool link hangs 0.15 m off the elbow frame by a fixed joint.
     let tip = arm.tip_in_last_frame;
-    assert!((tip - sgim::math::Point3::new(0.15, 0.0, 0.0)).norm() < 1e-12, "{tip}");
+    assert!(
+        (tip - sgim::math::Point3::new(0.15, 0.0, 0.0)).norm() < 1e-12,
+        "{tip}"
+    );
 }
 
 #[test]
@@ -164,7 +179,10 @@ fn an_unknown_tip_link_in_a_urdf_is_refused_listing_the_links() {
     let path = urdf_fixture("tiny_arm.urdf");
     let error = arm_from_file(&path, "hand", Vector3::zeros()).unwrap_err();
     let message = error.to_string();
-    assert!(matches!(error, UrdfError::MissingTipLink { .. }), "{error:?}");
+    assert!(
+        matches!(error, UrdfError::MissingTipLink { .. }),
+        "{error:?}"
+    );
     assert!(
         message.starts_with("tests/fixtures/urdf/tiny_arm.urdf: no link named `hand`"),
         "{message}"
@@ -176,7 +194,10 @@ fn an_unknown_tip_link_in_a_urdf_is_refused_listing_the_links() {
 fn urdf_text_errors_name_the_file_given_to_arm_from_str() {
     let error = arm_from_str("<robot", "inline.urdf", "tool", Vector3::zeros()).unwrap_err();
     let message = error.to_string();
-    assert!(message.starts_with("inline.urdf: not a readable URDF"), "{message}");
+    assert!(
+        message.starts_with("inline.urdf: not a readable URDF"),
+        "{message}"
+    );
 }
 
 // ---- Scenarios that do not parse -----------------------------------------------------------
@@ -184,7 +205,10 @@ fn urdf_text_errors_name_the_file_given_to_arm_from_str() {
 #[test]
 fn a_misspelt_field_is_refused_with_its_line_column_and_name() {
     let (error, message) = refused_scenario("unknown_field.ron");
-    assert!(matches!(error, ScenarioError::Parse { line: 4, .. }), "{error:?}");
+    assert!(
+        matches!(error, ScenarioError::Parse { line: 4, .. }),
+        "{error:?}"
+    );
     assert!(
         message.starts_with("tests/fixtures/scenarios/unknown_field.ron:4:"),
         "{message}"
@@ -195,7 +219,10 @@ fn a_misspelt_field_is_refused_with_its_line_column_and_name() {
 #[test]
 fn a_negative_table_width_is_refused_as_out_of_range_at_its_line() {
     let (error, message) = refused_scenario("negative_width.ron");
-    assert!(matches!(error, ScenarioError::Parse { line: 6, .. }), "{error:?}");
+    assert!(
+        matches!(error, ScenarioError::Parse { line: 6, .. }),
+        "{error:?}"
+    );
     assert!(
         message.starts_with("tests/fixtures/scenarios/negative_width.ron:6:"),
         "{message}"
@@ -236,7 +263,10 @@ fn a_missing_paren_is_refused_with_a_line_and_column() {
 #[test]
 fn zero_dmp_steps_are_refused_as_out_of_range_at_their_line() {
     let (error, message) = refused_scenario("zero_steps.ron");
-    assert!(matches!(error, ScenarioError::Parse { line: 6, .. }), "{error:?}");
+    assert!(
+        matches!(error, ScenarioError::Parse { line: 6, .. }),
+        "{error:?}"
+    );
     assert!(
         message.starts_with("tests/fixtures/scenarios/zero_steps.ron:6:"),
         "{message}"
@@ -249,9 +279,8 @@ fn a_missing_scenario_file_is_refused_naming_the_path() {
     let (error, message) = refused_scenario("no_such_scenario.ron");
     assert!(matches!(error, ScenarioError::Read { .. }), "{error:?}");
     assert!(
-        message.starts_with(
-            "tests/fixtures/scenarios/no_such_scenario.ron: cannot read the scenario"
-        ),
+        message
+            .starts_with("tests/fixtures/scenarios/no_such_scenario.ron: cannot read the scenario"),
         "{message}"
     );
 }

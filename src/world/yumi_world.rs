@@ -207,9 +207,11 @@ impl YumiWorld {
             for _ in 0..self.dmp.steps {
                 rollout.step(&self.lower, &self.upper);
                 forward_kinematics(&self.arm, rollout.position(), &mut pose);
-                if pose.tip.z <= 0.0 {
-                    // Guarded motion: stop where the tip crossed the surface, interpolated
-                    // between the two steps (at once if it started on the surface).
+                // Guarded motion: stop where the tip crossed the surface, interpolated
+                // between the two steps; a primitive that starts on the surface touches at
+                // its first step that lowers the tip (the first Euler step never moves,
+                // v being 0), and may leave the surface by moving up.
+                if pose.tip.z <= 0.0 && (previous_tip.z > 0.0 || pose.tip.z < previous_tip.z) {
                     let t = if previous_tip.z > 0.0 {
                         previous_tip.z / (previous_tip.z - pose.tip.z)
                     } else {

@@ -1,0 +1,227 @@
+//! The YuMi world executing hand-built policies: touches, pick and place, blocking,
+//! holding at the end, the sound, collisions. Policies are built from inverse kinematics
+//! postures, the way demonstrations are.
+
+use sgim::math::{Point3, Real};
+use sgim::session::Scenario;
+use sgim::world::inverse_kinematics::{IkSettings, solve_tip};
+use sgim::world::trace::ExecutionTrace;
+use sgim::world::{Cancellation, ComplexPolicy, Primitive, World, YumiWorld};
+
+fn world() -> YumiWorld {
+    Scenario::embedded_default().build_world().unwrap()
+}
+
+/// A posture with the tip at `height` metres above (or below) the table point `point`,
+/// solved from `seed`.
+fn posture_at(world: &YumiWorld, point: [Real; 2], height: Real, seed: &[Real]) -> Vec<Real> {
+    let [x, y] = world.table().to_robot(point);
+    solve_tip(world, &Point3::new(x, y, height), seed, &IkSettings::default())
+        .unwrap_or_else(|| panic!("no posture reaches {point:?} at {height}"))
+}
+
+/// Hand-built reaching, the way a person would script it: from the start posture first to
+/// a point above the near middle of the table (a joint-space line straight from the start
+/// posture sweeps the hand down into the surface or the torso), then 8 cm above each
+/// target in turn in four hops, down to 3 mm below its surface, and up again.
+struct Reach<'w> {
+    world: &'w YumiWorld,
+    posture: Vec<Real>,
+    at: [Real; 2],
+    primitives: Vec<Primitive>,
+}
+
+impl<'w> Reach<'w> {
+    const HOP: Real = 0.08;
+
+    fn new(world: &'w YumiWorld) -> Self {
+        let mut reach = Self {
+            world,
+            posture: world.start_posture().to_vec(),
+            at: [0.0, -0.15],
+            primitives: Vec::new(),
+        };
+        reach.go([0.0, -0.15], 0.15);
+        reach
+    }
+
+    fn go(&mut self, point: [Real; 2], height: Real) {
+        self.posture = posture_at(self.world, point, height, &self.posture);
+        self.primitives.push(self.world.primitive_to(&self.posture));
+        self.at = point;
+    }
+
+    /// Lift, travel above `point`, touch it, and lift again.
+    fn touch(mut self, point: [Real; 2]) -> Self {
+        let from = self.at;
+        for k in 1..=4 {
+            let t = k as Real / 4.0;
+            let via = [from[0] + (point[0] - from[0]) * t, from[1] + (point[1] - from[1]) * t];
+            self.go(via, Self::HOP);
+        }
+        self.go(point, -0.003);
+        self.go(point, Self::HOP);
+        self
+    }
+
+    fn policy(self) -> ComplexPolicy {
+        ComplexPolicy(self.primitives)
+    }
+}
+
+fn distance(a: &[Real], b: &[Real]) -> Real {
+    a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum::<Real>().sqrt()
+}
+
+const OBJECT_1: [Real; 2] = [-0.12, 0.0];
+const OBJECT_2: [Real; 2] = [0.12, 0.0];
+
+#[test]
+fn the_empty_policy_reaches_nothing_and_is_not_cancelled() {
+    let outcome = world().execute(&ComplexPolicy::default());
+    assert_eq!(outcome.cancelled, None);
+    assert!(outcome.points.iter().all(Option::is_none));
+}
+
+#[test]
+fn a_primitive_back_to_the_start_posture_touches_nothing() {
+    let world = world();
+    let stay = world.primitive_to(world.start_posture());
+    let (outcome, trace) = world.execute_traced(&ComplexPolicy(vec![stay]), ExecutionTrace::default());
+    assert_eq!(outcome.cancelled, None);
+    assert!(outcome.points.iter().all(Option::is_none));
+    assert_eq!(trace.steps(), 100);
+    assert!(trace.primitives[0].touch.is_none());
+}
+
+#[test]
+fn a_touch_on_the_table_reaches_omega0_near_the_aimed_point_only() {
+    let world = world();
+    let aim = [0.20, 0.15];
+    let (outcome, trace) = world.execute_traced(
+        &Reach::new(&world).touch(aim).policy(),
+        ExecutionTrace::default(),
+    );
+    assert_eq!(outcome.cancelled, None);
+    let touched = outcome.point(0).expect("omega0 reached");
+    assert!(distance(touched, &aim) < 0.02, "touched {touched:?}");
+    assert!((1..5).all(|space| outcome.point(space).is_none()));
+    // The guarded motion stopped the primitive at the crossing point, before the goal.
+    let primitive = &trace.primitives[trace.primitives.len() - 2];
+    assert!(primitive.tip_path.len() < 100);
+    assert_eq!(primitive.tip_path.last().unwrap().z, 0.0);
+    assert_eq!(primitive.touch.as_ref().unwrap().on_table, Some([touched[0], touched[1]]));
+}
+
+#[test]
+fn a_touch_off_the_table_stops_the_arm_but_reaches_nothing() {
+    let world = world();
+    // Robot frame (0.12, -0.30): 3 cm nearer the robot than the table.
+    let off = world.table().to_table(0.12, -0.30);
+    let (outcome, trace) = world.execute_traced(
+        &Reach::new(&world).touch(off).policy(),
+        ExecutionTrace::default(),
+    );
+    assert_eq!(outcome.cancelled, None);
+    assert!(outcome.points.iter().all(Option::is_none));
+    let touching = &trace.primitives[trace.primitives.len() - 2];
+    let touch = touching.touch.as_ref().expect("the surface was touched");
+    assert!(touch.at.x < 0.15, "touched at {:?}", touch.at);
+    assert_eq!(touch.on_table, None);
+}
+
+#[test]
+fn pick_then_place_moves_object_one_to_the_place_touched() {
+    let world = world();
+    let target = [0.05, 0.15];
+    let outcome = world.execute(&Reach::new(&world).touch(OBJECT_1).touch(target).policy());
+    assert_eq!(outcome.cancelled, None);
+    let placed = outcome.point(1).expect("object 1 moved");
+    assert!(distance(placed, &target) < 0.02, "placed at {placed:?}");
+    assert_eq!(outcome.point(0), Some(placed), "the place is the last touch");
+    assert!(outcome.point(2).is_none() && outcome.point(3).is_none() && outcome.point(4).is_none());
+}
+
+#[test]
+fn an_object_still_held_at_the_end_goes_back_unmoved() {
+    let world = world();
+    let (outcome, trace) = world.execute_traced(
+        &Reach::new(&world).touch(OBJECT_2).policy(),
+        ExecutionTrace::default(),
+    );
+    assert!(trace.picked(), "the touch picked object 2 up");
+    assert_eq!(outcome.cancelled, None);
+    assert!(outcome.point(0).is_some());
+    assert!(outcome.point(2).is_none(), "object 2 went back unmoved");
+}
+
+#[test]
+fn touching_the_other_object_while_holding_one_blocks_the_table() {
+    let world = world();
+    let reach = Reach::new(&world).touch(OBJECT_1).touch(OBJECT_2);
+    let blocking = reach.primitives.len() - 2;
+    let outcome = world.execute(&reach.policy());
+    assert_eq!(outcome.cancelled, Some(Cancellation::TableBlocked { primitive: blocking }));
+    assert!(outcome.points.iter().all(Option::is_none));
+}
+
+#[test]
+fn moving_both_objects_reaches_all_five_spaces_with_the_table_sound() {
+    let world = world();
+    let (first_place, second_place) = ([-0.20, 0.12], [0.10, -0.10]);
+    let policy = Reach::new(&world)
+        .touch(OBJECT_1)
+        .touch(first_place)
+        .touch(OBJECT_2)
+        .touch(second_place)
+        .policy();
+    let outcome = world.execute(&policy);
+    assert_eq!(outcome.cancelled, None);
+    let first = outcome.point(1).expect("object 1 moved").to_vec();
+    let second = outcome.point(2).expect("object 2 moved").to_vec();
+    assert!(distance(&first, &first_place) < 0.02 && distance(&second, &second_place) < 0.02);
+    assert_eq!(outcome.point(3).unwrap(), [first.clone(), second.clone()].concat().as_slice());
+    let sound = world.table().sound([first[0], first[1]], [second[0], second[1]]);
+    assert_eq!(outcome.point(4).unwrap(), sound.as_slice());
+}
+
+#[test]
+fn an_obstacle_above_the_aimed_point_cancels_the_policy_as_a_collision() {
+    let text = "(world: Yumi(obstacles: [(centre: (0.50, -0.35, 0.10), half_extents: (0.05, 0.05, 0.04))]))";
+    let scenario = Scenario::from_ron(text, "obstacle.ron", std::path::Path::new(".")).unwrap();
+    let world = scenario.build_world().unwrap();
+    let aim = world.table().to_table(0.50, -0.35);
+    let outcome = world.execute(&Reach::new(&world).touch(aim).policy());
+    match outcome.cancelled {
+        Some(Cancellation::Collision { with, .. }) => {
+            assert_eq!(with, "obstacle 1");
+        }
+        other => panic!("expected a collision, got {other:?}"),
+    }
+    assert!(outcome.points.iter().all(Option::is_none));
+}
+
+#[test]
+fn a_primitive_that_starts_on_the_surface_and_moves_down_touches_at_once() {
+    let world = world();
+    let mut reach = Reach::new(&world).touch([0.0, 0.1]);
+    reach.primitives.pop(); // stay on the surface
+    let deeper = posture_at(&world, [0.05, 0.1], -0.02, &reach.posture);
+    reach.primitives.push(world.primitive_to(&deeper));
+    let (outcome, trace) = world.execute_traced(&reach.policy(), ExecutionTrace::default());
+    assert_eq!(outcome.cancelled, None);
+    let last = trace.primitives.last().unwrap();
+    assert!(last.tip_path.len() <= 2, "touched after {} steps", last.tip_path.len());
+    let previous_touch = trace.primitives[trace.primitives.len() - 2].touch.as_ref().unwrap();
+    let touch = last.touch.as_ref().unwrap();
+    assert!((touch.at - previous_touch.at).norm() < 1e-3, "it touched where it stood");
+}
+
+#[test]
+fn a_primitive_of_the_wrong_size_is_refused_not_executed() {
+    let outcome = world().execute(&ComplexPolicy(vec![Primitive(vec![0.0; 3])]));
+    assert_eq!(
+        outcome.cancelled,
+        Some(Cancellation::MalformedPrimitive { primitive: 0, expected: 14, found: 3 })
+    );
+}

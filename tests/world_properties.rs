@@ -1,0 +1,107 @@
+//! Properties of the embedded default world over random complex policies of 1 to 4
+//! primitives with parameters in [-1, 1]^14: outcomes lie in their spaces, execution is
+//! deterministic to the bit, a cancellation reaches nothing, and the composite spaces
+//! (omega3, omega4) are reached exactly when their parts are.
+
+use std::sync::LazyLock;
+
+use proptest::prelude::*;
+
+use sgim::session::Scenario;
+use sgim::world::{ComplexPolicy, Outcome, Primitive, World, YumiWorld};
+
+static WORLD: LazyLock<YumiWorld> = LazyLock::new(|| {
+    Scenario::embedded_default()
+        .build_world()
+        .expect("the embedded default world builds")
+});
+
+const CASES: u32 = 64;
+
+/// A complex policy of 1 to 4 primitives of 14 parameters in [-1, 1].
+fn policies() -> impl Strategy<Value = ComplexPolicy> {
+    prop::collection::vec(
+        prop::collection::vec(-1.0f64..=1.0, 14).prop_map(Primitive),
+        1..=4,
+    )
+    .prop_map(ComplexPolicy)
+}
+
+/// The bit patterns of every coordinate, `None` kept apart from any point.
+fn bits(outcome: &Outcome) -> Vec<Option<Vec<u64>>> {
+    outcome
+        .points
+        .iter()
+        .map(|p| p.as_ref().map(|p| p.iter().map(|x| x.to_bits()).collect()))
+        .collect()
+}
+
+#[test]
+fn the_default_world_has_five_spaces_and_fourteen_parameters() {
+    let world = &*WORLD;
+    assert_eq!(world.primitive_dims(), 14);
+    let dims: Vec<usize> = world.spaces().iter().map(|s| s.dims()).collect();
+    assert_eq!(dims, [2, 2, 2, 4, 3]);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(CASES))]
+
+    #[test]
+    fn every_reached_point_lies_inside_its_space(policy in policies()) {
+        let world = &*WORLD;
+        let outcome = world.execute(&policy);
+        prop_assert_eq!(outcome.points.len(), world.spaces().len());
+        for (space, point) in world.spaces().iter().zip(&outcome.points) {
+            if let Some(point) = point {
+                prop_assert!(
+                    point.iter().all(|x| x.is_finite()),
+                    "{}: non-finite point {:?}", space.name, point
+                );
+                prop_assert!(
+                    space.contains(point),
+                    "{}: {:?} outside [{:?}, {:?}]", space.name, point, space.lower, space.upper
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn executing_twice_gives_the_same_outcome_bit_for_bit(policy in policies()) {
+        let world = &*WORLD;
+        let first = world.execute(&policy);
+        let second = world.execute(&policy);
+        prop_assert_eq!(bits(&first), bits(&second));
+        prop_assert_eq!(&first, &second);
+    }
+
+    #[test]
+    fn a_cancelled_outcome_reaches_no_space(policy in policies()) {
+        let outcome = WORLD.execute(&policy);
+        if outcome.cancelled.is_some() {
+            prop_assert!(
+                outcome.points.iter().all(Option::is_none),
+                "cancelled ({:?}) yet reached {:?}", outcome.cancelled, outcome.points
+            );
+        }
+    }
+
+    #[test]
+    fn omega3_and_omega4_are_reached_exactly_when_both_objects_moved(policy in policies()) {
+        let outcome = WORLD.execute(&policy);
+        let reached = |space: usize| outcome.points[space].is_some();
+        prop_assert_eq!(reached(3), reached(1) && reached(2), "{:?}", outcome.points);
+        prop_assert_eq!(reached(4), reached(3), "{:?}", outcome.points);
+        if let (Some(first), Some(second), Some(both)) =
+            (&outcome.points[1], &outcome.points[2], &outcome.points[3])
+        {
+            let joined: Vec<u64> = first.iter().chain(second).map(|x| x.to_bits()).collect();
+            let both: Vec<u64> = both.iter().map(|x| x.to_bits()).collect();
+            prop_assert_eq!(joined, both);
+        }
+        // Moving an object takes a touch on the table, so omega0 is reached too.
+        if reached(1) || reached(2) {
+            prop_assert!(reached(0), "{:?}", outcome.points);
+        }
+    }
+}
