@@ -46,14 +46,26 @@ fn run(cli: Cli) -> Result<()> {
                 if json {
                     println!("{}", serde_json::to_string(&report)?);
                 } else {
-                    println!("sgim bench world: {} random primitives (seed {seed}), one thread", report.primitives);
-                    println!("primitives per second   {:.0}", report.primitives_per_second);
-                    println!("simulation step         {:.1} ns ({} steps)", report.step_ns, report.steps);
+                    println!(
+                        "sgim bench world: {} random primitives (seed {seed}), one thread",
+                        report.primitives
+                    );
+                    println!(
+                        "primitives per second   {:.0}",
+                        report.primitives_per_second
+                    );
+                    println!(
+                        "simulation step         {:.1} ns ({} steps)",
+                        report.step_ns, report.steps
+                    );
                     println!("bare forward kinematics {:.1} ns", report.fk_ns);
                     println!("step / kinematics       {:.2}", report.step_to_fk_ratio);
                     println!("touched the table       {:.1}%", report.touch_share * 100.0);
                     println!("picked an object up     {:.1}%", report.pick_share * 100.0);
-                    println!("collided                {:.1}%", report.collision_share * 100.0);
+                    println!(
+                        "collided                {:.1}%",
+                        report.collision_share * 100.0
+                    );
                 }
             }
         },

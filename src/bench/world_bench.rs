@@ -55,7 +55,10 @@ pub fn bench_world(world: &YumiWorld, count: usize, seed: u64) -> WorldBenchRepo
         steps += trace.steps();
         touched += usize::from(trace.touched_table());
         picked += usize::from(trace.picked());
-        collided += usize::from(matches!(outcome.cancelled, Some(Cancellation::Collision { .. })));
+        collided += usize::from(matches!(
+            outcome.cancelled,
+            Some(Cancellation::Collision { .. })
+        ));
         for primitive in &trace.primitives {
             for posture in &primitive.postures {
                 postures.extend_from_slice(posture);

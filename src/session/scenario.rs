@@ -44,8 +44,12 @@ pub struct Scenario {
 impl Scenario {
     /// The embedded default scenario.
     pub fn embedded_default() -> Self {
-        Self::from_ron(DEFAULT_SCENARIO_RON, DEFAULT_SCENARIO_SOURCE, Path::new("."))
-            .expect("the embedded default scenario is valid")
+        Self::from_ron(
+            DEFAULT_SCENARIO_RON,
+            DEFAULT_SCENARIO_SOURCE,
+            Path::new("."),
+        )
+        .expect("the embedded default scenario is valid")
     }
 
     /// Reads a scenario file; relative paths in it are taken from the file's folder.
@@ -140,7 +144,10 @@ mod tests {
         let WorldSettings::Yumi(settings) = scenario.world;
         assert_eq!(settings.table.width, 0.5);
         assert_eq!(settings.table.depth, 0.4);
-        assert_eq!(settings.start_posture_deg, YumiSettings::default().start_posture_deg);
+        assert_eq!(
+            settings.start_posture_deg,
+            YumiSettings::default().start_posture_deg
+        );
     }
 
     #[test]
@@ -168,7 +175,10 @@ mod tests {
         let message = Scenario::from_ron(text, "off.ron", Path::new("."))
             .unwrap_err()
             .to_string();
-        assert!(message.starts_with("off.ron:4:4: world.table.object_starts"), "{message}");
+        assert!(
+            message.starts_with("off.ron:4:4: world.table.object_starts"),
+            "{message}"
+        );
         assert!(message.contains("(0.5, 0) lies off the table"), "{message}");
     }
 

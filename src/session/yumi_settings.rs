@@ -86,10 +86,19 @@ impl YumiSettings {
         use crate::session::ScenarioError;
         let offset = Vector3::from(self.tip_offset);
         let arm = match &self.urdf {
-            None => arm_from_str(EMBEDDED_YUMI_URDF, EMBEDDED_YUMI_SOURCE, &self.tip_link, offset),
+            None => arm_from_str(
+                EMBEDDED_YUMI_URDF,
+                EMBEDDED_YUMI_SOURCE,
+                &self.tip_link,
+                offset,
+            ),
             Some(path) => arm_from_file(path, &self.tip_link, offset),
         }?;
-        let posture = self.start_posture_deg.iter().map(|d| d.to_radians()).collect();
+        let posture = self
+            .start_posture_deg
+            .iter()
+            .map(|d| d.to_radians())
+            .collect();
         YumiWorld::new(arm, posture, self.table.clone(), self.dmp, &self.obstacles)
             .map_err(ScenarioError::World)
     }

@@ -110,11 +110,16 @@ impl CollisionModel {
                     continue;
                 }
                 let (shape_pose, shape) = parry_shape(geometry, frame_pose);
-                let hit = intersection_test(&shape_pose, shape.as_ref(), &obstacle.pose, obstacle.shape.as_ref())
-                    .map(|result| result.intersecting)
-                    // Every pair used here (capsule, box, ball) is supported; an unsupported
-                    // pair would be a bug, and counting it as a hit keeps the arm safe.
-                    .unwrap_or(true);
+                let hit = intersection_test(
+                    &shape_pose,
+                    shape.as_ref(),
+                    &obstacle.pose,
+                    obstacle.shape.as_ref(),
+                )
+                .map(|result| result.intersecting)
+                // Every pair used here (capsule, box, ball) is supported; an unsupported
+                // pair would be a bug, and counting it as a hit keeps the arm safe.
+                .unwrap_or(true);
                 if hit {
                     return Some(Contact {
                         link: link.clone(),
@@ -163,16 +168,26 @@ fn parry_shape(geometry: &ShapeGeometry, frame: &Isometry3) -> (Pose, Box<dyn Sh
             let b = frame * b;
             (
                 Pose::IDENTITY,
-                Box::new(Capsule::new(to_vector(&a.coords), to_vector(&b.coords), *radius)),
+                Box::new(Capsule::new(
+                    to_vector(&a.coords),
+                    to_vector(&b.coords),
+                    *radius,
+                )),
             )
         }
         ShapeGeometry::Cuboid { pose, half_extents } => {
             let world = frame * pose;
-            (to_pose(&world), Box::new(Cuboid::new(to_vector(half_extents))))
+            (
+                to_pose(&world),
+                Box::new(Cuboid::new(to_vector(half_extents))),
+            )
         }
         ShapeGeometry::Ball { centre, radius } => {
             let c: Point3 = frame * centre;
-            (Pose::from_translation(to_vector(&c.coords)), Box::new(Ball::new(*radius)))
+            (
+                Pose::from_translation(to_vector(&c.coords)),
+                Box::new(Ball::new(*radius)),
+            )
         }
     }
 }

@@ -40,7 +40,12 @@ impl Default for IkSettings {
 /// Finds a posture with the tip at `target`, starting from `seed`; `None` if the solver did
 /// not converge within the tolerance. The posture respects the joint limits; collisions are
 /// the caller's to check.
-pub fn solve_tip(world: &YumiWorld, target: &Point3, seed: &[Real], settings: &IkSettings) -> Option<Vec<Real>> {
+pub fn solve_tip(
+    world: &YumiWorld,
+    target: &Point3,
+    seed: &[Real],
+    settings: &IkSettings,
+) -> Option<Vec<Real>> {
     let arm = world.arm();
     let dof = arm.dof();
     let mut posture = seed.to_vec();
@@ -91,11 +96,20 @@ pub fn solve_tip(world: &YumiWorld, target: &Point3, seed: &[Real], settings: &I
 
 /// A collision-free posture with the tip on the surface at `target` (z = 0), trying each
 /// seed in turn.
-pub fn touch_posture(world: &YumiWorld, target: &Point3, seeds: &[Vec<Real>], settings: &IkSettings) -> Option<Vec<Real>> {
+pub fn touch_posture(
+    world: &YumiWorld,
+    target: &Point3,
+    seeds: &[Vec<Real>],
+    settings: &IkSettings,
+) -> Option<Vec<Real>> {
     let mut pose = ArmPose::new(world.arm().dof());
     seeds.iter().find_map(|seed| {
         let posture = solve_tip(world, target, seed, settings)?;
         forward_kinematics(world.arm(), &posture, &mut pose);
-        world.collisions().first_contact(&pose).is_none().then_some(posture)
+        world
+            .collisions()
+            .first_contact(&pose)
+            .is_none()
+            .then_some(posture)
     })
 }

@@ -34,7 +34,8 @@ pub fn forward_kinematics(arm: &ArmModel, posture: &[Real], pose: &mut ArmPose) 
     debug_assert_eq!(posture.len(), arm.dof());
     for (k, (joint, angle)) in arm.joints.iter().zip(posture).enumerate() {
         let rotation = UnitQuaternion::from_axis_angle(&joint.axis, *angle);
-        let local = Isometry3::from_parts(joint.origin.translation, joint.origin.rotation * rotation);
+        let local =
+            Isometry3::from_parts(joint.origin.translation, joint.origin.rotation * rotation);
         pose.frames[k + 1] = pose.frames[k] * local;
     }
     pose.tip = pose.flange() * arm.tip_in_last_frame;

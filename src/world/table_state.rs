@@ -134,8 +134,10 @@ mod tests {
 
     #[test]
     fn a_pick_touch_within_reach_of_both_objects_blocks() {
-        let mut table = Table::default();
-        table.object_starts = [[-0.03, 0.0], [0.03, 0.0]];
+        let table = Table {
+            object_starts: [[-0.03, 0.0], [0.03, 0.0]],
+            ..Table::default()
+        };
         let mut state = TableState::reset(&table);
         assert_eq!(state.touch(&table, [0.0, 0.0]), TouchEffect::Blocked);
     }

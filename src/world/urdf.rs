@@ -45,7 +45,9 @@ pub enum UrdfError {
         links: String,
     },
     /// The joint chain does not connect the base to the tip link.
-    #[error("{file}: the joint chain from the base link `{root}` does not reach the tip link `{tip_link}`")]
+    #[error(
+        "{file}: the joint chain from the base link `{root}` does not reach the tip link `{tip_link}`"
+    )]
     ChainBroken {
         /// The file.
         file: String,
@@ -63,7 +65,9 @@ pub enum UrdfError {
         found: String,
     },
     /// A moving joint of the chain lacks usable limits.
-    #[error("{file}: joint `{joint}` lacks limits (lower {lower}, upper {upper}); give it <limit lower=\"..\" upper=\"..\"/> with lower < upper")]
+    #[error(
+        "{file}: joint `{joint}` lacks limits (lower {lower}, upper {upper}); give it <limit lower=\"..\" upper=\"..\"/> with lower < upper"
+    )]
     MissingLimits {
         /// The file.
         file: String,
@@ -75,7 +79,9 @@ pub enum UrdfError {
         upper: Real,
     },
     /// A joint of the chain is neither revolute nor fixed.
-    #[error("{file}: joint `{joint}` is {kind:?}; the chain to the tip may hold revolute and fixed joints only")]
+    #[error(
+        "{file}: joint `{joint}` is {kind:?}; the chain to the tip may hold revolute and fixed joints only"
+    )]
     UnsupportedJoint {
         /// The file.
         file: String,
@@ -85,7 +91,9 @@ pub enum UrdfError {
         kind: JointType,
     },
     /// A collision shape the simulator cannot test.
-    #[error("{file}: link `{link}` has a mesh collision shape; use box, cylinder, capsule or sphere")]
+    #[error(
+        "{file}: link `{link}` has a mesh collision shape; use box, cylinder, capsule or sphere"
+    )]
     UnsupportedGeometry {
         /// The file.
         file: String,
@@ -197,9 +205,8 @@ pub fn arm_from_str(
             }
             JointType::Revolute => {
                 let limit = &joint.limit;
-                let usable = limit.lower.is_finite()
-                    && limit.upper.is_finite()
-                    && limit.lower < limit.upper;
+                let usable =
+                    limit.lower.is_finite() && limit.upper.is_finite() && limit.lower < limit.upper;
                 if !usable {
                     return Err(UrdfError::MissingLimits {
                         file,

@@ -31,7 +31,9 @@ pub enum WorldError {
         found: usize,
     },
     /// A start angle lies outside its joint's limits.
-    #[error("start_posture: {joint} = {degrees:.2} degrees lies outside its limits [{lower:.2}, {upper:.2}] degrees")]
+    #[error(
+        "start_posture: {joint} = {degrees:.2} degrees lies outside its limits [{lower:.2}, {upper:.2}] degrees"
+    )]
     StartPostureOutOfLimits {
         /// The joint.
         joint: String,
@@ -177,7 +179,11 @@ impl YumiWorld {
     }
 
     /// Executes `policy` and also returns what it did step by step.
-    pub fn execute_traced(&self, policy: &ComplexPolicy, mut trace: ExecutionTrace) -> (Outcome, ExecutionTrace) {
+    pub fn execute_traced(
+        &self,
+        policy: &ComplexPolicy,
+        mut trace: ExecutionTrace,
+    ) -> (Outcome, ExecutionTrace) {
         let outcome = self.run(policy, Some(&mut trace));
         trace.cancelled = outcome.cancelled.clone();
         (outcome, trace)
@@ -227,7 +233,11 @@ impl YumiWorld {
                 if let Some(record) = record.as_mut() {
                     record.tip_path.push(touch.unwrap_or(pose.tip));
                     if trace.as_ref().is_some_and(|t| t.keep_postures) {
-                        let angles = if touch.is_some() { &posture[..] } else { rollout.position() };
+                        let angles = if touch.is_some() {
+                            &posture[..]
+                        } else {
+                            rollout.position()
+                        };
                         record.postures.push(angles.to_vec());
                     }
                 }
@@ -269,7 +279,10 @@ impl YumiWorld {
                             record.touch = surface_touch;
                             trace.primitives.push(record);
                         }
-                        return Outcome::cancelled(spaces, Cancellation::TableBlocked { primitive: index });
+                        return Outcome::cancelled(
+                            spaces,
+                            Cancellation::TableBlocked { primitive: index },
+                        );
                     }
                 }
             }
@@ -329,6 +342,10 @@ pub fn yumi_spaces(table: &Table) -> Vec<OutcomeSpace> {
             [lo.clone(), lo].concat(),
             [hi.clone(), hi].concat(),
         ),
-        OutcomeSpace::new(YUMI_SPACE_NAMES[4], vec![-1.0, -1.0, 0.05], vec![1.0, 1.0, 1.0]),
+        OutcomeSpace::new(
+            YUMI_SPACE_NAMES[4],
+            vec![-1.0, -1.0, 0.05],
+            vec![1.0, 1.0, 1.0],
+        ),
     ]
 }
