@@ -203,3 +203,93 @@ fn to_pose(iso: &Isometry3) -> Pose {
         Rot3::from_xyzw(q.i, q.j, q.k, q.w),
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::world::kinematics::pose_at;
+    use crate::world::urdf::{EMBEDDED_YUMI_SOURCE, EMBEDDED_YUMI_URDF, arm_from_str};
+
+    fn yumi() -> ArmModel {
+        arm_from_str(
+            EMBEDDED_YUMI_URDF,
+            EMBEDDED_YUMI_SOURCE,
+            "yumi_link_7_r",
+            Vector3::new(0.0, 0.0, 0.143),
+        )
+        .unwrap()
+    }
+
+    fn start() -> Vec<f64> {
+        [0.0, -130.0, -135.0, 30.0, 0.0, 40.0, 0.0]
+            .iter()
+            .map(|d: &f64| d.to_radians())
+            .collect()
+    }
+
+    #[test]
+    fn the_start_posture_is_clear_of_everything() {
+        let arm = yumi();
+        let model = CollisionModel::new(&arm, &[]);
+        assert_eq!(model.first_contact(&pose_at(&arm, &start())), None);
+    }
+
+    #[test]
+    fn the_torso_of_the_kinematic_figures_would_hold_the_start_posture() {
+        // Why the embedded torso is narrower than yumi-kinematics.md's rough box: with
+        // y in [-0.2, 0.2] the forearm and hand at the start posture are inside it.
+        let arm = yumi();
+        let rough = BoxObstacle {
+            centre: Vector3::new(-0.113, 0.0, 0.2355),
+            half_extents: Vector3::new(0.248, 0.2, 0.2355),
+        };
+        let mut no_torso = arm.clone();
+        no_torso.base_shapes.clear();
+        let model = CollisionModel::new(&no_torso, &[rough]);
+        let contact = model.first_contact(&pose_at(&arm, &start())).expect("a contact");
+        assert_eq!(contact.with, "obstacle 1");
+    }
+
+    #[test]
+    fn an_arm_swung_through_the_plane_collides_with_the_surface() {
+        let mut arm = yumi();
+        arm.base_shapes.clear();
+        let model = CollisionModel::new(&arm, &[]);
+        // A posture found by sampling: the forearm swung down through the plane.
+        let posture = [2.2, -2.3, -1.1, -1.4, -3.4, 1.2, 0.5];
+        let pose = pose_at(&arm, &posture);
+        assert!(pose.frames.iter().any(|f| f.translation.vector.z < -0.1));
+        let contact = model.first_contact(&pose).expect("a contact");
+        assert_eq!(contact.with, "work surface");
+    }
+
+    #[test]
+    fn a_box_around_the_hand_is_hit_and_one_beside_its_bounds_is_not() {
+        let arm = yumi();
+        let pose = pose_at(&arm, &start());
+        let around = BoxObstacle {
+            centre: pose.tip.coords,
+            half_extents: Vector3::new(0.01, 0.01, 0.01),
+        };
+        let hit = CollisionModel::new(&arm, &[around]).first_contact(&pose);
+        // The tip itself is no collision shape: a small box at the tip touches only what
+        // reaches it; the hand box ends 4.2 cm above the tip.
+        assert_eq!(hit, None);
+        let flange = pose.flange().translation.vector;
+        let on_hand = BoxObstacle {
+            centre: flange,
+            half_extents: Vector3::new(0.01, 0.01, 0.01),
+        };
+        let hit = CollisionModel::new(&arm, &[on_hand]).first_contact(&pose);
+        assert_eq!(hit.map(|c| c.with), Some("obstacle 1".to_string()));
+    }
+
+    #[test]
+    fn links_one_and_two_are_not_tested_against_the_torso() {
+        let arm = yumi();
+        let model = CollisionModel::new(&arm, &[]);
+        // The shoulder capsules overlap the torso box at every posture by construction.
+        let pose = pose_at(&arm, &[0.0; 7]);
+        assert_eq!(model.first_contact(&pose), None);
+    }
+}
