@@ -210,10 +210,10 @@ fn a_misspelt_field_is_refused_with_its_line_column_and_name() {
         "{error:?}"
     );
     assert!(
-        message.starts_with("tests/fixtures/scenarios/unknown_field.ron:4:"),
+        message.starts_with("tests/fixtures/scenarios/unknown_field.ron:4:17: "),
         "{message}"
     );
-    assert_contains(&message, "tabel");
+    assert_contains(&message, "Unexpected field named `tabel`");
 }
 
 #[test]
@@ -224,7 +224,7 @@ fn a_negative_table_width_is_refused_as_out_of_range_at_its_line() {
         "{error:?}"
     );
     assert!(
-        message.starts_with("tests/fixtures/scenarios/negative_width.ron:6:"),
+        message.starts_with("tests/fixtures/scenarios/negative_width.ron:6:20: "),
         "{message}"
     );
     assert_contains(&message, "-0.5 is out of range");
@@ -244,18 +244,23 @@ fn an_object_starting_off_the_table_is_refused_naming_the_field_and_its_position
 }
 
 #[test]
-fn a_missing_paren_is_refused_with_a_line_and_column() {
+fn a_missing_paren_is_refused_at_the_end_of_the_file_with_its_line_and_column() {
     let (error, message) = refused_scenario("syntax_error.ron");
-    let ScenarioError::Parse { line, column, .. } = error else {
-        panic!("a syntax error is a parse error: {error:?}");
-    };
-    // The file has 8 lines; the reader notices the missing paren at the end of the file.
-    assert!((7..=9).contains(&line), "line {line}: {message}");
-    assert!(column >= 1, "{message}");
+    // Three parens open and two close: after line 8's `)` (which closes `Yumi(`), the
+    // reader is still inside the scenario's outer paren and finds the end of the file.
     assert!(
-        message.starts_with(&format!(
-            "tests/fixtures/scenarios/syntax_error.ron:{line}:{column}: "
-        )),
+        matches!(
+            error,
+            ScenarioError::Parse {
+                line: 8,
+                column: 2,
+                ..
+            }
+        ),
+        "{error:?}"
+    );
+    assert!(
+        message.starts_with("tests/fixtures/scenarios/syntax_error.ron:8:2: "),
         "{message}"
     );
 }
@@ -268,10 +273,13 @@ fn zero_dmp_steps_are_refused_as_out_of_range_at_their_line() {
         "{error:?}"
     );
     assert!(
-        message.starts_with("tests/fixtures/scenarios/zero_steps.ron:6:"),
+        message.starts_with("tests/fixtures/scenarios/zero_steps.ron:6:20: "),
         "{message}"
     );
-    assert_contains(&message, "0 is out of range");
+    assert_contains(
+        &message,
+        ": 0 is out of range: expected between 1 and 10000 steps",
+    );
 }
 
 #[test]
@@ -291,12 +299,21 @@ fn a_missing_scenario_file_is_refused_naming_the_path() {
 fn a_scenario_naming_a_missing_urdf_is_refused_with_the_resolved_path() {
     let (error, message) = unbuildable_scenario("missing_urdf.ron");
     assert!(
-        matches!(error, ScenarioError::Urdf(UrdfError::Read { .. })),
+        matches!(
+            error,
+            ScenarioError::Urdf {
+                source: UrdfError::Read { .. },
+                ..
+            }
+        ),
         "{error:?}"
     );
     // The relative path is taken from the scenario's folder.
     assert!(
-        message.starts_with("tests/fixtures/scenarios/does_not_exist.urdf: cannot read the URDF"),
+        message.starts_with(
+            "tests/fixtures/scenarios/missing_urdf.ron: world.urdf: \
+             tests/fixtures/scenarios/does_not_exist.urdf: cannot read the URDF"
+        ),
         "{message}"
     );
 }
@@ -305,11 +322,20 @@ fn a_scenario_naming_a_missing_urdf_is_refused_with_the_resolved_path() {
 fn a_scenario_urdf_path_resolves_against_the_scenario_folder() {
     let (error, message) = unbuildable_scenario("urdf_missing_limits.ron");
     assert!(
-        matches!(error, ScenarioError::Urdf(UrdfError::MissingLimits { .. })),
+        matches!(
+            error,
+            ScenarioError::Urdf {
+                source: UrdfError::MissingLimits { .. },
+                ..
+            }
+        ),
         "{error:?}"
     );
     assert!(
-        message.starts_with("tests/fixtures/scenarios/../urdf/missing_limits.urdf: "),
+        message.starts_with(
+            "tests/fixtures/scenarios/urdf_missing_limits.ron: world.urdf: \
+             tests/fixtures/scenarios/../urdf/missing_limits.urdf: "
+        ),
         "{message}"
     );
     assert_contains(&message, "joint `yumi_joint_4_r` lacks limits");
@@ -319,11 +345,20 @@ fn a_scenario_urdf_path_resolves_against_the_scenario_folder() {
 fn an_unknown_tip_link_is_refused_naming_it_and_the_embedded_urdf() {
     let (error, message) = unbuildable_scenario("bad_tip_link.ron");
     assert!(
-        matches!(error, ScenarioError::Urdf(UrdfError::MissingTipLink { .. })),
+        matches!(
+            error,
+            ScenarioError::Urdf {
+                source: UrdfError::MissingTipLink { .. },
+                ..
+            }
+        ),
         "{error:?}"
     );
     assert!(
-        message.starts_with("embedded:assets/yumi_right_arm.urdf: no link named `no_such_link`"),
+        message.starts_with(
+            "tests/fixtures/scenarios/bad_tip_link.ron: world.urdf: \
+             embedded:assets/yumi_right_arm.urdf: no link named `no_such_link`"
+        ),
         "{message}"
     );
     assert_contains(&message, "yumi_link_7_r");
@@ -332,7 +367,7 @@ fn an_unknown_tip_link_is_refused_naming_it_and_the_embedded_urdf() {
 #[test]
 fn a_start_angle_outside_its_limits_is_refused_naming_the_joint_and_limits() {
     let (error, message) = unbuildable_scenario("start_posture_out_of_limits.ron");
-    assert!(matches!(error, ScenarioError::World(_)), "{error:?}");
+    assert!(matches!(error, ScenarioError::World { .. }), "{error:?}");
     assert_contains(&message, "yumi_joint_2_r = -150.00 degrees");
     assert_contains(&message, "outside its limits [-143.50, 43.50] degrees");
 }
@@ -340,8 +375,8 @@ fn a_start_angle_outside_its_limits_is_refused_naming_the_joint_and_limits() {
 #[test]
 fn a_start_posture_of_the_wrong_length_is_refused_with_both_counts() {
     let (error, message) = unbuildable_scenario("start_posture_wrong_length.ron");
-    assert!(matches!(error, ScenarioError::World(_)), "{error:?}");
-    assert_contains(&message, "start_posture has 6 angles");
+    assert!(matches!(error, ScenarioError::World { .. }), "{error:?}");
+    assert_contains(&message, "start_posture_deg has 6 angles");
     assert_contains(&message, "embedded:assets/yumi_right_arm.urdf");
     assert_contains(&message, "has 7 joints");
 }
@@ -349,8 +384,22 @@ fn a_start_posture_of_the_wrong_length_is_refused_with_both_counts() {
 #[test]
 fn an_obstacle_around_the_start_hand_is_refused_as_a_start_collision() {
     let (error, message) = unbuildable_scenario("colliding_obstacle.ron");
-    assert!(matches!(error, ScenarioError::World(_)), "{error:?}");
-    assert_contains(&message, "start_posture: link ");
+    assert!(matches!(error, ScenarioError::World { .. }), "{error:?}");
+    assert_contains(&message, "start_posture_deg: link ");
     assert_contains(&message, "collides with the obstacle 1");
     assert_contains(&message, "every policy would be cancelled");
+}
+
+#[test]
+fn errors_found_building_the_world_name_the_scenario_file() {
+    for name in [
+        "bad_tip_link.ron",
+        "start_posture_out_of_limits.ron",
+        "start_posture_wrong_length.ron",
+        "colliding_obstacle.ron",
+    ] {
+        let (_, message) = unbuildable_scenario(name);
+        let file = scenario_fixture(name).display().to_string();
+        assert_contains(&message, &file);
+    }
 }

@@ -23,8 +23,14 @@ fn help_lists_the_subcommands_and_what_they_do() {
     let output = sgim(&["--help"]);
     assert!(output.status.success());
     let text = stdout(&output);
-    assert!(text.contains("check") && text.contains("Validate a scenario"), "{text}");
-    assert!(text.contains("bench") && text.contains("Measure the speed"), "{text}");
+    assert!(
+        text.contains("check") && text.contains("Validate a scenario"),
+        "{text}"
+    );
+    assert!(
+        text.contains("bench") && text.contains("Measure the speed"),
+        "{text}"
+    );
 }
 
 #[test]
@@ -33,9 +39,20 @@ fn check_of_the_default_scenario_reports_the_table_and_at_least_90_percent_reach
     assert!(output.status.success(), "{}", stderr(&output));
     let text = stdout(&output);
     assert!(text.contains("table: 0.60 m wide x 0.40 m deep"), "{text}");
-    assert!(text.contains("x in [0.150, 0.550], y in [-0.450, 0.150]"), "{text}");
-    let line = text.lines().find(|l| l.starts_with("reachability:")).expect("reachability line");
-    let reached: usize = line["reachability: ".len()..].split('/').next().unwrap().parse().unwrap();
+    assert!(
+        text.contains("x in [0.150, 0.550], y in [-0.450, 0.150]"),
+        "{text}"
+    );
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("reachability:"))
+        .expect("reachability line");
+    let reached: usize = line["reachability: ".len()..]
+        .split('/')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
     assert!(reached * 10 >= 1600 * 9, "{line}");
     assert!(!text.contains("warning"), "{text}");
 }
@@ -54,19 +71,29 @@ fn check_of_a_missing_scenario_exits_non_zero_naming_the_file() {
     let output = sgim(&["check", "scenarios/no_such_scenario.ron"]);
     assert!(!output.status.success());
     let text = stderr(&output);
-    assert!(text.contains("scenarios/no_such_scenario.ron: cannot read the scenario"), "{text}");
+    assert!(
+        text.contains("scenarios/no_such_scenario.ron: cannot read the scenario"),
+        "{text}"
+    );
 }
 
 #[test]
 fn check_of_a_broken_scenario_exits_non_zero_with_line_and_column() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("broken.ron");
-    std::fs::write(&path, "(\n  name: \"broken\",\n  world: Yumi(dmp: (steps: 0)),\n)\n").unwrap();
+    std::fs::write(
+        &path,
+        "(\n  name: \"broken\",\n  world: Yumi(dmp: (steps: 0)),\n)\n",
+    )
+    .unwrap();
     let output = sgim(&["check", path.to_str().unwrap()]);
     assert!(!output.status.success());
     let text = stderr(&output);
     let expected = format!("{}:3:", path.display());
-    assert!(text.contains(&expected) && text.contains("out of range"), "{text}");
+    assert!(
+        text.contains(&expected) && text.contains("out of range"),
+        "{text}"
+    );
 }
 
 #[test]
@@ -74,7 +101,12 @@ fn bench_world_json_has_every_key_with_sane_values() {
     let output = sgim(&["bench", "world", "--primitives", "300", "--json"]);
     assert!(output.status.success(), "{}", stderr(&output));
     let report: serde_json::Value = serde_json::from_str(stdout(&output).trim()).unwrap();
-    for key in ["primitives_per_second", "step_ns", "fk_ns", "step_to_fk_ratio"] {
+    for key in [
+        "primitives_per_second",
+        "step_ns",
+        "fk_ns",
+        "step_to_fk_ratio",
+    ] {
         assert!(report[key].as_f64().unwrap() > 0.0, "{key}: {report}");
     }
     for key in ["touch_share", "pick_share", "collision_share"] {
@@ -87,9 +119,21 @@ fn bench_world_json_has_every_key_with_sane_values() {
 #[test]
 fn bench_world_shares_are_fixed_by_the_seed() {
     let run = || {
-        let output = sgim(&["bench", "world", "--primitives", "200", "--seed", "7", "--json"]);
+        let output = sgim(&[
+            "bench",
+            "world",
+            "--primitives",
+            "200",
+            "--seed",
+            "7",
+            "--json",
+        ]);
         let report: serde_json::Value = serde_json::from_str(stdout(&output).trim()).unwrap();
-        (report["steps"].clone(), report["touch_share"].clone(), report["collision_share"].clone())
+        (
+            report["steps"].clone(),
+            report["touch_share"].clone(),
+            report["collision_share"].clone(),
+        )
     };
     assert_eq!(run(), run());
 }

@@ -16,8 +16,13 @@ fn world() -> YumiWorld {
 /// solved from `seed`.
 fn posture_at(world: &YumiWorld, point: [Real; 2], height: Real, seed: &[Real]) -> Vec<Real> {
     let [x, y] = world.table().to_robot(point);
-    solve_tip(world, &Point3::new(x, y, height), seed, &IkSettings::default())
-        .unwrap_or_else(|| panic!("no posture reaches {point:?} at {height}"))
+    solve_tip(
+        world,
+        &Point3::new(x, y, height),
+        seed,
+        &IkSettings::default(),
+    )
+    .unwrap_or_else(|| panic!("no posture reaches {point:?} at {height}"))
 }
 
 /// Hand-built reaching, the way a person would script it: from the start posture first to
@@ -56,7 +61,10 @@ impl<'w> Reach<'w> {
         let from = self.at;
         for k in 1..=4 {
             let t = k as Real / 4.0;
-            let via = [from[0] + (point[0] - from[0]) * t, from[1] + (point[1] - from[1]) * t];
+            let via = [
+                from[0] + (point[0] - from[0]) * t,
+                from[1] + (point[1] - from[1]) * t,
+            ];
             self.go(via, Self::HOP);
         }
         self.go(point, -0.003);
@@ -70,7 +78,11 @@ impl<'w> Reach<'w> {
 }
 
 fn distance(a: &[Real], b: &[Real]) -> Real {
-    a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum::<Real>().sqrt()
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).powi(2))
+        .sum::<Real>()
+        .sqrt()
 }
 
 const OBJECT_1: [Real; 2] = [-0.12, 0.0];
@@ -87,7 +99,8 @@ fn the_empty_policy_reaches_nothing_and_is_not_cancelled() {
 fn a_primitive_back_to_the_start_posture_touches_nothing() {
     let world = world();
     let stay = world.primitive_to(world.start_posture());
-    let (outcome, trace) = world.execute_traced(&ComplexPolicy(vec![stay]), ExecutionTrace::default());
+    let (outcome, trace) =
+        world.execute_traced(&ComplexPolicy(vec![stay]), ExecutionTrace::default());
     assert_eq!(outcome.cancelled, None);
     assert!(outcome.points.iter().all(Option::is_none));
     assert_eq!(trace.steps(), 100);
@@ -110,7 +123,10 @@ fn a_touch_on_the_table_reaches_omega0_near_the_aimed_point_only() {
     let primitive = &trace.primitives[trace.primitives.len() - 2];
     assert!(primitive.tip_path.len() < 100);
     assert_eq!(primitive.tip_path.last().unwrap().z, 0.0);
-    assert_eq!(primitive.touch.as_ref().unwrap().on_table, Some([touched[0], touched[1]]));
+    assert_eq!(
+        primitive.touch.as_ref().unwrap().on_table,
+        Some([touched[0], touched[1]])
+    );
 }
 
 #[test]
@@ -138,7 +154,11 @@ fn pick_then_place_moves_object_one_to_the_place_touched() {
     assert_eq!(outcome.cancelled, None);
     let placed = outcome.point(1).expect("object 1 moved");
     assert!(distance(placed, &target) < 0.02, "placed at {placed:?}");
-    assert_eq!(outcome.point(0), Some(placed), "the place is the last touch");
+    assert_eq!(
+        outcome.point(0),
+        Some(placed),
+        "the place is the last touch"
+    );
     assert!(outcome.point(2).is_none() && outcome.point(3).is_none() && outcome.point(4).is_none());
 }
 
@@ -161,7 +181,12 @@ fn touching_the_other_object_while_holding_one_blocks_the_table() {
     let reach = Reach::new(&world).touch(OBJECT_1).touch(OBJECT_2);
     let blocking = reach.primitives.len() - 2;
     let outcome = world.execute(&reach.policy());
-    assert_eq!(outcome.cancelled, Some(Cancellation::TableBlocked { primitive: blocking }));
+    assert_eq!(
+        outcome.cancelled,
+        Some(Cancellation::TableBlocked {
+            primitive: blocking
+        })
+    );
     assert!(outcome.points.iter().all(Option::is_none));
 }
 
@@ -180,8 +205,13 @@ fn moving_both_objects_reaches_all_five_spaces_with_the_table_sound() {
     let first = outcome.point(1).expect("object 1 moved").to_vec();
     let second = outcome.point(2).expect("object 2 moved").to_vec();
     assert!(distance(&first, &first_place) < 0.02 && distance(&second, &second_place) < 0.02);
-    assert_eq!(outcome.point(3).unwrap(), [first.clone(), second.clone()].concat().as_slice());
-    let sound = world.table().sound([first[0], first[1]], [second[0], second[1]]);
+    assert_eq!(
+        outcome.point(3).unwrap(),
+        [first.clone(), second.clone()].concat().as_slice()
+    );
+    let sound = world
+        .table()
+        .sound([first[0], first[1]], [second[0], second[1]]);
     assert_eq!(outcome.point(4).unwrap(), sound.as_slice());
 }
 
@@ -211,10 +241,20 @@ fn a_primitive_that_starts_on_the_surface_and_moves_down_touches_at_once() {
     let (outcome, trace) = world.execute_traced(&reach.policy(), ExecutionTrace::default());
     assert_eq!(outcome.cancelled, None);
     let last = trace.primitives.last().unwrap();
-    assert!(last.tip_path.len() <= 2, "touched after {} steps", last.tip_path.len());
-    let previous_touch = trace.primitives[trace.primitives.len() - 2].touch.as_ref().unwrap();
+    assert!(
+        last.tip_path.len() <= 2,
+        "touched after {} steps",
+        last.tip_path.len()
+    );
+    let previous_touch = trace.primitives[trace.primitives.len() - 2]
+        .touch
+        .as_ref()
+        .unwrap();
     let touch = last.touch.as_ref().unwrap();
-    assert!((touch.at - previous_touch.at).norm() < 1e-3, "it touched where it stood");
+    assert!(
+        (touch.at - previous_touch.at).norm() < 1e-3,
+        "it touched where it stood"
+    );
 }
 
 #[test]
@@ -222,6 +262,10 @@ fn a_primitive_of_the_wrong_size_is_refused_not_executed() {
     let outcome = world().execute(&ComplexPolicy(vec![Primitive(vec![0.0; 3])]));
     assert_eq!(
         outcome.cancelled,
-        Some(Cancellation::MalformedPrimitive { primitive: 0, expected: 14, found: 3 })
+        Some(Cancellation::MalformedPrimitive {
+            primitive: 0,
+            expected: 14,
+            found: 3
+        })
     );
 }

@@ -2,13 +2,18 @@
 //! primitives with parameters in [-1, 1]^14: outcomes lie in their spaces, execution is
 //! deterministic to the bit, a cancellation reaches nothing, and the composite spaces
 //! (omega3, omega4) are reached exactly when their parts are.
+//!
+//! Random policies almost never move an object, so the last property is also checked on
+//! pick-and-place policies built by inverse kinematics towards random place points.
 
 use std::sync::LazyLock;
 
 use proptest::prelude::*;
 
+use sgim::math::{Point3, Real};
 use sgim::session::Scenario;
-use sgim::world::{ComplexPolicy, Outcome, Primitive, World, YumiWorld};
+use sgim::world::inverse_kinematics::{IkSettings, solve_tip};
+use sgim::world::{Cancellation, ComplexPolicy, Outcome, Primitive, World, YumiWorld};
 
 static WORLD: LazyLock<YumiWorld> = LazyLock::new(|| {
     Scenario::embedded_default()
@@ -17,6 +22,7 @@ static WORLD: LazyLock<YumiWorld> = LazyLock::new(|| {
 });
 
 const CASES: u32 = 64;
+const PICK_AND_PLACE_CASES: u32 = 16;
 
 /// A complex policy of 1 to 4 primitives of 14 parameters in [-1, 1].
 fn policies() -> impl Strategy<Value = ComplexPolicy> {
@@ -25,6 +31,76 @@ fn policies() -> impl Strategy<Value = ComplexPolicy> {
         1..=4,
     )
     .prop_map(ComplexPolicy)
+}
+
+const OBJECT_1: [Real; 2] = [-0.12, 0.0];
+const OBJECT_2: [Real; 2] = [0.12, 0.0];
+
+/// Scripted reaching by inverse kinematics: from the start posture to a point above the
+/// near middle of the table, then per touch four hops 8 cm above the surface towards the
+/// target, down to 3 mm below it, and up again. `None` if a posture cannot be solved.
+struct Reach<'w> {
+    world: &'w YumiWorld,
+    posture: Vec<Real>,
+    at: [Real; 2],
+    primitives: Vec<Primitive>,
+}
+
+impl<'w> Reach<'w> {
+    const HOP: Real = 0.08;
+
+    fn new(world: &'w YumiWorld) -> Option<Self> {
+        let mut reach = Self {
+            world,
+            posture: world.start_posture().to_vec(),
+            at: [0.0, -0.15],
+            primitives: Vec::new(),
+        };
+        reach.go([0.0, -0.15], 0.15)?;
+        Some(reach)
+    }
+
+    fn go(&mut self, point: [Real; 2], height: Real) -> Option<()> {
+        let [x, y] = self.world.table().to_robot(point);
+        let target = Point3::new(x, y, height);
+        self.posture = solve_tip(self.world, &target, &self.posture, &IkSettings::default())?;
+        self.primitives.push(self.world.primitive_to(&self.posture));
+        self.at = point;
+        Some(())
+    }
+
+    fn touch(mut self, point: [Real; 2]) -> Option<Self> {
+        let from = self.at;
+        for k in 1..=4 {
+            let t = k as Real / 4.0;
+            let via = [
+                from[0] + (point[0] - from[0]) * t,
+                from[1] + (point[1] - from[1]) * t,
+            ];
+            self.go(via, Self::HOP)?;
+        }
+        self.go(point, -0.003)?;
+        self.go(point, Self::HOP)?;
+        Some(self)
+    }
+}
+
+fn distance(a: &[Real], b: &[Real]) -> Real {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).powi(2))
+        .sum::<Real>()
+        .sqrt()
+}
+
+/// Place points for object 1 then object 2, on the inner table, such that no touch of the
+/// script is within reach of the other object (placing object 1 near object 2's start, or
+/// object 2 near object 1's new place, would block the table).
+fn place_points() -> impl Strategy<Value = ([Real; 2], [Real; 2])> {
+    let point = || (-0.24f64..=0.24, -0.15f64..=0.15).prop_map(|(x, y)| [x, y]);
+    (point(), point()).prop_filter("places clear of the other object", |(p1, p2)| {
+        distance(p1, &OBJECT_2) > 0.07 && distance(p2, p1) > 0.07
+    })
 }
 
 /// The bit patterns of every coordinate, `None` kept apart from any point.
@@ -103,5 +179,53 @@ proptest! {
         if reached(1) || reached(2) {
             prop_assert!(reached(0), "{:?}", outcome.points);
         }
+    }
+
+}
+
+proptest! {
+    // Few cases: each builds some 30 primitives by inverse kinematics.
+    #![proptest_config(ProptestConfig::with_cases(PICK_AND_PLACE_CASES))]
+
+    #[test]
+    fn moving_both_objects_reaches_omega3_as_the_two_places_and_omega4_in_bounds(
+        (p1, p2) in place_points(),
+    ) {
+        let world = &*WORLD;
+        let script = Reach::new(world)
+            .and_then(|r| r.touch(OBJECT_1))
+            .and_then(|r| r.touch(p1))
+            .and_then(|r| r.touch(OBJECT_2))
+            .and_then(|r| r.touch(p2));
+        let Some(script) = script else {
+            return Err(TestCaseError::reject("no posture reaches a place point"));
+        };
+        let policy = ComplexPolicy(script.primitives);
+        let outcome = world.execute(&policy);
+        if let Some(Cancellation::Collision { .. }) = &outcome.cancelled {
+            // The script's path hit something: not what this property is about.
+            return Err(TestCaseError::reject("the scripted path collides"));
+        }
+        prop_assert_eq!(&outcome.cancelled, &None);
+        let (Some(first), Some(second), Some(both), Some(sound)) = (
+            outcome.point(1),
+            outcome.point(2),
+            outcome.point(3),
+            outcome.point(4),
+        ) else {
+            return Err(TestCaseError::fail(format!("not every space reached: {:?}", outcome.points)));
+        };
+        prop_assert!(distance(first, &p1) < 0.02, "object 1 at {:?}, aimed {:?}", first, p1);
+        prop_assert!(distance(second, &p2) < 0.02, "object 2 at {:?}, aimed {:?}", second, p2);
+        prop_assert_eq!(outcome.point(0), Some(second), "the last touch placed object 2");
+        let joined: Vec<u64> = first.iter().chain(second).map(|x| x.to_bits()).collect();
+        let both_bits: Vec<u64> = both.iter().map(|x| x.to_bits()).collect();
+        prop_assert_eq!(joined, both_bits);
+        for (space, point) in world.spaces().iter().zip(&outcome.points) {
+            let point = point.as_ref().expect("every space reached");
+            prop_assert!(space.contains(point), "{}: {:?} outside its bounds", space.name, point);
+        }
+        prop_assert!(world.spaces()[4].contains(sound));
+        prop_assert_eq!(bits(&world.execute(&policy)), bits(&outcome));
     }
 }

@@ -93,7 +93,7 @@ impl Scenario {
     /// Builds the scenario's world (loading its URDF).
     pub fn build_world(&self) -> Result<YumiWorld, ScenarioError> {
         let WorldSettings::Yumi(settings) = &self.world;
-        settings.build()
+        settings.build(&self.source)
     }
 }
 

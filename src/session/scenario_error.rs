@@ -41,10 +41,20 @@ pub enum ScenarioError {
         /// What is wrong.
         message: String,
     },
-    /// The scenario's URDF cannot be used.
-    #[error(transparent)]
-    Urdf(#[from] UrdfError),
+    /// The scenario's URDF cannot be used (the URDF error names the URDF file).
+    #[error("{file}: world.urdf: {source}")]
+    Urdf {
+        /// The scenario file.
+        file: String,
+        /// What is wrong with the URDF.
+        source: UrdfError,
+    },
     /// The arm, the start posture and the obstacles do not make a usable world.
-    #[error("world: {0}")]
-    World(WorldError),
+    #[error("{file}: world.{source}")]
+    World {
+        /// The scenario file.
+        file: String,
+        /// What is wrong.
+        source: WorldError,
+    },
 }

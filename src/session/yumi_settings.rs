@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 
 use crate::math::{Real, Vector3};
+use crate::session::ScenarioError;
 use crate::world::YumiWorld;
 use crate::world::collision::BoxObstacle;
 use crate::world::dmp::DmpConstants;
@@ -81,9 +82,8 @@ impl YumiSettings {
         }
     }
 
-    /// Loads the arm and builds the world.
-    pub fn build(&self) -> Result<YumiWorld, crate::session::ScenarioError> {
-        use crate::session::ScenarioError;
+    /// Loads the arm and builds the world; `file` (the scenario) is named in errors.
+    pub fn build(&self, file: &str) -> Result<YumiWorld, ScenarioError> {
         let offset = Vector3::from(self.tip_offset);
         let arm = match &self.urdf {
             None => arm_from_str(
@@ -93,13 +93,21 @@ impl YumiSettings {
                 offset,
             ),
             Some(path) => arm_from_file(path, &self.tip_link, offset),
-        }?;
+        }
+        .map_err(|source| ScenarioError::Urdf {
+            file: file.to_string(),
+            source,
+        })?;
         let posture = self
             .start_posture_deg
             .iter()
             .map(|d| d.to_radians())
             .collect();
-        YumiWorld::new(arm, posture, self.table.clone(), self.dmp, &self.obstacles)
-            .map_err(ScenarioError::World)
+        YumiWorld::new(arm, posture, self.table.clone(), self.dmp, &self.obstacles).map_err(
+            |source| ScenarioError::World {
+                file: file.to_string(),
+                source,
+            },
+        )
     }
 }

@@ -246,7 +246,9 @@ mod tests {
         let mut no_torso = arm.clone();
         no_torso.base_shapes.clear();
         let model = CollisionModel::new(&no_torso, &[rough]);
-        let contact = model.first_contact(&pose_at(&arm, &start())).expect("a contact");
+        let contact = model
+            .first_contact(&pose_at(&arm, &start()))
+            .expect("a contact");
         assert_eq!(contact.with, "obstacle 1");
     }
 

@@ -21,7 +21,9 @@ pub const YUMI_SPACE_NAMES: [&str; 5] = ["omega0", "omega1", "omega2", "omega3",
 #[derive(Debug, Error, PartialEq)]
 pub enum WorldError {
     /// The start posture does not have one angle per joint.
-    #[error("start_posture has {found} angles but the arm `{source_name}` has {expected} joints")]
+    #[error(
+        "start_posture_deg has {found} angles but the arm `{source_name}` has {expected} joints"
+    )]
     StartPostureLength {
         /// The URDF.
         source_name: String,
@@ -45,7 +47,9 @@ pub enum WorldError {
         upper: Real,
     },
     /// The start posture already collides.
-    #[error("start_posture: link {link} collides with the {with}; every policy would be cancelled")]
+    #[error(
+        "start_posture_deg: link {link} collides with the {with}; every policy would be cancelled"
+    )]
     StartPostureCollides {
         /// The link.
         link: String,
@@ -53,7 +57,7 @@ pub enum WorldError {
         with: String,
     },
     /// The start posture has the tip on or below the surface.
-    #[error("start_posture: the tool tip is at z = {z:.4} m, on or below the work surface")]
+    #[error("start_posture_deg: the tool tip is at z = {z:.4} m, on or below the work surface")]
     StartTipOnSurface {
         /// Tip height.
         z: Real,
