@@ -1,10 +1,11 @@
 //! The YuMi world executing hand-built policies: touches, pick and place, blocking,
-//! holding at the end, the sound, collisions. Policies are built from inverse kinematics
-//! postures, the way demonstrations are.
+//! holding at the end, the sound, collisions. Policies are scripted touches
+//! ([`TouchScript`]), built from inverse kinematics postures.
 
 use sgim::math::{Point3, Real};
 use sgim::session::Scenario;
 use sgim::world::inverse_kinematics::{IkSettings, solve_tip};
+use sgim::world::touch_script::TouchScript;
 use sgim::world::trace::ExecutionTrace;
 use sgim::world::{Cancellation, ComplexPolicy, Primitive, World, YumiWorld};
 
@@ -25,56 +26,10 @@ fn posture_at(world: &YumiWorld, point: [Real; 2], height: Real, seed: &[Real]) 
     .unwrap_or_else(|| panic!("no posture reaches {point:?} at {height}"))
 }
 
-/// Hand-built reaching, the way a person would script it: from the start posture first to
-/// a point above the near middle of the table (a joint-space line straight from the start
-/// posture sweeps the hand down into the surface or the torso), then 8 cm above each
-/// target in turn in four hops, down to 3 mm below its surface, and up again.
-struct Reach<'w> {
-    world: &'w YumiWorld,
-    posture: Vec<Real>,
-    at: [Real; 2],
-    primitives: Vec<Primitive>,
-}
-
-impl<'w> Reach<'w> {
-    const HOP: Real = 0.08;
-
-    fn new(world: &'w YumiWorld) -> Self {
-        let mut reach = Self {
-            world,
-            posture: world.start_posture().to_vec(),
-            at: [0.0, -0.15],
-            primitives: Vec::new(),
-        };
-        reach.go([0.0, -0.15], 0.15);
-        reach
-    }
-
-    fn go(&mut self, point: [Real; 2], height: Real) {
-        self.posture = posture_at(self.world, point, height, &self.posture);
-        self.primitives.push(self.world.primitive_to(&self.posture));
-        self.at = point;
-    }
-
-    /// Lift, travel above `point`, touch it, and lift again.
-    fn touch(mut self, point: [Real; 2]) -> Self {
-        let from = self.at;
-        for k in 1..=4 {
-            let t = k as Real / 4.0;
-            let via = [
-                from[0] + (point[0] - from[0]) * t,
-                from[1] + (point[1] - from[1]) * t,
-            ];
-            self.go(via, Self::HOP);
-        }
-        self.go(point, -0.003);
-        self.go(point, Self::HOP);
-        self
-    }
-
-    fn policy(self) -> ComplexPolicy {
-        ComplexPolicy(self.primitives)
-    }
+/// The scripted policy touching `points` in order.
+fn touching(world: &YumiWorld, points: &[[Real; 2]]) -> ComplexPolicy {
+    TouchScript::through(world, points)
+        .unwrap_or_else(|| panic!("{points:?} cannot all be reached"))
 }
 
 fn distance(a: &[Real], b: &[Real]) -> Real {
@@ -111,10 +66,8 @@ fn a_primitive_back_to_the_start_posture_touches_nothing() {
 fn a_touch_on_the_table_reaches_omega0_near_the_aimed_point_only() {
     let world = world();
     let aim = [0.20, 0.15];
-    let (outcome, trace) = world.execute_traced(
-        &Reach::new(&world).touch(aim).policy(),
-        ExecutionTrace::default(),
-    );
+    let (outcome, trace) =
+        world.execute_traced(&touching(&world, &[aim]), ExecutionTrace::default());
     assert_eq!(outcome.cancelled, None);
     let touched = outcome.point(0).expect("omega0 reached");
     assert!(distance(touched, &aim) < 0.02, "touched {touched:?}");
@@ -134,10 +87,8 @@ fn a_touch_off_the_table_stops_the_arm_but_reaches_nothing() {
     let world = world();
     // Robot frame (0.12, -0.30): 3 cm nearer the robot than the table.
     let off = world.table().to_table(0.12, -0.30);
-    let (outcome, trace) = world.execute_traced(
-        &Reach::new(&world).touch(off).policy(),
-        ExecutionTrace::default(),
-    );
+    let (outcome, trace) =
+        world.execute_traced(&touching(&world, &[off]), ExecutionTrace::default());
     assert_eq!(outcome.cancelled, None);
     assert!(outcome.points.iter().all(Option::is_none));
     let touching = &trace.primitives[trace.primitives.len() - 2];
@@ -150,7 +101,7 @@ fn a_touch_off_the_table_stops_the_arm_but_reaches_nothing() {
 fn pick_then_place_moves_object_one_to_the_place_touched() {
     let world = world();
     let target = [0.05, 0.15];
-    let outcome = world.execute(&Reach::new(&world).touch(OBJECT_1).touch(target).policy());
+    let outcome = world.execute(&touching(&world, &[OBJECT_1, target]));
     assert_eq!(outcome.cancelled, None);
     let placed = outcome.point(1).expect("object 1 moved");
     assert!(distance(placed, &target) < 0.02, "placed at {placed:?}");
@@ -165,10 +116,8 @@ fn pick_then_place_moves_object_one_to_the_place_touched() {
 #[test]
 fn an_object_still_held_at_the_end_goes_back_unmoved() {
     let world = world();
-    let (outcome, trace) = world.execute_traced(
-        &Reach::new(&world).touch(OBJECT_2).policy(),
-        ExecutionTrace::default(),
-    );
+    let (outcome, trace) =
+        world.execute_traced(&touching(&world, &[OBJECT_2]), ExecutionTrace::default());
     assert!(trace.picked(), "the touch picked object 2 up");
     assert_eq!(outcome.cancelled, None);
     assert!(outcome.point(0).is_some());
@@ -178,9 +127,9 @@ fn an_object_still_held_at_the_end_goes_back_unmoved() {
 #[test]
 fn touching_the_other_object_while_holding_one_blocks_the_table() {
     let world = world();
-    let reach = Reach::new(&world).touch(OBJECT_1).touch(OBJECT_2);
-    let blocking = reach.primitives.len() - 2;
-    let outcome = world.execute(&reach.policy());
+    let policy = touching(&world, &[OBJECT_1, OBJECT_2]);
+    let blocking = policy.len() - 2;
+    let outcome = world.execute(&policy);
     assert_eq!(
         outcome.cancelled,
         Some(Cancellation::TableBlocked {
@@ -194,12 +143,7 @@ fn touching_the_other_object_while_holding_one_blocks_the_table() {
 fn moving_both_objects_reaches_all_five_spaces_with_the_table_sound() {
     let world = world();
     let (first_place, second_place) = ([-0.20, 0.12], [0.10, -0.10]);
-    let policy = Reach::new(&world)
-        .touch(OBJECT_1)
-        .touch(first_place)
-        .touch(OBJECT_2)
-        .touch(second_place)
-        .policy();
+    let policy = touching(&world, &[OBJECT_1, first_place, OBJECT_2, second_place]);
     let outcome = world.execute(&policy);
     assert_eq!(outcome.cancelled, None);
     let first = outcome.point(1).expect("object 1 moved").to_vec();
@@ -221,7 +165,7 @@ fn an_obstacle_above_the_aimed_point_cancels_the_policy_as_a_collision() {
     let scenario = Scenario::from_ron(text, "obstacle.ron", std::path::Path::new(".")).unwrap();
     let world = scenario.build_world().unwrap();
     let aim = world.table().to_table(0.50, -0.35);
-    let outcome = world.execute(&Reach::new(&world).touch(aim).policy());
+    let outcome = world.execute(&touching(&world, &[aim]));
     match outcome.cancelled {
         Some(Cancellation::Collision { with, .. }) => {
             assert_eq!(with, "obstacle 1");
@@ -234,11 +178,11 @@ fn an_obstacle_above_the_aimed_point_cancels_the_policy_as_a_collision() {
 #[test]
 fn a_primitive_that_starts_on_the_surface_and_moves_down_touches_at_once() {
     let world = world();
-    let mut reach = Reach::new(&world).touch([0.0, 0.1]);
-    reach.primitives.pop(); // stay on the surface
-    let deeper = posture_at(&world, [0.05, 0.1], -0.02, &reach.posture);
-    reach.primitives.push(world.primitive_to(&deeper));
-    let (outcome, trace) = world.execute_traced(&reach.policy(), ExecutionTrace::default());
+    let mut script = TouchScript::new(&world).unwrap().touch([0.0, 0.1]).unwrap();
+    script.pop(); // stay on the surface
+    let deeper = posture_at(&world, [0.05, 0.1], -0.02, script.posture());
+    script.push(world.primitive_to(&deeper));
+    let (outcome, trace) = world.execute_traced(&script.into_policy(), ExecutionTrace::default());
     assert_eq!(outcome.cancelled, None);
     let last = trace.primitives.last().unwrap();
     assert!(

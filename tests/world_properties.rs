@@ -10,9 +10,9 @@ use std::sync::LazyLock;
 
 use proptest::prelude::*;
 
-use sgim::math::{Point3, Real};
+use sgim::math::Real;
 use sgim::session::Scenario;
-use sgim::world::inverse_kinematics::{IkSettings, solve_tip};
+use sgim::world::touch_script::TouchScript;
 use sgim::world::{Cancellation, ComplexPolicy, Outcome, Primitive, World, YumiWorld};
 
 static WORLD: LazyLock<YumiWorld> = LazyLock::new(|| {
@@ -35,55 +35,6 @@ fn policies() -> impl Strategy<Value = ComplexPolicy> {
 
 const OBJECT_1: [Real; 2] = [-0.12, 0.0];
 const OBJECT_2: [Real; 2] = [0.12, 0.0];
-
-/// Scripted reaching by inverse kinematics: from the start posture to a point above the
-/// near middle of the table, then per touch four hops 8 cm above the surface towards the
-/// target, down to 3 mm below it, and up again. `None` if a posture cannot be solved.
-struct Reach<'w> {
-    world: &'w YumiWorld,
-    posture: Vec<Real>,
-    at: [Real; 2],
-    primitives: Vec<Primitive>,
-}
-
-impl<'w> Reach<'w> {
-    const HOP: Real = 0.08;
-
-    fn new(world: &'w YumiWorld) -> Option<Self> {
-        let mut reach = Self {
-            world,
-            posture: world.start_posture().to_vec(),
-            at: [0.0, -0.15],
-            primitives: Vec::new(),
-        };
-        reach.go([0.0, -0.15], 0.15)?;
-        Some(reach)
-    }
-
-    fn go(&mut self, point: [Real; 2], height: Real) -> Option<()> {
-        let [x, y] = self.world.table().to_robot(point);
-        let target = Point3::new(x, y, height);
-        self.posture = solve_tip(self.world, &target, &self.posture, &IkSettings::default())?;
-        self.primitives.push(self.world.primitive_to(&self.posture));
-        self.at = point;
-        Some(())
-    }
-
-    fn touch(mut self, point: [Real; 2]) -> Option<Self> {
-        let from = self.at;
-        for k in 1..=4 {
-            let t = k as Real / 4.0;
-            let via = [
-                from[0] + (point[0] - from[0]) * t,
-                from[1] + (point[1] - from[1]) * t,
-            ];
-            self.go(via, Self::HOP)?;
-        }
-        self.go(point, -0.003)?;
-        self.go(point, Self::HOP)?;
-        Some(self)
-    }
-}
 
 fn distance(a: &[Real], b: &[Real]) -> Real {
     a.iter()
@@ -192,15 +143,9 @@ proptest! {
         (p1, p2) in place_points(),
     ) {
         let world = &*WORLD;
-        let script = Reach::new(world)
-            .and_then(|r| r.touch(OBJECT_1))
-            .and_then(|r| r.touch(p1))
-            .and_then(|r| r.touch(OBJECT_2))
-            .and_then(|r| r.touch(p2));
-        let Some(script) = script else {
+        let Some(policy) = TouchScript::through(world, &[OBJECT_1, p1, OBJECT_2, p2]) else {
             return Err(TestCaseError::reject("no posture reaches a place point"));
         };
-        let policy = ComplexPolicy(script.primitives);
         let outcome = world.execute(&policy);
         if let Some(Cancellation::Collision { .. }) = &outcome.cancelled {
             // The script's path hit something: not what this property is about.

@@ -12,6 +12,7 @@ pub mod policy;
 pub mod reachability;
 pub mod table;
 pub mod table_state;
+pub mod touch_script;
 pub mod trace;
 pub mod urdf;
 pub mod yumi_world;

@@ -1,0 +1,108 @@
+//! Turning table points into a complex policy: the way a person points at the table. The
+//! arm goes above the near middle of the table, then for each point hops 8 cm above the
+//! surface towards it in four steps, touches 3 mm below its surface and lifts again. Each
+//! posture comes from inverse kinematics seeded with the one before, so neighbouring
+//! primitives stay close in joint space (a joint-space line straight from the start posture
+//! sweeps the hand down into the surface or the torso).
+//!
+//! The policies are long (6 primitives per point and one to start): they are a reliable
+//! way to reach given points, for tests and for the operator's pointing, not short
+//! demonstrations.
+
+use crate::math::{Point3, Real};
+use crate::world::inverse_kinematics::{IkSettings, solve_tip};
+use crate::world::{ComplexPolicy, Primitive, YumiWorld};
+
+/// A complex policy being built touch by touch.
+pub struct TouchScript<'w> {
+    world: &'w YumiWorld,
+    posture: Vec<Real>,
+    at: [Real; 2],
+    primitives: Vec<Primitive>,
+}
+
+impl<'w> TouchScript<'w> {
+    /// Height of the hops between touches, metres above the surface.
+    pub const HOP: Real = 0.08;
+    /// How far below the surface a touch aims, metres (the guarded motion stops at it).
+    pub const DEPTH: Real = 0.003;
+    /// Where the script starts above the table (table coordinates) and how high.
+    const ENTRY: ([Real; 2], Real) = ([0.0, -0.15], 0.15);
+
+    /// Starts from the world's start posture; `None` if the entry point cannot be reached.
+    pub fn new(world: &'w YumiWorld) -> Option<Self> {
+        let mut script = Self {
+            world,
+            posture: world.start_posture().to_vec(),
+            at: Self::ENTRY.0,
+            primitives: Vec::new(),
+        };
+        script.go(Self::ENTRY.0, Self::ENTRY.1)?;
+        Some(script)
+    }
+
+    /// The policy touching `points` in order, or `None` if one cannot be reached.
+    pub fn through(world: &'w YumiWorld, points: &[[Real; 2]]) -> Option<ComplexPolicy> {
+        let mut script = Self::new(world)?;
+        for point in points {
+            script = script.touch(*point)?;
+        }
+        Some(script.into_policy())
+    }
+
+    /// Adds one primitive moving the tip to `height` above the table point `point`.
+    pub fn go(&mut self, point: [Real; 2], height: Real) -> Option<()> {
+        let [x, y] = self.world.table().to_robot(point);
+        let target = Point3::new(x, y, height);
+        self.posture = solve_tip(self.world, &target, &self.posture, &IkSettings::default())?;
+        self.primitives.push(self.world.primitive_to(&self.posture));
+        self.at = point;
+        Some(())
+    }
+
+    /// Hops above `point`, touches it and lifts again.
+    pub fn touch(mut self, point: [Real; 2]) -> Option<Self> {
+        let from = self.at;
+        for k in 1..=4 {
+            let t = k as Real / 4.0;
+            let via = [
+                from[0] + (point[0] - from[0]) * t,
+                from[1] + (point[1] - from[1]) * t,
+            ];
+            self.go(via, Self::HOP)?;
+        }
+        self.go(point, -Self::DEPTH)?;
+        self.go(point, Self::HOP)?;
+        Some(self)
+    }
+
+    /// The posture the script ends in.
+    pub fn posture(&self) -> &[Real] {
+        &self.posture
+    }
+
+    /// Drops the last primitive (to end on the surface after a touch, say).
+    pub fn pop(&mut self) -> Option<Primitive> {
+        self.primitives.pop()
+    }
+
+    /// Appends a primitive.
+    pub fn push(&mut self, primitive: Primitive) {
+        self.primitives.push(primitive);
+    }
+
+    /// Number of primitives so far.
+    pub fn len(&self) -> usize {
+        self.primitives.len()
+    }
+
+    /// Whether no primitive has been added.
+    pub fn is_empty(&self) -> bool {
+        self.primitives.is_empty()
+    }
+
+    /// The policy built.
+    pub fn into_policy(self) -> ComplexPolicy {
+        ComplexPolicy(self.primitives)
+    }
+}
