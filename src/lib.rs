@@ -9,5 +9,6 @@ pub mod headless;
 pub mod math;
 pub mod range;
 pub mod session;
+pub mod teacher;
 pub mod space;
 pub mod world;

@@ -1,0 +1,1 @@
+//! Generation of the policy teachers' demonstration sets (being written).
