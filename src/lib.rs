@@ -6,6 +6,7 @@
 
 pub mod bench;
 pub mod headless;
+pub mod learner;
 pub mod math;
 pub mod range;
 pub mod session;

@@ -1,0 +1,238 @@
+//! One primitive that touches a chosen table point, found by IK-seeded optimisation in the
+//! simulator.
+//!
+//! A primitive whose DMPs go straight (zero weights) to an inverse-kinematics posture below
+//! the target rarely touches the target: the joint-space line sweeps the tip down early,
+//! near the robot, and a primitive that starts on the surface touches again at its first
+//! step that lowers the tip. The goals and the forcing-term weights together shape the
+//! path, so the search optimises all 14 normalised parameters in the simulator itself:
+//!
+//! 1. Seeds: the zero-weight primitives to IK postures a few centimetres below the target,
+//!    solved from the posture the prefix ends in, from the start posture and from a posture
+//!    above the target.
+//! 2. A (1 + lambda) evolution strategy with a multiplicative step-size rule starts from the
+//!    best seed and minimises the distance from the primitive's touch point (table
+//!    coordinates) to the target; a primitive that does not touch costs 1 plus the lowest
+//!    tip height it reached, and a cancelled policy (collision, blocked table) 10 more.
+//!    When the step size collapses it restarts from the next seed.
+//!
+//! Every primitive is evaluated by executing the whole prefix before it (about 25
+//! microseconds a primitive), so what is optimised is exactly what the world executes. The
+//! random numbers come from the caller's seeded generator: the search is deterministic.
+
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+
+use crate::math::{Point3, Real};
+use crate::world::inverse_kinematics::{IkSettings, solve_tip};
+use crate::world::table::TablePoint;
+use crate::world::trace::ExecutionTrace;
+use crate::world::{ComplexPolicy, Primitive, YumiWorld};
+
+/// Cost added when the policy is cancelled (collision or blocked table).
+const CANCELLED: Real = 10.0;
+/// Cost added when the primitive does not touch the surface (plus its lowest tip height).
+const NO_TOUCH: Real = 1.0;
+/// Depths below the surface (metres) of the IK seeds' goal postures.
+const SEED_DEPTHS: [Real; 3] = [0.01, 0.03, 0.06];
+/// Height (metres) of the posture above the target that also seeds the IK.
+const ABOVE: Real = 0.08;
+
+/// Budget and steps of the evolution strategy.
+#[derive(Clone, Copy, Debug)]
+pub struct SearchSettings {
+    /// Most primitives evaluated per search.
+    pub evaluations: usize,
+    /// Offspring per generation.
+    pub offspring: usize,
+    /// Initial mutation step, normalised units.
+    pub initial_step: Real,
+    /// Step below which the search restarts from the next seed.
+    pub smallest_step: Real,
+    /// Distance to the target (metres) at which the search stops early.
+    pub good_enough: Real,
+}
+
+impl Default for SearchSettings {
+    fn default() -> Self {
+        Self {
+            evaluations: 4000,
+            offspring: 10,
+            initial_step: 0.08,
+            smallest_step: 2e-3,
+            good_enough: 0.002,
+        }
+    }
+}
+
+/// A primitive found by the search and where it touches.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Touch {
+    /// The primitive.
+    pub primitive: Primitive,
+    /// Where it touches the table, table coordinates.
+    pub reached: TablePoint,
+    /// Distance from the target, metres.
+    pub error: Real,
+    /// Primitives evaluated by the search.
+    pub evaluations: usize,
+}
+
+/// Searches a primitive that, executed after `prefix`, touches the table within
+/// `tolerance` metres of `target` without cancelling the policy; `None` if the budget runs
+/// out first.
+pub fn touch_primitive(
+    world: &YumiWorld,
+    prefix: &ComplexPolicy,
+    target: TablePoint,
+    tolerance: Real,
+    settings: &SearchSettings,
+    rng: &mut ChaCha8Rng,
+) -> Option<Touch> {
+    let mut policy = prefix.clone();
+    let from = end_posture(world, prefix);
+    let mut seeds = seed_primitives(world, &from, target);
+    if seeds.is_empty() {
+        return None;
+    }
+    policy.0.push(seeds[0].clone());
+    let score = |parameters: &[Real], policy: &mut ComplexPolicy| {
+        let last = policy.0.len() - 1;
+        policy.0[last].0.copy_from_slice(parameters);
+        touch_cost(world, policy, target)
+    };
+    let mut ranked: Vec<(Real, Vec<Real>)> = seeds
+        .drain(..)
+        .map(|seed| (score(&seed.0, &mut policy), seed.0))
+        .collect();
+    ranked.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut best = ranked[0].clone();
+    let mut parent = ranked[0].clone();
+    let mut next_seed = 1;
+    let mut step = settings.initial_step;
+    let mut child = vec![0.0; parent.1.len()];
+    let mut spent = ranked.len();
+    while spent < settings.evaluations && best.0 > settings.good_enough {
+        let mut generation: Option<(Real, Vec<Real>)> = None;
+        for _ in 0..settings.offspring {
+            for (value, base) in child.iter_mut().zip(&parent.1) {
+                *value = (base + step * gaussian(rng)).clamp(-1.0, 1.0);
+            }
+            let cost = score(&child, &mut policy);
+            spent += 1;
+            if generation.as_ref().is_none_or(|g| cost < g.0) {
+                generation = Some((cost, child.clone()));
+            }
+        }
+        let generation = generation.expect("at least one offspring");
+        if generation.0 < parent.0 {
+            parent = generation;
+            step = (step * 1.5).min(0.5);
+        } else {
+            step *= 0.85;
+        }
+        if parent.0 < best.0 {
+            best = parent.clone();
+        }
+        if step < settings.smallest_step {
+            parent = ranked[next_seed % ranked.len()].clone();
+            next_seed += 1;
+            step = settings.initial_step;
+        }
+    }
+    let primitive = Primitive(best.1);
+    policy.0.pop();
+    policy.0.push(primitive.clone());
+    let reached = touch_of(world, &policy)?;
+    let error = distance(reached, target);
+    (error <= tolerance).then_some(Touch {
+        primitive,
+        reached,
+        error,
+        evaluations: spent,
+    })
+}
+
+/// The table point where the last primitive of `policy` touches, if the policy is not
+/// cancelled and that primitive touches the table.
+pub fn touch_of(world: &YumiWorld, policy: &ComplexPolicy) -> Option<TablePoint> {
+    let (outcome, trace) = world.execute_traced(policy, ExecutionTrace::default());
+    if outcome.cancelled.is_some() || trace.primitives.len() != policy.len() {
+        return None;
+    }
+    trace.primitives.last()?.touch.as_ref()?.on_table
+}
+
+/// The cost the search minimises for `policy`'s last primitive: distance from its touch
+/// point to `target`, or the penalties of the module docs.
+pub fn touch_cost(world: &YumiWorld, policy: &ComplexPolicy, target: TablePoint) -> Real {
+    let (outcome, trace) = world.execute_traced(policy, ExecutionTrace::default());
+    let penalty = if outcome.cancelled.is_some() {
+        CANCELLED
+    } else {
+        0.0
+    };
+    let Some(record) = trace.primitives.get(policy.len() - 1) else {
+        return 2.0 * CANCELLED;
+    };
+    match &record.touch {
+        Some(touch) => {
+            let point = world.table().to_table(touch.at.x, touch.at.y);
+            penalty + distance(point, target)
+        }
+        None => {
+            let lowest = record
+                .tip_path
+                .iter()
+                .map(|p| p.z)
+                .fold(Real::INFINITY, Real::min);
+            penalty + NO_TOUCH + lowest.max(0.0)
+        }
+    }
+}
+
+/// The posture the arm is in after `prefix` (the start posture for an empty prefix).
+pub fn end_posture(world: &YumiWorld, prefix: &ComplexPolicy) -> Vec<Real> {
+    if prefix.is_empty() {
+        return world.start_posture().to_vec();
+    }
+    let (_, trace) = world.execute_traced(prefix, ExecutionTrace::with_postures());
+    trace
+        .primitives
+        .last()
+        .and_then(|p| p.postures.last().cloned())
+        .unwrap_or_else(|| world.start_posture().to_vec())
+}
+
+/// Zero-weight primitives to IK postures below `target`, solved from `from`, from the
+/// start posture and from a posture above the target.
+fn seed_primitives(world: &YumiWorld, from: &[Real], target: TablePoint) -> Vec<Primitive> {
+    let [x, y] = world.table().to_robot(target);
+    let settings = IkSettings::default();
+    let mut starts = vec![from.to_vec(), world.start_posture().to_vec()];
+    if let Some(above) = solve_tip(world, &Point3::new(x, y, ABOVE), from, &settings) {
+        starts.push(above);
+    }
+    let mut seeds = Vec::new();
+    for depth in SEED_DEPTHS {
+        for start in &starts {
+            if let Some(posture) = solve_tip(world, &Point3::new(x, y, -depth), start, &settings)
+            {
+                seeds.push(world.primitive_to(&posture));
+            }
+        }
+    }
+    seeds
+}
+
+/// Euclidean distance between two table points.
+pub fn distance(a: TablePoint, b: TablePoint) -> Real {
+    (a[0] - b[0]).hypot(a[1] - b[1])
+}
+
+/// A standard normal draw (Box-Muller).
+fn gaussian(rng: &mut ChaCha8Rng) -> Real {
+    let u: Real = 1.0 - rng.random::<Real>();
+    let v: Real = rng.random::<Real>();
+    (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
+}
