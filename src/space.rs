@@ -67,6 +67,15 @@ impl OutcomeSpace {
     }
 }
 
+/// A point as the output files write it: coordinates separated by single spaces.
+pub fn format_point(point: &[Real]) -> String {
+    point
+        .iter()
+        .map(|x| x.to_string())
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,0 +1,34 @@
+//! One episode of the learner's memory: what was aimed at, how, and what was reached.
+
+use serde::{Deserialize, Serialize};
+
+use crate::learner::procedure::Procedure;
+use crate::learner::strategy::Strategy;
+use crate::math::Real;
+use crate::world::{ComplexPolicy, Outcome};
+
+/// An outcome aimed at: a point of one space, in the space's own units.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Goal {
+    /// Index of the outcome space.
+    pub space: usize,
+    /// The point.
+    pub point: Vec<Real>,
+}
+
+/// Everything kept of an episode (SPEC 2.1).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Episode {
+    /// The strategy that built the policy.
+    pub strategy: Strategy,
+    /// The goal, if the strategy had one.
+    pub goal: Option<Goal>,
+    /// The procedure the policy was adapted from, if any.
+    pub procedure: Option<Procedure>,
+    /// The executed complex policy.
+    pub policy: ComplexPolicy,
+    /// What it reached (and whether it was cancelled).
+    pub outcome: Outcome,
+    /// Whether the operator made it (an answer or an injection).
+    pub operator_made: bool,
+}

@@ -1,0 +1,146 @@
+//! Episodic memory: every episode, and per outcome space a nearest-neighbour index of the
+//! outcomes reached (SPEC 2.1). The indices are rebuilt from the episodes on load.
+
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+use crate::learner::episode::Episode;
+use crate::learner::outcome_index::OutcomeIndex;
+use crate::math::Real;
+use crate::space::OutcomeSpace;
+
+/// The memory of a learner.
+pub struct Memory {
+    spaces: Vec<OutcomeSpace>,
+    episodes: Vec<Episode>,
+    /// Per space: every outcome reached.
+    indices: Vec<OutcomeIndex>,
+    /// Per space: outcomes reached by procedure-built episodes (for local regression).
+    procedure_indices: Vec<OutcomeIndex>,
+    /// Per space, per distinct point: the entry with the shortest policy (the earliest among
+    /// equals), the only one the inverse model can prefer at that point.
+    shortest: Vec<Vec<usize>>,
+}
+
+impl Memory {
+    /// An empty memory over `spaces`.
+    pub fn new(spaces: Vec<OutcomeSpace>) -> Self {
+        let indices = spaces.iter().map(|s| OutcomeIndex::new(s.dims())).collect();
+        let procedure_indices = spaces.iter().map(|s| OutcomeIndex::new(s.dims())).collect();
+        let shortest = vec![Vec::new(); spaces.len()];
+        Self {
+            spaces,
+            episodes: Vec::new(),
+            indices,
+            procedure_indices,
+            shortest,
+        }
+    }
+
+    /// Adds an episode and indexes what it reached; returns its number.
+    pub fn push(&mut self, episode: Episode) -> usize {
+        let number = self.episodes.len();
+        for space in episode.outcome.reached_spaces() {
+            let point = episode.outcome.point(space).expect("reached");
+            let unit = self.spaces[space].normalise(point);
+            let id = self.indices[space].insert(&unit, number);
+            let shortest = &mut self.shortest[space];
+            if id == shortest.len() {
+                shortest.push(number);
+            } else if episode.policy.len() < self.episodes[shortest[id]].policy.len() {
+                shortest[id] = number;
+            }
+            if episode.procedure.is_some() {
+                self.procedure_indices[space].insert(&unit, number);
+            }
+        }
+        self.episodes.push(episode);
+        number
+    }
+
+    /// The outcome spaces.
+    pub fn spaces(&self) -> &[OutcomeSpace] {
+        &self.spaces
+    }
+
+    /// Every episode, in order.
+    pub fn episodes(&self) -> &[Episode] {
+        &self.episodes
+    }
+
+    /// Number of episodes.
+    pub fn len(&self) -> usize {
+        self.episodes.len()
+    }
+
+    /// Whether no episode was kept.
+    pub fn is_empty(&self) -> bool {
+        self.episodes.is_empty()
+    }
+
+    /// Number of outcomes reached in `space` (with repeats).
+    pub fn reached_count(&self, space: usize) -> usize {
+        self.indices[space].len()
+    }
+
+    /// Whether `space` was ever reached.
+    pub fn reached(&self, space: usize) -> bool {
+        !self.indices[space].is_empty()
+    }
+
+    /// The index of a space (for evaluation and the inverse model).
+    pub fn index(&self, space: usize) -> &OutcomeIndex {
+        &self.indices[space]
+    }
+
+    /// The index of a space's procedure-made outcomes.
+    pub fn procedure_index(&self, space: usize) -> &OutcomeIndex {
+        &self.procedure_indices[space]
+    }
+
+    /// The shortest-policy entry at a distinct point of a space.
+    pub fn shortest_entry(&self, space: usize, id: usize) -> usize {
+        self.shortest[space][id]
+    }
+
+    /// The nearest reached outcome to `point` (own units) and its normalised distance.
+    pub fn nearest_outcome(&self, space: usize, point: &[Real]) -> Option<(Vec<Real>, Real)> {
+        let unit = self.spaces[space].normalise(point);
+        let found = self.indices[space].nearest_one(&unit)?;
+        let dims = self.spaces[space].dims() as Real;
+        let outcome = self.spaces[space].denormalise(self.indices[space].point(found.id));
+        Some((outcome, (found.squared_distance / dims).sqrt()))
+    }
+}
+
+#[derive(Serialize)]
+struct MemoryRecordRef<'a> {
+    spaces: &'a [OutcomeSpace],
+    episodes: &'a [Episode],
+}
+
+#[derive(Deserialize)]
+struct MemoryRecord {
+    spaces: Vec<OutcomeSpace>,
+    episodes: Vec<Episode>,
+}
+
+impl Serialize for Memory {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        MemoryRecordRef {
+            spaces: &self.spaces,
+            episodes: &self.episodes,
+        }
+        .serialize(serializer)
+    }
+}
+
+impl<'de> Deserialize<'de> for Memory {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        let record = MemoryRecord::deserialize(deserializer)?;
+        let mut memory = Memory::new(record.spaces);
+        for episode in record.episodes {
+            memory.push(episode);
+        }
+        Ok(memory)
+    }
+}
