@@ -1,14 +1,24 @@
 //! The learner: episodic memory, the inverse model, procedures, strategies and the interest
 //! model that chooses what to practise next.
 
+pub mod algorithm;
 pub mod episode;
+pub mod exploration;
+pub mod interest;
 pub mod inverse;
+#[allow(clippy::module_inception)]
+pub mod learner;
 pub mod memory;
+pub mod operator_request;
 pub mod outcome_index;
 pub mod procedure;
+pub mod regression;
 pub mod strategy;
 
+pub use algorithm::Algorithm;
 pub use episode::{Episode, Goal};
+pub use learner::{Learner, LearnerSettings, LearnerState, LearnerStep};
 pub use memory::Memory;
+pub use operator_request::{AnswerError, OperatorAnswer, OperatorRequest};
 pub use procedure::{Procedure, ProcedureStep};
 pub use strategy::Strategy;

@@ -1,0 +1,225 @@
+//! The interest model (SPEC 2.5): one region tree per (space, strategy), fed with progress
+//! and novelty, and the choice of the next (space, strategy, goal).
+
+use rand::Rng;
+use rand_distr::{Distribution, StandardNormal};
+use serde::{Deserialize, Serialize};
+
+use crate::learner::interest::region_tree::{InterestPoint, RegionTree};
+use crate::learner::strategy::Strategy;
+use crate::math::Real;
+use crate::space::OutcomeSpace;
+
+/// Probability of a uniform (space, strategy) and goal.
+pub const UNIFORM_SHARE: Real = 0.2;
+/// Probability of a goal drawn uniformly in an interesting region.
+pub const REGION_SHARE: Real = 0.6;
+/// Interesting regions the draw is made among.
+pub const TOP_REGIONS: usize = 10;
+/// Largest offset around a region's best point, as a share of the space's diagonal.
+pub const OFFSET_SHARE: Real = 0.05;
+
+/// How a choice was made.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ChoiceMode {
+    /// Uniform (space, strategy), uniform goal.
+    Uniform,
+    /// A region drawn by interest, uniform goal in it.
+    Region,
+    /// A region drawn by interest, the goal near its point of highest progress.
+    BestPoint,
+}
+
+/// What to practise next.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Choice {
+    /// The goal's space.
+    pub space: usize,
+    /// The strategy.
+    pub strategy: Strategy,
+    /// The goal, in the space's own units.
+    pub goal: Vec<Real>,
+    /// How it was chosen.
+    pub mode: ChoiceMode,
+}
+
+/// Region trees for every (space, strategy) pair.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct InterestModel {
+    pairs: Vec<(usize, Strategy)>,
+    trees: Vec<RegionTree>,
+}
+
+impl InterestModel {
+    /// Empty trees for every pair of the spaces and the strategies.
+    pub fn new(spaces: &[OutcomeSpace], strategies: &[Strategy]) -> Self {
+        let mut pairs = Vec::new();
+        let mut trees = Vec::new();
+        for (space, spec) in spaces.iter().enumerate() {
+            for strategy in strategies {
+                pairs.push((space, *strategy));
+                trees.push(RegionTree::new(spec.dims()));
+            }
+        }
+        Self { pairs, trees }
+    }
+
+    /// The (space, strategy) pairs, in tree order.
+    pub fn pairs(&self) -> &[(usize, Strategy)] {
+        &self.pairs
+    }
+
+    /// The tree of a pair, if the model has it.
+    pub fn tree(&self, space: usize, strategy: Strategy) -> Option<&RegionTree> {
+        self.position(space, strategy).map(|i| &self.trees[i])
+    }
+
+    fn position(&self, space: usize, strategy: Strategy) -> Option<usize> {
+        self.pairs.iter().position(|p| *p == (space, strategy))
+    }
+
+    /// Records progress `progress` at the normalised point `unit` of `space` for
+    /// `strategy`; its interest is progress / K(strategy). Pairs the model lacks are ignored.
+    pub fn record(&mut self, space: usize, strategy: Strategy, unit: Vec<Real>, progress: Real) {
+        if let Some(i) = self.position(space, strategy) {
+            self.trees[i].add(InterestPoint {
+                unit,
+                progress,
+                interest: progress / strategy.cost(),
+            });
+        }
+    }
+
+    /// The 10 leaves of highest positive interest over all trees: (tree, region, interest).
+    pub fn top_regions(&self) -> Vec<(usize, usize, Real)> {
+        let mut regions: Vec<(usize, usize, Real)> = self
+            .trees
+            .iter()
+            .enumerate()
+            .flat_map(|(t, tree)| tree.leaves().map(move |(r, region)| (t, r, region.interest())))
+            .filter(|(_, _, interest)| *interest > 0.0)
+            .collect();
+        regions.sort_by(|a, b| b.2.total_cmp(&a.2).then((a.0, a.1).cmp(&(b.0, b.1))));
+        regions.truncate(TOP_REGIONS);
+        regions
+    }
+
+    /// Chooses the next (space, strategy, goal): uniform with probability 0.2 (and until
+    /// some interest is positive), else a region of the top 10 drawn in proportion to its
+    /// interest, the goal uniform in it (0.6) or near its best point (0.2).
+    pub fn choose<R: Rng>(&self, spaces: &[OutcomeSpace], rng: &mut R) -> Choice {
+        let draw: Real = rng.random();
+        let top = self.top_regions();
+        if draw < UNIFORM_SHARE || top.is_empty() {
+            let (space, strategy) = self.pairs[rng.random_range(0..self.pairs.len())];
+            let unit: Vec<Real> = (0..spaces[space].dims()).map(|_| rng.random()).collect();
+            return Choice {
+                space,
+                strategy,
+                goal: spaces[space].denormalise(&unit),
+                mode: ChoiceMode::Uniform,
+            };
+        }
+        let total: Real = top.iter().map(|r| r.2).sum();
+        let mut pick: Real = rng.random::<Real>() * total;
+        let mut chosen = top[top.len() - 1];
+        for region in &top {
+            if pick < region.2 {
+                chosen = *region;
+                break;
+            }
+            pick -= region.2;
+        }
+        let (tree, id, _) = chosen;
+        let (space, strategy) = self.pairs[tree];
+        let region = self.trees[tree].region(id);
+        let (unit, mode) = match region.best_point() {
+            Some(best) if draw >= UNIFORM_SHARE + REGION_SHARE => {
+                (offset_around(&best.unit, rng), ChoiceMode::BestPoint)
+            }
+            _ => {
+                let unit = region
+                    .lower
+                    .iter()
+                    .zip(&region.upper)
+                    .map(|(lo, hi)| lo + rng.random::<Real>() * (hi - lo))
+                    .collect();
+                (unit, ChoiceMode::Region)
+            }
+        };
+        Choice {
+            space,
+            strategy,
+            goal: spaces[space].denormalise(&unit),
+            mode,
+        }
+    }
+}
+
+/// `centre` plus a random direction of length U(0, 0.05 x the diagonal), clipped to the
+/// unit box (whose diagonal is sqrt(n)).
+fn offset_around<R: Rng>(centre: &[Real], rng: &mut R) -> Vec<Real> {
+    let dims = centre.len();
+    let direction: Vec<Real> = (0..dims).map(|_| StandardNormal.sample(rng)).collect();
+    let norm = direction.iter().map(|d| d * d).sum::<Real>().sqrt().max(1e-12);
+    let length = rng.random::<Real>() * OFFSET_SHARE * (dims as Real).sqrt();
+    centre
+        .iter()
+        .zip(direction)
+        .map(|(c, d)| (c + d / norm * length).clamp(0.0, 1.0))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+    use rand_chacha::ChaCha8Rng;
+
+    fn spaces() -> Vec<OutcomeSpace> {
+        vec![
+            OutcomeSpace::new("a", vec![0.0, 0.0], vec![1.0, 1.0]),
+            OutcomeSpace::new("b", vec![-1.0], vec![1.0]),
+        ]
+    }
+
+    #[test]
+    fn without_interest_every_choice_is_uniform() {
+        let model = InterestModel::new(&spaces(), &[Strategy::PolicyExploration]);
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        for _ in 0..100 {
+            let choice = model.choose(&spaces(), &mut rng);
+            assert_eq!(choice.mode, ChoiceMode::Uniform);
+            assert!(spaces()[choice.space].contains(&choice.goal));
+        }
+    }
+
+    #[test]
+    fn interest_is_progress_over_cost_and_draws_follow_it() {
+        let strategies = [Strategy::PolicyExploration, Strategy::Mimicry(0)];
+        let mut model = InterestModel::new(&spaces(), &strategies);
+        for _ in 0..5 {
+            model.record(0, Strategy::Mimicry(0), vec![0.1, 0.1], 1.0);
+        }
+        let top = model.top_regions();
+        assert_eq!(top.len(), 1);
+        assert_eq!(top[0].2, 0.1, "progress 1 over cost 10");
+        let mut rng = ChaCha8Rng::seed_from_u64(2);
+        let mut counts = [0usize; 3];
+        for _ in 0..1_000 {
+            let choice = model.choose(&spaces(), &mut rng);
+            counts[choice.mode as usize] += 1;
+            if choice.mode != ChoiceMode::Uniform {
+                assert_eq!((choice.space, choice.strategy), (0, Strategy::Mimicry(0)));
+            }
+            if choice.mode == ChoiceMode::BestPoint {
+                let offset = ((choice.goal[0] - 0.1).powi(2) + (choice.goal[1] - 0.1).powi(2)).sqrt();
+                assert!(offset <= 0.05 * 2f64.sqrt() + 1e-12);
+            }
+        }
+        // About 20% / 60% / 20%.
+        assert!((150..250).contains(&counts[0]), "{counts:?}");
+        assert!((540..660).contains(&counts[1]), "{counts:?}");
+        assert!((150..250).contains(&counts[2]), "{counts:?}");
+    }
+}

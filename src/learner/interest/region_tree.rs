@@ -1,0 +1,290 @@
+//! A region tree over one outcome space for one strategy (SPEC 2.5): regions keep the
+//! points where progress was measured, split where progress differs most, and report their
+//! interest as a trimmed mean of their recent interest values.
+
+use serde::{Deserialize, Serialize};
+
+use crate::math::Real;
+
+/// Points a region holds before it splits.
+pub const SPLIT_ABOVE: usize = 50;
+/// Cuts tried per dimension.
+pub const CUTS_PER_DIMENSION: usize = 20;
+/// Newest points per side the split quality is measured on.
+pub const NEWEST_PER_SIDE: usize = 10;
+/// Interest values a region's interest is the trimmed mean of.
+pub const RECENT_INTERESTS: usize = 10;
+
+/// Progress measured at a point (normalised coordinates), and the interest p / K.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct InterestPoint {
+    /// The point, in `[0, 1]^n`.
+    pub unit: Vec<Real>,
+    /// The progress p.
+    pub progress: Real,
+    /// The interest p / K(strategy).
+    pub interest: Real,
+}
+
+/// One region: a box of the normalised space, a leaf holding points or a split node.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Region {
+    /// Lower corner, normalised.
+    pub lower: Vec<Real>,
+    /// Upper corner, normalised.
+    pub upper: Vec<Real>,
+    /// Points, oldest first (leaves only).
+    pub points: Vec<InterestPoint>,
+    /// How the region was split, if it was.
+    pub split: Option<Split>,
+    /// When the points could not be split, the count at which to try again.
+    retry_at: usize,
+}
+
+impl Region {
+    fn leaf(lower: Vec<Real>, upper: Vec<Real>, points: Vec<InterestPoint>) -> Self {
+        Self {
+            lower,
+            upper,
+            points,
+            split: None,
+            retry_at: SPLIT_ABOVE + 1,
+        }
+    }
+
+    /// The region's interest: the mean of its last 10 interest values, dropping the two
+    /// highest and two lowest when there are more than 5.
+    pub fn interest(&self) -> Real {
+        let start = self.points.len().saturating_sub(RECENT_INTERESTS);
+        let mut recent: Vec<Real> = self.points[start..].iter().map(|p| p.interest).collect();
+        if recent.is_empty() {
+            return 0.0;
+        }
+        recent.sort_by(Real::total_cmp);
+        let kept = if recent.len() > 5 {
+            &recent[2..recent.len() - 2]
+        } else {
+            &recent[..]
+        };
+        kept.iter().sum::<Real>() / kept.len() as Real
+    }
+
+    /// The point of highest progress (the latest among equals), if any.
+    pub fn best_point(&self) -> Option<&InterestPoint> {
+        self.points
+            .iter()
+            .rev()
+            .max_by(|a, b| a.progress.total_cmp(&b.progress))
+    }
+}
+
+/// A split: points with `unit[dim] < cut` go to `left`, the others to `right`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Split {
+    /// The dimension cut.
+    pub dim: usize,
+    /// The cut value.
+    pub cut: Real,
+    /// Region id below the cut.
+    pub left: usize,
+    /// Region id at or above the cut.
+    pub right: usize,
+}
+
+/// The tree: regions in an arena, the root first.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RegionTree {
+    regions: Vec<Region>,
+}
+
+impl RegionTree {
+    /// A tree over `[0, 1]^dims` with one empty region.
+    pub fn new(dims: usize) -> Self {
+        Self {
+            regions: vec![Region::leaf(vec![0.0; dims], vec![1.0; dims], Vec::new())],
+        }
+    }
+
+    /// Adds a point to the leaf that contains it, splitting the leaf when it grows past 50.
+    pub fn add(&mut self, point: InterestPoint) {
+        let mut id = 0;
+        while let Some(split) = self.regions[id].split {
+            id = if point.unit[split.dim] < split.cut {
+                split.left
+            } else {
+                split.right
+            };
+        }
+        self.regions[id].points.push(point);
+        if self.regions[id].points.len() >= self.regions[id].retry_at {
+            self.split(id);
+        }
+    }
+
+    /// The leaves with their ids.
+    pub fn leaves(&self) -> impl Iterator<Item = (usize, &Region)> {
+        self.regions
+            .iter()
+            .enumerate()
+            .filter(|(_, r)| r.split.is_none())
+    }
+
+    /// A region by id.
+    pub fn region(&self, id: usize) -> &Region {
+        &self.regions[id]
+    }
+
+    /// Number of regions (split ones included).
+    pub fn len(&self) -> usize {
+        self.regions.len()
+    }
+
+    /// Whether the tree has only its root and no point.
+    pub fn is_empty(&self) -> bool {
+        self.regions.len() == 1 && self.regions[0].points.is_empty()
+    }
+
+    fn split(&mut self, id: usize) {
+        let Some((dim, cut)) = best_cut(&self.regions[id].points) else {
+            let region = &mut self.regions[id];
+            region.retry_at = region.points.len() + SPLIT_ABOVE;
+            return;
+        };
+        let region = &mut self.regions[id];
+        let points = std::mem::take(&mut region.points);
+        let (below, above): (Vec<_>, Vec<_>) = points.into_iter().partition(|p| p.unit[dim] < cut);
+        let mut left_upper = region.upper.clone();
+        left_upper[dim] = cut;
+        let mut right_lower = region.lower.clone();
+        right_lower[dim] = cut;
+        let left = Region::leaf(region.lower.clone(), left_upper, below);
+        let right = Region::leaf(right_lower, region.upper.clone(), above);
+        let left_id = self.regions.len();
+        self.regions.push(left);
+        self.regions.push(right);
+        self.regions[id].split = Some(Split {
+            dim,
+            cut,
+            left: left_id,
+            right: left_id + 1,
+        });
+    }
+}
+
+/// The cut maximising (p_left - p_right)^2 * |left| * |right|, with p the mean progress of
+/// the 10 newest points of each side, over 20 quantile cuts per dimension. `None` when no
+/// cut leaves points on both sides.
+fn best_cut(points: &[InterestPoint]) -> Option<(usize, Real)> {
+    let dims = points.first()?.unit.len();
+    let mut best: Option<(Real, usize, Real)> = None;
+    for dim in 0..dims {
+        let mut values: Vec<Real> = points.iter().map(|p| p.unit[dim]).collect();
+        values.sort_by(Real::total_cmp);
+        for q in 1..=CUTS_PER_DIMENSION {
+            let cut = values[q * values.len() / (CUTS_PER_DIMENSION + 1)];
+            if cut <= values[0] {
+                continue;
+            }
+            let (mut left, mut right) = (Side::default(), Side::default());
+            for point in points.iter().rev() {
+                let side = if point.unit[dim] < cut { &mut left } else { &mut right };
+                side.count += 1;
+                if side.newest < NEWEST_PER_SIDE {
+                    side.newest += 1;
+                    side.progress += point.progress;
+                }
+            }
+            if left.count == 0 || right.count == 0 {
+                continue;
+            }
+            let gap = left.mean() - right.mean();
+            let quality = gap * gap * left.count as Real * right.count as Real;
+            if best.is_none_or(|(q, _, _)| quality > q) {
+                best = Some((quality, dim, cut));
+            }
+        }
+    }
+    best.map(|(_, dim, cut)| (dim, cut))
+}
+
+#[derive(Default)]
+struct Side {
+    count: usize,
+    newest: usize,
+    progress: Real,
+}
+
+impl Side {
+    fn mean(&self) -> Real {
+        self.progress / self.newest.max(1) as Real
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn point(x: Real, y: Real, progress: Real) -> InterestPoint {
+        InterestPoint {
+            unit: vec![x, y],
+            progress,
+            interest: progress,
+        }
+    }
+
+    #[test]
+    fn interest_is_the_trimmed_mean_of_the_last_ten_values() {
+        let mut tree = RegionTree::new(2);
+        for i in 0..12 {
+            tree.add(point(0.5, 0.5, i as Real));
+        }
+        // Last ten: 2..=11; drop 2, 3 and 10, 11: mean of 4..=9 = 6.5.
+        assert_eq!(tree.region(0).interest(), 6.5);
+        let mut short = RegionTree::new(2);
+        for value in [1.0, 2.0, 6.0] {
+            short.add(point(0.5, 0.5, value));
+        }
+        assert_eq!(short.region(0).interest(), 3.0);
+    }
+
+    #[test]
+    fn a_region_splits_above_fifty_points_where_progress_differs() {
+        let mut tree = RegionTree::new(2);
+        for i in 0..51 {
+            let x = (i as Real + 0.5) / 51.0;
+            let progress = if x < 0.3 { 1.0 } else { 0.0 };
+            tree.add(point(x, (i % 7) as Real / 7.0, progress));
+        }
+        assert_eq!(tree.len(), 3, "the root split in two");
+        let leaves: Vec<&Region> = tree.leaves().map(|(_, r)| r).collect();
+        let (left, right) = (leaves[0], leaves[1]);
+        assert_eq!(left.upper[0], right.lower[0]);
+        assert!((left.upper[0] - 0.3).abs() < 0.03, "cut at {}", left.upper[0]);
+        assert_eq!(left.points.len() + right.points.len(), 51);
+        assert!(left.interest() > right.interest());
+    }
+
+    #[test]
+    fn identical_points_never_split_and_do_not_retry_every_time() {
+        let mut tree = RegionTree::new(2);
+        for _ in 0..500 {
+            tree.add(point(0.2, 0.2, 0.1));
+        }
+        assert_eq!(tree.len(), 1);
+        assert_eq!(tree.region(0).points.len(), 500);
+    }
+
+    #[test]
+    fn new_points_go_to_the_leaf_that_contains_them() {
+        let mut tree = RegionTree::new(2);
+        for i in 0..51 {
+            let x = (i as Real + 0.5) / 51.0;
+            tree.add(point(x, 0.5, if x < 0.5 { 1.0 } else { 0.0 }));
+        }
+        let before: Vec<usize> = tree.leaves().map(|(_, r)| r.points.len()).collect();
+        tree.add(point(0.01, 0.5, 1.0));
+        let after: Vec<usize> = tree.leaves().map(|(_, r)| r.points.len()).collect();
+        assert_eq!(after[0], before[0] + 1);
+        assert_eq!(after[1], before[1]);
+    }
+}

@@ -1,0 +1,342 @@
+//! The learner as a state machine the session steps (SPEC 2): each step chooses a goal and
+//! a strategy, builds a policy, executes it in the world, remembers the episode and updates
+//! the interest model; an operator strategy instead opens a request and waits for
+//! [`Learner::answer`].
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+use crate::learner::algorithm::Algorithm;
+use crate::learner::episode::{Episode, Goal};
+use crate::learner::interest::InterestModel;
+use crate::learner::memory::Memory;
+use crate::learner::operator_request::{AnswerError, OperatorAnswer, OperatorRequest};
+use crate::learner::procedure::Procedure;
+use crate::learner::strategy::Strategy;
+use crate::math::Real;
+use crate::teacher::{PolicyTeacher, ProceduralTeacher};
+use crate::world::{ComplexPolicy, World};
+
+/// The performance counted for a target in a space never reached: the largest normalised
+/// distance, so the first outcome in a space is as novel as an outcome can be at size 0.
+pub const UNREACHED_PERFORMANCE: Real = 1.0;
+
+/// Settings of the learner that scenarios may change.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct LearnerSettings {
+    /// Largest size of a random policy (the YuMi: 4; the planar arm: 1).
+    pub max_random_primitives: usize,
+    /// Whether the operator strategies are offered.
+    pub operator: bool,
+}
+
+impl Default for LearnerSettings {
+    fn default() -> Self {
+        Self {
+            max_random_primitives: 4,
+            operator: false,
+        }
+    }
+}
+
+/// Everything of the learner that changes as it learns (what a save holds).
+#[derive(Serialize, Deserialize)]
+pub struct LearnerState {
+    /// Every episode and the indices over them.
+    pub memory: Memory,
+    /// The region trees.
+    pub interest: InterestModel,
+    /// The one random generator of the learner.
+    pub rng: ChaCha8Rng,
+    /// An operator request waiting for an answer.
+    pub pending: Option<OperatorRequest>,
+}
+
+/// What one step did.
+#[derive(Clone, Debug, PartialEq)]
+pub enum LearnerStep {
+    /// An episode was executed and remembered under this number.
+    Episode(usize),
+    /// The learner waits for the operator.
+    AwaitingOperator(OperatorRequest),
+}
+
+/// A learner: its algorithm, teachers and state.
+pub struct Learner {
+    /// The changing state.
+    pub state: LearnerState,
+    algorithm: Algorithm,
+    settings: LearnerSettings,
+    strategies: Vec<Strategy>,
+    pub(crate) policy_teachers: Vec<PolicyTeacher>,
+    pub(crate) procedural_teachers: Vec<ProceduralTeacher>,
+    primitive_dims: usize,
+}
+
+impl Learner {
+    /// A fresh learner over `world`'s spaces, seeded with `seed`.
+    pub fn new<W: World>(
+        world: &W,
+        algorithm: Algorithm,
+        settings: LearnerSettings,
+        policy_teachers: Vec<PolicyTeacher>,
+        procedural_teachers: Vec<ProceduralTeacher>,
+        seed: u64,
+    ) -> Self {
+        let spaces = world.spaces().to_vec();
+        let strategies =
+            algorithm.strategies(policy_teachers.len(), procedural_teachers.len(), settings.operator);
+        let interest_strategies: &[Strategy] = if algorithm.is_interest_driven() {
+            &strategies
+        } else {
+            &[]
+        };
+        let state = LearnerState {
+            interest: InterestModel::new(&spaces, interest_strategies),
+            memory: Memory::new(spaces),
+            rng: ChaCha8Rng::seed_from_u64(seed),
+            pending: None,
+        };
+        Self {
+            state,
+            algorithm,
+            settings,
+            strategies,
+            policy_teachers,
+            procedural_teachers,
+            primitive_dims: world.primitive_dims(),
+        }
+    }
+
+    /// The learner with a restored state (a save's).
+    pub fn with_state(mut self, state: LearnerState) -> Self {
+        self.state = state;
+        self
+    }
+
+    /// The algorithm.
+    pub fn algorithm(&self) -> Algorithm {
+        self.algorithm
+    }
+
+    /// The strategies it chooses among.
+    pub fn strategies(&self) -> &[Strategy] {
+        &self.strategies
+    }
+
+    /// The memory.
+    pub fn memory(&self) -> &Memory {
+        &self.state.memory
+    }
+
+    /// A strategy's display name (`policy`, `procedure`, `mimic:PolicyTeacher0`, ...).
+    pub fn strategy_name(&self, strategy: Strategy) -> String {
+        match strategy {
+            Strategy::PolicyExploration => "policy".into(),
+            Strategy::ProcedureExploration => "procedure".into(),
+            Strategy::Mimicry(i) => format!("mimic:{}", self.policy_teachers[i].name),
+            Strategy::Imitation(i) => format!("imitate:{}", self.procedural_teachers[i].name),
+            Strategy::OperatorProcedure => "operator-procedure".into(),
+            Strategy::OperatorPolicy => "operator-policy".into(),
+            Strategy::RandomPolicy => "random".into(),
+            Strategy::GoalBabbling => "goal-babbling".into(),
+        }
+    }
+
+    /// One step: an episode, or an operator request (the same one until it is answered).
+    pub fn step<W: World>(&mut self, world: &W) -> LearnerStep {
+        if let Some(request) = &self.state.pending {
+            return LearnerStep::AwaitingOperator(request.clone());
+        }
+        let (strategy, goal) = self.choose(world);
+        if let (Strategy::OperatorProcedure | Strategy::OperatorPolicy, Some(goal)) = (strategy, &goal) {
+            let request = OperatorRequest {
+                strategy,
+                goal: goal.clone(),
+            };
+            self.state.pending = Some(request.clone());
+            return LearnerStep::AwaitingOperator(request);
+        }
+        let (policy, procedure) = self.build(world, strategy, goal.as_ref());
+        LearnerStep::Episode(self.execute(world, strategy, goal, procedure, policy, false))
+    }
+
+    /// Answers the open request. A procedure or policy runs as the episode and is recorded
+    /// as operator-made; a decline records no progress for the strategy at the goal. A bad
+    /// answer is refused and the request stays open.
+    pub fn answer<W: World>(&mut self, world: &W, answer: OperatorAnswer) -> Result<Option<usize>, AnswerError> {
+        let request = self.state.pending.clone().ok_or(AnswerError::NothingPending)?;
+        let result = match answer {
+            OperatorAnswer::Decline => {
+                let unit = world.spaces()[request.goal.space].normalise(&request.goal.point);
+                self.state.interest.record(request.goal.space, request.strategy, unit, 0.0);
+                None
+            }
+            other => Some(self.run_operator(world, request.strategy, Some(request.goal.clone()), other)?),
+        };
+        self.state.pending = None;
+        Ok(result)
+    }
+
+    /// Runs an operator injection (a procedure or policy) as the next episode.
+    pub fn inject<W: World>(&mut self, world: &W, answer: OperatorAnswer) -> Result<usize, AnswerError> {
+        let strategy = match answer {
+            OperatorAnswer::Procedure(_) => Strategy::OperatorProcedure,
+            _ => Strategy::OperatorPolicy,
+        };
+        self.run_operator(world, strategy, None, answer)
+    }
+
+    fn run_operator<W: World>(
+        &mut self,
+        world: &W,
+        strategy: Strategy,
+        goal: Option<Goal>,
+        answer: OperatorAnswer,
+    ) -> Result<usize, AnswerError> {
+        let (policy, procedure) = match answer {
+            OperatorAnswer::Procedure(procedure) => {
+                self.check_procedure(world, &procedure)?;
+                let policy = self.state.memory.adapt(&procedure).ok_or(AnswerError::Empty)?;
+                (policy, Some(procedure))
+            }
+            OperatorAnswer::Policy(policy) => {
+                if policy.is_empty() {
+                    return Err(AnswerError::Empty);
+                }
+                if let Some((i, p)) = policy
+                    .primitives()
+                    .iter()
+                    .enumerate()
+                    .find(|(_, p)| p.0.len() != self.primitive_dims)
+                {
+                    return Err(AnswerError::WrongPrimitive {
+                        primitive: i + 1,
+                        expected: self.primitive_dims,
+                        found: p.0.len(),
+                    });
+                }
+                (policy, None)
+            }
+            OperatorAnswer::Decline => return Err(AnswerError::Empty),
+        };
+        Ok(self.execute(world, strategy, goal, procedure, policy, true))
+    }
+
+    /// Checks every step of an operator's procedure: space, size, bounds, reached.
+    pub fn check_procedure<W: World>(&self, world: &W, procedure: &Procedure) -> Result<(), AnswerError> {
+        if procedure.0.is_empty() {
+            return Err(AnswerError::Empty);
+        }
+        for (i, step) in procedure.0.iter().enumerate() {
+            let spec = world.spaces().get(step.space).ok_or(AnswerError::UnknownSpace {
+                step: i + 1,
+                space: step.space,
+            })?;
+            if step.point.len() != spec.dims() {
+                return Err(AnswerError::WrongArity {
+                    step: i + 1,
+                    space: spec.name.clone(),
+                    expected: spec.dims(),
+                    found: step.point.len(),
+                });
+            }
+            if !spec.contains(&step.point) {
+                return Err(AnswerError::OutOfBounds {
+                    step: i + 1,
+                    space: spec.name.clone(),
+                    point: step.point.clone(),
+                });
+            }
+            if !self.state.memory.reached(step.space) {
+                return Err(AnswerError::Unreached {
+                    step: i + 1,
+                    space: spec.name.clone(),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    fn choose<W: World>(&mut self, world: &W) -> (Strategy, Option<Goal>) {
+        let spaces = world.spaces();
+        match self.algorithm {
+            Algorithm::RandomPolicy => (Strategy::RandomPolicy, None),
+            Algorithm::GoalBabbling => {
+                let rng = &mut self.state.rng;
+                let space = rng.random_range(0..spaces.len());
+                let unit: Vec<Real> = (0..spaces[space].dims()).map(|_| rng.random()).collect();
+                let point = spaces[space].denormalise(&unit);
+                (Strategy::GoalBabbling, Some(Goal { space, point }))
+            }
+            _ => {
+                let choice = self.state.interest.choose(spaces, &mut self.state.rng);
+                let goal = Goal {
+                    space: choice.space,
+                    point: choice.goal,
+                };
+                (choice.strategy, Some(goal))
+            }
+        }
+    }
+
+    /// Executes a policy, remembers the episode and feeds the interest model with the
+    /// goal's progress and every reached outcome's novelty. Returns the episode number.
+    fn execute<W: World>(
+        &mut self,
+        world: &W,
+        strategy: Strategy,
+        goal: Option<Goal>,
+        procedure: Option<Procedure>,
+        policy: ComplexPolicy,
+        operator_made: bool,
+    ) -> usize {
+        let memory = &self.state.memory;
+        let before = goal
+            .as_ref()
+            .map(|g| performance(memory, g.space, &g.point));
+        let outcome = world.execute(&policy);
+        let novelties: Vec<(usize, Vec<Real>, Real)> = outcome
+            .reached_spaces()
+            .map(|space| {
+                let point = outcome.point(space).expect("reached");
+                let novelty = performance(memory, space, point);
+                (space, world.spaces()[space].normalise(point), novelty)
+            })
+            .collect();
+        let number = self.state.memory.push(Episode {
+            strategy,
+            goal: goal.clone(),
+            procedure,
+            policy,
+            outcome,
+            operator_made,
+        });
+        if let (Some(goal), Some(before)) = (goal, before) {
+            let after = performance(&self.state.memory, goal.space, &goal.point);
+            let unit = world.spaces()[goal.space].normalise(&goal.point);
+            self.state.interest.record(goal.space, strategy, unit, before - after);
+        }
+        for (space, unit, novelty) in novelties {
+            self.state.interest.record(space, strategy, unit, novelty);
+        }
+        number
+    }
+
+    pub(crate) fn settings(&self) -> &LearnerSettings {
+        &self.settings
+    }
+
+    pub(crate) fn primitive_dims(&self) -> usize {
+        self.primitive_dims
+    }
+}
+
+/// The best achievable performance for a target, or [`UNREACHED_PERFORMANCE`].
+fn performance(memory: &Memory, space: usize, point: &[Real]) -> Real {
+    memory
+        .best_performance(space, point)
+        .unwrap_or(UNREACHED_PERFORMANCE)
+}
