@@ -22,12 +22,49 @@ pub enum Command {
         /// Scenario file (RON); the embedded default when omitted.
         scenario: Option<PathBuf>,
     },
+    /// Run a scenario headless to its episode budget and write its outputs (eval.csv,
+    /// episodes.csv, policy_sizes.csv, summary.json, SVG figures).
+    Run(RunArgs),
     /// Measure the speed of a part of sgim.
     Bench {
         /// What to measure.
         #[command(subcommand)]
         target: BenchTarget,
     },
+}
+
+/// Arguments of `sgim run`.
+#[derive(Debug, clap::Args)]
+pub struct RunArgs {
+    /// Scenario file (RON); the embedded default when omitted.
+    pub scenario: Option<PathBuf>,
+    /// Episode budget (the scenario's when omitted).
+    #[arg(long)]
+    pub episodes: Option<usize>,
+    /// Seed of the learner (the scenario's when omitted).
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Output folder (default `runs/<scenario>-<seed>/`).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Episodes between evaluations (the scenario's when omitted).
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    pub eval_every: Option<u64>,
+    /// Evaluation mode: nearest reached outcome, or re-execution of L(point).
+    #[arg(long, value_enum)]
+    pub eval_mode: Option<EvalModeArg>,
+    /// A benchmark CSV (header `space,x0,x1,...`) instead of the built-in grids.
+    #[arg(long)]
+    pub benchmark: Option<PathBuf>,
+}
+
+/// `--eval-mode` values.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+pub enum EvalModeArg {
+    /// Nearest reached outcome.
+    Nn,
+    /// Re-execute L(point) for a sample of points.
+    Exec,
 }
 
 /// What `sgim bench` measures.

@@ -5,6 +5,7 @@
 //! the `tui` feature adds the console on top of it.
 
 pub mod bench;
+pub mod eval;
 pub mod headless;
 pub mod learner;
 pub mod math;

@@ -2,16 +2,17 @@
 
 mod cli;
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::Result;
 use clap::Parser;
 
-use cli::{BenchTarget, Cli, Command};
+use cli::{BenchTarget, Cli, Command, EvalModeArg, RunArgs};
 use sgim::bench::bench_world;
 use sgim::headless::check;
-use sgim::session::Scenario;
+use sgim::headless::run::{self as headless_run, RunSettings};
+use sgim::session::{EvaluationMode, Scenario, Session};
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
@@ -34,6 +35,7 @@ fn run(cli: Cli) -> Result<()> {
             let report = check(&load(scenario.as_deref())?)?;
             print!("{report}");
         }
+        Some(Command::Run(args)) => run_headless(args)?,
         Some(Command::Bench { target }) => match target {
             BenchTarget::World {
                 scenario,
@@ -41,7 +43,7 @@ fn run(cli: Cli) -> Result<()> {
                 seed,
                 json,
             } => {
-                let world = load(scenario.as_deref())?.build_world()?;
+                let world = load(scenario.as_deref())?.build_yumi_world()?;
                 let report = bench_world(&world, primitives, seed);
                 if json {
                     println!("{}", serde_json::to_string(&report)?);
@@ -69,6 +71,53 @@ fn run(cli: Cli) -> Result<()> {
                 }
             }
         },
+    }
+    Ok(())
+}
+
+/// `sgim run`: patches the scenario with the arguments, checks everything (scenario,
+/// benchmark, output folder) before the first episode, then runs.
+fn run_headless(args: RunArgs) -> Result<()> {
+    let mut scenario = load(args.scenario.as_deref())?;
+    if let Some(episodes) = args.episodes {
+        scenario.episodes = episodes;
+    }
+    if let Some(seed) = args.seed {
+        scenario.seed = seed;
+    }
+    if let Some(every) = args.eval_every {
+        scenario.evaluation.every = every as usize;
+    }
+    if let Some(mode) = args.eval_mode {
+        scenario.evaluation.mode = match mode {
+            EvalModeArg::Nn => EvaluationMode::Nn,
+            EvalModeArg::Exec => EvaluationMode::Exec,
+        };
+    }
+    if let Some(benchmark) = args.benchmark {
+        scenario.evaluation.benchmark = Some(benchmark);
+    }
+    let out = args
+        .out
+        .unwrap_or_else(|| PathBuf::from(format!("runs/{}-{}", scenario.name, scenario.seed)));
+    let mut session = Session::new(scenario)?;
+    let settings = RunSettings {
+        out: out.clone(),
+        append: false,
+        progress: true,
+    };
+    let summary = headless_run::run(&mut session, &settings)?;
+    println!(
+        "{} episodes of {} ({}) in {:.1} s ({:.0} episodes/s); outputs in {}",
+        summary.episodes,
+        summary.scenario,
+        summary.algorithm,
+        summary.seconds,
+        summary.episodes_per_second,
+        out.display()
+    );
+    for (name, error) in &summary.final_errors {
+        println!("final error {name:<8} {error:.4}");
     }
     Ok(())
 }

@@ -53,7 +53,7 @@ fn unbuildable_scenario(name: &str) -> (ScenarioError, String) {
     let path = scenario_fixture(name);
     let scenario = Scenario::from_file(&path)
         .unwrap_or_else(|e| panic!("{} should parse: {e}", path.display()));
-    let error = match scenario.build_world() {
+    let error = match scenario.build_yumi_world() {
         Ok(_) => panic!("{}: the world should not build", path.display()),
         Err(error) => error,
     };
@@ -169,7 +169,7 @@ fn a_tiny_arm_scenario_builds_a_world_with_four_primitive_parameters() {
     )"#;
     let scenario = Scenario::from_ron(text, "tiny.ron", Path::new("tests/fixtures/urdf"))
         .expect("the tiny scenario parses");
-    let world = scenario.build_world().expect("the tiny world builds");
+    let world = scenario.build_yumi_world().expect("the tiny world builds");
     assert_eq!(world.primitive_dims(), 4);
     assert_eq!(world.spaces().len(), 5);
 }

@@ -10,7 +10,7 @@ use sgim::world::trace::ExecutionTrace;
 use sgim::world::{Cancellation, ComplexPolicy, Primitive, World, YumiWorld};
 
 fn world() -> YumiWorld {
-    Scenario::embedded_default().build_world().unwrap()
+    Scenario::embedded_default().build_yumi_world().unwrap()
 }
 
 /// A posture with the tip at `height` metres above (or below) the table point `point`,
@@ -163,7 +163,7 @@ fn moving_both_objects_reaches_all_five_spaces_with_the_table_sound() {
 fn an_obstacle_above_the_aimed_point_cancels_the_policy_as_a_collision() {
     let text = "(world: Yumi(obstacles: [(centre: (0.50, -0.35, 0.10), half_extents: (0.05, 0.05, 0.04))]))";
     let scenario = Scenario::from_ron(text, "obstacle.ron", std::path::Path::new(".")).unwrap();
-    let world = scenario.build_world().unwrap();
+    let world = scenario.build_yumi_world().unwrap();
     let aim = world.table().to_table(0.50, -0.35);
     let outcome = world.execute(&touching(&world, &[aim]));
     match outcome.cancelled {

@@ -17,7 +17,7 @@ use sgim::world::{Cancellation, ComplexPolicy, Outcome, Primitive, World, YumiWo
 
 static WORLD: LazyLock<YumiWorld> = LazyLock::new(|| {
     Scenario::embedded_default()
-        .build_world()
+        .build_yumi_world()
         .expect("the embedded default world builds")
 });
 

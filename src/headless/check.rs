@@ -4,8 +4,8 @@
 use std::fmt;
 
 use crate::math::Real;
-use crate::session::{Scenario, ScenarioError};
-use crate::world::World;
+use crate::session::{Scenario, ScenarioError, WorldSettings};
+use crate::world::{AnyWorld, World, YumiWorld};
 use crate::world::kinematics::pose_at;
 use crate::world::reachability::{Reachability, sweep};
 
@@ -17,8 +17,8 @@ pub const REACHABILITY_GOAL: Real = 0.90;
 /// What `sgim check` found.
 pub struct CheckReport {
     lines: Vec<String>,
-    /// The reachability sweep.
-    pub reachability: Reachability,
+    /// The reachability sweep (the YuMi world only).
+    pub reachability: Option<Reachability>,
 }
 
 impl fmt::Display for CheckReport {
@@ -32,14 +32,51 @@ impl fmt::Display for CheckReport {
 
 /// Builds the scenario's world and describes it.
 pub fn check(scenario: &Scenario) -> Result<CheckReport, ScenarioError> {
-    let world = scenario.build_world()?;
+    let header = format!(
+        "scenario {} ({}): valid; algorithm {}, {} episodes, seed {}",
+        scenario.name,
+        scenario.source,
+        scenario.algorithm.name(),
+        scenario.episodes,
+        scenario.seed
+    );
+    match scenario.build_world()? {
+        AnyWorld::Yumi(world) => Ok(check_yumi(header, scenario, &world)),
+        AnyWorld::PlanarArm(world) => {
+            let settings = world.settings();
+            let lines = vec![
+                header,
+                format!(
+                    "planar arm: {} joints within +-{:.4} rad, link ratio {}, hand noise {}",
+                    settings.joints, settings.joint_limit, settings.length_ratio, settings.noise
+                ),
+                spaces_line(&world),
+            ];
+            Ok(CheckReport {
+                lines,
+                reachability: None,
+            })
+        }
+    }
+}
+
+fn spaces_line<W: World>(world: &W) -> String {
+    let spaces: Vec<String> = world
+        .spaces()
+        .iter()
+        .map(|s| format!("{} ({}d)", s.name, s.dims()))
+        .collect();
+    format!("outcome spaces: {}", spaces.join(", "))
+}
+
+fn check_yumi(header: String, scenario: &Scenario, world: &YumiWorld) -> CheckReport {
     let arm = world.arm();
     let table = world.table();
     let start = pose_at(arm, world.start_posture());
     let [hx, hy] = table.half_extents();
     let [cx, cy] = table.centre;
     let mut lines = vec![
-        format!("scenario {} ({}): valid", scenario.name, scenario.source),
+        header,
         format!(
             "arm: {} joints from {}, tip {} on link {}",
             arm.dof(),
@@ -52,7 +89,8 @@ pub fn check(scenario: &Scenario) -> Result<CheckReport, ScenarioError> {
             arm.link_shapes.len(),
             arm.base_shapes.len(),
             match &scenario.world {
-                crate::session::WorldSettings::Yumi(s) => s.obstacles.len(),
+                WorldSettings::Yumi(s) => s.obstacles.len(),
+                WorldSettings::PlanarArm(_) => 0,
             }
         ),
         format!(
@@ -83,13 +121,8 @@ pub fn check(scenario: &Scenario) -> Result<CheckReport, ScenarioError> {
             world.dmp().dt
         ),
     ];
-    let spaces: Vec<String> = world
-        .spaces()
-        .iter()
-        .map(|s| format!("{} ({}d)", s.name, s.dims()))
-        .collect();
-    lines.push(format!("outcome spaces: {}", spaces.join(", ")));
-    let reachability = sweep(&world, REACHABILITY_GRID);
+    lines.push(spaces_line(world));
+    let reachability = sweep(world, REACHABILITY_GRID);
     lines.push(format!(
         "reachability: {}/{} points of a {g} x {g} table grid touched with a collision-free posture ({:.1}%)",
         reachability.reached,
@@ -103,10 +136,10 @@ pub fn check(scenario: &Scenario) -> Result<CheckReport, ScenarioError> {
             REACHABILITY_GOAL * 100.0
         ));
     }
-    Ok(CheckReport {
+    CheckReport {
         lines,
-        reachability,
-    })
+        reachability: Some(reachability),
+    }
 }
 
 fn fmt_point(p: &[Real; 3]) -> String {

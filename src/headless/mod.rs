@@ -1,5 +1,8 @@
 //! Commands that run without the console and print to standard output.
 
 pub mod check;
+pub mod figures;
+pub mod run;
+pub mod run_outputs;
 
 pub use check::{CheckReport, check};

@@ -20,6 +20,9 @@ pub enum Algorithm {
     /// Uniform goals, nearest-neighbour inverse plus exploration noise (the planar arm's
     /// classic baseline).
     GoalBabbling,
+    /// Not a learner: the reference evaluation of a memory holding only the executed
+    /// demonstrations of every policy teacher.
+    Teachers,
 }
 
 impl Algorithm {
@@ -31,6 +34,7 @@ impl Algorithm {
             Self::SgimActs => "sgim-acts",
             Self::SgimPb => "sgim-pb",
             Self::GoalBabbling => "goal-babbling",
+            Self::Teachers => "teachers",
         }
     }
 
@@ -38,7 +42,7 @@ impl Algorithm {
     /// whether the operator takes part.
     pub fn strategies(self, policy_teachers: usize, procedural_teachers: usize, operator: bool) -> Vec<Strategy> {
         let mut strategies = match self {
-            Self::RandomPolicy => vec![Strategy::RandomPolicy],
+            Self::RandomPolicy | Self::Teachers => vec![Strategy::RandomPolicy],
             Self::GoalBabbling => vec![Strategy::GoalBabbling],
             Self::SaggRiac => vec![Strategy::PolicyExploration],
             Self::SgimActs => std::iter::once(Strategy::PolicyExploration)
@@ -50,7 +54,7 @@ impl Algorithm {
                 .chain((0..procedural_teachers).map(Strategy::Imitation))
                 .collect(),
         };
-        if operator && !matches!(self, Self::RandomPolicy | Self::GoalBabbling) {
+        if operator && self.is_interest_driven() {
             strategies.push(Strategy::OperatorProcedure);
             strategies.push(Strategy::OperatorPolicy);
         }
@@ -60,7 +64,12 @@ impl Algorithm {
     /// Names of the policy teachers the algorithm asks (`PolicyTeacherN`).
     pub fn policy_teacher_names(self) -> &'static [&'static str] {
         match self {
-            Self::SgimActs => &["PolicyTeacher0", "PolicyTeacher1", "PolicyTeacher2", "PolicyTeacher34"],
+            Self::SgimActs | Self::Teachers => &[
+                "PolicyTeacher0",
+                "PolicyTeacher1",
+                "PolicyTeacher2",
+                "PolicyTeacher34",
+            ],
             Self::SgimPb => &["PolicyTeacher0"],
             _ => &[],
         }

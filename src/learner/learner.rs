@@ -180,6 +180,12 @@ impl Learner {
         Ok(result)
     }
 
+    /// Executes and remembers a given policy as an episode of `strategy` with no goal (the
+    /// "teachers" reference replays the demonstrations this way).
+    pub fn replay<W: World>(&mut self, world: &W, strategy: Strategy, policy: ComplexPolicy) -> usize {
+        self.execute(world, strategy, None, None, policy, false)
+    }
+
     /// Runs an operator injection (a procedure or policy) as the next episode.
     pub fn inject<W: World>(&mut self, world: &W, answer: OperatorAnswer) -> Result<usize, AnswerError> {
         let strategy = match answer {

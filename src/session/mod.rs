@@ -3,8 +3,11 @@
 
 pub mod scenario;
 pub mod scenario_error;
+#[allow(clippy::module_inception)]
+pub mod session;
 pub mod yumi_settings;
 
-pub use scenario::{Scenario, WorldSettings};
+pub use scenario::{EvaluationMode, EvaluationSettings, Scenario, WorldSettings};
 pub use scenario_error::ScenarioError;
+pub use session::{Session, SessionError, SessionEvent};
 pub use yumi_settings::YumiSettings;

@@ -1,14 +1,16 @@
 //! Scenarios: a RON file naming the world and its settings. Defaults live in code; a file
 //! patches them, and anything it gets wrong is refused with the file, line and column.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use ron::extensions::Extensions;
 use serde::{Deserialize, Serialize};
 
 use crate::session::scenario_error::ScenarioError;
-use crate::session::yumi_settings::YumiSettings;
-use crate::world::YumiWorld;
+use crate::learner::{Algorithm, LearnerSettings};
+use crate::session::yumi_settings::{SettingsProblem, YumiSettings};
+use crate::world::planar_arm::{PlanarArm, PlanarArmSettings};
+use crate::world::{AnyWorld, YumiWorld};
 
 /// The embedded default scenario: the YuMi arm and the table, SGIM-PB.
 pub const DEFAULT_SCENARIO_RON: &str = include_str!("../../scenarios/yumi_sgim_pb.ron");
@@ -20,6 +22,43 @@ pub const DEFAULT_SCENARIO_SOURCE: &str = "embedded:scenarios/yumi_sgim_pb.ron";
 pub enum WorldSettings {
     /// The YuMi arm and the interactive table.
     Yumi(YumiSettings),
+    /// explauto's planar arm.
+    PlanarArm(PlanarArmSettings),
+}
+
+/// How evaluations are made (SPEC 2.7).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum EvaluationMode {
+    /// The nearest reached outcome to each benchmark point.
+    Nn,
+    /// Re-executing L(point) for a sample of points.
+    Exec,
+}
+
+/// Evaluation settings.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct EvaluationSettings {
+    /// Episodes between evaluations (and one at episode 0).
+    pub every: usize,
+    /// Nearest-neighbour or execution.
+    pub mode: EvaluationMode,
+    /// Benchmark points per space re-executed in `exec` mode.
+    pub exec_sample: usize,
+    /// A CSV benchmark (relative to the scenario's folder) instead of the built-in grids.
+    pub benchmark: Option<PathBuf>,
+}
+
+impl Default for EvaluationSettings {
+    fn default() -> Self {
+        Self {
+            every: 1_000,
+            mode: EvaluationMode::Nn,
+            exec_sample: 200,
+            benchmark: None,
+        }
+    }
 }
 
 impl Default for WorldSettings {
@@ -29,16 +68,41 @@ impl Default for WorldSettings {
 }
 
 /// A scenario: everything a run is made from.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Scenario {
     /// Short name, used for run folders.
     pub name: String,
     /// The world.
     pub world: WorldSettings,
+    /// The algorithm.
+    pub algorithm: Algorithm,
+    /// The seed of the learner's random generator.
+    pub seed: u64,
+    /// The episode budget of a run.
+    pub episodes: usize,
+    /// Learner settings.
+    pub learner: LearnerSettings,
+    /// Evaluation settings.
+    pub evaluation: EvaluationSettings,
     /// Where it was read from (for messages); not part of the file.
     #[serde(skip)]
     pub source: String,
+}
+
+impl Default for Scenario {
+    fn default() -> Self {
+        Self {
+            name: "yumi_sgim_pb".to_string(),
+            world: WorldSettings::default(),
+            algorithm: Algorithm::SgimPb,
+            seed: 0,
+            episodes: 25_000,
+            learner: LearnerSettings::default(),
+            evaluation: EvaluationSettings::default(),
+            source: String::new(),
+        }
+    }
 }
 
 impl Scenario {
@@ -77,8 +141,7 @@ impl Scenario {
                     message: error.code.to_string(),
                 })?;
         scenario.source = file.to_string();
-        let WorldSettings::Yumi(settings) = &mut scenario.world;
-        if let Some(problem) = settings.problem() {
+        if let Some(problem) = scenario.problem() {
             return Err(ScenarioError::Invalid {
                 file: file.to_string(),
                 position: locate(text, &problem.field),
@@ -86,14 +149,74 @@ impl Scenario {
                 message: problem.message,
             });
         }
-        settings.resolve_paths(base);
+        if let WorldSettings::Yumi(settings) = &mut scenario.world {
+            settings.resolve_paths(base);
+        }
+        if let Some(path) = scenario.evaluation.benchmark.as_mut()
+            && path.is_relative()
+        {
+            *path = base.join(&*path);
+        }
         Ok(scenario)
     }
 
+    /// Checks what serde cannot check field by field.
+    fn problem(&self) -> Option<SettingsProblem> {
+        let world = match &self.world {
+            WorldSettings::Yumi(settings) => settings.problem(),
+            WorldSettings::PlanarArm(settings) => settings.problem().map(|message| SettingsProblem {
+                field: "world".to_string(),
+                message,
+            }),
+        };
+        if world.is_some() {
+            return world;
+        }
+        let planar = matches!(self.world, WorldSettings::PlanarArm(_));
+        let yumi_only = matches!(self.algorithm, Algorithm::SgimPb | Algorithm::SgimActs | Algorithm::Teachers);
+        if planar && yumi_only {
+            return Some(SettingsProblem {
+                field: "algorithm".to_string(),
+                message: format!(
+                    "{} needs the YuMi world's teachers; the planar arm runs random-policy, sagg-riac or goal-babbling",
+                    self.algorithm.name()
+                ),
+            });
+        }
+        if self.evaluation.every == 0 {
+            return Some(SettingsProblem {
+                field: "evaluation.every".to_string(),
+                message: "0 is out of range: evaluate every 1 episode or more".to_string(),
+            });
+        }
+        if self.learner.max_random_primitives == 0 {
+            return Some(SettingsProblem {
+                field: "learner.max_random_primitives".to_string(),
+                message: "0 is out of range: a random policy has at least 1 primitive".to_string(),
+            });
+        }
+        None
+    }
+
     /// Builds the scenario's world (loading its URDF).
-    pub fn build_world(&self) -> Result<YumiWorld, ScenarioError> {
-        let WorldSettings::Yumi(settings) = &self.world;
-        settings.build(&self.source)
+    pub fn build_world(&self) -> Result<AnyWorld, ScenarioError> {
+        Ok(match &self.world {
+            WorldSettings::Yumi(settings) => AnyWorld::Yumi(Box::new(settings.build(&self.source)?)),
+            WorldSettings::PlanarArm(settings) => AnyWorld::PlanarArm(PlanarArm::new(settings.clone())),
+        })
+    }
+
+    /// Builds the scenario's world, which must be the YuMi one.
+    pub fn build_yumi_world(&self) -> Result<YumiWorld, ScenarioError> {
+        match &self.world {
+            WorldSettings::Yumi(settings) => settings.build(&self.source),
+            WorldSettings::PlanarArm(_) => Err(ScenarioError::Invalid {
+                file: self.source.clone(),
+                position: None,
+                field: "world".to_string(),
+                message: "this needs the YuMi world, not the planar arm".to_string(),
+            }),
+        }
     }
 }
 
@@ -141,7 +264,9 @@ mod tests {
     fn a_patch_changes_only_what_it_names() {
         let text = "(name: \"small\", world: Yumi(table: (width: 0.5)))";
         let scenario = Scenario::from_ron(text, "patch.ron", Path::new(".")).unwrap();
-        let WorldSettings::Yumi(settings) = scenario.world;
+        let WorldSettings::Yumi(settings) = scenario.world else {
+            panic!("a YuMi world");
+        };
         assert_eq!(settings.table.width, 0.5);
         assert_eq!(settings.table.depth, 0.4);
         assert_eq!(

@@ -3,10 +3,12 @@
 
 pub mod demo_generation;
 pub mod demo_set;
+pub mod embedded_demos;
 pub mod policy_teacher;
 pub mod procedural_teacher;
 pub mod touch_search;
 
 pub use demo_set::{Demo, DemoSet};
+pub use embedded_demos::embedded_demo_sets;
 pub use policy_teacher::PolicyTeacher;
 pub use procedural_teacher::{ProceduralRule, ProceduralTeacher};

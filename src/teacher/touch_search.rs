@@ -31,10 +31,18 @@ use crate::world::{ComplexPolicy, Primitive, YumiWorld};
 
 /// Cost added when the policy is cancelled (collision or blocked table).
 const CANCELLED: Real = 10.0;
-/// Cost added when the primitive does not touch the surface (plus its lowest tip height).
+/// Cost of a primitive that does not touch the surface (plus how far it stays from the
+/// target).
 const NO_TOUCH: Real = 1.0;
+/// Cost of a primitive that starts on the surface and touches again without lifting.
+const NO_LIFT: Real = 2.0;
+/// Height (metres) a primitive that starts on the surface must reach before its touch
+/// counts as aimed.
+pub const LIFT: Real = 0.01;
 /// Depths below the surface (metres) of the IK seeds' goal postures.
-const SEED_DEPTHS: [Real; 3] = [0.01, 0.03, 0.06];
+/// Negative depths are heights above the surface: those seeds do not touch but lift off,
+/// and the search lowers them onto the target.
+const SEED_DEPTHS: [Real; 5] = [0.01, 0.03, 0.06, -0.02, -0.05];
 /// Height (metres) of the posture above the target that also seeds the IK.
 const ABOVE: Real = 0.08;
 
@@ -56,9 +64,9 @@ pub struct SearchSettings {
 impl Default for SearchSettings {
     fn default() -> Self {
         Self {
-            evaluations: 4000,
+            evaluations: 20_000,
             offspring: 10,
-            initial_step: 0.08,
+            initial_step: 0.2,
             smallest_step: 2e-3,
             good_enough: 0.002,
         }
@@ -86,6 +94,18 @@ pub fn touch_primitive(
     prefix: &ComplexPolicy,
     target: TablePoint,
     tolerance: Real,
+    settings: &SearchSettings,
+    rng: &mut ChaCha8Rng,
+) -> Option<Touch> {
+    search_touch(world, prefix, target, settings, rng).filter(|t| t.error <= tolerance)
+}
+
+/// The best primitive the search finds after `prefix` for `target`, however far from it,
+/// if it touches the table without cancelling the policy.
+pub fn search_touch(
+    world: &YumiWorld,
+    prefix: &ComplexPolicy,
+    target: TablePoint,
     settings: &SearchSettings,
     rng: &mut ChaCha8Rng,
 ) -> Option<Touch> {
@@ -144,11 +164,10 @@ pub fn touch_primitive(
     policy.0.pop();
     policy.0.push(primitive.clone());
     let reached = touch_of(world, &policy)?;
-    let error = distance(reached, target);
-    (error <= tolerance).then_some(Touch {
+    Some(Touch {
         primitive,
         reached,
-        error,
+        error: distance(reached, target),
         evaluations: spent,
     })
 }
@@ -163,8 +182,12 @@ pub fn touch_of(world: &YumiWorld, policy: &ComplexPolicy) -> Option<TablePoint>
     trace.primitives.last()?.touch.as_ref()?.on_table
 }
 
-/// The cost the search minimises for `policy`'s last primitive: distance from its touch
-/// point to `target`, or the penalties of the module docs.
+/// The cost the search minimises for `policy`'s last primitive, in tiers (lower is
+/// better): the distance from its touch point to `target` (below 1) for a primitive that
+/// touches after lifting at least [`LIFT`] off the surface (or that started above it); 1
+/// plus the lowest tip height and the horizontal distance from there to the target for one
+/// that does not touch; 2 plus the height it lacked for one that touched again without
+/// lifting; 10 more for a cancelled policy.
 pub fn touch_cost(world: &YumiWorld, policy: &ComplexPolicy, target: TablePoint) -> Real {
     let (outcome, trace) = world.execute_traced(policy, ExecutionTrace::default());
     let penalty = if outcome.cancelled.is_some() {
@@ -175,7 +198,19 @@ pub fn touch_cost(world: &YumiWorld, policy: &ComplexPolicy, target: TablePoint)
     let Some(record) = trace.primitives.get(policy.len() - 1) else {
         return 2.0 * CANCELLED;
     };
+    let highest = record
+        .tip_path
+        .iter()
+        .map(|p| p.z)
+        .fold(Real::NEG_INFINITY, Real::max);
+    let started_above = match policy.len() {
+        1 => true,
+        n => trace.primitives[n - 2].touch.is_none(),
+    };
     match &record.touch {
+        Some(_) if !started_above && highest < LIFT => {
+            penalty + NO_LIFT + (LIFT - highest.max(0.0)) / LIFT
+        }
         Some(touch) => {
             let point = world.table().to_table(touch.at.x, touch.at.y);
             penalty + distance(point, target)
@@ -184,9 +219,11 @@ pub fn touch_cost(world: &YumiWorld, policy: &ComplexPolicy, target: TablePoint)
             let lowest = record
                 .tip_path
                 .iter()
-                .map(|p| p.z)
-                .fold(Real::INFINITY, Real::min);
-            penalty + NO_TOUCH + lowest.max(0.0)
+                .min_by(|a, b| a.z.total_cmp(&b.z))
+                .copied()
+                .unwrap_or(Point3::origin());
+            let point = world.table().to_table(lowest.x, lowest.y);
+            penalty + NO_TOUCH + lowest.z.max(0.0) + distance(point, target)
         }
     }
 }

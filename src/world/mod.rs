@@ -1,6 +1,7 @@
 //! The embedded world: the YuMi arm driven by DMPs, its collisions, and the interactive
 //! table with its two disks and its sound.
 
+pub mod any_world;
 pub mod arm;
 pub mod collision;
 pub mod dmp;
@@ -8,6 +9,7 @@ pub mod environment;
 pub mod inverse_kinematics;
 pub mod kinematics;
 pub mod outcome;
+pub mod planar_arm;
 pub mod policy;
 pub mod reachability;
 pub mod table;
@@ -17,6 +19,7 @@ pub mod trace;
 pub mod urdf;
 pub mod yumi_world;
 
+pub use any_world::AnyWorld;
 pub use environment::World;
 pub use outcome::{Cancellation, Outcome};
 pub use policy::{ComplexPolicy, Primitive};

@@ -54,7 +54,9 @@ impl<'w> TouchScript<'w> {
     pub fn go(&mut self, point: [Real; 2], height: Real) -> Option<()> {
         let [x, y] = self.world.table().to_robot(point);
         let target = Point3::new(x, y, height);
-        self.posture = solve_tip(self.world, &target, &self.posture, &IkSettings::default())?;
+        let settings = IkSettings::default();
+        self.posture = solve_tip(self.world, &target, &self.posture, &settings)
+            .or_else(|| solve_tip(self.world, &target, self.world.start_posture(), &settings))?;
         self.primitives.push(self.world.primitive_to(&self.posture));
         self.at = point;
         Some(())

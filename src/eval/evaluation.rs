@@ -1,0 +1,387 @@
+//! How well the learner covers the benchmark (SPEC 2.7), in two modes.
+//!
+//! The nearest-outcome mode is the paper's: the error of a benchmark point is the normalised
+//! distance (SPEC 1.4) to the nearest outcome the learner has reached in its space. It is
+//! cheap (no simulation) and run every evaluation period. The execution mode is stricter: it
+//! re-executes the inverse model's policy for a seeded sample of points and measures what
+//! the world actually reaches, so it also catches policies that do not repeat their outcome.
+//!
+//! A space never reached gives every one of its points the error [`UNREACHED_ERROR`], far
+//! above any distance between points inside a space (at most 1), so that reaching a space at
+//! all shows as the large drop it is in the paper's curves.
+
+use rand::SeedableRng;
+use rand::seq::index;
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+use crate::eval::benchmark::Benchmark;
+use crate::learner::memory::Memory;
+use crate::math::Real;
+use crate::world::World;
+
+/// The error of a benchmark point whose space was never reached (or, in the execution mode,
+/// not reached by the executed policy), in both the normalised and the raw means.
+pub const UNREACHED_ERROR: Real = 5.0;
+
+/// One evaluation of the learner on a benchmark.
+///
+/// Means are over the benchmark points that belong to the memory's spaces (see
+/// [`crate::eval::BenchmarkPoint::fits`]); a space with no such point gets 0.0 rather than
+/// NaN, and so does `global` for an empty benchmark, so every value can be written and
+/// plotted. Compare a space's mean only with the counts of
+/// [`Benchmark::counts_per_space`] in mind.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Evaluation {
+    /// The number of episodes the learner had run when evaluated.
+    pub episode: usize,
+    /// Mean normalised error over all benchmark points.
+    pub global: Real,
+    /// Mean normalised error per space, in the memory's order of spaces.
+    pub per_space: Vec<Real>,
+    /// The same means as plain Euclidean distances in each space's own units.
+    pub per_space_raw: Vec<Real>,
+}
+
+/// Evaluates `memory` on `benchmark` by nearest reached outcome (the paper's mode):
+/// a point's error is the normalised distance to the nearest outcome reached in its space,
+/// or [`UNREACHED_ERROR`] if the space was never reached.
+pub fn evaluate_nearest(memory: &Memory, benchmark: &Benchmark, episode: usize) -> Evaluation {
+    let spaces = memory.spaces();
+    let mut totals = ErrorTotals::new(spaces.len());
+    for point in benchmark.points.iter().filter(|point| point.fits(spaces)) {
+        match memory.nearest_outcome(point.space, &point.point) {
+            Some((outcome, distance)) => {
+                totals.add(point.space, distance, euclidean(&point.point, &outcome));
+            }
+            None => totals.add(point.space, UNREACHED_ERROR, UNREACHED_ERROR),
+        }
+    }
+    totals.finish(episode)
+}
+
+/// Evaluates `memory` by execution (the stricter mode): for up to `sample` benchmark points
+/// per space, drawn without replacement by a ChaCha8 generator seeded with `seed` (all of
+/// a space's points if it has no more than `sample`), executes the inverse model's policy
+/// L(point) in `world` and measures the normalised distance between the point and what the
+/// policy reaches in the point's space. The error is [`UNREACHED_ERROR`] when the space was
+/// never reached in memory, when the policy was cancelled, or when it does not reach the
+/// space. The same memory, benchmark, sample and seed give the same evaluation.
+pub fn evaluate_execution<W: World>(
+    memory: &Memory,
+    world: &W,
+    benchmark: &Benchmark,
+    sample: usize,
+    seed: u64,
+    episode: usize,
+) -> Evaluation {
+    let spaces = memory.spaces();
+    let mut by_space: Vec<Vec<usize>> = vec![Vec::new(); spaces.len()];
+    for (number, point) in benchmark.points.iter().enumerate() {
+        if point.fits(spaces) {
+            by_space[point.space].push(number);
+        }
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut totals = ErrorTotals::new(spaces.len());
+    for (space, numbers) in by_space.iter().enumerate() {
+        let chosen: Vec<usize> = if numbers.len() <= sample {
+            numbers.clone()
+        } else {
+            let mut picks = index::sample(&mut rng, numbers.len(), sample).into_vec();
+            picks.sort_unstable();
+            picks.into_iter().map(|pick| numbers[pick]).collect()
+        };
+        for number in chosen {
+            let target = &benchmark.points[number].point;
+            let reached = memory.inverse_policy(space, target).and_then(|policy| {
+                let outcome = world.execute(policy);
+                if outcome.cancelled.is_some() {
+                    return None;
+                }
+                outcome
+                    .point(space)
+                    .filter(|reached| reached.len() == target.len())
+                    .map(<[Real]>::to_vec)
+            });
+            match reached {
+                Some(reached) => totals.add(
+                    space,
+                    spaces[space].distance(target, &reached),
+                    euclidean(target, &reached),
+                ),
+                None => totals.add(space, UNREACHED_ERROR, UNREACHED_ERROR),
+            }
+        }
+    }
+    totals.finish(episode)
+}
+
+/// Plain Euclidean distance in a space's own units.
+fn euclidean(a: &[Real], b: &[Real]) -> Real {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y) * (x - y))
+        .sum::<Real>()
+        .sqrt()
+}
+
+/// Sums of errors per space, turned into means at the end.
+struct ErrorTotals {
+    normalised: Vec<Real>,
+    raw: Vec<Real>,
+    counts: Vec<usize>,
+}
+
+impl ErrorTotals {
+    fn new(spaces: usize) -> Self {
+        Self {
+            normalised: vec![0.0; spaces],
+            raw: vec![0.0; spaces],
+            counts: vec![0; spaces],
+        }
+    }
+
+    fn add(&mut self, space: usize, normalised: Real, raw: Real) {
+        self.normalised[space] += normalised;
+        self.raw[space] += raw;
+        self.counts[space] += 1;
+    }
+
+    fn finish(self, episode: usize) -> Evaluation {
+        let mean = |sum: Real, count: usize| if count == 0 { 0.0 } else { sum / count as Real };
+        let total_count: usize = self.counts.iter().sum();
+        let global = mean(self.normalised.iter().sum(), total_count);
+        Evaluation {
+            episode,
+            global,
+            per_space: self
+                .normalised
+                .iter()
+                .zip(&self.counts)
+                .map(|(sum, count)| mean(*sum, *count))
+                .collect(),
+            per_space_raw: self
+                .raw
+                .iter()
+                .zip(&self.counts)
+                .map(|(sum, count)| mean(*sum, *count))
+                .collect(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::eval::benchmark::BenchmarkPoint;
+    use crate::learner::{Episode, Strategy};
+    use crate::space::OutcomeSpace;
+    use crate::world::table::Table;
+    use crate::world::yumi_world::yumi_spaces;
+    use crate::world::{Cancellation, ComplexPolicy, Outcome, Primitive};
+
+    /// Space `a` is [0, 2] x [0, 1], `b` is [0, 4], `c` is [0, 1] and has no benchmark point.
+    fn spaces() -> Vec<OutcomeSpace> {
+        vec![
+            OutcomeSpace::new("a", vec![0.0, 0.0], vec![2.0, 1.0]),
+            OutcomeSpace::new("b", vec![0.0], vec![4.0]),
+            OutcomeSpace::new("c", vec![0.0], vec![1.0]),
+        ]
+    }
+
+    /// a: (0.5, 0.5) and (1.5, 0.5); b: 0.5, 1.5, 2.5, 3.5.
+    fn benchmark() -> Benchmark {
+        Benchmark::grids(&spaces(), &[vec![2, 1], vec![4], vec![]]).unwrap()
+    }
+
+    /// An episode whose memory records `points` and whose policy is `policy`.
+    fn episode(points: Vec<Option<Vec<Real>>>, policy: ComplexPolicy) -> Episode {
+        Episode {
+            strategy: Strategy::RandomPolicy,
+            goal: None,
+            procedure: None,
+            policy,
+            outcome: Outcome {
+                points,
+                cancelled: None,
+            },
+            operator_made: false,
+        }
+    }
+
+    /// A world over [`spaces`] whose policy's first primitive `[ax, ay, b]` reaches
+    /// (ax, ay) in `a` and b in `b` (nothing there if b < 0); the empty policy is cancelled.
+    struct EchoWorld(Vec<OutcomeSpace>);
+
+    impl World for EchoWorld {
+        fn spaces(&self) -> &[OutcomeSpace] {
+            &self.0
+        }
+
+        fn primitive_dims(&self) -> usize {
+            3
+        }
+
+        fn execute(&self, policy: &ComplexPolicy) -> Outcome {
+            let Some(Primitive(p)) = policy.primitives().first() else {
+                let why = Cancellation::TableBlocked { primitive: 0 };
+                return Outcome::cancelled(3, why);
+            };
+            let b = (p[2] >= 0.0).then(|| vec![p[2]]);
+            Outcome {
+                points: vec![Some(vec![p[0], p[1]]), b, None],
+                cancelled: None,
+            }
+        }
+    }
+
+    fn assert_close(found: &[Real], expected: &[Real]) {
+        assert_eq!(found.len(), expected.len(), "{found:?} vs {expected:?}");
+        for (f, e) in found.iter().zip(expected) {
+            assert!((f - e).abs() < 1e-12, "{found:?} vs {expected:?}");
+        }
+    }
+
+    #[test]
+    fn an_empty_memory_gives_the_unreached_error_everywhere() {
+        let spaces = yumi_spaces(&Table::default());
+        let benchmark = Benchmark::yumi(&spaces).unwrap();
+        let memory = Memory::new(spaces);
+        let evaluation = evaluate_nearest(&memory, &benchmark, 0);
+        assert_eq!(
+            evaluation,
+            Evaluation {
+                episode: 0,
+                global: 5.0,
+                per_space: vec![5.0; 5],
+                per_space_raw: vec![5.0; 5],
+            }
+        );
+    }
+
+    #[test]
+    fn one_outcome_gives_zero_there_and_the_exact_means_elsewhere() {
+        let mut memory = Memory::new(spaces());
+        let points = vec![Some(vec![0.5, 0.5]), Some(vec![0.5]), None];
+        memory.push(episode(points, ComplexPolicy::default()));
+        let evaluation = evaluate_nearest(&memory, &benchmark(), 7);
+        // a: 0 at (0.5, 0.5); at (1.5, 0.5) ||(0.5, 0)|| / sqrt 2, 1 metre raw.
+        // b: 0, 0.25, 0.5, 0.75 normalised; 0, 1, 2, 3 raw. c: no point, 0.
+        let a = 0.125_f64.sqrt();
+        assert_eq!(evaluation.episode, 7);
+        assert_close(&[evaluation.global], &[(a + 1.5) / 6.0]);
+        assert_close(&evaluation.per_space, &[a / 2.0, 0.375, 0.0]);
+        assert_close(&evaluation.per_space_raw, &[0.5, 1.5, 0.0]);
+    }
+
+    #[test]
+    fn a_point_on_an_outcome_has_error_zero_and_unreached_spaces_five() {
+        let mut memory = Memory::new(spaces());
+        memory.push(episode(
+            vec![Some(vec![1.5, 0.5]), None, None],
+            ComplexPolicy::default(),
+        ));
+        let only_a = Benchmark {
+            points: vec![BenchmarkPoint {
+                space: 0,
+                point: vec![1.5, 0.5],
+            }],
+        };
+        let evaluation = evaluate_nearest(&memory, &only_a, 1);
+        assert_eq!(evaluation.global, 0.0);
+        assert_eq!(evaluation.per_space, vec![0.0, 0.0, 0.0]);
+        let evaluation = evaluate_nearest(&memory, &benchmark(), 1);
+        assert_close(&evaluation.per_space, &[0.125_f64.sqrt() / 2.0, 5.0, 0.0]);
+        assert_close(&evaluation.per_space_raw, &[0.5, 5.0, 0.0]);
+        assert_close(&[evaluation.global], &[(0.125_f64.sqrt() + 20.0) / 6.0]);
+    }
+
+    #[test]
+    fn points_that_do_not_fit_the_spaces_are_left_out() {
+        let memory = Memory::new(spaces());
+        let mut odd = benchmark();
+        odd.points.push(BenchmarkPoint {
+            space: 9,
+            point: vec![0.0],
+        });
+        odd.points.push(BenchmarkPoint {
+            space: 0,
+            point: vec![0.0, 0.0, 0.0],
+        });
+        assert_eq!(
+            evaluate_nearest(&memory, &odd, 0),
+            evaluate_nearest(&memory, &benchmark(), 0)
+        );
+        let world = EchoWorld(spaces());
+        let empty = Benchmark::default();
+        let evaluation = evaluate_execution(&memory, &world, &empty, 10, 0, 0);
+        assert_eq!(evaluation.global, 0.0);
+        assert_eq!(evaluation.per_space, vec![0.0; 3]);
+    }
+
+    #[test]
+    fn execution_measures_what_the_policy_reaches() {
+        let mut memory = Memory::new(spaces());
+        // Memory says b = 0.5, but the policy reaches b = 1.5.
+        let policy = ComplexPolicy(vec![Primitive(vec![0.5, 0.5, 1.5])]);
+        memory.push(episode(
+            vec![Some(vec![0.5, 0.5]), Some(vec![0.5]), None],
+            policy,
+        ));
+        let world = EchoWorld(spaces());
+        let evaluation = evaluate_execution(&memory, &world, &benchmark(), 100, 3, 2);
+        let a = 0.125_f64.sqrt();
+        // b: |p - 1.5| / 4 = 0.25, 0, 0.25, 0.5; raw 1, 0, 1, 2.
+        assert_eq!(evaluation.episode, 2);
+        assert_close(&evaluation.per_space, &[a / 2.0, 0.25, 0.0]);
+        assert_close(&evaluation.per_space_raw, &[0.5, 1.0, 0.0]);
+        assert_close(&[evaluation.global], &[(a + 1.0) / 6.0]);
+    }
+
+    #[test]
+    fn cancelled_or_missing_outcomes_count_as_unreached() {
+        let mut memory = Memory::new(spaces());
+        // The empty policy is cancelled; the other one does not reach b.
+        memory.push(episode(
+            vec![Some(vec![0.5, 0.5]), None, None],
+            ComplexPolicy::default(),
+        ));
+        let misses_b = ComplexPolicy(vec![Primitive(vec![1.5, 0.5, -1.0])]);
+        memory.push(episode(vec![None, Some(vec![2.5]), None], misses_b));
+        let world = EchoWorld(spaces());
+        let evaluation = evaluate_execution(&memory, &world, &benchmark(), 100, 0, 0);
+        assert_eq!(evaluation.per_space, vec![5.0, 5.0, 0.0]);
+        assert_eq!(evaluation.per_space_raw, vec![5.0, 5.0, 0.0]);
+        assert_eq!(evaluation.global, 5.0);
+    }
+
+    #[test]
+    fn execution_samples_are_seeded_and_capped_per_space() {
+        let mut memory = Memory::new(spaces());
+        let policy = ComplexPolicy(vec![Primitive(vec![0.5, 0.5, 0.5])]);
+        memory.push(episode(
+            vec![Some(vec![0.5, 0.5]), Some(vec![0.5]), None],
+            policy,
+        ));
+        let world = EchoWorld(spaces());
+        let benchmark = benchmark();
+        let first = evaluate_execution(&memory, &world, &benchmark, 2, 11, 0);
+        assert_eq!(
+            first,
+            evaluate_execution(&memory, &world, &benchmark, 2, 11, 0)
+        );
+        // Space a has only 2 points, so both are used; b's mean is over 2 of 0, .25, .5, .75.
+        assert_close(&first.per_space[..1], &[0.125_f64.sqrt() / 2.0]);
+        let quarters = first.per_space[1] * 2.0 / 0.25;
+        assert!((quarters - quarters.round()).abs() < 1e-12 && (1.0..=5.0).contains(&quarters));
+        let raw_b = first.per_space_raw[1];
+        assert!((raw_b - first.per_space[1] * 4.0).abs() < 1e-12);
+        // With the whole benchmark and a faithful memory, both modes agree.
+        let whole = evaluate_execution(&memory, &world, &benchmark, 4, 11, 0);
+        let nearest = evaluate_nearest(&memory, &benchmark, 0);
+        assert_close(&[whole.global], &[nearest.global]);
+        assert_close(&whole.per_space, &nearest.per_space);
+        assert_close(&whole.per_space_raw, &nearest.per_space_raw);
+    }
+}

@@ -1,0 +1,186 @@
+//! `sgim run`: steps a session to its budget, writing the outputs of SPEC 5 as it goes,
+//! with a progress bar on standard error (hidden when it is not a terminal).
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use indicatif::{ProgressBar, ProgressStyle};
+use serde::Serialize;
+
+use crate::eval::policy_sizes::policy_size_shares;
+use crate::headless::figures::{EvaluationRow, evaluation_figure, policy_size_figure, strategy_figure};
+use crate::headless::run_outputs::{OutputError, RunOutputs, write_policy_sizes, write_summary};
+use crate::learner::OperatorAnswer;
+use crate::math::Real;
+use crate::session::{Session, SessionEvent};
+use crate::world::{AnyWorld, World};
+
+/// Where and how a run writes.
+#[derive(Clone, Debug)]
+pub struct RunSettings {
+    /// The run's folder.
+    pub out: PathBuf,
+    /// Add to existing CSV files instead of starting them anew (a resumed run).
+    pub append: bool,
+    /// Show a progress bar (when standard error is a terminal).
+    pub progress: bool,
+}
+
+/// The table's geometry, for `summary.json`.
+#[derive(Clone, Debug, Serialize)]
+pub struct TableGeometry {
+    /// Width, metres.
+    pub table_width: Real,
+    /// Depth, metres.
+    pub table_depth: Real,
+    /// Object radius, metres.
+    pub object_radius: Real,
+}
+
+/// `summary.json`.
+#[derive(Clone, Debug, Serialize)]
+pub struct RunSummary {
+    /// Scenario name.
+    pub scenario: String,
+    /// Algorithm name.
+    pub algorithm: String,
+    /// Seed.
+    pub seed: u64,
+    /// Episodes in the memory at the end.
+    pub episodes: usize,
+    /// Wall-clock seconds of this process's part of the run, evaluations included.
+    pub seconds: Real,
+    /// Episodes run by this process per second.
+    pub episodes_per_second: Real,
+    /// Final errors: `global` and one per space.
+    pub final_errors: BTreeMap<String, Real>,
+    /// The world's name.
+    pub world: String,
+    /// The table's geometry (the YuMi world only).
+    pub geometry: Option<TableGeometry>,
+}
+
+/// Runs `session` to its budget; operator requests are declined (headless runs without a
+/// script have no operator).
+pub fn run(session: &mut Session, settings: &RunSettings) -> Result<RunSummary, OutputError> {
+    let spaces = session.world().spaces().to_vec();
+    let mut outputs = RunOutputs::open(&settings.out, &spaces, settings.append)?;
+    let start_episodes = session.learner().memory().len();
+    if !settings.append {
+        for number in 0..start_episodes {
+            let episode = &session.learner().memory().episodes()[number];
+            outputs.episode(session.learner(), number, episode)?;
+        }
+    }
+    let bar = progress_bar(settings.progress, session.budget(), start_episodes);
+    let started = Instant::now();
+    loop {
+        match session.step() {
+            SessionEvent::Episode(number) => {
+                let episode = &session.learner().memory().episodes()[number];
+                outputs.episode(session.learner(), number, episode)?;
+                bar.inc(1);
+            }
+            SessionEvent::Evaluation(evaluation) => {
+                outputs.evaluation(&evaluation)?;
+                outputs.flush()?;
+                bar.set_message(format!("error {:.4}", evaluation.global));
+            }
+            SessionEvent::AwaitingOperator(_) => {
+                session
+                    .answer(OperatorAnswer::Decline)
+                    .expect("a request is open");
+            }
+            SessionEvent::Finished => break,
+        }
+    }
+    outputs.flush()?;
+    let seconds = started.elapsed().as_secs_f64();
+    bar.finish_and_clear();
+    finish(session, outputs.folder(), start_episodes, seconds)
+}
+
+fn progress_bar(show: bool, budget: usize, done: usize) -> ProgressBar {
+    if !show {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new(budget as u64);
+    bar.set_style(
+        ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} episodes, {per_sec}, eta {eta} {msg}")
+            .expect("a valid template")
+            .progress_chars("=> "),
+    );
+    bar.set_position(done as u64);
+    bar
+}
+
+/// Writes the end-of-run files and returns the summary.
+fn finish(session: &Session, folder: &Path, start_episodes: usize, seconds: Real) -> Result<RunSummary, OutputError> {
+    let world = session.world();
+    let spaces = world.spaces();
+    let memory = session.learner().memory();
+    let names: Vec<String> = spaces.iter().map(|s| s.name.clone()).collect();
+    let size_spaces: Vec<usize> = match world {
+        AnyWorld::Yumi(_) => vec![0, 1, 4],
+        AnyWorld::PlanarArm(_) => vec![0],
+    };
+    let shares = policy_size_shares(memory, session.benchmark(), &size_spaces);
+    write_policy_sizes(folder, spaces, &shares)?;
+
+    let rows: Vec<EvaluationRow> = session
+        .evaluations()
+        .iter()
+        .map(|e| EvaluationRow {
+            episode: e.episode,
+            global: e.global,
+            per_space: e.per_space.clone(),
+        })
+        .collect();
+    let figure = |r: Result<(), _>| r.map_err(|e: crate::headless::figures::FigureError| OutputError::Figure(e.to_string()));
+    figure(evaluation_figure(&folder.join("evaluation.svg"), &names, &rows))?;
+    let learner = session.learner();
+    let strategy_names: Vec<String> = learner
+        .strategies()
+        .iter()
+        .map(|s| learner.strategy_name(*s))
+        .collect();
+    let mut counts = vec![vec![0usize; strategy_names.len()]; spaces.len()];
+    for episode in memory.episodes() {
+        if let (Some(goal), Some(column)) = (
+            &episode.goal,
+            learner.strategies().iter().position(|s| *s == episode.strategy),
+        ) {
+            counts[goal.space][column] += 1;
+        }
+    }
+    figure(strategy_figure(&folder.join("strategies.svg"), &names, &strategy_names, &counts))?;
+    let triples: Vec<(usize, usize, Real)> = shares.iter().map(|s| (s.space, s.size, s.share)).collect();
+    figure(policy_size_figure(&folder.join("policy_sizes.svg"), &names, &triples))?;
+
+    let mut final_errors = BTreeMap::new();
+    if let Some(last) = session.evaluations().last() {
+        final_errors.insert("global".to_string(), last.global);
+        for (name, error) in names.iter().zip(&last.per_space) {
+            final_errors.insert(name.clone(), *error);
+        }
+    }
+    let run_here = memory.len() - start_episodes;
+    let summary = RunSummary {
+        scenario: session.scenario().name.clone(),
+        algorithm: session.scenario().algorithm.name().to_string(),
+        seed: session.scenario().seed,
+        episodes: memory.len(),
+        seconds,
+        episodes_per_second: run_here as Real / seconds.max(1e-9),
+        final_errors,
+        world: world.name().to_string(),
+        geometry: world.yumi().map(|yumi| TableGeometry {
+            table_width: yumi.table().width,
+            table_depth: yumi.table().depth,
+            object_radius: yumi.table().object_radius,
+        }),
+    };
+    write_summary(folder, &summary)?;
+    Ok(summary)
+}

@@ -1,0 +1,211 @@
+//! A session: a scenario's world, learner, teachers and evaluation schedule, stepped by
+//! its caller (the console between frames, headless runs in a loop, tests directly).
+
+use thiserror::Error;
+
+use crate::eval::benchmark::Benchmark;
+use crate::eval::benchmark_error::BenchmarkError;
+use crate::eval::evaluation::{Evaluation, evaluate_execution, evaluate_nearest};
+use crate::learner::{
+    AnswerError, Algorithm, Learner, LearnerStep, OperatorAnswer, OperatorRequest, Strategy,
+};
+use crate::session::scenario::{EvaluationMode, Scenario};
+use crate::session::scenario_error::ScenarioError;
+use crate::teacher::{PolicyTeacher, ProceduralTeacher, embedded_demo_sets};
+use crate::world::{AnyWorld, World};
+
+/// What one step of a session did.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SessionEvent {
+    /// An episode ran; its number in the memory.
+    Episode(usize),
+    /// An evaluation was made.
+    Evaluation(Evaluation),
+    /// The learner waits for the operator's answer.
+    AwaitingOperator(OperatorRequest),
+    /// The episode budget is spent (and the final evaluation made).
+    Finished,
+}
+
+/// A session that cannot be set up.
+#[derive(Debug, Error)]
+pub enum SessionError {
+    /// The scenario or its world.
+    #[error(transparent)]
+    Scenario(#[from] ScenarioError),
+    /// The benchmark file.
+    #[error(transparent)]
+    Benchmark(#[from] BenchmarkError),
+    /// The embedded demonstrations (a build defect).
+    #[error("the embedded demonstrations cannot be read: {0}")]
+    Demonstrations(String),
+}
+
+/// A running session.
+pub struct Session {
+    scenario: Scenario,
+    world: AnyWorld,
+    learner: Learner,
+    benchmark: Benchmark,
+    evaluations: Vec<Evaluation>,
+    budget: usize,
+}
+
+impl Session {
+    /// Sets up the scenario's world, teachers, learner and benchmark.
+    pub fn new(scenario: Scenario) -> Result<Self, SessionError> {
+        let world = scenario.build_world()?;
+        let benchmark = match (&scenario.evaluation.benchmark, &world) {
+            (Some(path), _) => Benchmark::from_csv(path, world.spaces())?,
+            (None, AnyWorld::Yumi(_)) => Benchmark::yumi(world.spaces())?,
+            (None, AnyWorld::PlanarArm(_)) => Benchmark::planar(world.spaces())?,
+        };
+        let (policy_teachers, procedural_teachers) = teachers(&scenario, &world)?;
+        let mut learner = Learner::new(
+            &world,
+            scenario.algorithm,
+            scenario.learner.clone(),
+            policy_teachers,
+            procedural_teachers,
+            scenario.seed,
+        );
+        let mut budget = scenario.episodes;
+        if scenario.algorithm == Algorithm::Teachers {
+            for (index, teacher) in learner.policy_teachers.clone().iter().enumerate() {
+                for demo in &teacher.demos {
+                    learner.replay(&world, Strategy::Mimicry(index), demo.policy.clone());
+                }
+            }
+            budget = learner.memory().len();
+        }
+        Ok(Self {
+            scenario,
+            world,
+            learner,
+            benchmark,
+            evaluations: Vec::new(),
+            budget,
+        })
+    }
+
+    /// One step: an evaluation when one is due, else an episode (or the operator request
+    /// it waits on), or `Finished` once the budget is spent and evaluated.
+    pub fn step(&mut self) -> SessionEvent {
+        let done = self.learner.memory().len();
+        let last = self.evaluations.last().map(|e| e.episode);
+        let due = done % self.scenario.evaluation.every == 0 || done >= self.budget;
+        if due && last != Some(done) {
+            let evaluation = self.evaluate();
+            self.evaluations.push(evaluation.clone());
+            return SessionEvent::Evaluation(evaluation);
+        }
+        if done >= self.budget {
+            return SessionEvent::Finished;
+        }
+        match self.learner.step(&self.world) {
+            LearnerStep::Episode(number) => SessionEvent::Episode(number),
+            LearnerStep::AwaitingOperator(request) => SessionEvent::AwaitingOperator(request),
+        }
+    }
+
+    /// Evaluates the memory now, in the scenario's mode.
+    pub fn evaluate(&self) -> Evaluation {
+        let memory = self.learner.memory();
+        let episode = memory.len();
+        match self.scenario.evaluation.mode {
+            EvaluationMode::Nn => evaluate_nearest(memory, &self.benchmark, episode),
+            EvaluationMode::Exec => evaluate_execution(
+                memory,
+                &self.world,
+                &self.benchmark,
+                self.scenario.evaluation.exec_sample,
+                self.scenario.seed,
+                episode,
+            ),
+        }
+    }
+
+    /// Answers the open operator request.
+    pub fn answer(&mut self, answer: OperatorAnswer) -> Result<Option<usize>, AnswerError> {
+        self.learner.answer(&self.world, answer)
+    }
+
+    /// Runs an operator injection as the next episode.
+    pub fn inject(&mut self, answer: OperatorAnswer) -> Result<usize, AnswerError> {
+        self.learner.inject(&self.world, answer)
+    }
+
+    /// Sets the episode budget (the total the session runs to).
+    pub fn set_budget(&mut self, episodes: usize) {
+        self.budget = episodes;
+    }
+
+    /// The episode budget.
+    pub fn budget(&self) -> usize {
+        self.budget
+    }
+
+    /// The scenario.
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// The world.
+    pub fn world(&self) -> &AnyWorld {
+        &self.world
+    }
+
+    /// The learner.
+    pub fn learner(&self) -> &Learner {
+        &self.learner
+    }
+
+    /// The learner, mutably (to restore a saved state).
+    pub fn learner_mut(&mut self) -> &mut Learner {
+        &mut self.learner
+    }
+
+    /// The benchmark.
+    pub fn benchmark(&self) -> &Benchmark {
+        &self.benchmark
+    }
+
+    /// Every evaluation so far.
+    pub fn evaluations(&self) -> &[Evaluation] {
+        &self.evaluations
+    }
+
+    /// Replaces the evaluation history (a save's).
+    pub fn set_evaluations(&mut self, evaluations: Vec<Evaluation>) {
+        self.evaluations = evaluations;
+    }
+}
+
+/// The policy teachers the algorithm asks (from the embedded demonstrations) and the
+/// procedural teachers, for the YuMi world; none for the planar arm.
+fn teachers(
+    scenario: &Scenario,
+    world: &AnyWorld,
+) -> Result<(Vec<PolicyTeacher>, Vec<ProceduralTeacher>), SessionError> {
+    let Some(yumi) = world.yumi() else {
+        return Ok((Vec::new(), Vec::new()));
+    };
+    let names = scenario.algorithm.policy_teacher_names();
+    let mut policy_teachers = Vec::new();
+    if !names.is_empty() {
+        let sets = embedded_demo_sets().map_err(SessionError::Demonstrations)?;
+        for name in names {
+            let set = sets
+                .iter()
+                .find(|s| s.teacher == *name)
+                .ok_or_else(|| SessionError::Demonstrations(format!("no set for {name}")))?;
+            policy_teachers.push(PolicyTeacher::new(set.clone()));
+        }
+    }
+    let procedural_teachers = if scenario.algorithm.uses_procedural_teachers() {
+        ProceduralTeacher::all(yumi.table())
+    } else {
+        Vec::new()
+    };
+    Ok((policy_teachers, procedural_teachers))
+}

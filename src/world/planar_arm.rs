@@ -1,0 +1,612 @@
+//! The planar arm: a second, much simpler world for comparison with explauto's classic
+//! simple-arm task. A policy sets the joint angles directly (no DMP) and the only outcome is
+//! where the hand ends up, with a little Gaussian noise.
+//!
+//! # The arm
+//!
+//! [`PlanarArmSettings::joints`] revolute joints (7 by default) in a plane, each limited to
+//! `[-joint_limit, joint_limit]` (`pi / 3` by default). The base is at the origin and the
+//! arm lies along `+x` when every angle is zero. Link `i` (0-based, from the base) has the
+//! length
+//!
+//! ```text
+//! l_i = r^(-i) / (r^0 + r^(-1) + ... + r^(-(n-1)))
+//! ```
+//!
+//! with `r` = [`PlanarArmSettings::length_ratio`] ([`DEFAULT_LENGTH_RATIO`] = 1.5): each
+//! link is the previous one divided by `r`, and the lengths are normalised so that the
+//! fully stretched arm has length 1. Forward kinematics takes the cumulative sums of the
+//! angles, `phi_i = a_0 + ... + a_i`, and the hand is `sum_i l_i (cos phi_i, sin phi_i)`.
+//!
+//! # Policies
+//!
+//! A primitive has one parameter per joint in `[-1, 1]` (clipped first), mapped linearly to
+//! `[-joint_limit, joint_limit]`: it is a posture. A complex policy of several primitives
+//! moves through the postures in order and the hand position reported is that of the
+//! **last** primitive's posture (the earlier ones change nothing but the noise draw). The
+//! empty policy reaches nothing (no space, no cancellation); a primitive with the wrong
+//! number of parameters cancels the whole policy with
+//! [`Cancellation::MalformedPrimitive`].
+//!
+//! # Outcome and noise
+//!
+//! One outcome space, `hand`: `x` in `[-0.5, 1]`, `y` in `[-1, 1]`. Each coordinate of the
+//! hand gets independent Gaussian noise of standard deviation [`PlanarArmSettings::noise`]
+//! (0.02 by default), then the point is clipped into the space's bounds. So that
+//! [`World::execute`] stays deterministic, the noise is drawn from a `ChaCha8Rng` seeded by
+//! a splitmix64 hash of [`PlanarArmSettings::noise_seed`] and the bit patterns of every
+//! parameter of the policy, as given (before clipping), primitive by primitive: the same
+//! policy always gets the same noise, bit for bit, and different policies get unrelated
+//! noise.
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+use crate::math::Real;
+use crate::space::OutcomeSpace;
+use crate::world::{Cancellation, ComplexPolicy, Outcome, Primitive, World};
+
+/// Name of the planar arm's only outcome space.
+pub const HAND_SPACE_NAME: &str = "hand";
+/// Default number of joints.
+pub const DEFAULT_JOINTS: usize = 7;
+/// Most joints the settings accept.
+pub const MAX_JOINTS: usize = 32;
+/// Default joint limit, radians: every joint moves in `[-pi/3, pi/3]`.
+pub const DEFAULT_JOINT_LIMIT: Real = std::f64::consts::FRAC_PI_3;
+/// Default ratio between a link's length and the next one's (`l_i / l_{i+1}`).
+pub const DEFAULT_LENGTH_RATIO: Real = 1.5;
+/// Default standard deviation of the hand noise, per coordinate.
+pub const DEFAULT_NOISE: Real = 0.02;
+/// Lower bounds of the `hand` space (`x`, `y`).
+pub const HAND_LOWER: [Real; 2] = [-0.5, -1.0];
+/// Upper bounds of the `hand` space (`x`, `y`).
+pub const HAND_UPPER: [Real; 2] = [1.0, 1.0];
+
+/// The settings of the planar arm; every field has a default (see the module doc).
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct PlanarArmSettings {
+    /// Number of revolute joints, `1..=32`.
+    pub joints: usize,
+    /// Joint limit, radians: each joint moves in `[-joint_limit, joint_limit]`; in
+    /// `(0, pi]`.
+    pub joint_limit: Real,
+    /// Ratio between a link's length and the next one's; finite and positive.
+    pub length_ratio: Real,
+    /// Standard deviation of the Gaussian noise on each hand coordinate; finite, `>= 0`.
+    pub noise: Real,
+    /// Seed mixed into every noise draw.
+    pub noise_seed: u64,
+}
+
+impl Default for PlanarArmSettings {
+    fn default() -> Self {
+        Self {
+            joints: DEFAULT_JOINTS,
+            joint_limit: DEFAULT_JOINT_LIMIT,
+            length_ratio: DEFAULT_LENGTH_RATIO,
+            noise: DEFAULT_NOISE,
+            noise_seed: 0,
+        }
+    }
+}
+
+impl PlanarArmSettings {
+    /// What is wrong with these settings, naming the field, or `None` if they are usable.
+    pub fn problem(&self) -> Option<String> {
+        if self.joints == 0 || self.joints > MAX_JOINTS {
+            return Some(format!(
+                "joints = {} must lie in 1..={MAX_JOINTS}",
+                self.joints
+            ));
+        }
+        if !(self.joint_limit.is_finite()
+            && self.joint_limit > 0.0
+            && self.joint_limit <= std::f64::consts::PI)
+        {
+            return Some(format!(
+                "joint_limit = {} must lie in (0, pi] radians",
+                self.joint_limit
+            ));
+        }
+        if !(self.length_ratio.is_finite() && self.length_ratio > 0.0) {
+            return Some(format!(
+                "length_ratio = {} must be finite and positive",
+                self.length_ratio
+            ));
+        }
+        if !(self.noise.is_finite() && self.noise >= 0.0) {
+            return Some(format!(
+                "noise = {} must be finite and non-negative",
+                self.noise
+            ));
+        }
+        None
+    }
+}
+
+/// The planar arm world (see the module doc).
+#[derive(Clone, Debug)]
+pub struct PlanarArm {
+    settings: PlanarArmSettings,
+    lengths: Vec<Real>,
+    spaces: Vec<OutcomeSpace>,
+}
+
+impl PlanarArm {
+    /// Builds the arm.
+    ///
+    /// # Panics
+    ///
+    /// If `settings.problem()` reports a problem; check it first for user input.
+    pub fn new(settings: PlanarArmSettings) -> Self {
+        if let Some(problem) = settings.problem() {
+            panic!("invalid planar arm settings: {problem}");
+        }
+        let lengths = link_lengths(settings.joints, settings.length_ratio);
+        let spaces = vec![OutcomeSpace::new(
+            HAND_SPACE_NAME,
+            HAND_LOWER.to_vec(),
+            HAND_UPPER.to_vec(),
+        )];
+        Self {
+            settings,
+            lengths,
+            spaces,
+        }
+    }
+
+    /// The settings it was built from.
+    pub fn settings(&self) -> &PlanarArmSettings {
+        &self.settings
+    }
+
+    /// The link lengths from the base out; they sum to 1.
+    pub fn link_lengths(&self) -> &[Real] {
+        &self.lengths
+    }
+
+    /// The noise-free hand position for joint angles in radians (one per joint, not
+    /// clipped to the limits nor to the outcome space).
+    ///
+    /// # Panics
+    ///
+    /// If `angles` does not have one angle per joint.
+    pub fn hand(&self, angles: &[Real]) -> [Real; 2] {
+        assert_eq!(
+            angles.len(),
+            self.lengths.len(),
+            "one angle per joint expected"
+        );
+        let (mut x, mut y, mut phi) = (0.0, 0.0, 0.0);
+        for (angle, length) in angles.iter().zip(&self.lengths) {
+            phi += angle;
+            x += length * phi.cos();
+            y += length * phi.sin();
+        }
+        [x, y]
+    }
+
+    /// The joint angles, radians, of a primitive's normalised parameters (each clipped to
+    /// `[-1, 1]` first, then scaled by the joint limit).
+    pub fn angles(&self, parameters: &[Real]) -> Vec<Real> {
+        parameters
+            .iter()
+            .map(|p| p.clamp(-1.0, 1.0) * self.settings.joint_limit)
+            .collect()
+    }
+
+    /// The primitive that sets `angles` (radians, clipped to the joint limits): the inverse
+    /// of [`PlanarArm::angles`].
+    pub fn primitive_to(&self, angles: &[Real]) -> Primitive {
+        Primitive(
+            angles
+                .iter()
+                .map(|a| (a / self.settings.joint_limit).clamp(-1.0, 1.0))
+                .collect(),
+        )
+    }
+
+    /// The hand position of `policy` without noise (the last primitive's posture), or
+    /// `None` for the empty policy. Does not check primitive sizes.
+    pub fn noise_free_hand(&self, policy: &ComplexPolicy) -> Option<[Real; 2]> {
+        policy
+            .primitives()
+            .last()
+            .map(|last| self.hand(&self.angles(&last.0)))
+    }
+
+    /// The two standard normal draws for `policy`'s noise.
+    fn noise_draws(&self, policy: &ComplexPolicy) -> [Real; 2] {
+        let mut state = splitmix64(self.settings.noise_seed);
+        for primitive in policy.primitives() {
+            // The length separates primitives so that regrouping parameters changes the seed.
+            state = splitmix64(state ^ primitive.0.len() as u64);
+            for value in &primitive.0 {
+                state = splitmix64(state ^ value.to_bits());
+            }
+        }
+        let mut rng = ChaCha8Rng::seed_from_u64(state);
+        // Box-Muller: u in (0, 1] keeps the logarithm finite.
+        let u: Real = 1.0 - rng.random::<Real>();
+        let v: Real = rng.random::<Real>();
+        let radius = (-2.0 * u.ln()).sqrt();
+        let turn = std::f64::consts::TAU * v;
+        [radius * turn.cos(), radius * turn.sin()]
+    }
+}
+
+impl World for PlanarArm {
+    fn spaces(&self) -> &[OutcomeSpace] {
+        &self.spaces
+    }
+
+    fn primitive_dims(&self) -> usize {
+        self.settings.joints
+    }
+
+    fn execute(&self, policy: &ComplexPolicy) -> Outcome {
+        let spaces = self.spaces.len();
+        let expected = self.primitive_dims();
+        for (index, primitive) in policy.primitives().iter().enumerate() {
+            if primitive.0.len() != expected {
+                return Outcome::cancelled(
+                    spaces,
+                    Cancellation::MalformedPrimitive {
+                        primitive: index,
+                        expected,
+                        found: primitive.0.len(),
+                    },
+                );
+            }
+        }
+        let Some(hand) = self.noise_free_hand(policy) else {
+            return Outcome {
+                points: vec![None; spaces],
+                cancelled: None,
+            };
+        };
+        let draws = if self.settings.noise > 0.0 {
+            self.noise_draws(policy)
+        } else {
+            [0.0, 0.0]
+        };
+        let point = (0..2)
+            .map(|k| (hand[k] + self.settings.noise * draws[k]).clamp(HAND_LOWER[k], HAND_UPPER[k]))
+            .collect();
+        Outcome {
+            points: vec![Some(point)],
+            cancelled: None,
+        }
+    }
+}
+
+/// The link lengths of an arm of `joints` links, each `ratio` times shorter than the
+/// previous one, normalised to a total length of 1.
+pub fn link_lengths(joints: usize, ratio: Real) -> Vec<Real> {
+    let raw: Vec<Real> = (0..joints).map(|i| ratio.powi(-(i as i32))).collect();
+    let total: Real = raw.iter().sum();
+    raw.into_iter().map(|l| l / total).collect()
+}
+
+/// One step of splitmix64: a well-mixed 64-bit hash of `x`.
+fn splitmix64(x: u64) -> u64 {
+    let mut z = x.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^ (z >> 31)
+}
+
+#[cfg(test)]
+mod tests {
+    use std::f64::consts::FRAC_PI_3;
+
+    use super::*;
+
+    fn arm() -> PlanarArm {
+        PlanarArm::new(PlanarArmSettings::default())
+    }
+
+    fn single(parameters: Vec<Real>) -> ComplexPolicy {
+        ComplexPolicy(vec![Primitive(parameters)])
+    }
+
+    fn random_policy(rng: &mut ChaCha8Rng, joints: usize) -> ComplexPolicy {
+        single((0..joints).map(|_| rng.random_range(-1.0..=1.0)).collect())
+    }
+
+    #[test]
+    fn defaults_and_validation() {
+        let settings = PlanarArmSettings::default();
+        assert_eq!(settings.problem(), None);
+        assert_eq!(settings.joints, 7);
+        assert_eq!(settings.joint_limit, FRAC_PI_3);
+        let bad = [
+            (
+                PlanarArmSettings {
+                    joints: 0,
+                    ..settings.clone()
+                },
+                "joints",
+            ),
+            (
+                PlanarArmSettings {
+                    joints: 33,
+                    ..settings.clone()
+                },
+                "joints",
+            ),
+            (
+                PlanarArmSettings {
+                    joint_limit: 0.0,
+                    ..settings.clone()
+                },
+                "joint_limit",
+            ),
+            (
+                PlanarArmSettings {
+                    joint_limit: Real::NAN,
+                    ..settings.clone()
+                },
+                "joint_limit",
+            ),
+            (
+                PlanarArmSettings {
+                    length_ratio: -1.5,
+                    ..settings.clone()
+                },
+                "length_ratio",
+            ),
+            (
+                PlanarArmSettings {
+                    noise: -0.01,
+                    ..settings.clone()
+                },
+                "noise",
+            ),
+            (
+                PlanarArmSettings {
+                    noise: Real::INFINITY,
+                    ..settings.clone()
+                },
+                "noise",
+            ),
+        ];
+        for (settings, field) in bad {
+            let problem = settings.problem().expect("should be refused");
+            assert!(problem.starts_with(field), "{problem}");
+        }
+        assert_eq!(
+            PlanarArmSettings {
+                joints: 32,
+                ..settings
+            }
+            .problem(),
+            None
+        );
+    }
+
+    #[test]
+    fn settings_parse_with_defaults() {
+        let parsed: PlanarArmSettings = ron::from_str("(noise: 0.05)").unwrap();
+        assert_eq!(
+            parsed,
+            PlanarArmSettings {
+                noise: 0.05,
+                ..PlanarArmSettings::default()
+            }
+        );
+        assert!(ron::from_str::<PlanarArmSettings>("(nosie: 0.05)").is_err());
+    }
+
+    #[test]
+    fn link_lengths_sum_to_one_with_ratio() {
+        let arm = arm();
+        let lengths = arm.link_lengths();
+        assert_eq!(lengths.len(), 7);
+        assert!((lengths.iter().sum::<Real>() - 1.0).abs() < 1e-12);
+        for pair in lengths.windows(2) {
+            assert!((pair[0] / pair[1] - 1.5).abs() < 1e-12);
+        }
+        // l_0 = 1 / sum 1.5^-i = (1 - 1/1.5) / (1 - 1.5^-7).
+        let first = (1.0 - 1.0 / 1.5) / (1.0 - 1.5_f64.powi(-7));
+        assert!((lengths[0] - first).abs() < 1e-12);
+    }
+
+    #[test]
+    fn hand_at_zero_and_known_postures() {
+        let arm = arm();
+        let [x, y] = arm.hand(&[0.0; 7]);
+        assert!((x - 1.0).abs() < 1e-12 && y.abs() < 1e-12, "{x} {y}");
+        // Only the base joint turned: the straight arm rotates as a whole.
+        let mut angles = [0.0; 7];
+        angles[0] = FRAC_PI_3;
+        let [x, y] = arm.hand(&angles);
+        assert!((x - 0.5).abs() < 1e-12 && (y - 3.0_f64.sqrt() / 2.0).abs() < 1e-12);
+        // Only the last joint turned by pi/3: everything but the last link stays on x.
+        let mut angles = [0.0; 7];
+        angles[6] = -FRAC_PI_3;
+        let l = arm.link_lengths();
+        let [x, y] = arm.hand(&angles);
+        let straight: Real = l[..6].iter().sum();
+        assert!((x - (straight + l[6] * 0.5)).abs() < 1e-12);
+        assert!((y + l[6] * 3.0_f64.sqrt() / 2.0).abs() < 1e-12);
+        // Joint 0 at pi/2 and joint 1 at -pi/2: link 0 up, the rest along +x.
+        let mut angles = [0.0; 7];
+        angles[0] = std::f64::consts::FRAC_PI_2;
+        angles[1] = -std::f64::consts::FRAC_PI_2;
+        let [x, y] = arm.hand(&angles);
+        assert!((x - (1.0 - l[0])).abs() < 1e-12 && (y - l[0]).abs() < 1e-12);
+    }
+
+    #[test]
+    fn parameters_map_linearly_to_the_limits() {
+        let arm = arm();
+        let angles = arm.angles(&[-1.0, -0.5, 0.0, 0.5, 1.0, 2.0, -3.0]);
+        let expected = [-1.0, -0.5, 0.0, 0.5, 1.0, 1.0, -1.0].map(|p| p * FRAC_PI_3);
+        for (a, e) in angles.iter().zip(expected) {
+            assert!((a - e).abs() < 1e-15);
+        }
+        let back = arm.primitive_to(&angles);
+        assert!(
+            back.0[..5]
+                .iter()
+                .zip([-1.0, -0.5, 0.0, 0.5, 1.0])
+                .all(|(b, e)| (b - e).abs() < 1e-15)
+        );
+        assert_eq!(arm.primitive_dims(), 7);
+        assert_eq!(arm.spaces().len(), 1);
+        assert_eq!(arm.spaces()[0].name, "hand");
+    }
+
+    #[test]
+    fn noise_free_execution_reaches_the_exact_hand() {
+        let arm = PlanarArm::new(PlanarArmSettings {
+            noise: 0.0,
+            ..PlanarArmSettings::default()
+        });
+        let mut parameters = vec![0.0; 7];
+        parameters[0] = 1.0;
+        let outcome = arm.execute(&single(parameters));
+        let point = outcome.point(0).unwrap();
+        assert!((point[0] - 0.5).abs() < 1e-12 && (point[1] - 3.0_f64.sqrt() / 2.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn last_primitive_sets_the_hand_and_empty_reaches_nothing() {
+        let arm = PlanarArm::new(PlanarArmSettings {
+            noise: 0.0,
+            ..PlanarArmSettings::default()
+        });
+        let policy = ComplexPolicy(vec![Primitive(vec![0.7; 7]), Primitive(vec![0.0; 7])]);
+        let point = arm.execute(&policy).point(0).unwrap().to_vec();
+        assert!((point[0] - 1.0).abs() < 1e-12 && point[1].abs() < 1e-12);
+        let empty = arm.execute(&ComplexPolicy::default());
+        assert_eq!(empty.points, vec![None]);
+        assert_eq!(empty.cancelled, None);
+    }
+
+    #[test]
+    fn wrong_size_primitive_is_cancelled() {
+        let arm = arm();
+        let policy = ComplexPolicy(vec![Primitive(vec![0.0; 7]), Primitive(vec![0.0; 6])]);
+        let outcome = arm.execute(&policy);
+        assert_eq!(outcome.points, vec![None]);
+        assert_eq!(
+            outcome.cancelled,
+            Some(Cancellation::MalformedPrimitive {
+                primitive: 1,
+                expected: 7,
+                found: 6
+            })
+        );
+        let outcome = arm.execute(&single(vec![0.0; 8]));
+        assert_eq!(
+            outcome.cancelled,
+            Some(Cancellation::MalformedPrimitive {
+                primitive: 0,
+                expected: 7,
+                found: 8
+            })
+        );
+    }
+
+    #[test]
+    fn noise_is_deterministic_per_policy() {
+        let arm = arm();
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        for _ in 0..50 {
+            let policy = random_policy(&mut rng, 7);
+            let a = arm.execute(&policy).point(0).unwrap().to_vec();
+            let b = arm.execute(&policy.clone()).point(0).unwrap().to_vec();
+            assert_eq!(a[0].to_bits(), b[0].to_bits());
+            assert_eq!(a[1].to_bits(), b[1].to_bits());
+        }
+        // A rebuilt world with the same seed agrees; another seed does not.
+        let policy = single(vec![0.1; 7]);
+        let first = arm.execute(&policy);
+        assert_eq!(
+            PlanarArm::new(PlanarArmSettings::default()).execute(&policy),
+            first
+        );
+        let other = PlanarArm::new(PlanarArmSettings {
+            noise_seed: 9,
+            ..PlanarArmSettings::default()
+        });
+        assert_ne!(other.execute(&policy), first);
+    }
+
+    #[test]
+    fn different_policies_get_different_noise() {
+        let arm = arm();
+        // Two policies with the same last posture: same noise-free hand, different noise.
+        let a = single(vec![0.2; 7]);
+        let b = ComplexPolicy(vec![Primitive(vec![0.5; 7]), Primitive(vec![0.2; 7])]);
+        assert_eq!(arm.noise_free_hand(&a), arm.noise_free_hand(&b));
+        assert_ne!(arm.execute(&a), arm.execute(&b));
+        // Nearby postures get unrelated noise.
+        let mut c = vec![0.2; 7];
+        c[3] = 0.2 + 1e-12;
+        let hand = arm.hand(&arm.angles(&[0.2; 7]));
+        let pa = arm.execute(&a).point(0).unwrap().to_vec();
+        let pc = arm.execute(&single(c)).point(0).unwrap().to_vec();
+        assert_ne!(pa, pc);
+        assert!(((pa[0] - hand[0]) - (pc[0] - hand[0])).abs() > 1e-9);
+    }
+
+    #[test]
+    fn noise_has_the_set_deviation_and_outcomes_stay_in_bounds() {
+        let arm = arm();
+        let space = arm.spaces()[0].clone();
+        let mut rng = ChaCha8Rng::seed_from_u64(2);
+        let mut deltas = Vec::new();
+        for _ in 0..2_000 {
+            let policy = random_policy(&mut rng, 7);
+            let outcome = arm.execute(&policy);
+            assert_eq!(outcome.cancelled, None);
+            let point = outcome.point(0).unwrap();
+            assert!(space.contains(point), "{point:?}");
+            let clean = arm.noise_free_hand(&policy).unwrap();
+            // Keep points whose noise-free hand lies 5 deviations inside the bounds, where
+            // clipping practically never happens.
+            let margin = 5.0 * DEFAULT_NOISE;
+            let inside = (0..2)
+                .all(|k| clean[k] > HAND_LOWER[k] + margin && clean[k] < HAND_UPPER[k] - margin);
+            if inside {
+                deltas.push(point[0] - clean[0]);
+                deltas.push(point[1] - clean[1]);
+            }
+        }
+        assert!(
+            deltas.len() > 2_000,
+            "only {} coordinates kept",
+            deltas.len()
+        );
+        let n = deltas.len() as Real;
+        let mean = deltas.iter().sum::<Real>() / n;
+        let std = (deltas.iter().map(|d| (d - mean).powi(2)).sum::<Real>() / (n - 1.0)).sqrt();
+        assert!(mean.abs() < 0.002, "mean {mean}");
+        assert!((0.018..=0.022).contains(&std), "std {std}");
+    }
+
+    #[test]
+    fn clipping_keeps_extreme_hands_in_bounds() {
+        // Huge noise clips nearly every point onto a bound.
+        let arm = PlanarArm::new(PlanarArmSettings {
+            noise: 10.0,
+            ..PlanarArmSettings::default()
+        });
+        let space = arm.spaces()[0].clone();
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        for _ in 0..200 {
+            let point = arm
+                .execute(&random_policy(&mut rng, 7))
+                .point(0)
+                .unwrap()
+                .to_vec();
+            assert!(space.contains(&point), "{point:?}");
+        }
+    }
+}
