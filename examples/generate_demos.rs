@@ -31,10 +31,20 @@ fn main() -> anyhow::Result<()> {
     println!("picks {:?}", stats(&report.pick_errors));
     println!("failed {}", report.failed.len());
     for f in report.failed.iter().take(40) {
-        println!("  {} step {} best {:?} aim {:?}", f.teacher, f.step, f.best, f.aims[f.step.min(f.aims.len() - 1)].target);
+        println!(
+            "  {} step {} best {:?} aim {:?}",
+            f.teacher,
+            f.step,
+            f.best,
+            f.aims[f.step.min(f.aims.len() - 1)].target
+        );
     }
     println!("missing {:?}", report.missing);
     println!("evaluations {}", report.evaluations);
-    println!("generated in {:.1} s, written to {}", elapsed.as_secs_f64(), folder.display());
+    println!(
+        "generated in {:.1} s, written to {}",
+        elapsed.as_secs_f64(),
+        folder.display()
+    );
     Ok(())
 }

@@ -70,6 +70,21 @@ pub enum EvalModeArg {
 /// What `sgim bench` measures.
 #[derive(Debug, Subcommand)]
 pub enum BenchTarget {
+    /// Step a scenario's session without writing files: episodes per second, microseconds
+    /// per episode apart from evaluations, and per segment of the run.
+    Learner {
+        /// Scenario file (RON); the embedded default when omitted.
+        scenario: Option<PathBuf>,
+        /// Episodes (the scenario's budget when omitted).
+        #[arg(long)]
+        episodes: Option<usize>,
+        /// Episodes per timed segment.
+        #[arg(long, default_value_t = 25_000)]
+        segment: usize,
+        /// Print one JSON object instead of text.
+        #[arg(long)]
+        json: bool,
+    },
     /// Execute seeded random primitives from the start posture: primitives per second, the
     /// cost of a simulation step against bare forward kinematics, and what they did.
     World {

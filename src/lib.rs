@@ -11,6 +11,6 @@ pub mod learner;
 pub mod math;
 pub mod range;
 pub mod session;
-pub mod teacher;
 pub mod space;
+pub mod teacher;
 pub mod world;

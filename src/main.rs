@@ -9,7 +9,7 @@ use anyhow::Result;
 use clap::Parser;
 
 use cli::{BenchTarget, Cli, Command, EvalModeArg, RunArgs};
-use sgim::bench::bench_world;
+use sgim::bench::{bench_learner, bench_world};
 use sgim::headless::check;
 use sgim::headless::run::{self as headless_run, RunSettings};
 use sgim::session::{EvaluationMode, Scenario, Session};
@@ -37,6 +37,42 @@ fn run(cli: Cli) -> Result<()> {
         }
         Some(Command::Run(args)) => run_headless(args)?,
         Some(Command::Bench { target }) => match target {
+            BenchTarget::Learner {
+                scenario,
+                episodes,
+                segment,
+                json,
+            } => {
+                let scenario = load(scenario.as_deref())?;
+                let episodes = episodes.unwrap_or(scenario.episodes);
+                let report = bench_learner(scenario, episodes, segment)?;
+                if json {
+                    println!("{}", serde_json::to_string(&report)?);
+                } else {
+                    println!(
+                        "sgim bench learner: {} ({}), {} episodes, {} evaluations, one thread",
+                        report.scenario, report.algorithm, report.episodes, report.evaluations
+                    );
+                    println!(
+                        "total                   {:.2} s ({:.2} s evaluating)",
+                        report.seconds, report.evaluation_seconds
+                    );
+                    println!(
+                        "episodes per second     {:.0} (evaluations included)",
+                        report.episodes_per_second
+                    );
+                    println!(
+                        "per episode             {:.2} us (evaluations excluded)",
+                        report.us_per_episode
+                    );
+                    for segment in &report.segments {
+                        println!(
+                            "  episodes {:>7}..{:<7} {:.2} us each",
+                            segment.from, segment.to, segment.us_per_episode
+                        );
+                    }
+                }
+            }
             BenchTarget::World {
                 scenario,
                 primitives,

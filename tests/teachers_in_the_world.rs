@@ -13,7 +13,14 @@ fn world() -> YumiWorld {
 }
 
 fn empty_learner(world: &YumiWorld) -> Learner {
-    Learner::new(world, Algorithm::SaggRiac, LearnerSettings::default(), Vec::new(), Vec::new(), 0)
+    Learner::new(
+        world,
+        Algorithm::SaggRiac,
+        LearnerSettings::default(),
+        Vec::new(),
+        Vec::new(),
+        0,
+    )
 }
 
 /// Remembers the scripted policy touching `points`; false if the script cannot reach them
@@ -23,11 +30,18 @@ fn remember(learner: &mut Learner, world: &YumiWorld, points: &[[Real; 2]], spac
         return false;
     };
     let number = learner.replay(world, Strategy::PolicyExploration, policy);
-    learner.memory().episodes()[number].outcome.point(space).is_some()
+    learner.memory().episodes()[number]
+        .outcome
+        .point(space)
+        .is_some()
 }
 
 fn distance(a: &[Real], b: &[Real]) -> Real {
-    a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum::<Real>().sqrt()
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).powi(2))
+        .sum::<Real>()
+        .sqrt()
 }
 
 #[test]
@@ -66,14 +80,19 @@ fn teacher_four_executed_makes_the_asked_sound_where_positions_are_reachable() {
     // Sounds made by placements on the table (object 1 on the semi-diagonal, object 2 a
     // little away from it), so that teacher 4's rule has reachable positions to find.
     let [hx, hy] = table.half_extents();
-    let sounds: Vec<[Real; 3]> = [(0.3, 0.12, 2.2), (0.5, 0.15, 2.6), (0.7, 0.10, 1.9), (0.9, 0.14, 2.4)]
-        .iter()
-        .map(|&(along, r, phi): &(Real, Real, Real)| {
-            let first = [hx * (1.0 - along), -hy * (1.0 - along)];
-            let second = [first[0] + r * phi.cos(), first[1] + r * phi.sin()];
-            table.sound(first, second)
-        })
-        .collect();
+    let sounds: Vec<[Real; 3]> = [
+        (0.3, 0.12, 2.2),
+        (0.5, 0.15, 2.6),
+        (0.7, 0.10, 1.9),
+        (0.9, 0.14, 2.4),
+    ]
+    .iter()
+    .map(|&(along, r, phi): &(Real, Real, Real)| {
+        let first = [hx * (1.0 - along), -hy * (1.0 - along)];
+        let second = [first[0] + r * phi.cos(), first[1] + r * phi.sin()];
+        table.sound(first, second)
+    })
+    .collect();
     let mut checked = 0;
     for sound in sounds {
         let mut learner = empty_learner(&world);
@@ -94,7 +113,10 @@ fn teacher_four_executed_makes_the_asked_sound_where_positions_are_reachable() {
             point: sound.to_vec(),
         });
         assert_eq!(procedure.spaces(), [1, 2]);
-        let policy = learner.memory().adapt(&procedure).expect("omega1 and omega2 are known");
+        let policy = learner
+            .memory()
+            .adapt(&procedure)
+            .expect("omega1 and omega2 are known");
         let outcome = world.execute(&policy);
         assert_eq!(outcome.cancelled, None, "{sound:?}");
         let made = outcome.point(4).expect("a sound");
@@ -102,5 +124,8 @@ fn teacher_four_executed_makes_the_asked_sound_where_positions_are_reachable() {
             assert!((asked - got).abs() < 0.05, "asked {sound:?}, made {made:?}");
         }
     }
-    assert!(checked >= 3, "only {checked} sounds had reachable placements");
+    assert!(
+        checked >= 3,
+        "only {checked} sounds had reachable placements"
+    );
 }

@@ -1,6 +1,8 @@
 //! Benchmarks run by `sgim bench ...`: fixed seeded workloads whose figures go into
 //! `docs/performance.md`.
 
+pub mod learner_bench;
 pub mod world_bench;
 
+pub use learner_bench::{LearnerBenchReport, bench_learner};
 pub use world_bench::{WorldBenchReport, bench_world};

@@ -5,9 +5,9 @@ use std::fmt;
 
 use crate::math::Real;
 use crate::session::{Scenario, ScenarioError, WorldSettings};
-use crate::world::{AnyWorld, World, YumiWorld};
 use crate::world::kinematics::pose_at;
 use crate::world::reachability::{Reachability, sweep};
+use crate::world::{AnyWorld, World, YumiWorld};
 
 /// Grid points per side of the reachability sweep.
 pub const REACHABILITY_GRID: usize = 40;

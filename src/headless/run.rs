@@ -9,7 +9,9 @@ use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 
 use crate::eval::policy_sizes::policy_size_shares;
-use crate::headless::figures::{EvaluationRow, evaluation_figure, policy_size_figure, strategy_figure};
+use crate::headless::figures::{
+    EvaluationRow, evaluation_figure, policy_size_figure, strategy_figure,
+};
 use crate::headless::run_outputs::{OutputError, RunOutputs, write_policy_sizes, write_summary};
 use crate::learner::OperatorAnswer;
 use crate::math::Real;
@@ -107,16 +109,23 @@ fn progress_bar(show: bool, budget: usize, done: usize) -> ProgressBar {
     }
     let bar = ProgressBar::new(budget as u64);
     bar.set_style(
-        ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} episodes, {per_sec}, eta {eta} {msg}")
-            .expect("a valid template")
-            .progress_chars("=> "),
+        ProgressStyle::with_template(
+            "{elapsed_precise} [{bar:40}] {pos}/{len} episodes, {per_sec}, eta {eta} {msg}",
+        )
+        .expect("a valid template")
+        .progress_chars("=> "),
     );
     bar.set_position(done as u64);
     bar
 }
 
 /// Writes the end-of-run files and returns the summary.
-fn finish(session: &Session, folder: &Path, start_episodes: usize, seconds: Real) -> Result<RunSummary, OutputError> {
+fn finish(
+    session: &Session,
+    folder: &Path,
+    start_episodes: usize,
+    seconds: Real,
+) -> Result<RunSummary, OutputError> {
     let world = session.world();
     let spaces = world.spaces();
     let memory = session.learner().memory();
@@ -137,8 +146,14 @@ fn finish(session: &Session, folder: &Path, start_episodes: usize, seconds: Real
             per_space: e.per_space.clone(),
         })
         .collect();
-    let figure = |r: Result<(), _>| r.map_err(|e: crate::headless::figures::FigureError| OutputError::Figure(e.to_string()));
-    figure(evaluation_figure(&folder.join("evaluation.svg"), &names, &rows))?;
+    let figure = |r: Result<(), _>| {
+        r.map_err(|e: crate::headless::figures::FigureError| OutputError::Figure(e.to_string()))
+    };
+    figure(evaluation_figure(
+        &folder.join("evaluation.svg"),
+        &names,
+        &rows,
+    ))?;
     let learner = session.learner();
     let strategy_names: Vec<String> = learner
         .strategies()
@@ -149,14 +164,27 @@ fn finish(session: &Session, folder: &Path, start_episodes: usize, seconds: Real
     for episode in memory.episodes() {
         if let (Some(goal), Some(column)) = (
             &episode.goal,
-            learner.strategies().iter().position(|s| *s == episode.strategy),
+            learner
+                .strategies()
+                .iter()
+                .position(|s| *s == episode.strategy),
         ) {
             counts[goal.space][column] += 1;
         }
     }
-    figure(strategy_figure(&folder.join("strategies.svg"), &names, &strategy_names, &counts))?;
-    let triples: Vec<(usize, usize, Real)> = shares.iter().map(|s| (s.space, s.size, s.share)).collect();
-    figure(policy_size_figure(&folder.join("policy_sizes.svg"), &names, &triples))?;
+    figure(strategy_figure(
+        &folder.join("strategies.svg"),
+        &names,
+        &strategy_names,
+        &counts,
+    ))?;
+    let triples: Vec<(usize, usize, Real)> =
+        shares.iter().map(|s| (s.space, s.size, s.share)).collect();
+    figure(policy_size_figure(
+        &folder.join("policy_sizes.svg"),
+        &names,
+        &triples,
+    ))?;
 
     let mut final_errors = BTreeMap::new();
     if let Some(last) = session.evaluations().last() {

@@ -81,7 +81,10 @@ impl RunOutputs {
 
     /// One `eval.csv` row.
     pub fn evaluation(&mut self, evaluation: &Evaluation) -> Result<(), OutputError> {
-        let mut row = vec![evaluation.episode.to_string(), evaluation.global.to_string()];
+        let mut row = vec![
+            evaluation.episode.to_string(),
+            evaluation.global.to_string(),
+        ];
         row.extend(evaluation.per_space.iter().map(Real::to_string));
         row.extend(evaluation.per_space_raw.iter().map(Real::to_string));
         self.evaluations
@@ -91,7 +94,12 @@ impl RunOutputs {
     }
 
     /// One `episodes.csv` row.
-    pub fn episode(&mut self, learner: &Learner, number: usize, episode: &Episode) -> Result<(), OutputError> {
+    pub fn episode(
+        &mut self,
+        learner: &Learner,
+        number: usize,
+        episode: &Episode,
+    ) -> Result<(), OutputError> {
         let spaces = learner.memory().spaces();
         let (goal_space, goal) = match &episode.goal {
             Some(goal) => (spaces[goal.space].name.clone(), format_point(&goal.point)),
@@ -126,7 +134,9 @@ impl RunOutputs {
     /// Flushes `episodes.csv` (done at each evaluation and at the end).
     pub fn flush(&mut self) -> Result<(), OutputError> {
         let path = self.folder.join("episodes.csv");
-        self.episodes.flush().map_err(|source| io_error(&path, source))
+        self.episodes
+            .flush()
+            .map_err(|source| io_error(&path, source))
     }
 
     fn csv_error(&self, name: &str, source: csv::Error) -> OutputError {
@@ -138,12 +148,24 @@ impl RunOutputs {
 }
 
 /// Writes `policy_sizes.csv`.
-pub fn write_policy_sizes(folder: &Path, spaces: &[OutcomeSpace], shares: &[PolicySizeShare]) -> Result<(), OutputError> {
+pub fn write_policy_sizes(
+    folder: &Path,
+    spaces: &[OutcomeSpace],
+    shares: &[PolicySizeShare],
+) -> Result<(), OutputError> {
     let path = folder.join("policy_sizes.csv");
-    let mut writer = csv_file(&path, &["space".into(), "size".into(), "share".into()], false)?;
+    let mut writer = csv_file(
+        &path,
+        &["space".into(), "size".into(), "share".into()],
+        false,
+    )?;
     for share in shares {
         writer
-            .write_record([spaces[share.space].name.clone(), share.size.to_string(), share.share.to_string()])
+            .write_record([
+                spaces[share.space].name.clone(),
+                share.size.to_string(),
+                share.share.to_string(),
+            ])
             .map_err(|source| OutputError::Csv {
                 path: path.display().to_string(),
                 source,
@@ -159,7 +181,11 @@ pub fn write_summary<S: Serialize>(folder: &Path, summary: &S) -> Result<(), Out
     std::fs::write(&path, text + "\n").map_err(|source| io_error(&path, source))
 }
 
-fn csv_file(path: &Path, header: &[String], append: bool) -> Result<csv::Writer<File>, OutputError> {
+fn csv_file(
+    path: &Path,
+    header: &[String],
+    append: bool,
+) -> Result<csv::Writer<File>, OutputError> {
     let existing = append && path.metadata().map(|m| m.len() > 0).unwrap_or(false);
     let file = OpenOptions::new()
         .create(true)
@@ -168,12 +194,16 @@ fn csv_file(path: &Path, header: &[String], append: bool) -> Result<csv::Writer<
         .truncate(!existing)
         .open(path)
         .map_err(|source| io_error(path, source))?;
-    let mut writer = csv::WriterBuilder::new().has_headers(false).from_writer(file);
+    let mut writer = csv::WriterBuilder::new()
+        .has_headers(false)
+        .from_writer(file);
     if !existing {
-        writer.write_record(header).map_err(|source| OutputError::Csv {
-            path: path.display().to_string(),
-            source,
-        })?;
+        writer
+            .write_record(header)
+            .map_err(|source| OutputError::Csv {
+                path: path.display().to_string(),
+                source,
+            })?;
         writer.flush().map_err(|source| io_error(path, source))?;
     }
     Ok(writer)

@@ -4,9 +4,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::learner::strategy::Strategy;
 
-/// A learning algorithm.
+/// A learning algorithm. Scenarios write it as its name in a string (`"sgim-pb"`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[serde(try_from = "String", into = "String")]
 pub enum Algorithm {
     /// Random policies only, no goals.
     RandomPolicy,
@@ -25,6 +25,39 @@ pub enum Algorithm {
     Teachers,
 }
 
+/// Every algorithm, in the order names are listed in messages.
+pub const ALGORITHMS: [Algorithm; 6] = [
+    Algorithm::RandomPolicy,
+    Algorithm::SaggRiac,
+    Algorithm::SgimActs,
+    Algorithm::SgimPb,
+    Algorithm::GoalBabbling,
+    Algorithm::Teachers,
+];
+
+impl TryFrom<String> for Algorithm {
+    type Error = String;
+
+    fn try_from(name: String) -> Result<Self, String> {
+        ALGORITHMS
+            .into_iter()
+            .find(|a| a.name() == name)
+            .ok_or_else(|| {
+                let names: Vec<&str> = ALGORITHMS.iter().map(|a| a.name()).collect();
+                format!(
+                    "unknown algorithm `{name}`; expected one of {}",
+                    names.join(", ")
+                )
+            })
+    }
+}
+
+impl From<Algorithm> for String {
+    fn from(algorithm: Algorithm) -> String {
+        algorithm.name().to_string()
+    }
+}
+
 impl Algorithm {
     /// The name used in scenarios, files and on the command line.
     pub fn name(self) -> &'static str {
@@ -40,7 +73,12 @@ impl Algorithm {
 
     /// The strategies, given how many policy and procedural teachers the learner has and
     /// whether the operator takes part.
-    pub fn strategies(self, policy_teachers: usize, procedural_teachers: usize, operator: bool) -> Vec<Strategy> {
+    pub fn strategies(
+        self,
+        policy_teachers: usize,
+        procedural_teachers: usize,
+        operator: bool,
+    ) -> Vec<Strategy> {
         let mut strategies = match self {
             Self::RandomPolicy | Self::Teachers => vec![Strategy::RandomPolicy],
             Self::GoalBabbling => vec![Strategy::GoalBabbling],

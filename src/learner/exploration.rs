@@ -95,7 +95,12 @@ impl Learner {
         if self.random_first(goal) {
             return self.random_policy();
         }
-        match self.state.memory.inverse_policy(goal.space, &goal.point).cloned() {
+        match self
+            .state
+            .memory
+            .inverse_policy(goal.space, &goal.point)
+            .cloned()
+        {
             Some(policy) => self.perturbed(&policy, LOCAL_POLICY_NOISE),
             None => self.random_policy(),
         }
@@ -122,7 +127,13 @@ impl Learner {
             policy
                 .primitives()
                 .iter()
-                .map(|p| Primitive(p.0.iter().map(|x| (x + noise.sample(rng)).clamp(-1.0, 1.0)).collect()))
+                .map(|p| {
+                    Primitive(
+                        p.0.iter()
+                            .map(|x| (x + noise.sample(rng)).clamp(-1.0, 1.0))
+                            .collect(),
+                    )
+                })
                 .collect(),
         )
     }
@@ -193,10 +204,11 @@ impl Learner {
         }
         let memory = &self.state.memory;
         let unit = memory.spaces()[goal.space].normalise(&goal.point);
-        let nearest = memory
-            .index(goal.space)
-            .nearest_one(&unit)
-            .map(|found| memory.episodes()[memory.index(goal.space).entries(found.id)[0]].policy.clone());
+        let nearest = memory.index(goal.space).nearest_one(&unit).map(|found| {
+            memory.episodes()[memory.index(goal.space).entries(found.id)[0]]
+                .policy
+                .clone()
+        });
         match nearest {
             Some(policy) => self.perturbed(&policy, GOAL_BABBLING_NOISE),
             None => self.random_policy(),

@@ -86,8 +86,11 @@ impl Learner {
         seed: u64,
     ) -> Self {
         let spaces = world.spaces().to_vec();
-        let strategies =
-            algorithm.strategies(policy_teachers.len(), procedural_teachers.len(), settings.operator);
+        let strategies = algorithm.strategies(
+            policy_teachers.len(),
+            procedural_teachers.len(),
+            settings.operator,
+        );
         let interest_strategies: &[Strategy] = if algorithm.is_interest_driven() {
             &strategies
         } else {
@@ -151,7 +154,9 @@ impl Learner {
             return LearnerStep::AwaitingOperator(request.clone());
         }
         let (strategy, goal) = self.choose(world);
-        if let (Strategy::OperatorProcedure | Strategy::OperatorPolicy, Some(goal)) = (strategy, &goal) {
+        if let (Strategy::OperatorProcedure | Strategy::OperatorPolicy, Some(goal)) =
+            (strategy, &goal)
+        {
             let request = OperatorRequest {
                 strategy,
                 goal: goal.clone(),
@@ -166,15 +171,30 @@ impl Learner {
     /// Answers the open request. A procedure or policy runs as the episode and is recorded
     /// as operator-made; a decline records no progress for the strategy at the goal. A bad
     /// answer is refused and the request stays open.
-    pub fn answer<W: World>(&mut self, world: &W, answer: OperatorAnswer) -> Result<Option<usize>, AnswerError> {
-        let request = self.state.pending.clone().ok_or(AnswerError::NothingPending)?;
+    pub fn answer<W: World>(
+        &mut self,
+        world: &W,
+        answer: OperatorAnswer,
+    ) -> Result<Option<usize>, AnswerError> {
+        let request = self
+            .state
+            .pending
+            .clone()
+            .ok_or(AnswerError::NothingPending)?;
         let result = match answer {
             OperatorAnswer::Decline => {
                 let unit = world.spaces()[request.goal.space].normalise(&request.goal.point);
-                self.state.interest.record(request.goal.space, request.strategy, unit, 0.0);
+                self.state
+                    .interest
+                    .record(request.goal.space, request.strategy, unit, 0.0);
                 None
             }
-            other => Some(self.run_operator(world, request.strategy, Some(request.goal.clone()), other)?),
+            other => Some(self.run_operator(
+                world,
+                request.strategy,
+                Some(request.goal.clone()),
+                other,
+            )?),
         };
         self.state.pending = None;
         Ok(result)
@@ -182,12 +202,21 @@ impl Learner {
 
     /// Executes and remembers a given policy as an episode of `strategy` with no goal (the
     /// "teachers" reference replays the demonstrations this way).
-    pub fn replay<W: World>(&mut self, world: &W, strategy: Strategy, policy: ComplexPolicy) -> usize {
+    pub fn replay<W: World>(
+        &mut self,
+        world: &W,
+        strategy: Strategy,
+        policy: ComplexPolicy,
+    ) -> usize {
         self.execute(world, strategy, None, None, policy, false)
     }
 
     /// Runs an operator injection (a procedure or policy) as the next episode.
-    pub fn inject<W: World>(&mut self, world: &W, answer: OperatorAnswer) -> Result<usize, AnswerError> {
+    pub fn inject<W: World>(
+        &mut self,
+        world: &W,
+        answer: OperatorAnswer,
+    ) -> Result<usize, AnswerError> {
         let strategy = match answer {
             OperatorAnswer::Procedure(_) => Strategy::OperatorProcedure,
             _ => Strategy::OperatorPolicy,
@@ -205,7 +234,11 @@ impl Learner {
         let (policy, procedure) = match answer {
             OperatorAnswer::Procedure(procedure) => {
                 self.check_procedure(world, &procedure)?;
-                let policy = self.state.memory.adapt(&procedure).ok_or(AnswerError::Empty)?;
+                let policy = self
+                    .state
+                    .memory
+                    .adapt(&procedure)
+                    .ok_or(AnswerError::Empty)?;
                 (policy, Some(procedure))
             }
             OperatorAnswer::Policy(policy) => {
@@ -232,15 +265,22 @@ impl Learner {
     }
 
     /// Checks every step of an operator's procedure: space, size, bounds, reached.
-    pub fn check_procedure<W: World>(&self, world: &W, procedure: &Procedure) -> Result<(), AnswerError> {
+    pub fn check_procedure<W: World>(
+        &self,
+        world: &W,
+        procedure: &Procedure,
+    ) -> Result<(), AnswerError> {
         if procedure.0.is_empty() {
             return Err(AnswerError::Empty);
         }
         for (i, step) in procedure.0.iter().enumerate() {
-            let spec = world.spaces().get(step.space).ok_or(AnswerError::UnknownSpace {
-                step: i + 1,
-                space: step.space,
-            })?;
+            let spec = world
+                .spaces()
+                .get(step.space)
+                .ok_or(AnswerError::UnknownSpace {
+                    step: i + 1,
+                    space: step.space,
+                })?;
             if step.point.len() != spec.dims() {
                 return Err(AnswerError::WrongArity {
                     step: i + 1,
@@ -299,13 +339,18 @@ impl Learner {
         policy: ComplexPolicy,
         operator_made: bool,
     ) -> usize {
+        // Progress and novelty feed the interest model only; the other algorithms skip
+        // their nearest-neighbour queries.
+        let interested = self.algorithm.is_interest_driven();
         let memory = &self.state.memory;
         let before = goal
             .as_ref()
+            .filter(|_| interested)
             .map(|g| performance(memory, g.space, &g.point));
         let outcome = world.execute(&policy);
         let novelties: Vec<(usize, Vec<Real>, Real)> = outcome
             .reached_spaces()
+            .filter(|_| interested)
             .map(|space| {
                 let point = outcome.point(space).expect("reached");
                 let novelty = performance(memory, space, point);
@@ -323,7 +368,9 @@ impl Learner {
         if let (Some(goal), Some(before)) = (goal, before) {
             let after = performance(&self.state.memory, goal.space, &goal.point);
             let unit = world.spaces()[goal.space].normalise(&goal.point);
-            self.state.interest.record(goal.space, strategy, unit, before - after);
+            self.state
+                .interest
+                .record(goal.space, strategy, unit, before - after);
         }
         for (space, unit, novelty) in novelties {
             self.state.interest.record(space, strategy, unit, novelty);

@@ -17,6 +17,8 @@ use crate::math::Real;
 
 /// Largest shift of a key from its point, per coordinate.
 const KEY_SHIFT: Real = 1e-9;
+/// Most dimensions a space may have (the bit-pattern keys of distinct points are arrays).
+pub const MAX_DIMS: usize = 8;
 
 /// A distinct outcome of the index.
 #[derive(Clone, Debug, PartialEq)]
@@ -43,13 +45,17 @@ pub struct OutcomeIndex {
     dims: usize,
     points: Vec<Vec<Real>>,
     entries: Vec<Vec<usize>>,
-    lookup: BTreeMap<Vec<u64>, usize>,
+    lookup: BTreeMap<[u64; MAX_DIMS], usize>,
     tree: Tree,
 }
 
 impl OutcomeIndex {
-    /// An empty index of `dims`-dimensional normalised points.
+    /// An empty index of `dims`-dimensional normalised points (at most [`MAX_DIMS`]).
     pub fn new(dims: usize) -> Self {
+        assert!(
+            dims <= MAX_DIMS,
+            "outcome spaces have at most {MAX_DIMS} dimensions"
+        );
         let tree = match dims {
             1 => Tree::D1(Box::default()),
             2 => Tree::D2(Box::default()),
@@ -72,7 +78,10 @@ impl OutcomeIndex {
     /// id of its distinct point.
     pub fn insert(&mut self, point: &[Real], entry: usize) -> usize {
         debug_assert_eq!(point.len(), self.dims);
-        let bits: Vec<u64> = point.iter().map(|x| canonical(*x).to_bits()).collect();
+        let mut bits = [0u64; MAX_DIMS];
+        for (bit, x) in bits.iter_mut().zip(point) {
+            *bit = canonical(*x).to_bits();
+        }
         if let Some(&id) = self.lookup.get(&bits) {
             self.entries[id].push(entry);
             return id;
@@ -130,9 +139,25 @@ impl OutcomeIndex {
         found
     }
 
-    /// The nearest distinct point, if any.
+    /// The nearest distinct point, if any (up to the order of points closer than 1e-9 to
+    /// each other, as the tree sees shifted keys).
     pub fn nearest_one(&self, query: &[Real]) -> Option<Neighbour> {
-        self.nearest(query, 1).into_iter().next()
+        if self.points.is_empty() {
+            return None;
+        }
+        let id = match &self.tree {
+            Tree::D1(t) => nearest_in_tree(t, query),
+            Tree::D2(t) => nearest_in_tree(t, query),
+            Tree::D3(t) => nearest_in_tree(t, query),
+            Tree::D4(t) => nearest_in_tree(t, query),
+            Tree::D5(t) => nearest_in_tree(t, query),
+            Tree::D6(t) => nearest_in_tree(t, query),
+            Tree::Scan => return self.nearest(query, 1).into_iter().next(),
+        };
+        Some(Neighbour {
+            id,
+            squared_distance: squared_distance(&self.points[id], query),
+        })
     }
 
     /// The normalised point of a distinct id.
@@ -175,6 +200,14 @@ fn query_tree<const K: usize>(
         .into_iter()
         .map(|found| found.item as usize)
         .collect()
+}
+
+fn nearest_in_tree<const K: usize>(tree: &MutableKdTree<Real, K>, query: &[Real]) -> usize {
+    let point: [Real; K] = std::array::from_fn(|d| query[d]);
+    tree.query(&point)
+        .nearest_one::<SquaredEuclidean<Real>>()
+        .execute()
+        .item as usize
 }
 
 fn squared_distance(a: &[Real], b: &[Real]) -> Real {

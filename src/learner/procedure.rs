@@ -72,7 +72,13 @@ impl Procedure {
     pub fn to_field(&self, spaces: &[OutcomeSpace]) -> String {
         self.0
             .iter()
-            .map(|s| format!("{}:{}", spaces[s.space].name, crate::space::format_point(&s.point)))
+            .map(|s| {
+                format!(
+                    "{}:{}",
+                    spaces[s.space].name,
+                    crate::space::format_point(&s.point)
+                )
+            })
             .collect::<Vec<_>>()
             .join("|")
     }

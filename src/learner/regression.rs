@@ -21,10 +21,14 @@ pub fn locally_weighted(
 ) -> Option<Vec<Real>> {
     let samples = inputs.len();
     let (dims, outputs) = (query.len(), targets.first()?.len());
-    let design = DMatrix::from_fn(samples, dims + 1, |i, j| if j == 0 { 1.0 } else { inputs[i][j - 1] });
+    let design = DMatrix::from_fn(samples, dims + 1, |i, j| {
+        if j == 0 { 1.0 } else { inputs[i][j - 1] }
+    });
     let weights = DVector::from_iterator(
         samples,
-        distances.iter().map(|d| (-d * d / (2.0 * SIGMA * SIGMA)).exp()),
+        distances
+            .iter()
+            .map(|d| (-d * d / (2.0 * SIGMA * SIGMA)).exp()),
     );
     let response = DMatrix::from_fn(samples, outputs, |i, j| targets[i][j]);
     let weighted = DMatrix::from_fn(samples, dims + 1, |i, j| design[(i, j)] * weights[i]);
@@ -45,10 +49,16 @@ mod tests {
         let inputs: Vec<Vec<Real>> = (0..12)
             .map(|i| vec![(i % 4) as Real / 4.0, (i / 4) as Real / 3.0])
             .collect();
-        let targets: Vec<Vec<Real>> = inputs.iter().map(|p| vec![2.0 * p[0] + 1.0, -p[1]]).collect();
+        let targets: Vec<Vec<Real>> = inputs
+            .iter()
+            .map(|p| vec![2.0 * p[0] + 1.0, -p[1]])
+            .collect();
         let distances = vec![0.05; 12];
         let fit = locally_weighted(&inputs, &targets, &distances, &[0.3, 0.4]).unwrap();
-        assert!((fit[0] - 1.6).abs() < 1e-4 && (fit[1] + 0.4).abs() < 1e-4, "{fit:?}");
+        assert!(
+            (fit[0] - 1.6).abs() < 1e-4 && (fit[1] + 0.4).abs() < 1e-4,
+            "{fit:?}"
+        );
     }
 
     #[test]

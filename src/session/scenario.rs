@@ -6,8 +6,8 @@ use std::path::{Path, PathBuf};
 use ron::extensions::Extensions;
 use serde::{Deserialize, Serialize};
 
-use crate::session::scenario_error::ScenarioError;
 use crate::learner::{Algorithm, LearnerSettings};
+use crate::session::scenario_error::ScenarioError;
 use crate::session::yumi_settings::{SettingsProblem, YumiSettings};
 use crate::world::planar_arm::{PlanarArm, PlanarArmSettings};
 use crate::world::{AnyWorld, YumiWorld};
@@ -26,14 +26,38 @@ pub enum WorldSettings {
     PlanarArm(PlanarArmSettings),
 }
 
-/// How evaluations are made (SPEC 2.7).
+/// How evaluations are made (SPEC 2.7); written `"nn"` or `"exec"`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[serde(try_from = "String", into = "String")]
 pub enum EvaluationMode {
     /// The nearest reached outcome to each benchmark point.
     Nn,
     /// Re-executing L(point) for a sample of points.
     Exec,
+}
+
+impl TryFrom<String> for EvaluationMode {
+    type Error = String;
+
+    fn try_from(name: String) -> Result<Self, String> {
+        match name.as_str() {
+            "nn" => Ok(Self::Nn),
+            "exec" => Ok(Self::Exec),
+            _ => Err(format!(
+                "unknown evaluation mode `{name}`; expected nn or exec"
+            )),
+        }
+    }
+}
+
+impl From<EvaluationMode> for String {
+    fn from(mode: EvaluationMode) -> String {
+        match mode {
+            EvaluationMode::Nn => "nn",
+            EvaluationMode::Exec => "exec",
+        }
+        .to_string()
+    }
 }
 
 /// Evaluation settings.
@@ -164,16 +188,21 @@ impl Scenario {
     fn problem(&self) -> Option<SettingsProblem> {
         let world = match &self.world {
             WorldSettings::Yumi(settings) => settings.problem(),
-            WorldSettings::PlanarArm(settings) => settings.problem().map(|message| SettingsProblem {
-                field: "world".to_string(),
-                message,
-            }),
+            WorldSettings::PlanarArm(settings) => {
+                settings.problem().map(|message| SettingsProblem {
+                    field: "world".to_string(),
+                    message,
+                })
+            }
         };
         if world.is_some() {
             return world;
         }
         let planar = matches!(self.world, WorldSettings::PlanarArm(_));
-        let yumi_only = matches!(self.algorithm, Algorithm::SgimPb | Algorithm::SgimActs | Algorithm::Teachers);
+        let yumi_only = matches!(
+            self.algorithm,
+            Algorithm::SgimPb | Algorithm::SgimActs | Algorithm::Teachers
+        );
         if planar && yumi_only {
             return Some(SettingsProblem {
                 field: "algorithm".to_string(),
@@ -201,8 +230,12 @@ impl Scenario {
     /// Builds the scenario's world (loading its URDF).
     pub fn build_world(&self) -> Result<AnyWorld, ScenarioError> {
         Ok(match &self.world {
-            WorldSettings::Yumi(settings) => AnyWorld::Yumi(Box::new(settings.build(&self.source)?)),
-            WorldSettings::PlanarArm(settings) => AnyWorld::PlanarArm(PlanarArm::new(settings.clone())),
+            WorldSettings::Yumi(settings) => {
+                AnyWorld::Yumi(Box::new(settings.build(&self.source)?))
+            }
+            WorldSettings::PlanarArm(settings) => {
+                AnyWorld::PlanarArm(PlanarArm::new(settings.clone()))
+            }
         })
     }
 

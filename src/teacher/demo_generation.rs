@@ -56,7 +56,12 @@ pub const POLICY_TEACHERS: [(&str, &str, &[&str], usize); 4] = [
     ("PolicyTeacher0", "policy_teacher_0.ron", &["omega0"], 11),
     ("PolicyTeacher1", "policy_teacher_1.ron", &["omega1"], 10),
     ("PolicyTeacher2", "policy_teacher_2.ron", &["omega2"], 8),
-    ("PolicyTeacher34", "policy_teacher_34.ron", &["omega3", "omega4"], 73),
+    (
+        "PolicyTeacher34",
+        "policy_teacher_34.ron",
+        &["omega3", "omega4"],
+        73,
+    ),
 ];
 
 /// A touch a demonstration must make: its target on the table and the accepted distance.
@@ -167,7 +172,9 @@ pub fn demo_policy(
             ..SearchSettings::default()
         };
         let found = search_touch(world, &policy, aim.target, &settings, rng);
-        report.evaluations += found.as_ref().map_or(settings.evaluations, |t| t.evaluations);
+        report.evaluations += found
+            .as_ref()
+            .map_or(settings.evaluations, |t| t.evaluations);
         let touch = match found {
             Some(touch) if touch.error <= aim.tolerance => touch,
             other => return Err((step, other.map(|t| t.error))),
@@ -367,7 +374,13 @@ fn feasible(world: &YumiWorld, first: TablePoint, second: TablePoint) -> bool {
 fn reachable(world: &YumiWorld, point: TablePoint) -> bool {
     let [x, y] = world.table().to_robot(point);
     let seeds = [world.start_posture().to_vec()];
-    touch_posture(world, &Point3::new(x, y, 0.0), &seeds, &IkSettings::default()).is_some()
+    touch_posture(
+        world,
+        &Point3::new(x, y, 0.0),
+        &seeds,
+        &IkSettings::default(),
+    )
+    .is_some()
 }
 
 /// The `index`-th element of the Halton sequence of `base`, in (0, 1).

@@ -131,7 +131,11 @@ impl ProceduralTeacher {
             down
         } else {
             let outside = |p: TablePoint| (p[0].abs() - hx).max(0.0) + (p[1].abs() - hy).max(0.0);
-            let nearer = if outside(up) <= outside(down) { up } else { down };
+            let nearer = if outside(up) <= outside(down) {
+                up
+            } else {
+                down
+            };
             [nearer[0].clamp(-hx, hx), nearer[1].clamp(-hy, hy)]
         };
         (first, second)
@@ -182,7 +186,12 @@ mod tests {
     fn teacher_four_inverts_the_sound_formula() {
         let table = Table::default();
         let teacher = &teachers()[3];
-        for sound in [[0.5, 0.2, 0.3], [-0.6, 0.8, 0.9], [0.0, 0.0, 0.05], [0.9, -0.5, 0.6]] {
+        for sound in [
+            [0.5, 0.2, 0.3],
+            [-0.6, 0.8, 0.9],
+            [0.0, 0.0, 0.05],
+            [0.9, -0.5, 0.6],
+        ] {
             let (first, second) = teacher.placement_for_sound(sound);
             assert!(table.contains(first), "{first:?}");
             if table.contains(second) {

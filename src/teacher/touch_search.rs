@@ -59,6 +59,8 @@ pub struct SearchSettings {
     pub smallest_step: Real,
     /// Distance to the target (metres) at which the search stops early.
     pub good_enough: Real,
+    /// Extra seeds: IK seeds with uniformly random weights.
+    pub random_seeds: usize,
 }
 
 impl Default for SearchSettings {
@@ -69,6 +71,7 @@ impl Default for SearchSettings {
             initial_step: 0.2,
             smallest_step: 2e-3,
             good_enough: 0.002,
+            random_seeds: 100,
         }
     }
 }
@@ -115,6 +118,7 @@ pub fn search_touch(
     if seeds.is_empty() {
         return None;
     }
+    add_random_weights(&mut seeds, settings.random_seeds, rng);
     policy.0.push(seeds[0].clone());
     let score = |parameters: &[Real], policy: &mut ComplexPolicy| {
         let last = policy.0.len() - 1;
@@ -253,13 +257,24 @@ fn seed_primitives(world: &YumiWorld, from: &[Real], target: TablePoint) -> Vec<
     let mut seeds = Vec::new();
     for depth in SEED_DEPTHS {
         for start in &starts {
-            if let Some(posture) = solve_tip(world, &Point3::new(x, y, -depth), start, &settings)
-            {
+            if let Some(posture) = solve_tip(world, &Point3::new(x, y, -depth), start, &settings) {
                 seeds.push(world.primitive_to(&posture));
             }
         }
     }
     seeds
+}
+
+/// Adds `count` copies of the IK seeds (in turn) with uniformly random weights.
+fn add_random_weights(seeds: &mut Vec<Primitive>, count: usize, rng: &mut ChaCha8Rng) {
+    let ik = seeds.len();
+    for k in 0..count {
+        let mut seed = seeds[k % ik].clone();
+        for weight in seed.0.iter_mut().skip(1).step_by(2) {
+            *weight = rng.random_range(-1.0..=1.0);
+        }
+        seeds.push(seed);
+    }
 }
 
 /// Euclidean distance between two table points.

@@ -33,14 +33,12 @@
 //! One outcome space, `hand`: `x` in `[-0.5, 1]`, `y` in `[-1, 1]`. Each coordinate of the
 //! hand gets independent Gaussian noise of standard deviation [`PlanarArmSettings::noise`]
 //! (0.02 by default), then the point is clipped into the space's bounds. So that
-//! [`World::execute`] stays deterministic, the noise is drawn from a `ChaCha8Rng` seeded by
-//! a splitmix64 hash of [`PlanarArmSettings::noise_seed`] and the bit patterns of every
+//! [`World::execute`] stays deterministic, the noise is drawn from splitmix64 outputs of a
+//! hash of [`PlanarArmSettings::noise_seed`] and the bit patterns of every
 //! parameter of the policy, as given (before clipping), primitive by primitive: the same
 //! policy always gets the same noise, bit for bit, and different policies get unrelated
 //! noise.
 
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use crate::math::Real;
@@ -228,10 +226,11 @@ impl PlanarArm {
                 state = splitmix64(state ^ value.to_bits());
             }
         }
-        let mut rng = ChaCha8Rng::seed_from_u64(state);
-        // Box-Muller: u in (0, 1] keeps the logarithm finite.
-        let u: Real = 1.0 - rng.random::<Real>();
-        let v: Real = rng.random::<Real>();
+        // Two more splitmix64 outputs as uniforms (a generator seeded per execution would cost
+        // more than the arm); Box-Muller with u in (0, 1] keeps the logarithm finite.
+        let unit = |bits: u64| (bits >> 11) as Real / (1u64 << 53) as Real;
+        let u: Real = 1.0 - unit(splitmix64(state ^ 0x5555_5555_5555_5555));
+        let v: Real = unit(splitmix64(state ^ 0xAAAA_AAAA_AAAA_AAAA));
         let radius = (-2.0 * u.ln()).sqrt();
         let turn = std::f64::consts::TAU * v;
         [radius * turn.cos(), radius * turn.sin()]
@@ -304,6 +303,8 @@ mod tests {
     use std::f64::consts::FRAC_PI_3;
 
     use super::*;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
 
     fn arm() -> PlanarArm {
         PlanarArm::new(PlanarArmSettings::default())

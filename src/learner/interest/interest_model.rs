@@ -96,7 +96,10 @@ impl InterestModel {
             .trees
             .iter()
             .enumerate()
-            .flat_map(|(t, tree)| tree.leaves().map(move |(r, region)| (t, r, region.interest())))
+            .flat_map(|(t, tree)| {
+                tree.leaves()
+                    .map(move |(r, region)| (t, r, region.interest()))
+            })
             .filter(|(_, _, interest)| *interest > 0.0)
             .collect();
         regions.sort_by(|a, b| b.2.total_cmp(&a.2).then((a.0, a.1).cmp(&(b.0, b.1))));
@@ -161,7 +164,12 @@ impl InterestModel {
 fn offset_around<R: Rng>(centre: &[Real], rng: &mut R) -> Vec<Real> {
     let dims = centre.len();
     let direction: Vec<Real> = (0..dims).map(|_| StandardNormal.sample(rng)).collect();
-    let norm = direction.iter().map(|d| d * d).sum::<Real>().sqrt().max(1e-12);
+    let norm = direction
+        .iter()
+        .map(|d| d * d)
+        .sum::<Real>()
+        .sqrt()
+        .max(1e-12);
     let length = rng.random::<Real>() * OFFSET_SHARE * (dims as Real).sqrt();
     centre
         .iter()
@@ -213,7 +221,8 @@ mod tests {
                 assert_eq!((choice.space, choice.strategy), (0, Strategy::Mimicry(0)));
             }
             if choice.mode == ChoiceMode::BestPoint {
-                let offset = ((choice.goal[0] - 0.1).powi(2) + (choice.goal[1] - 0.1).powi(2)).sqrt();
+                let offset =
+                    ((choice.goal[0] - 0.1).powi(2) + (choice.goal[1] - 0.1).powi(2)).sqrt();
                 assert!(offset <= 0.05 * 2f64.sqrt() + 1e-12);
             }
         }

@@ -39,6 +39,9 @@ pub struct Region {
     pub split: Option<Split>,
     /// When the points could not be split, the count at which to try again.
     retry_at: usize,
+    /// The interest, kept current as points arrive (the choice reads every leaf's at every
+    /// episode).
+    interest: Real,
 }
 
 impl Region {
@@ -49,12 +52,23 @@ impl Region {
             points,
             split: None,
             retry_at: SPLIT_ABOVE + 1,
+            interest: 0.0,
         }
+        .with_interest()
+    }
+
+    fn with_interest(mut self) -> Self {
+        self.interest = self.trimmed_interest();
+        self
     }
 
     /// The region's interest: the mean of its last 10 interest values, dropping the two
     /// highest and two lowest when there are more than 5.
     pub fn interest(&self) -> Real {
+        self.interest
+    }
+
+    fn trimmed_interest(&self) -> Real {
         let start = self.points.len().saturating_sub(RECENT_INTERESTS);
         let mut recent: Vec<Real> = self.points[start..].iter().map(|p| p.interest).collect();
         if recent.is_empty() {
@@ -115,8 +129,10 @@ impl RegionTree {
                 split.right
             };
         }
-        self.regions[id].points.push(point);
-        if self.regions[id].points.len() >= self.regions[id].retry_at {
+        let region = &mut self.regions[id];
+        region.points.push(point);
+        region.interest = region.trimmed_interest();
+        if region.points.len() >= region.retry_at {
             self.split(id);
         }
     }
@@ -187,7 +203,11 @@ fn best_cut(points: &[InterestPoint]) -> Option<(usize, Real)> {
             }
             let (mut left, mut right) = (Side::default(), Side::default());
             for point in points.iter().rev() {
-                let side = if point.unit[dim] < cut { &mut left } else { &mut right };
+                let side = if point.unit[dim] < cut {
+                    &mut left
+                } else {
+                    &mut right
+                };
                 side.count += 1;
                 if side.newest < NEWEST_PER_SIDE {
                     side.newest += 1;
@@ -259,7 +279,11 @@ mod tests {
         let leaves: Vec<&Region> = tree.leaves().map(|(_, r)| r).collect();
         let (left, right) = (leaves[0], leaves[1]);
         assert_eq!(left.upper[0], right.lower[0]);
-        assert!((left.upper[0] - 0.3).abs() < 0.03, "cut at {}", left.upper[0]);
+        assert!(
+            (left.upper[0] - 0.3).abs() < 0.03,
+            "cut at {}",
+            left.upper[0]
+        );
         assert_eq!(left.points.len() + right.points.len(), 51);
         assert!(left.interest() > right.interest());
     }
