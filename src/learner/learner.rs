@@ -393,3 +393,7 @@ fn performance(memory: &Memory, space: usize, point: &[Real]) -> Real {
         .best_performance(space, point)
         .unwrap_or(UNREACHED_PERFORMANCE)
 }
+
+#[cfg(test)]
+#[path = "learner_tests.rs"]
+mod tests;
