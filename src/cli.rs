@@ -56,6 +56,10 @@ pub struct RunArgs {
     /// A benchmark CSV (header `space,x0,x1,...`) instead of the built-in grids.
     #[arg(long)]
     pub benchmark: Option<PathBuf>,
+    /// An operator script (RON) that answers requests and injects episodes; implies the
+    /// operator strategies.
+    #[arg(long)]
+    pub operator: Option<PathBuf>,
 }
 
 /// `--eval-mode` values.

@@ -12,7 +12,7 @@ use cli::{BenchTarget, Cli, Command, EvalModeArg, RunArgs};
 use sgim::bench::{bench_learner, bench_world};
 use sgim::headless::check;
 use sgim::headless::run::{self as headless_run, RunSettings};
-use sgim::session::{EvaluationMode, Scenario, Session};
+use sgim::session::{EvaluationMode, OperatorScript, Scenario, Session};
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
@@ -133,6 +133,13 @@ fn run_headless(args: RunArgs) -> Result<()> {
     if let Some(benchmark) = args.benchmark {
         scenario.evaluation.benchmark = Some(benchmark);
     }
+    let operator = match &args.operator {
+        Some(path) => {
+            scenario.learner.operator = true;
+            Some(OperatorScript::from_file(path)?)
+        }
+        None => None,
+    };
     let out = args
         .out
         .unwrap_or_else(|| PathBuf::from(format!("runs/{}-{}", scenario.name, scenario.seed)));
@@ -141,6 +148,7 @@ fn run_headless(args: RunArgs) -> Result<()> {
         out: out.clone(),
         append: false,
         progress: true,
+        operator,
     };
     let summary = headless_run::run(&mut session, &settings)?;
     println!(

@@ -15,7 +15,8 @@ use crate::headless::figures::{
 use crate::headless::run_outputs::{OutputError, RunOutputs, write_policy_sizes, write_summary};
 use crate::learner::OperatorAnswer;
 use crate::math::Real;
-use crate::session::{Session, SessionEvent};
+use crate::session::operator_script::to_answer;
+use crate::session::{OperatorScript, ScriptAction, Session, SessionEvent};
 use crate::world::{AnyWorld, World};
 
 /// Where and how a run writes.
@@ -27,6 +28,8 @@ pub struct RunSettings {
     pub append: bool,
     /// Show a progress bar (when standard error is a terminal).
     pub progress: bool,
+    /// The operator's script; without one, requests are declined.
+    pub operator: Option<OperatorScript>,
 }
 
 /// The table's geometry, for `summary.json`.
@@ -63,9 +66,13 @@ pub struct RunSummary {
     pub geometry: Option<TableGeometry>,
 }
 
-/// Runs `session` to its budget; operator requests are declined (headless runs without a
-/// script have no operator).
+/// Runs `session` to its budget. The operator's part is the script's: its actions at their
+/// episodes, its rule for requests; without a script every request is declined. A scripted
+/// answer the learner refuses is reported on standard error and declined, so the run goes on.
 pub fn run(session: &mut Session, settings: &RunSettings) -> Result<RunSummary, OutputError> {
+    let mut script = settings.operator.clone().unwrap_or_default();
+    let mut acted_at = None;
+    let mut refused = 0usize;
     let spaces = session.world().spaces().to_vec();
     let mut outputs = RunOutputs::open(&settings.out, &spaces, settings.append)?;
     let start_episodes = session.learner().memory().len();
@@ -77,7 +84,27 @@ pub fn run(session: &mut Session, settings: &RunSettings) -> Result<RunSummary, 
     }
     let bar = progress_bar(settings.progress, session.budget(), start_episodes);
     let started = Instant::now();
-    loop {
+    'run: loop {
+        let done = session.learner().memory().len();
+        if acted_at != Some(done) {
+            acted_at = Some(done);
+            let actions: Vec<ScriptAction> = script.actions_at(done).cloned().collect();
+            for action in actions {
+                match action {
+                    ScriptAction::Stop => break 'run,
+                    ScriptAction::Inject(answer) => {
+                        let injected = to_answer(&answer, session.world()).and_then(|a| session.inject(a));
+                        match injected {
+                            Ok(number) => {
+                                let episode = &session.learner().memory().episodes()[number];
+                                outputs.episode(session.learner(), number, episode)?;
+                            }
+                            Err(error) => eprintln!("sgim: operator script, episode {done}: injection refused: {error}"),
+                        }
+                    }
+                }
+            }
+        }
         match session.step() {
             SessionEvent::Episode(number) => {
                 let episode = &session.learner().memory().episodes()[number];
@@ -89,13 +116,38 @@ pub fn run(session: &mut Session, settings: &RunSettings) -> Result<RunSummary, 
                 outputs.flush()?;
                 bar.set_message(format!("error {:.4}", evaluation.global));
             }
-            SessionEvent::AwaitingOperator(_) => {
-                session
-                    .answer(OperatorAnswer::Decline)
-                    .expect("a request is open");
+            SessionEvent::AwaitingOperator(request) => {
+                let answered = script
+                    .answer(&request, session.world())
+                    .and_then(|answer| session.answer(answer));
+                match answered {
+                    Ok(Some(number)) => {
+                        let episode = &session.learner().memory().episodes()[number];
+                        outputs.episode(session.learner(), number, episode)?;
+                        bar.inc(1);
+                    }
+                    Ok(None) => {}
+                    Err(error) => {
+                        if refused == 0 {
+                            eprintln!("sgim: operator script: answer refused ({error}); declining");
+                        }
+                        refused += 1;
+                        session.answer(OperatorAnswer::Decline).expect("a request is open");
+                    }
+                }
             }
             SessionEvent::Finished => break,
         }
+    }
+    if refused > 1 {
+        eprintln!("sgim: operator script: {refused} answers were refused and declined in all");
+    }
+    // A run stopped early (by the script) still ends on an evaluation.
+    let done = session.learner().memory().len();
+    if session.evaluations().last().map(|e| e.episode) != Some(done) {
+        let evaluation = session.evaluate();
+        outputs.evaluation(&evaluation)?;
+        session.push_evaluation(evaluation);
     }
     outputs.flush()?;
     let seconds = started.elapsed().as_secs_f64();

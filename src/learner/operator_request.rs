@@ -75,6 +75,31 @@ pub enum AnswerError {
     /// An empty procedure or policy.
     #[error("the answer is empty")]
     Empty,
+    /// A step names a space by a name the world does not have.
+    #[error("step {step}: there is no outcome space named `{name}`")]
+    UnknownSpaceName {
+        /// 1-based step.
+        step: usize,
+        /// The name given.
+        name: String,
+    },
+    /// A pointed point lies off the table.
+    #[error("point {point}: ({}, {}) lies off the table", at[0], at[1])]
+    OffTable {
+        /// 1-based point.
+        point: usize,
+        /// The point.
+        at: [f64; 2],
+    },
+    /// The arm cannot reach a pointed point.
+    #[error("the arm cannot reach every pointed point")]
+    Unreachable,
+    /// Pointing and teachers need the YuMi table.
+    #[error("pointing and procedural teachers need the YuMi world's table")]
+    NeedsTable,
+    /// A teacher named by a script does not exist.
+    #[error("no procedural teacher named `{0}` (ProceduralTeacher1 to ProceduralTeacher4)")]
+    UnknownTeacher(String),
     /// A policy's primitive has the wrong size.
     #[error("primitive {primitive}: {found} parameters where the world takes {expected}")]
     WrongPrimitive {

@@ -175,6 +175,11 @@ impl Session {
         &self.evaluations
     }
 
+    /// Adds an evaluation made outside the schedule (the last one of a stopped run).
+    pub fn push_evaluation(&mut self, evaluation: Evaluation) {
+        self.evaluations.push(evaluation);
+    }
+
     /// Replaces the evaluation history (a save's).
     pub fn set_evaluations(&mut self, evaluations: Vec<Evaluation>) {
         self.evaluations = evaluations;

@@ -71,7 +71,7 @@ impl Default for SearchSettings {
             initial_step: 0.2,
             smallest_step: 2e-3,
             good_enough: 0.002,
-            random_seeds: 100,
+            random_seeds: 300,
         }
     }
 }

@@ -1,0 +1,156 @@
+//! Operator scripts (SPEC 3): in headless runs a RON file takes the operator's part, with
+//! actions keyed by episode (inject a procedure or a pointing, stop) and a rule for
+//! answering requests (fixed answers in order, a procedural teacher's rule, or decline).
+
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+use crate::learner::{AnswerError, OperatorAnswer, OperatorRequest, Procedure, ProcedureStep};
+use crate::math::Real;
+use crate::session::scenario_error::ScenarioError;
+use crate::space::OutcomeSpace;
+use crate::teacher::ProceduralTeacher;
+use crate::world::touch_script::TouchScript;
+use crate::world::{AnyWorld, World};
+
+/// One scripted answer.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum ScriptAnswer {
+    /// A procedure: steps as (space name, point in the space's units).
+    Procedure(Vec<(String, Vec<Real>)>),
+    /// A policy by pointing: table points touched in order (YuMi world only).
+    Pointing(Vec<[Real; 2]>),
+    /// No answer.
+    Decline,
+}
+
+/// How requests are answered.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub enum AnswerRule {
+    /// Every request is declined.
+    #[default]
+    Decline,
+    /// The named procedural teacher's rule (`ProceduralTeacher1` ... `4`) answers.
+    Teacher(String),
+    /// These answers in order, then declines.
+    Fixed(Vec<ScriptAnswer>),
+}
+
+/// What the operator does at an episode.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum ScriptAction {
+    /// Runs an answer as an injected episode.
+    Inject(ScriptAnswer),
+    /// Ends the run there.
+    Stop,
+}
+
+/// An action and the episode count at which it happens.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TimedAction {
+    /// When the memory holds this many episodes.
+    pub episode: usize,
+    /// What to do.
+    pub action: ScriptAction,
+}
+
+/// An operator script.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct OperatorScript {
+    /// The rule for requests.
+    pub answer: AnswerRule,
+    /// Actions keyed by episode.
+    pub actions: Vec<TimedAction>,
+    /// Fixed answers used so far (not part of the file).
+    #[serde(skip)]
+    used: usize,
+}
+
+impl OperatorScript {
+    /// Reads a script; errors name the file, line and column.
+    pub fn from_file(path: &Path) -> Result<Self, ScenarioError> {
+        let file = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Read {
+            file: file.clone(),
+            source,
+        })?;
+        ron::from_str(&text).map_err(|error| ScenarioError::Parse {
+            file,
+            line: error.span.start.line,
+            column: error.span.start.col,
+            message: error.code.to_string(),
+        })
+    }
+
+    /// The actions due when the memory holds `episode` episodes.
+    pub fn actions_at(&self, episode: usize) -> impl Iterator<Item = &ScriptAction> {
+        self.actions
+            .iter()
+            .filter(move |a| a.episode == episode)
+            .map(|a| &a.action)
+    }
+
+    /// The answer to a request, by the rule.
+    pub fn answer(&mut self, request: &OperatorRequest, world: &AnyWorld) -> Result<OperatorAnswer, AnswerError> {
+        match &self.answer {
+            AnswerRule::Decline => Ok(OperatorAnswer::Decline),
+            AnswerRule::Teacher(name) => {
+                let yumi = world.yumi().ok_or(AnswerError::NeedsTable)?;
+                let teacher = ProceduralTeacher::all(yumi.table())
+                    .into_iter()
+                    .find(|t| &t.name == name)
+                    .ok_or_else(|| AnswerError::UnknownTeacher(name.clone()))?;
+                Ok(OperatorAnswer::Procedure(teacher.procedure(&request.goal)))
+            }
+            AnswerRule::Fixed(answers) => {
+                let answer = answers.get(self.used).cloned().unwrap_or(ScriptAnswer::Decline);
+                self.used += 1;
+                to_answer(&answer, world)
+            }
+        }
+    }
+}
+
+/// A scripted answer as the learner takes it: space names resolved, pointing turned into a
+/// policy by inverse kinematics.
+pub fn to_answer(answer: &ScriptAnswer, world: &AnyWorld) -> Result<OperatorAnswer, AnswerError> {
+    match answer {
+        ScriptAnswer::Decline => Ok(OperatorAnswer::Decline),
+        ScriptAnswer::Procedure(steps) => {
+            let spaces = world.spaces();
+            let steps = steps
+                .iter()
+                .enumerate()
+                .map(|(i, (name, point))| {
+                    Ok(ProcedureStep {
+                        space: space_named(spaces, name).ok_or_else(|| AnswerError::UnknownSpaceName {
+                            step: i + 1,
+                            name: name.clone(),
+                        })?,
+                        point: point.clone(),
+                    })
+                })
+                .collect::<Result<Vec<_>, AnswerError>>()?;
+            Ok(OperatorAnswer::Procedure(Procedure(steps)))
+        }
+        ScriptAnswer::Pointing(points) => {
+            let yumi = world.yumi().ok_or(AnswerError::NeedsTable)?;
+            if let Some((i, point)) = points.iter().enumerate().find(|(_, p)| !yumi.table().contains(**p)) {
+                return Err(AnswerError::OffTable {
+                    point: i + 1,
+                    at: *point,
+                });
+            }
+            TouchScript::through(yumi, points)
+                .map(OperatorAnswer::Policy)
+                .ok_or(AnswerError::Unreachable)
+        }
+    }
+}
+
+fn space_named(spaces: &[OutcomeSpace], name: &str) -> Option<usize> {
+    spaces.iter().position(|s| s.name == name)
+}
