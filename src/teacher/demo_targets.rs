@@ -191,8 +191,7 @@ pub fn placement(
 fn feasible(world: &YumiWorld, first: TablePoint, second: TablePoint) -> bool {
     let table = world.table();
     let [hx, hy] = table.half_extents();
-    let inside =
-        |p: TablePoint| p[0].abs() <= hx - EDGE_MARGIN && p[1].abs() <= hy - EDGE_MARGIN;
+    let inside = |p: TablePoint| p[0].abs() <= hx - EDGE_MARGIN && p[1].abs() <= hy - EDGE_MARGIN;
     inside(first)
         && inside(second)
         && distance(first, table.object_starts[1]) >= CLEARANCE
@@ -205,7 +204,13 @@ fn feasible(world: &YumiWorld, first: TablePoint, second: TablePoint) -> bool {
 pub fn reachable(world: &YumiWorld, point: TablePoint) -> bool {
     let [x, y] = world.table().to_robot(point);
     let seeds = [world.start_posture().to_vec()];
-    touch_posture(world, &Point3::new(x, y, 0.0), &seeds, &IkSettings::default()).is_some()
+    touch_posture(
+        world,
+        &Point3::new(x, y, 0.0),
+        &seeds,
+        &IkSettings::default(),
+    )
+    .is_some()
 }
 
 /// The `index`-th element of the Halton sequence of `base`, in (0, 1).

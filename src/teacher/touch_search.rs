@@ -4,21 +4,27 @@
 //! A primitive whose DMPs go straight (zero weights) to an inverse-kinematics posture below
 //! the target rarely touches the target: the joint-space line sweeps the tip down early,
 //! near the robot, and a primitive that starts on the surface touches again at its first
-//! step that lowers the tip. The goals and the forcing-term weights together shape the
-//! path, so the search optimises all 14 normalised parameters in the simulator itself:
+//! step that lowers the tip. In a DMP each joint's first acceleration is (g - x0)(K + w),
+//! so the weights set which joints lead and which lag, and with the goals they shape the
+//! path. The search therefore optimises all 14 normalised parameters in the simulator:
 //!
-//! 1. Seeds: the zero-weight primitives to IK postures a few centimetres below the target,
-//!    solved from the posture the prefix ends in, from the start posture and from a posture
-//!    above the target.
+//! 1. Seeds: zero-weight primitives to IK postures 1 to 6 cm below the target and 2 and
+//!    5 cm above it, solved from the posture the prefix ends in, from the start posture and
+//!    from a posture 8 cm above the target; then [`SearchSettings::random_seeds`] copies
+//!    of them with uniformly random weights. The random weights matter most: without them
+//!    about a quarter of the searches for object 1 stall 3 to 7 cm from it.
 //! 2. A (1 + lambda) evolution strategy with a multiplicative step-size rule starts from the
-//!    best seed and minimises the distance from the primitive's touch point (table
-//!    coordinates) to the target; a primitive that does not touch costs 1 plus the lowest
-//!    tip height it reached, and a cancelled policy (collision, blocked table) 10 more.
-//!    When the step size collapses it restarts from the next seed.
+//!    cheapest seed and restarts from the next one when its step collapses. Its cost
+//!    ([`touch_cost`]) is tiered: the distance from the touch to the target for a primitive
+//!    that touches after lifting off; 1 and more for one that does not touch (so seeds
+//!    above the target are lowered onto it); 2 and more for one that starts on the surface
+//!    and touches again without lifting; 10 more for a cancelled policy.
 //!
-//! Every primitive is evaluated by executing the whole prefix before it (about 25
-//! microseconds a primitive), so what is optimised is exactly what the world executes. The
-//! random numbers come from the caller's seeded generator: the search is deterministic.
+//! A CMA-ES was tried in place of the (1 + lambda) strategy and stalled more often on this
+//! cost, whose touch point jumps where the path first grazes the surface. Every primitive
+//! is evaluated by executing the whole prefix before it (about 25 microseconds a
+//! primitive), so what is optimised is exactly what the world executes. The random numbers
+//! come from the caller's seeded generator: the search is deterministic.
 
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
@@ -45,6 +51,8 @@ pub const LIFT: Real = 0.01;
 const SEED_DEPTHS: [Real; 5] = [0.01, 0.03, 0.06, -0.02, -0.05];
 /// Height (metres) of the posture above the target that also seeds the IK.
 const ABOVE: Real = 0.08;
+/// Largest mutation step, normalised units.
+const MAX_STEP: Real = 0.5;
 
 /// Budget and steps of the evolution strategy.
 #[derive(Clone, Copy, Debug)]
@@ -112,48 +120,68 @@ pub fn search_touch(
     settings: &SearchSettings,
     rng: &mut ChaCha8Rng,
 ) -> Option<Touch> {
-    let mut policy = prefix.clone();
     let from = end_posture(world, prefix);
     let mut seeds = seed_primitives(world, &from, target);
     if seeds.is_empty() {
         return None;
     }
     add_random_weights(&mut seeds, settings.random_seeds, rng);
+    let mut policy = prefix.clone();
     policy.0.push(seeds[0].clone());
-    let score = |parameters: &[Real], policy: &mut ComplexPolicy| {
-        let last = policy.0.len() - 1;
+    let last = prefix.len();
+    let mut cost = |parameters: &[Real]| {
         policy.0[last].0.copy_from_slice(parameters);
-        touch_cost(world, policy, target)
+        touch_cost(world, &policy, target)
     };
+    let (best, evaluations) = evolve(&mut cost, seeds, settings, rng);
+    let mut policy = prefix.clone();
+    policy.0.push(Primitive(best));
+    let reached = touch_of(world, &policy)?;
+    Some(Touch {
+        primitive: policy.0.pop()?,
+        reached,
+        error: distance(reached, target),
+        evaluations,
+    })
+}
+
+/// The (1 + lambda) evolution strategy: starts from the cheapest seed, grows the step by
+/// 1.5 after a generation that improved on the parent and shrinks it by 0.85 otherwise,
+/// and restarts from the next seed in cost order when the step collapses. Returns the best
+/// parameters found and the evaluations spent.
+fn evolve(
+    cost: &mut impl FnMut(&[Real]) -> Real,
+    seeds: Vec<Primitive>,
+    settings: &SearchSettings,
+    rng: &mut ChaCha8Rng,
+) -> (Vec<Real>, usize) {
     let mut ranked: Vec<(Real, Vec<Real>)> = seeds
-        .drain(..)
-        .map(|seed| (score(&seed.0, &mut policy), seed.0))
+        .into_iter()
+        .map(|seed| (cost(&seed.0), seed.0))
         .collect();
     ranked.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let mut best = ranked[0].clone();
-    let mut parent = ranked[0].clone();
-    let mut next_seed = 1;
-    let mut step = settings.initial_step;
-    let mut child = vec![0.0; parent.1.len()];
     let mut spent = ranked.len();
+    let (mut best, mut parent) = (ranked[0].clone(), ranked[0].clone());
+    let (mut next_seed, mut step) = (1, settings.initial_step);
+    let mut child = vec![0.0; parent.1.len()];
     while spent < settings.evaluations && best.0 > settings.good_enough {
         let mut generation: Option<(Real, Vec<Real>)> = None;
         for _ in 0..settings.offspring {
             for (value, base) in child.iter_mut().zip(&parent.1) {
                 *value = (base + step * gaussian(rng)).clamp(-1.0, 1.0);
             }
-            let cost = score(&child, &mut policy);
-            spent += 1;
-            if generation.as_ref().is_none_or(|g| cost < g.0) {
-                generation = Some((cost, child.clone()));
+            let value = cost(&child);
+            if generation.as_ref().is_none_or(|g| value < g.0) {
+                generation = Some((value, child.clone()));
             }
         }
-        let generation = generation.expect("at least one offspring");
-        if generation.0 < parent.0 {
-            parent = generation;
-            step = (step * 1.5).min(0.5);
-        } else {
-            step *= 0.85;
+        spent += settings.offspring;
+        match generation {
+            Some(better) if better.0 < parent.0 => {
+                parent = better;
+                step = (step * 1.5).min(MAX_STEP);
+            }
+            _ => step *= 0.85,
         }
         if parent.0 < best.0 {
             best = parent.clone();
@@ -164,16 +192,7 @@ pub fn search_touch(
             step = settings.initial_step;
         }
     }
-    let primitive = Primitive(best.1);
-    policy.0.pop();
-    policy.0.push(primitive.clone());
-    let reached = touch_of(world, &policy)?;
-    Some(Touch {
-        primitive,
-        reached,
-        error: distance(reached, target),
-        evaluations: spent,
-    })
+    (best.1, spent)
 }
 
 /// The table point where the last primitive of `policy` touches, if the policy is not
