@@ -25,6 +25,27 @@ pub enum Command {
     /// Run a scenario headless to its episode budget and write its outputs (eval.csv,
     /// episodes.csv, policy_sizes.csv, summary.json, SVG figures).
     Run(RunArgs),
+    /// Continue a saved run exactly where it stopped; its outputs continue the earlier ones
+    /// (appending to the same CSVs when the folder is the run's own).
+    Resume {
+        /// The save file.
+        save: PathBuf,
+        /// Run this many more episodes (to the saved budget when omitted).
+        #[arg(long)]
+        episodes: Option<usize>,
+        /// Output folder (the run's own folder, recorded in the save, when omitted).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Autosave every N episodes (the scenario's when omitted; 0: only at the end).
+        #[arg(long)]
+        save_every: Option<usize>,
+    },
+    /// Summarise a save (scenario, episodes, spaces reached, last errors, strategy counts)
+    /// without resuming it.
+    Inspect {
+        /// The save file.
+        save: PathBuf,
+    },
     /// Measure the speed of a part of sgim.
     Bench {
         /// What to measure.
@@ -60,6 +81,13 @@ pub struct RunArgs {
     /// operator strategies.
     #[arg(long)]
     pub operator: Option<PathBuf>,
+    /// Autosave every N episodes (the scenario's `autosave_every` when omitted; 0: only at
+    /// the end).
+    #[arg(long)]
+    pub save_every: Option<usize>,
+    /// The save file (default `saves/<scenario>-<seed>.ron`).
+    #[arg(long)]
+    pub save: Option<PathBuf>,
 }
 
 /// `--eval-mode` values.

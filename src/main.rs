@@ -12,7 +12,7 @@ use cli::{BenchTarget, Cli, Command, EvalModeArg, RunArgs};
 use sgim::bench::{bench_learner, bench_world};
 use sgim::headless::check;
 use sgim::headless::run::{self as headless_run, RunSettings};
-use sgim::session::{EvaluationMode, OperatorScript, Scenario, Session};
+use sgim::session::{self as session_api, EvaluationMode, OperatorScript, Restored, Scenario, Session, inspect};
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
@@ -36,6 +36,13 @@ fn run(cli: Cli) -> Result<()> {
             print!("{report}");
         }
         Some(Command::Run(args)) => run_headless(args)?,
+        Some(Command::Resume {
+            save,
+            episodes,
+            out,
+            save_every,
+        }) => resume(&save, episodes, out, save_every)?,
+        Some(Command::Inspect { save }) => print_inspection(&save)?,
         Some(Command::Bench { target }) => match target {
             BenchTarget::Learner {
                 scenario,
@@ -143,12 +150,18 @@ fn run_headless(args: RunArgs) -> Result<()> {
     let out = args
         .out
         .unwrap_or_else(|| PathBuf::from(format!("runs/{}-{}", scenario.name, scenario.seed)));
+    let save_every = args.save_every.unwrap_or(scenario.autosave_every);
+    let save_path = args
+        .save
+        .unwrap_or_else(|| PathBuf::from(format!("saves/{}-{}.ron", scenario.name, scenario.seed)));
+    check_save_folder(&save_path)?;
     let mut session = Session::new(scenario)?;
     let settings = RunSettings {
         out: out.clone(),
         append: false,
         progress: true,
         operator,
+        save: Some((save_path, save_every)),
     };
     let summary = headless_run::run(&mut session, &settings)?;
     println!(
@@ -162,6 +175,75 @@ fn run_headless(args: RunArgs) -> Result<()> {
     );
     for (name, error) in &summary.final_errors {
         println!("final error {name:<8} {error:.4}");
+    }
+    Ok(())
+}
+
+/// Refuses a save path whose folder cannot take it, before any work.
+fn check_save_folder(path: &Path) -> Result<()> {
+    let folder = match path.parent() {
+        Some(parent) if !parent.as_os_str().is_empty() => parent.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    std::fs::create_dir_all(&folder)
+        .map_err(|e| anyhow::anyhow!("{}: cannot make the save folder: {e}", folder.display()))?;
+    if path.is_dir() {
+        anyhow::bail!("{}: is a folder; name a save file", path.display());
+    }
+    let probe = folder.join(format!(".sgim-write-test-{}", std::process::id()));
+    std::fs::write(&probe, b"")
+        .map_err(|e| anyhow::anyhow!("{}: the save folder is not writable: {e}", folder.display()))?;
+    let _ = std::fs::remove_file(&probe);
+    Ok(())
+}
+
+/// `sgim resume`: continues a save into its run folder (or another).
+fn resume(save_path: &Path, episodes: Option<usize>, out: Option<PathBuf>, save_every: Option<usize>) -> Result<()> {
+    let Restored { mut session, run_folder } = session_api::load(save_path)?;
+    check_save_folder(save_path)?;
+    let done = session.learner().memory().len();
+    if let Some(more) = episodes {
+        session.set_budget(done + more);
+    }
+    let scenario = session.scenario();
+    let own = run_folder.unwrap_or_else(|| PathBuf::from(format!("runs/{}-{}", scenario.name, scenario.seed)));
+    let out = out.unwrap_or_else(|| own.clone());
+    let append = out == own && out.join("episodes.csv").exists();
+    let every = save_every.unwrap_or(scenario.autosave_every);
+    let settings = RunSettings {
+        out: out.clone(),
+        append,
+        progress: true,
+        operator: None,
+        save: Some((save_path.to_path_buf(), every)),
+    };
+    let summary = headless_run::run(&mut session, &settings)?;
+    println!(
+        "resumed {} at episode {done}: now {} episodes in {:.1} s; outputs in {}{}",
+        save_path.display(),
+        summary.episodes,
+        summary.seconds,
+        out.display(),
+        if append { " (appended)" } else { "" }
+    );
+    Ok(())
+}
+
+/// `sgim inspect`.
+fn print_inspection(path: &Path) -> Result<()> {
+    let summary = inspect(path)?;
+    println!("save {}: scenario {} ({}), seed {}", path.display(), summary.scenario, summary.algorithm, summary.seed);
+    println!("episodes: {} of a budget of {}", summary.episodes, summary.budget);
+    println!("spaces reached: {}", if summary.spaces_reached.is_empty() { "none".to_string() } else { summary.spaces_reached.join(", ") });
+    let errors: Vec<String> = summary.last_errors.iter().map(|(k, v)| format!("{k} {v:.4}")).collect();
+    println!("last errors: {}", if errors.is_empty() { "none yet".to_string() } else { errors.join(", ") });
+    let counts: Vec<String> = summary.strategy_counts.iter().map(|(k, v)| format!("{k} {v}")).collect();
+    println!("strategies: {}", counts.join(", "));
+    if summary.pending_request {
+        println!("an operator request is waiting for an answer");
+    }
+    if let Some(folder) = &summary.run_folder {
+        println!("run folder: {}", folder.display());
     }
     Ok(())
 }

@@ -16,7 +16,7 @@ use crate::headless::run_outputs::{OutputError, RunOutputs, write_policy_sizes, 
 use crate::learner::OperatorAnswer;
 use crate::math::Real;
 use crate::session::operator_script::to_answer;
-use crate::session::{OperatorScript, ScriptAction, Session, SessionEvent};
+use crate::session::{OperatorScript, ScriptAction, Session, SessionEvent, save};
 use crate::world::{AnyWorld, World};
 
 /// Where and how a run writes.
@@ -30,6 +30,8 @@ pub struct RunSettings {
     pub progress: bool,
     /// The operator's script; without one, requests are declined.
     pub operator: Option<OperatorScript>,
+    /// Where to save, and every how many episodes (0: only at the end).
+    pub save: Option<(PathBuf, usize)>,
 }
 
 /// The table's geometry, for `summary.json`.
@@ -77,9 +79,13 @@ pub fn run(session: &mut Session, settings: &RunSettings) -> Result<RunSummary, 
     let mut outputs = RunOutputs::open(&settings.out, &spaces, settings.append)?;
     let start_episodes = session.learner().memory().len();
     if !settings.append {
+        // A fresh folder gets the whole history (a replayed reference, a resumed run).
         for number in 0..start_episodes {
             let episode = &session.learner().memory().episodes()[number];
             outputs.episode(session.learner(), number, episode)?;
+        }
+        for evaluation in session.evaluations() {
+            outputs.evaluation(evaluation)?;
         }
     }
     let bar = progress_bar(settings.progress, session.budget(), start_episodes);
@@ -110,6 +116,13 @@ pub fn run(session: &mut Session, settings: &RunSettings) -> Result<RunSummary, 
                 let episode = &session.learner().memory().episodes()[number];
                 outputs.episode(session.learner(), number, episode)?;
                 bar.inc(1);
+                if let Some((path, every)) = &settings.save
+                    && *every > 0
+                    && (number + 1) % every == 0
+                {
+                    outputs.flush()?;
+                    save(session, path, Some(&settings.out))?;
+                }
             }
             SessionEvent::Evaluation(evaluation) => {
                 outputs.evaluation(&evaluation)?;
@@ -150,6 +163,9 @@ pub fn run(session: &mut Session, settings: &RunSettings) -> Result<RunSummary, 
         session.push_evaluation(evaluation);
     }
     outputs.flush()?;
+    if let Some((path, _)) = &settings.save {
+        save(session, path, Some(&settings.out))?;
+    }
     let seconds = started.elapsed().as_secs_f64();
     bar.finish_and_clear();
     finish(session, outputs.folder(), start_episodes, seconds)

@@ -36,6 +36,9 @@ pub enum OutputError {
     /// A figure.
     #[error("{0}")]
     Figure(String),
+    /// An autosave.
+    #[error(transparent)]
+    Save(#[from] crate::session::SaveError),
 }
 
 /// The open CSV files of a run.

@@ -136,16 +136,7 @@ impl Learner {
 
     /// A strategy's display name (`policy`, `procedure`, `mimic:PolicyTeacher0`, ...).
     pub fn strategy_name(&self, strategy: Strategy) -> String {
-        match strategy {
-            Strategy::PolicyExploration => "policy".into(),
-            Strategy::ProcedureExploration => "procedure".into(),
-            Strategy::Mimicry(i) => format!("mimic:{}", self.policy_teachers[i].name),
-            Strategy::Imitation(i) => format!("imitate:{}", self.procedural_teachers[i].name),
-            Strategy::OperatorProcedure => "operator-procedure".into(),
-            Strategy::OperatorPolicy => "operator-policy".into(),
-            Strategy::RandomPolicy => "random".into(),
-            Strategy::GoalBabbling => "goal-babbling".into(),
-        }
+        strategy.label(self.algorithm)
     }
 
     /// One step: an episode, or an operator request (the same one until it is answered).

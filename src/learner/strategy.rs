@@ -2,6 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::learner::algorithm::Algorithm;
 use crate::math::Real;
 
 /// How an episode builds its policy.
@@ -35,6 +36,25 @@ impl Strategy {
             | Self::GoalBabbling => 1.0,
             Self::Mimicry(_) | Self::OperatorPolicy => 10.0,
             Self::Imitation(_) | Self::OperatorProcedure => 5.0,
+        }
+    }
+
+    /// The name in files and on screen (`policy`, `procedure`, `mimic:PolicyTeacher0`,
+    /// `imitate:ProceduralTeacher1`, ...), given the algorithm whose teachers the indices
+    /// refer to.
+    pub fn label(self, algorithm: Algorithm) -> String {
+        match self {
+            Self::PolicyExploration => "policy".into(),
+            Self::ProcedureExploration => "procedure".into(),
+            Self::Mimicry(i) => match algorithm.policy_teacher_names().get(i) {
+                Some(name) => format!("mimic:{name}"),
+                None => format!("mimic:{i}"),
+            },
+            Self::Imitation(i) => format!("imitate:ProceduralTeacher{}", i + 1),
+            Self::OperatorProcedure => "operator-procedure".into(),
+            Self::OperatorPolicy => "operator-policy".into(),
+            Self::RandomPolicy => "random".into(),
+            Self::GoalBabbling => "goal-babbling".into(),
         }
     }
 

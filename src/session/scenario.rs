@@ -105,6 +105,8 @@ pub struct Scenario {
     pub seed: u64,
     /// The episode budget of a run.
     pub episodes: usize,
+    /// Episodes between autosaves of a headless run (0: only at the end).
+    pub autosave_every: usize,
     /// Learner settings.
     pub learner: LearnerSettings,
     /// Evaluation settings.
@@ -122,6 +124,7 @@ impl Default for Scenario {
             algorithm: Algorithm::SgimPb,
             seed: 0,
             episodes: 25_000,
+            autosave_every: 1_000,
             learner: LearnerSettings::default(),
             evaluation: EvaluationSettings::default(),
             source: String::new(),

@@ -7,7 +7,7 @@ use crate::eval::benchmark::Benchmark;
 use crate::eval::benchmark_error::BenchmarkError;
 use crate::eval::evaluation::{Evaluation, evaluate_execution, evaluate_nearest};
 use crate::learner::{
-    Algorithm, AnswerError, Learner, LearnerStep, OperatorAnswer, OperatorRequest, Strategy,
+    Algorithm, AnswerError, Learner, LearnerState, LearnerStep, OperatorAnswer, OperatorRequest, Strategy,
 };
 use crate::session::scenario::{EvaluationMode, Scenario};
 use crate::session::scenario_error::ScenarioError;
@@ -86,6 +86,21 @@ impl Session {
             evaluations: Vec::new(),
             budget,
         })
+    }
+
+    /// A session continued from a save: the scenario's world and teachers, the saved
+    /// learner state, evaluation history and budget.
+    pub fn restore(
+        scenario: Scenario,
+        state: LearnerState,
+        evaluations: Vec<Evaluation>,
+        budget: usize,
+    ) -> Result<Self, SessionError> {
+        let mut session = Self::new(scenario)?;
+        session.learner.state = state;
+        session.evaluations = evaluations;
+        session.budget = budget;
+        Ok(session)
     }
 
     /// One step: an evaluation when one is due, else an episode (or the operator request

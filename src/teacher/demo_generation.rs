@@ -35,7 +35,7 @@ use crate::world::{ComplexPolicy, World, YumiWorld};
 /// Searches tried per aim before its candidate is given up.
 pub const ATTEMPTS: usize = 3;
 /// Share of an aim's tolerance at which its search stops early.
-const GOOD_ENOUGH: Real = 0.25;
+const GOOD_ENOUGH: Real = 0.1;
 /// Candidates PolicyTeacher34 prepares per demonstration it needs.
 const CANDIDATES_PER_DEMO: usize = 3;
 

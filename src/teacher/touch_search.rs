@@ -12,7 +12,7 @@
 //!    5 cm above it, solved from the posture the prefix ends in, from the start posture and
 //!    from a posture 8 cm above the target; then [`SearchSettings::random_seeds`] copies
 //!    of them with uniformly random weights. The random weights matter most: without them
-//!    about a quarter of the searches for object 1 stall 3 to 7 cm from it.
+//!    about a quarter of the searches for object 1 stall 2 to 5 cm from it.
 //! 2. A (1 + lambda) evolution strategy with a multiplicative step-size rule starts from the
 //!    cheapest seed and restarts from the next one when its step collapses. Its cost
 //!    ([`touch_cost`]) is tiered: the distance from the touch to the target for a primitive
