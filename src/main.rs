@@ -12,7 +12,9 @@ use cli::{BenchTarget, Cli, Command, EvalModeArg, RunArgs};
 use sgim::bench::{bench_learner, bench_world};
 use sgim::headless::check;
 use sgim::headless::run::{self as headless_run, RunSettings};
-use sgim::session::{self as session_api, EvaluationMode, OperatorScript, Restored, Scenario, Session, inspect};
+use sgim::session::{
+    self as session_api, EvaluationMode, OperatorScript, Restored, Scenario, Session, inspect,
+};
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
@@ -191,22 +193,32 @@ fn check_save_folder(path: &Path) -> Result<()> {
         anyhow::bail!("{}: is a folder; name a save file", path.display());
     }
     let probe = folder.join(format!(".sgim-write-test-{}", std::process::id()));
-    std::fs::write(&probe, b"")
-        .map_err(|e| anyhow::anyhow!("{}: the save folder is not writable: {e}", folder.display()))?;
+    std::fs::write(&probe, b"").map_err(|e| {
+        anyhow::anyhow!("{}: the save folder is not writable: {e}", folder.display())
+    })?;
     let _ = std::fs::remove_file(&probe);
     Ok(())
 }
 
 /// `sgim resume`: continues a save into its run folder (or another).
-fn resume(save_path: &Path, episodes: Option<usize>, out: Option<PathBuf>, save_every: Option<usize>) -> Result<()> {
-    let Restored { mut session, run_folder } = session_api::load(save_path)?;
+fn resume(
+    save_path: &Path,
+    episodes: Option<usize>,
+    out: Option<PathBuf>,
+    save_every: Option<usize>,
+) -> Result<()> {
+    let Restored {
+        mut session,
+        run_folder,
+    } = session_api::load(save_path)?;
     check_save_folder(save_path)?;
     let done = session.learner().memory().len();
     if let Some(more) = episodes {
         session.set_budget(done + more);
     }
     let scenario = session.scenario();
-    let own = run_folder.unwrap_or_else(|| PathBuf::from(format!("runs/{}-{}", scenario.name, scenario.seed)));
+    let own = run_folder
+        .unwrap_or_else(|| PathBuf::from(format!("runs/{}-{}", scenario.name, scenario.seed)));
     let out = out.unwrap_or_else(|| own.clone());
     let append = out == own && out.join("episodes.csv").exists();
     let every = save_every.unwrap_or(scenario.autosave_every);
@@ -232,12 +244,43 @@ fn resume(save_path: &Path, episodes: Option<usize>, out: Option<PathBuf>, save_
 /// `sgim inspect`.
 fn print_inspection(path: &Path) -> Result<()> {
     let summary = inspect(path)?;
-    println!("save {}: scenario {} ({}), seed {}", path.display(), summary.scenario, summary.algorithm, summary.seed);
-    println!("episodes: {} of a budget of {}", summary.episodes, summary.budget);
-    println!("spaces reached: {}", if summary.spaces_reached.is_empty() { "none".to_string() } else { summary.spaces_reached.join(", ") });
-    let errors: Vec<String> = summary.last_errors.iter().map(|(k, v)| format!("{k} {v:.4}")).collect();
-    println!("last errors: {}", if errors.is_empty() { "none yet".to_string() } else { errors.join(", ") });
-    let counts: Vec<String> = summary.strategy_counts.iter().map(|(k, v)| format!("{k} {v}")).collect();
+    println!(
+        "save {}: scenario {} ({}), seed {}",
+        path.display(),
+        summary.scenario,
+        summary.algorithm,
+        summary.seed
+    );
+    println!(
+        "episodes: {} of a budget of {}",
+        summary.episodes, summary.budget
+    );
+    println!(
+        "spaces reached: {}",
+        if summary.spaces_reached.is_empty() {
+            "none".to_string()
+        } else {
+            summary.spaces_reached.join(", ")
+        }
+    );
+    let errors: Vec<String> = summary
+        .last_errors
+        .iter()
+        .map(|(k, v)| format!("{k} {v:.4}"))
+        .collect();
+    println!(
+        "last errors: {}",
+        if errors.is_empty() {
+            "none yet".to_string()
+        } else {
+            errors.join(", ")
+        }
+    );
+    let counts: Vec<String> = summary
+        .strategy_counts
+        .iter()
+        .map(|(k, v)| format!("{k} {v}"))
+        .collect();
     println!("strategies: {}", counts.join(", "));
     if summary.pending_request {
         println!("an operator request is waiting for an answer");

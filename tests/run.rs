@@ -20,23 +20,42 @@ fn run_into(dir: &Path, args: &[&str]) -> Output {
     all.extend_from_slice(args);
     all.extend_from_slice(&["--out", dir.to_str().unwrap()]);
     let output = sgim(&all);
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
     output
 }
 
 #[test]
 fn a_run_writes_every_output_with_the_specified_headers() {
     let dir = tempfile::tempdir().unwrap();
-    run_into(dir.path(), &["scenarios/yumi_sagg_riac.ron", "--episodes", "250", "--eval-every", "100"]);
+    run_into(
+        dir.path(),
+        &[
+            "scenarios/yumi_sagg_riac.ron",
+            "--episodes",
+            "250",
+            "--eval-every",
+            "100",
+        ],
+    );
     let eval = read(&dir.path().join("eval.csv"));
     let lines: Vec<&str> = eval.lines().collect();
     assert_eq!(
         lines[0],
         "episode,global,omega0,omega1,omega2,omega3,omega4,omega0_raw,omega1_raw,omega2_raw,omega3_raw,omega4_raw"
     );
-    let episodes_evaluated: Vec<&str> = lines[1..].iter().map(|l| l.split(',').next().unwrap()).collect();
+    let episodes_evaluated: Vec<&str> = lines[1..]
+        .iter()
+        .map(|l| l.split(',').next().unwrap())
+        .collect();
     assert_eq!(episodes_evaluated, ["0", "100", "200", "250"]);
-    assert!(lines[1].starts_with("0,5,5,5,5,5,5,"), "nothing is reached before the first episode");
+    assert!(
+        lines[1].starts_with("0,5,5,5,5,5,5,"),
+        "nothing is reached before the first episode"
+    );
     let episodes = read(&dir.path().join("episodes.csv"));
     let rows: Vec<&str> = episodes.lines().collect();
     assert_eq!(
@@ -51,12 +70,16 @@ fn a_run_writes_every_output_with_the_specified_headers() {
         assert_eq!(fields[1], "policy");
         assert!(fields[6] == "true" || fields[6] == "false");
         if fields[6] == "true" {
-            assert!(fields[7..].iter().all(|f| f.is_empty()), "a cancelled episode reaches nothing: {row}");
+            assert!(
+                fields[7..].iter().all(|f| f.is_empty()),
+                "a cancelled episode reaches nothing: {row}"
+            );
         }
     }
     let sizes = read(&dir.path().join("policy_sizes.csv"));
     assert!(sizes.starts_with("space,size,share\n"), "{sizes}");
-    let summary: serde_json::Value = serde_json::from_str(&read(&dir.path().join("summary.json"))).unwrap();
+    let summary: serde_json::Value =
+        serde_json::from_str(&read(&dir.path().join("summary.json"))).unwrap();
     assert_eq!(summary["scenario"], "yumi_sagg_riac");
     assert_eq!(summary["algorithm"], "sagg-riac");
     assert_eq!(summary["episodes"], 250);
@@ -67,32 +90,77 @@ fn a_run_writes_every_output_with_the_specified_headers() {
         assert!(summary["final_errors"][space].is_number(), "{summary}");
     }
     for figure in ["evaluation.svg", "strategies.svg", "policy_sizes.svg"] {
-        assert!(read(&dir.path().join(figure)).starts_with("<svg"), "{figure}");
+        assert!(
+            read(&dir.path().join(figure)).starts_with("<svg"),
+            "{figure}"
+        );
     }
 }
 
 #[test]
 fn the_same_seed_gives_the_same_files_and_another_seed_does_not() {
-    let (a, b, c) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
-    let args = ["scenarios/yumi_sagg_riac.ron", "--episodes", "300", "--eval-every", "100", "--seed", "4"];
+    let (a, b, c) = (
+        tempfile::tempdir().unwrap(),
+        tempfile::tempdir().unwrap(),
+        tempfile::tempdir().unwrap(),
+    );
+    let args = [
+        "scenarios/yumi_sagg_riac.ron",
+        "--episodes",
+        "300",
+        "--eval-every",
+        "100",
+        "--seed",
+        "4",
+    ];
     run_into(a.path(), &args);
     run_into(b.path(), &args);
-    run_into(c.path(), &["scenarios/yumi_sagg_riac.ron", "--episodes", "300", "--eval-every", "100", "--seed", "5"]);
+    run_into(
+        c.path(),
+        &[
+            "scenarios/yumi_sagg_riac.ron",
+            "--episodes",
+            "300",
+            "--eval-every",
+            "100",
+            "--seed",
+            "5",
+        ],
+    );
     for file in ["episodes.csv", "eval.csv", "policy_sizes.csv"] {
-        assert_eq!(read(&a.path().join(file)), read(&b.path().join(file)), "{file}");
+        assert_eq!(
+            read(&a.path().join(file)),
+            read(&b.path().join(file)),
+            "{file}"
+        );
     }
-    assert_ne!(read(&a.path().join("episodes.csv")), read(&c.path().join("episodes.csv")));
+    assert_ne!(
+        read(&a.path().join("episodes.csv")),
+        read(&c.path().join("episodes.csv"))
+    );
 }
 
 #[test]
 fn the_planar_arm_with_goal_babbling_learns_its_hand_space() {
     let dir = tempfile::tempdir().unwrap();
-    run_into(dir.path(), &["scenarios/planar_arm.ron", "--episodes", "2000"]);
+    run_into(
+        dir.path(),
+        &["scenarios/planar_arm.ron", "--episodes", "2000"],
+    );
     let eval = read(&dir.path().join("eval.csv"));
     assert!(eval.starts_with("episode,global,hand,hand_raw\n"), "{eval}");
-    let last: Vec<f64> = eval.lines().last().unwrap().split(',').map(|v| v.parse().unwrap()).collect();
+    let last: Vec<f64> = eval
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .map(|v| v.parse().unwrap())
+        .collect();
     assert_eq!(last[0], 2000.0);
-    assert!(last[1] < 0.05, "goal babbling covers the hand space: {eval}");
+    assert!(
+        last[1] < 0.05,
+        "goal babbling covers the hand space: {eval}"
+    );
 }
 
 #[test]
@@ -136,7 +204,10 @@ fn an_operator_script_injects_and_stops_the_run() {
     let injected = episodes.lines().nth(21).unwrap();
     assert!(injected.starts_with("20,operator-policy,,"), "{injected}");
     let fields: Vec<&str> = injected.split(',').collect();
-    assert!(!fields[8].is_empty(), "the pointing moved object 1: {injected}");
+    assert!(
+        !fields[8].is_empty(),
+        "the pointing moved object 1: {injected}"
+    );
     let eval = read(&dir.path().join("eval.csv"));
     assert!(eval.lines().last().unwrap().starts_with("120,"), "{eval}");
 }
@@ -150,8 +221,20 @@ fn bad_arguments_stop_the_run_before_any_work() {
         vec!["run", "--eval-every", "0", "--out", out],
         vec!["run", "--eval-mode", "fast", "--out", out],
         vec!["run", "scenarios/missing.ron", "--out", out],
-        vec!["run", "--benchmark", "tests/fixtures/benchmarks/unknown_space.csv", "--out", out],
-        vec!["run", "--operator", "tests/fixtures/scenarios/syntax_error.ron", "--out", out],
+        vec![
+            "run",
+            "--benchmark",
+            "tests/fixtures/benchmarks/unknown_space.csv",
+            "--out",
+            out,
+        ],
+        vec![
+            "run",
+            "--operator",
+            "tests/fixtures/scenarios/syntax_error.ron",
+            "--out",
+            out,
+        ],
     ] {
         let output = sgim(&args);
         assert!(!output.status.success(), "{args:?}");
@@ -166,7 +249,14 @@ fn an_output_folder_that_cannot_be_made_is_refused_naming_it() {
     let file = dir.path().join("a_file");
     std::fs::write(&file, "").unwrap();
     let out = file.join("run");
-    let output = sgim(&["run", "scenarios/yumi_sagg_riac.ron", "--episodes", "5", "--out", out.to_str().unwrap()]);
+    let output = sgim(&[
+        "run",
+        "scenarios/yumi_sagg_riac.ron",
+        "--episodes",
+        "5",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert!(!output.status.success());
     let message = String::from_utf8_lossy(&output.stderr);
     assert!(message.contains(file.to_str().unwrap()), "{message}");

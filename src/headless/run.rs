@@ -99,13 +99,16 @@ pub fn run(session: &mut Session, settings: &RunSettings) -> Result<RunSummary, 
                 match action {
                     ScriptAction::Stop => break 'run,
                     ScriptAction::Inject(answer) => {
-                        let injected = to_answer(&answer, session.world()).and_then(|a| session.inject(a));
+                        let injected =
+                            to_answer(&answer, session.world()).and_then(|a| session.inject(a));
                         match injected {
                             Ok(number) => {
                                 let episode = &session.learner().memory().episodes()[number];
                                 outputs.episode(session.learner(), number, episode)?;
                             }
-                            Err(error) => eprintln!("sgim: operator script, episode {done}: injection refused: {error}"),
+                            Err(error) => eprintln!(
+                                "sgim: operator script, episode {done}: injection refused: {error}"
+                            ),
                         }
                     }
                 }
@@ -145,7 +148,9 @@ pub fn run(session: &mut Session, settings: &RunSettings) -> Result<RunSummary, 
                             eprintln!("sgim: operator script: answer refused ({error}); declining");
                         }
                         refused += 1;
-                        session.answer(OperatorAnswer::Decline).expect("a request is open");
+                        session
+                            .answer(OperatorAnswer::Decline)
+                            .expect("a request is open");
                     }
                 }
             }

@@ -94,7 +94,11 @@ impl Learner {
     /// Local policy exploration without the random-or-local draw (for tests).
     #[cfg(test)]
     pub(crate) fn explore_policy_for_test(&mut self, goal: &Goal) -> ComplexPolicy {
-        let policy = self.state.memory.inverse_policy(goal.space, &goal.point).cloned();
+        let policy = self
+            .state
+            .memory
+            .inverse_policy(goal.space, &goal.point)
+            .cloned();
         self.perturbed(&policy.expect("a reached space"), LOCAL_POLICY_NOISE)
     }
 
@@ -169,7 +173,11 @@ impl Learner {
     /// Local regression from outcome to procedure over the k = max(10, dim + 2) nearest
     /// procedure-made outcomes of the goal's space that share the nearest one's procedure
     /// space, evaluated at the goal, plus N(0, 0.05^2).
-    pub(crate) fn regressed_procedure<W: World>(&mut self, world: &W, goal: &Goal) -> Option<Procedure> {
+    pub(crate) fn regressed_procedure<W: World>(
+        &mut self,
+        world: &W,
+        goal: &Goal,
+    ) -> Option<Procedure> {
         let spaces = world.spaces();
         let spec = &spaces[goal.space];
         let unit_goal = spec.normalise(&goal.point);

@@ -10,6 +10,15 @@ use crate::world::ComplexPolicy;
 pub const GAMMA: Real = 1.2;
 /// Nearest outcomes the inverse model compares.
 pub const INVERSE_NEIGHBOURS: usize = 10;
+/// The least distance the inverse model's performance counts (normalised units).
+///
+/// A departure from SPEC 2.1, where perf = d * gamma^n: procedure adaptation asks L at an
+/// outcome that was reached exactly, where d = 0 makes every policy size equally good, so
+/// the first (often the longest, procedure-built) entry there wins and adapted policies grow
+/// without bound (hundreds of primitives per episode after 20,000 episodes of SGIM-PB).
+/// Counting distances below 1% of the space as 1% lets gamma^n choose the shorter of
+/// near-equal policies, as the paper intends.
+pub const PERFORMANCE_FLOOR: Real = 0.01;
 
 /// What L chose for a target.
 #[derive(Clone, Debug, PartialEq)]
@@ -22,7 +31,8 @@ pub struct InverseChoice {
 
 impl Memory {
     /// L(w): among the 10 nearest outcomes to `point` in `space`, the entry of lowest
-    /// performance d * gamma^n (ties: the earlier episode). `None` if the space is empty.
+    /// performance max(d, 0.01) * gamma^n (ties: the earlier episode). `None` if the space
+    /// is empty.
     pub fn inverse(&self, space: usize, point: &[Real]) -> Option<InverseChoice> {
         let spec = &self.spaces()[space];
         let unit = spec.normalise(point);
@@ -36,7 +46,7 @@ impl Memory {
                 let distance = (found.squared_distance / dims).sqrt();
                 InverseChoice {
                     episode,
-                    performance: distance * GAMMA.powi(size),
+                    performance: distance.max(PERFORMANCE_FLOOR) * GAMMA.powi(size),
                 }
             })
             .min_by(|a, b| {

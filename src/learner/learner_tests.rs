@@ -43,7 +43,10 @@ fn policy_exploration_is_random_while_the_goal_space_holds_fewer_than_100_outcom
     }
     // Sizes 1 to 4, each about a quarter.
     assert_eq!(sizes[0], 0);
-    assert!(sizes[1..].iter().all(|&n| (60..140).contains(&n)), "{sizes:?}");
+    assert!(
+        sizes[1..].iter().all(|&n| (60..140).contains(&n)),
+        "{sizes:?}"
+    );
 }
 
 #[test]
@@ -60,9 +63,13 @@ fn policy_exploration_turns_local_near_a_well_known_goal() {
         };
         learner.replay(&world, Strategy::PolicyExploration, policy);
     }
-    let target = world.execute(&ComplexPolicy(vec![known.clone()])).points[0].clone().unwrap();
+    let target = world.execute(&ComplexPolicy(vec![known.clone()])).points[0]
+        .clone()
+        .unwrap();
     let at_goal = goal([target[0], target[1]]);
-    let local = (0..1_000).filter(|_| !learner.random_first(&at_goal)).count();
+    let local = (0..1_000)
+        .filter(|_| !learner.random_first(&at_goal))
+        .count();
     // d_best = 0 gives P(random) = 0.1.
     assert!((850..950).contains(&local), "{local} local choices of 1000");
     let policy = learner.explore_policy_for_test(&at_goal);
@@ -86,7 +93,13 @@ fn local_procedure_exploration_regresses_the_procedure_of_a_linear_relation() {
         )]);
         let outcome = world.execute(&policy);
         let reached = outcome.points[0].clone().unwrap();
-        let mirror = space.denormalise(&space.normalise(&reached).iter().map(|u| 1.0 - u).collect::<Vec<_>>());
+        let mirror = space.denormalise(
+            &space
+                .normalise(&reached)
+                .iter()
+                .map(|u| 1.0 - u)
+                .collect::<Vec<_>>(),
+        );
         learner.state.memory.push(Episode {
             strategy: Strategy::ProcedureExploration,
             goal: None,
@@ -96,7 +109,9 @@ fn local_procedure_exploration_regresses_the_procedure_of_a_linear_relation() {
             operator_made: false,
         });
     }
-    let target = learner.state.memory.episodes()[7].outcome.points[0].clone().unwrap();
+    let target = learner.state.memory.episodes()[7].outcome.points[0]
+        .clone()
+        .unwrap();
     let procedure = learner
         .regressed_procedure(&world, &goal([target[0], target[1]]))
         .expect("procedure-made outcomes exist");
@@ -106,8 +121,14 @@ fn local_procedure_exploration_regresses_the_procedure_of_a_linear_relation() {
     let second = space.normalise(&procedure.0[1].point);
     for d in 0..2 {
         // The fit plus N(0, 0.05^2) noise.
-        assert!((first[d] - unit_target[d]).abs() < 0.2, "{first:?} vs {unit_target:?}");
-        assert!((second[d] - (1.0 - unit_target[d])).abs() < 0.2, "{second:?}");
+        assert!(
+            (first[d] - unit_target[d]).abs() < 0.2,
+            "{first:?} vs {unit_target:?}"
+        );
+        assert!(
+            (second[d] - (1.0 - unit_target[d])).abs() < 0.2,
+            "{second:?}"
+        );
     }
 }
 
@@ -123,13 +144,19 @@ fn an_operator_request_waits_and_a_bad_answer_keeps_it_open() {
     };
     let episodes = learner.memory().len();
     // The same request again until it is answered.
-    assert_eq!(learner.step(&world), LearnerStep::AwaitingOperator(request.clone()));
+    assert_eq!(
+        learner.step(&world),
+        LearnerStep::AwaitingOperator(request.clone())
+    );
     let off = Procedure(vec![ProcedureStep {
         space: 0,
         point: vec![5.0, 0.0],
     }]);
     let refused = learner.answer(&world, OperatorAnswer::Procedure(off));
-    assert!(matches!(refused, Err(AnswerError::OutOfBounds { step: 1, .. })), "{refused:?}");
+    assert!(
+        matches!(refused, Err(AnswerError::OutOfBounds { step: 1, .. })),
+        "{refused:?}"
+    );
     let wrong = Procedure(vec![ProcedureStep {
         space: 3,
         point: vec![0.0],
@@ -165,9 +192,16 @@ fn a_decline_records_no_progress_and_runs_nothing() {
     assert_eq!(learner.answer(&world, OperatorAnswer::Decline), Ok(None));
     assert_eq!(learner.memory().len(), episodes);
     let tree = learner.state.interest.tree(0, request.strategy).unwrap();
-    let last = tree.leaves().flat_map(|(_, r)| r.points.iter()).last().unwrap();
+    let last = tree
+        .leaves()
+        .flat_map(|(_, r)| r.points.iter())
+        .last()
+        .unwrap();
     assert_eq!(last.progress, 0.0);
-    assert_eq!(learner.answer(&world, OperatorAnswer::Decline), Err(AnswerError::NothingPending));
+    assert_eq!(
+        learner.answer(&world, OperatorAnswer::Decline),
+        Err(AnswerError::NothingPending)
+    );
 }
 
 #[test]
@@ -185,7 +219,12 @@ fn the_same_seed_gives_the_same_episodes_bit_for_bit() {
     let bits = |episodes: &[Episode]| -> Vec<u64> {
         episodes
             .iter()
-            .flat_map(|e| e.policy.0.iter().flat_map(|p| p.0.iter().map(|x| x.to_bits())))
+            .flat_map(|e| {
+                e.policy
+                    .0
+                    .iter()
+                    .flat_map(|p| p.0.iter().map(|x| x.to_bits()))
+            })
             .collect()
     };
     assert_eq!(bits(&first), bits(&second));

@@ -94,7 +94,11 @@ impl OperatorScript {
     }
 
     /// The answer to a request, by the rule.
-    pub fn answer(&mut self, request: &OperatorRequest, world: &AnyWorld) -> Result<OperatorAnswer, AnswerError> {
+    pub fn answer(
+        &mut self,
+        request: &OperatorRequest,
+        world: &AnyWorld,
+    ) -> Result<OperatorAnswer, AnswerError> {
         match &self.answer {
             AnswerRule::Decline => Ok(OperatorAnswer::Decline),
             AnswerRule::Teacher(name) => {
@@ -106,7 +110,10 @@ impl OperatorScript {
                 Ok(OperatorAnswer::Procedure(teacher.procedure(&request.goal)))
             }
             AnswerRule::Fixed(answers) => {
-                let answer = answers.get(self.used).cloned().unwrap_or(ScriptAnswer::Decline);
+                let answer = answers
+                    .get(self.used)
+                    .cloned()
+                    .unwrap_or(ScriptAnswer::Decline);
                 self.used += 1;
                 to_answer(&answer, world)
             }
@@ -126,9 +133,11 @@ pub fn to_answer(answer: &ScriptAnswer, world: &AnyWorld) -> Result<OperatorAnsw
                 .enumerate()
                 .map(|(i, (name, point))| {
                     Ok(ProcedureStep {
-                        space: space_named(spaces, name).ok_or_else(|| AnswerError::UnknownSpaceName {
-                            step: i + 1,
-                            name: name.clone(),
+                        space: space_named(spaces, name).ok_or_else(|| {
+                            AnswerError::UnknownSpaceName {
+                                step: i + 1,
+                                name: name.clone(),
+                            }
                         })?,
                         point: point.clone(),
                     })
@@ -138,7 +147,11 @@ pub fn to_answer(answer: &ScriptAnswer, world: &AnyWorld) -> Result<OperatorAnsw
         }
         ScriptAnswer::Pointing(points) => {
             let yumi = world.yumi().ok_or(AnswerError::NeedsTable)?;
-            if let Some((i, point)) = points.iter().enumerate().find(|(_, p)| !yumi.table().contains(**p)) {
+            if let Some((i, point)) = points
+                .iter()
+                .enumerate()
+                .find(|(_, p)| !yumi.table().contains(**p))
+            {
                 return Err(AnswerError::OffTable {
                     point: i + 1,
                     at: *point,

@@ -88,9 +88,11 @@ pub fn save_text(session: &Session, run_folder: Option<&Path>) -> String {
 
 /// Saves a session to `path` atomically; on failure the previous file is untouched.
 pub fn save(session: &Session, path: &Path, run_folder: Option<&Path>) -> Result<(), SaveError> {
-    write_atomically(path, save_text(session, run_folder).as_bytes()).map_err(|source| SaveError::Write {
-        file: path.display().to_string(),
-        source,
+    write_atomically(path, save_text(session, run_folder).as_bytes()).map_err(|source| {
+        SaveError::Write {
+            file: path.display().to_string(),
+            source,
+        }
     })
 }
 
@@ -100,11 +102,12 @@ pub fn load(path: &Path) -> Result<Restored, SaveError> {
     let save = read(path)?;
     let mut scenario = save.scenario;
     scenario.source = file.clone();
-    let session = Session::restore(scenario, save.state, save.evaluations, save.budget)
-        .map_err(|source| SaveError::Scenario {
+    let session = Session::restore(scenario, save.state, save.evaluations, save.budget).map_err(
+        |source| SaveError::Scenario {
             file,
             source: Box::new(source),
-        })?;
+        },
+    )?;
     Ok(Restored {
         session,
         run_folder: save.run_folder,
@@ -119,7 +122,9 @@ pub fn inspect(path: &Path) -> Result<SaveSummary, SaveError> {
     let algorithm = save.scenario.algorithm;
     let mut strategy_counts = BTreeMap::new();
     for episode in memory.episodes() {
-        *strategy_counts.entry(episode.strategy.label(algorithm)).or_insert(0) += 1;
+        *strategy_counts
+            .entry(episode.strategy.label(algorithm))
+            .or_insert(0) += 1;
     }
     let mut last_errors = BTreeMap::new();
     if let Some(last) = save.evaluations.last() {
@@ -173,20 +178,23 @@ fn read(path: &Path) -> Result<SaveOwned, SaveError> {
     }
     // Saves are written as plain RON (newtype variants wrapped), unlike hand-written
     // scenarios, so they are read without the scenario reader's extension.
-    let save: SaveOwned = ron::from_str(&text)
-        .map_err(|error| SaveError::Corrupt {
-            file: file.clone(),
-            line: error.span.start.line,
-            column: error.span.start.col,
-            message: error.code.to_string(),
-        })?;
+    let save: SaveOwned = ron::from_str(&text).map_err(|error| SaveError::Corrupt {
+        file: file.clone(),
+        line: error.span.start.line,
+        column: error.span.start.col,
+        message: error.code.to_string(),
+    })?;
     debug_assert_eq!(save.format_version, version);
     Ok(save)
 }
 
 /// The format version written at the very start of a save, if the text starts like one.
 fn header_version(text: &str) -> Option<u32> {
-    let start: String = text.chars().take(HEADER_WINDOW).filter(|c| !c.is_whitespace()).collect();
+    let start: String = text
+        .chars()
+        .take(HEADER_WINDOW)
+        .filter(|c| !c.is_whitespace())
+        .collect();
     let rest = start.strip_prefix("(format_version:")?;
     let digits: String = rest.chars().take_while(char::is_ascii_digit).collect();
     digits.parse().ok()

@@ -30,7 +30,9 @@ pub enum SaveError {
         reason: String,
     },
     /// A newer sgim wrote it.
-    #[error("{file}: the save has format version {found}, newer than this sgim reads (up to {supported}); use a newer sgim")]
+    #[error(
+        "{file}: the save has format version {found}, newer than this sgim reads (up to {supported}); use a newer sgim"
+    )]
     NewerVersion {
         /// The file.
         file: String,

@@ -7,7 +7,8 @@ use crate::eval::benchmark::Benchmark;
 use crate::eval::benchmark_error::BenchmarkError;
 use crate::eval::evaluation::{Evaluation, evaluate_execution, evaluate_nearest};
 use crate::learner::{
-    Algorithm, AnswerError, Learner, LearnerState, LearnerStep, OperatorAnswer, OperatorRequest, Strategy,
+    Algorithm, AnswerError, Learner, LearnerState, LearnerStep, OperatorAnswer, OperatorRequest,
+    Strategy,
 };
 use crate::session::scenario::{EvaluationMode, Scenario};
 use crate::session::scenario_error::ScenarioError;

@@ -13,11 +13,16 @@
 //!
 //! A primitive is accepted when its touch lies within the aim's tolerance (2 cm of an
 //! object's centre for a pick, 1 cm of the target for a touch or a place); each search
-//! stops early at a quarter of it, and an aim gets [`ATTEMPTS`] searches. Each teacher
+//! stops early at a tenth of it, and an aim gets [`ATTEMPTS`] searches. Each teacher
 //! tries an ordered list of candidate demonstrations, longer than it needs, and keeps the
 //! first that can be built and whose outcome reaches all the teacher's spaces. Every
 //! candidate draws from its own generator, seeded from the seed, the teacher and the
 //! candidate's index: a seed gives the same sets on every run.
+//!
+//! With seed 0 (the committed sets) no candidate is given up; the touches and places lie
+//! 0.7 mm from their targets on average (at most 1.2 mm), the picks 1.3 mm from the
+//! object's centre (at most 2.0 mm). The generation takes about 16 s in release on one
+//! core (`cargo run --release --example generate_demos`).
 
 use std::path::Path;
 
@@ -152,9 +157,10 @@ pub fn demo_policy(
         policy.0.push(touch.primitive);
     }
     for (pick, error) in errors {
-        match pick {
-            true => report.pick_errors.push(error),
-            false => report.touch_errors.push(error),
+        if pick {
+            report.pick_errors.push(error);
+        } else {
+            report.touch_errors.push(error);
         }
     }
     Ok(policy)
@@ -209,9 +215,10 @@ fn fill(
         let mut trial = GenerationReport::default();
         let built = demo_policy(world, aims, &mut rng, &mut trial).and_then(|policy| {
             let outcome = world.execute(&policy).points;
-            match wanted.iter().all(|&s| outcome[s].is_some()) {
-                true => Ok(Demo { policy, outcome }),
-                false => Err((aims.len(), None)),
+            if wanted.iter().all(|&s| outcome[s].is_some()) {
+                Ok(Demo { policy, outcome })
+            } else {
+                Err((aims.len(), None))
             }
         });
         report.evaluations += trial.evaluations;

@@ -158,7 +158,11 @@ fn place_sound(
 ) -> Option<(TablePoint, TablePoint)> {
     (0..8).find_map(|k| {
         let corner = (index + k / 2) % 4;
-        let sign = if (index + k) % 2 == 0 { 1.0 } else { -1.0 };
+        let sign = if (index + k).is_multiple_of(2) {
+            1.0
+        } else {
+            -1.0
+        };
         let (first, second) = placement(world.table(), sound, corner, turn, sign);
         feasible(world, first, second).then_some((first, second))
     })

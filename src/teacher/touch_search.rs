@@ -45,9 +45,8 @@ const NO_LIFT: Real = 2.0;
 /// Height (metres) a primitive that starts on the surface must reach before its touch
 /// counts as aimed.
 pub const LIFT: Real = 0.01;
-/// Depths below the surface (metres) of the IK seeds' goal postures.
-/// Negative depths are heights above the surface: those seeds do not touch but lift off,
-/// and the search lowers them onto the target.
+/// Depths below the surface (metres) of the IK seeds' goal postures; the negative ones,
+/// heights above it, seed primitives that lift off without touching.
 const SEED_DEPTHS: [Real; 5] = [0.01, 0.03, 0.06, -0.02, -0.05];
 /// Height (metres) of the posture above the target that also seeds the IK.
 const ABOVE: Real = 0.08;
