@@ -8,15 +8,12 @@ use crate::world::ComplexPolicy;
 
 /// gamma of the performance d * gamma^n: how much each primitive more costs.
 pub const GAMMA: Real = 1.2;
-/// Nearest outcomes the inverse model compares.
-pub const INVERSE_NEIGHBOURS: usize = 10;
 /// The least distance the inverse model's performance counts (normalised units).
 ///
-/// A departure from SPEC 2.1, where perf = d * gamma^n: procedure adaptation asks L at an
-/// outcome that was reached exactly, where d = 0 makes every policy size equally good, so
-/// the first (often the longest, procedure-built) entry there wins and adapted policies grow
-/// without bound (hundreds of primitives per episode after 20,000 episodes of SGIM-PB).
-/// Counting distances below 1% of the space as 1% lets gamma^n choose the shorter of
+/// With perf = d * gamma^n, a policy that reached the target exactly (d = 0) is as good as
+/// any, whatever its size; procedure adaptation asks L at exactly reached outcomes, so
+/// long procedure-built policies would win there and adapted policies grow without bound.
+/// Counting distances below 1% of the space as 1% lets gamma^n prefer the shorter of
 /// near-equal policies, as the paper intends.
 pub const PERFORMANCE_FLOOR: Real = 0.01;
 
@@ -30,30 +27,46 @@ pub struct InverseChoice {
 }
 
 impl Memory {
-    /// L(w): among the 10 nearest outcomes to `point` in `space`, the entry of lowest
-    /// performance max(d, 0.01) * gamma^n (ties: the earlier episode). `None` if the space
-    /// is empty.
+    /// L(w): the entry of lowest performance max(d, 0.01) * gamma^n over the whole memory
+    /// (ties: the earlier episode); `None` if the space is empty.
+    ///
+    /// A departure from SPEC 2.1, which looks among the 10 nearest outcomes only: as the
+    /// memory grows dense, the 10 nearest outcomes of a point are mostly those of long
+    /// procedure-built policies, which then crowd out short ones a little further away, and
+    /// policy sizes ran away (50 primitives on average after 20,000 episodes of SGIM-PB, and
+    /// rising). The best entry of each size is its nearest outcome, so the exact minimum
+    /// takes one nearest-neighbour query per policy size, smallest first, stopping once
+    /// 0.01 * gamma^n cannot beat the best found.
     pub fn inverse(&self, space: usize, point: &[Real]) -> Option<InverseChoice> {
         let spec = &self.spaces()[space];
         let unit = spec.normalise(point);
         let dims = spec.dims() as Real;
-        self.index(space)
-            .nearest(&unit, INVERSE_NEIGHBOURS)
-            .into_iter()
-            .map(|found| {
-                let episode = self.shortest_entry(space, found.id);
-                let size = self.episodes()[episode].policy.len() as i32;
-                let distance = (found.squared_distance / dims).sqrt();
-                InverseChoice {
-                    episode,
-                    performance: distance.max(PERFORMANCE_FLOOR) * GAMMA.powi(size),
-                }
-            })
-            .min_by(|a, b| {
-                a.performance
-                    .total_cmp(&b.performance)
-                    .then(a.episode.cmp(&b.episode))
-            })
+        let mut best: Option<InverseChoice> = None;
+        for (size, index) in self.indices_by_size(space) {
+            let scale = GAMMA.powi(size as i32);
+            if best
+                .as_ref()
+                .is_some_and(|b| b.performance <= PERFORMANCE_FLOOR * scale)
+            {
+                break;
+            }
+            let Some(found) = index.nearest_one(&unit) else {
+                continue;
+            };
+            let distance = (found.squared_distance / dims).sqrt();
+            let choice = InverseChoice {
+                episode: index.entries(found.id)[0],
+                performance: distance.max(PERFORMANCE_FLOOR) * scale,
+            };
+            let better = best.as_ref().is_none_or(|b| {
+                choice.performance < b.performance
+                    || (choice.performance == b.performance && choice.episode < b.episode)
+            });
+            if better {
+                best = Some(choice);
+            }
+        }
+        best
     }
 
     /// The policy L(w), if the space was reached.

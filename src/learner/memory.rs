@@ -1,6 +1,8 @@
 //! Episodic memory: every episode, and per outcome space a nearest-neighbour index of the
 //! outcomes reached (SPEC 2.1). The indices are rebuilt from the episodes on load.
 
+use std::collections::BTreeMap;
+
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use crate::learner::episode::Episode;
@@ -16,9 +18,9 @@ pub struct Memory {
     indices: Vec<OutcomeIndex>,
     /// Per space: outcomes reached by procedure-built episodes (for local regression).
     procedure_indices: Vec<OutcomeIndex>,
-    /// Per space, per distinct point: the entry with the shortest policy (the earliest among
-    /// equals), the only one the inverse model can prefer at that point.
-    shortest: Vec<Vec<usize>>,
+    /// Per space, per policy size: the outcomes reached by policies of that size, so the
+    /// inverse model can find the best entry of each size.
+    by_size: Vec<BTreeMap<usize, OutcomeIndex>>,
 }
 
 impl Memory {
@@ -26,13 +28,13 @@ impl Memory {
     pub fn new(spaces: Vec<OutcomeSpace>) -> Self {
         let indices = spaces.iter().map(|s| OutcomeIndex::new(s.dims())).collect();
         let procedure_indices = spaces.iter().map(|s| OutcomeIndex::new(s.dims())).collect();
-        let shortest = vec![Vec::new(); spaces.len()];
+        let by_size = spaces.iter().map(|_| BTreeMap::new()).collect();
         Self {
             spaces,
             episodes: Vec::new(),
             indices,
             procedure_indices,
-            shortest,
+            by_size,
         }
     }
 
@@ -42,13 +44,12 @@ impl Memory {
         for space in episode.outcome.reached_spaces() {
             let point = episode.outcome.point(space).expect("reached");
             let unit = self.spaces[space].normalise(point);
-            let id = self.indices[space].insert(&unit, number);
-            let shortest = &mut self.shortest[space];
-            if id == shortest.len() {
-                shortest.push(number);
-            } else if episode.policy.len() < self.episodes[shortest[id]].policy.len() {
-                shortest[id] = number;
-            }
+            self.indices[space].insert(&unit, number);
+            let dims = self.spaces[space].dims();
+            self.by_size[space]
+                .entry(episode.policy.len())
+                .or_insert_with(|| OutcomeIndex::new(dims))
+                .insert(&unit, number);
             if episode.procedure.is_some() {
                 self.procedure_indices[space].insert(&unit, number);
             }
@@ -97,9 +98,11 @@ impl Memory {
         &self.procedure_indices[space]
     }
 
-    /// The shortest-policy entry at a distinct point of a space.
-    pub fn shortest_entry(&self, space: usize, id: usize) -> usize {
-        self.shortest[space][id]
+    /// A space's outcomes per policy size, smallest size first.
+    pub fn indices_by_size(&self, space: usize) -> impl Iterator<Item = (usize, &OutcomeIndex)> {
+        self.by_size[space]
+            .iter()
+            .map(|(size, index)| (*size, index))
     }
 
     /// The nearest reached outcome to `point` (own units) and its normalised distance.
