@@ -187,18 +187,16 @@ mod tests {
         let table = Table::default();
         let teacher = &teachers()[3];
         for sound in [
-            [0.5, 0.2, 0.3],
+            [0.5, 0.6, 0.6],
             [-0.6, 0.8, 0.9],
-            [0.0, 0.0, 0.05],
-            [0.9, -0.5, 0.6],
+            [0.0, 0.3, 1.0],
+            [0.9, -0.3, 0.7],
         ] {
             let (first, second) = teacher.placement_for_sound(sound);
-            assert!(table.contains(first), "{first:?}");
-            if table.contains(second) {
-                let made = table.sound(first, second);
-                for (asked, got) in sound.iter().zip(made) {
-                    assert!((asked - got).abs() < 1e-9, "{sound:?} -> {made:?}");
-                }
+            assert!(table.contains(first) && table.contains(second), "{first:?} {second:?}");
+            let made = table.sound(first, second);
+            for (asked, got) in sound.iter().zip(made) {
+                assert!((asked - got).abs() < 1e-9, "{sound:?} -> {made:?}");
             }
         }
     }
