@@ -46,6 +46,16 @@ pub enum Command {
         /// The save file.
         save: PathBuf,
     },
+    /// Generate the policy teachers' demonstration sets by IK-seeded optimisation in the
+    /// simulator and write them as RON (the committed sets are `assets/demos/`, seed 0).
+    Demos {
+        /// Output folder.
+        #[arg(long, default_value = "assets/demos")]
+        out: PathBuf,
+        /// Seed of the searches.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+    },
     /// Measure the speed of a part of sgim.
     Bench {
         /// What to measure.

@@ -11,6 +11,7 @@ use clap::Parser;
 use cli::{BenchTarget, Cli, Command, EvalModeArg, RunArgs};
 use sgim::bench::{bench_learner, bench_world};
 use sgim::headless::check;
+use sgim::teacher::demo_generation::{generate_demo_sets_reported, write_demo_sets};
 use sgim::headless::run::{self as headless_run, RunSettings};
 use sgim::session::{
     self as session_api, EvaluationMode, OperatorScript, Restored, Scenario, Session, inspect,
@@ -45,6 +46,7 @@ fn run(cli: Cli) -> Result<()> {
             save_every,
         }) => resume(&save, episodes, out, save_every)?,
         Some(Command::Inspect { save }) => print_inspection(&save)?,
+        Some(Command::Demos { out, seed }) => demos(&out, seed)?,
         Some(Command::Bench { target }) => match target {
             BenchTarget::Learner {
                 scenario,
@@ -238,6 +240,30 @@ fn resume(
         out.display(),
         if append { " (appended)" } else { "" }
     );
+    Ok(())
+}
+
+/// `sgim demos`: generates and writes the four demonstration sets, with their accuracy.
+fn demos(out: &Path, seed: u64) -> Result<()> {
+    let world = Scenario::embedded_default().build_yumi_world()?;
+    let started = std::time::Instant::now();
+    let (sets, report) = generate_demo_sets_reported(&world, seed);
+    let seconds = started.elapsed().as_secs_f64();
+    write_demo_sets(&sets, out).map_err(|e| anyhow::anyhow!("{}: cannot write the demonstrations: {e}", out.display()))?;
+    for set in &sets {
+        println!("{}: {} demonstrations", set.teacher, set.demos.len());
+    }
+    let stats = |errors: &[f64]| {
+        let mean = errors.iter().sum::<f64>() / errors.len().max(1) as f64;
+        let max = errors.iter().cloned().fold(0.0, f64::max);
+        format!("mean {:.2} mm, max {:.2} mm over {}", mean * 1e3, max * 1e3, errors.len())
+    };
+    println!("touches and places: {}", stats(&report.touch_errors));
+    println!("picks (to the object's centre): {}", stats(&report.pick_errors));
+    for (teacher, short) in &report.missing {
+        println!("warning: {teacher} is {short} demonstrations short");
+    }
+    println!("seed {seed}, {seconds:.1} s, written to {}", out.display());
     Ok(())
 }
 
