@@ -112,6 +112,14 @@ pub enum EvalModeArg {
 /// What `sgim bench` measures.
 #[derive(Debug, Subcommand)]
 pub enum BenchTarget {
+    /// Load a save and write it again, as RON and as a compact binary body: sizes and times.
+    Save {
+        /// The save file.
+        save: PathBuf,
+        /// Print one JSON object instead of text.
+        #[arg(long)]
+        json: bool,
+    },
     /// Step a scenario's session without writing files: episodes per second, microseconds
     /// per episode apart from evaluations, and per segment of the run.
     Learner {

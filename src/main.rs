@@ -9,7 +9,7 @@ use anyhow::Result;
 use clap::Parser;
 
 use cli::{BenchTarget, Cli, Command, EvalModeArg, RunArgs};
-use sgim::bench::{bench_learner, bench_world};
+use sgim::bench::{bench_learner, bench_save, bench_world};
 use sgim::headless::check;
 use sgim::teacher::demo_generation::{generate_demo_sets_reported, write_demo_sets};
 use sgim::headless::run::{self as headless_run, RunSettings};
@@ -48,6 +48,16 @@ fn run(cli: Cli) -> Result<()> {
         Some(Command::Inspect { save }) => print_inspection(&save)?,
         Some(Command::Demos { out, seed }) => demos(&out, seed)?,
         Some(Command::Bench { target }) => match target {
+            BenchTarget::Save { save, json } => {
+                let report = bench_save(&save)?;
+                if json {
+                    println!("{}", serde_json::to_string(&report)?);
+                } else {
+                    println!("sgim bench save: {} ({} episodes)", save.display(), report.episodes);
+                    println!("RON      {:>6.1} MB, load {:.2} s, save {:.2} s", report.ron_bytes as f64 / 1e6, report.ron_load_seconds, report.ron_save_seconds);
+                    println!("postcard {:>6.1} MB, load {:.2} s, save {:.2} s", report.binary_bytes as f64 / 1e6, report.binary_load_seconds, report.binary_save_seconds);
+                }
+            }
             BenchTarget::Learner {
                 scenario,
                 episodes,

@@ -2,7 +2,9 @@
 //! `docs/performance.md`.
 
 pub mod learner_bench;
+pub mod save_bench;
 pub mod world_bench;
 
 pub use learner_bench::{LearnerBenchReport, bench_learner};
+pub use save_bench::{SaveBenchReport, bench_save};
 pub use world_bench::{WorldBenchReport, bench_world};

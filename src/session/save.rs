@@ -96,18 +96,45 @@ pub fn save(session: &Session, path: &Path, run_folder: Option<&Path>) -> Result
     })
 }
 
+/// The same save as a compact binary body (postcard), for the save benchmark's
+/// comparison with RON.
+pub fn save_bytes_binary(session: &Session, run_folder: Option<&Path>) -> Vec<u8> {
+    let save = SaveRef {
+        format_version: SAVE_FORMAT_VERSION,
+        scenario: session.scenario(),
+        budget: session.budget(),
+        run_folder,
+        evaluations: session.evaluations(),
+        state: &session.learner().state,
+    };
+    postcard::to_allocvec(&save).expect("a session serialises")
+}
+
+/// Parses a binary body made by [`save_bytes_binary`] and restores its learner state and
+/// history into a session (the benchmark's counterpart of [`load`]).
+pub fn restore_binary(bytes: &[u8], file: &str) -> Result<Restored, SaveError> {
+    let save: SaveOwned = postcard::from_bytes(bytes).map_err(|error| SaveError::NotASave {
+        file: file.to_string(),
+        reason: error.to_string(),
+    })?;
+    restore(save, file)
+}
+
 /// Loads a save and restores its session.
 pub fn load(path: &Path) -> Result<Restored, SaveError> {
     let file = path.display().to_string();
     let save = read(path)?;
+    restore(save, &file)
+}
+
+fn restore(save: SaveOwned, file: &str) -> Result<Restored, SaveError> {
     let mut scenario = save.scenario;
-    scenario.source = file.clone();
-    let session = Session::restore(scenario, save.state, save.evaluations, save.budget).map_err(
-        |source| SaveError::Scenario {
-            file,
+    scenario.source = file.to_string();
+    let session = Session::restore(scenario, save.state, save.evaluations, save.budget)
+        .map_err(|source| SaveError::Scenario {
+            file: file.to_string(),
             source: Box::new(source),
-        },
-    )?;
+        })?;
     Ok(Restored {
         session,
         run_folder: save.run_folder,
