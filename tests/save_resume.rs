@@ -1,0 +1,229 @@
+//! Save and resume, driven as a user drives them: exact resumption in a fresh process,
+//! crash safety under SIGKILL, and the refusals of broken saves.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+use std::time::Duration;
+
+use sgim::learner::OperatorAnswer;
+use sgim::session::{Scenario, Session, SessionEvent, load, save};
+
+fn sgim(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_sgim"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("sgim runs")
+}
+
+fn ok(output: Output) -> Output {
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    output
+}
+
+fn read(path: &Path) -> String {
+    std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+fn fixture(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/saves").join(name)
+}
+
+/// The learner state and evaluations of a save: everything after the scenario and the run
+/// folder, which legitimately differ between a straight and a resumed run.
+fn state_part(save: &str) -> &str {
+    &save[save.find(",evaluations:").expect("a save")..]
+}
+
+#[test]
+fn a_resumed_run_continues_exactly_like_the_uninterrupted_one() {
+    let dir = tempfile::tempdir().unwrap();
+    let (straight, split) = (dir.path().join("straight"), dir.path().join("split"));
+    let (straight_save, split_save) = (dir.path().join("straight.ron"), dir.path().join("split.ron"));
+    let path = |p: &Path| p.to_str().unwrap().to_string();
+    ok(sgim(&[
+        "run", "scenarios/quick.ron", "--episodes", "300", "--out", &path(&straight),
+        "--save", &path(&straight_save), "--save-every", "0",
+    ]));
+    ok(sgim(&[
+        "run", "scenarios/quick.ron", "--episodes", "200", "--out", &path(&split),
+        "--save", &path(&split_save), "--save-every", "50",
+    ]));
+    // A fresh process picks the run up and appends to its own folder.
+    let resumed = ok(sgim(&["resume", &path(&split_save), "--episodes", "100"]));
+    assert!(String::from_utf8_lossy(&resumed.stdout).contains("(appended)"));
+    for file in ["episodes.csv", "eval.csv"] {
+        assert_eq!(read(&straight.join(file)), read(&split.join(file)), "{file}");
+    }
+    assert_eq!(read(&straight.join("episodes.csv")).lines().count(), 301);
+    assert_eq!(state_part(&read(&straight_save)), state_part(&read(&split_save)));
+}
+
+#[test]
+fn a_pending_operator_request_is_saved_and_answered_after_loading() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut scenario = Scenario::from_file(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/quick.ron"))).unwrap();
+    scenario.learner.operator = true;
+    let mut straight = Session::new(scenario.clone()).unwrap();
+    let request = loop {
+        match straight.step() {
+            SessionEvent::AwaitingOperator(request) => break request,
+            SessionEvent::Finished => panic!("no request in the whole run"),
+            _ => {}
+        }
+    };
+    let path = dir.path().join("pending.ron");
+    save(&straight, &path, None).unwrap();
+    let mut restored = load(&path).unwrap().session;
+    assert_eq!(restored.step(), SessionEvent::AwaitingOperator(request.clone()), "the request is still open");
+    let drive = |session: &mut Session| {
+        let mut events = Vec::new();
+        for _ in 0..150 {
+            let event = session.step();
+            if let SessionEvent::AwaitingOperator(_) = event {
+                session.answer(OperatorAnswer::Decline).unwrap();
+            }
+            events.push(event);
+        }
+        events
+    };
+    assert_eq!(drive(&mut straight), drive(&mut restored));
+    assert_eq!(straight.learner().memory().episodes(), restored.learner().memory().episodes());
+}
+
+#[test]
+fn killing_the_process_while_it_autosaves_always_leaves_a_loadable_save() {
+    let dir = tempfile::tempdir().unwrap();
+    let save_path = dir.path().join("crash.ron");
+    let out = dir.path().join("run");
+    let mut kills = 0;
+    for round in 0..8u64 {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_sgim"))
+            .args(["run", "scenarios/quick.ron", "--episodes", "100000", "--save-every", "3"])
+            .arg("--save")
+            .arg(&save_path)
+            .arg("--out")
+            .arg(&out)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap();
+        std::thread::sleep(Duration::from_millis(150 + 97 * round));
+        child.kill().unwrap(); // SIGKILL on Unix
+        child.wait().unwrap();
+        kills += 1;
+        if !save_path.exists() {
+            continue;
+        }
+        let inspected = sgim(&["inspect", save_path.to_str().unwrap()]);
+        assert!(
+            inspected.status.success(),
+            "after kill {kills}: {}",
+            String::from_utf8_lossy(&inspected.stderr)
+        );
+        let leftovers: Vec<_> = std::fs::read_dir(dir.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .filter(|n| n.ends_with(".tmp"))
+            .collect();
+        // A temporary may be left by a kill mid-write, never the save itself broken.
+        assert!(leftovers.len() <= 1, "{leftovers:?}");
+    }
+    assert!(save_path.exists(), "some autosave happened in {kills} runs");
+}
+
+/// A refusal: non-zero exit, the file named, the problem stated, the file untouched.
+fn assert_refused(file: &Path, expected: &[&str]) {
+    let before = std::fs::read(file).ok();
+    for command in ["inspect", "resume"] {
+        let output = sgim(&[command, file.to_str().unwrap()]);
+        assert!(!output.status.success(), "{command} accepted {}", file.display());
+        let message = String::from_utf8_lossy(&output.stderr);
+        assert!(message.contains(&file.display().to_string()), "{message}");
+        for part in expected {
+            assert!(message.contains(part), "{command} {}: {message}", file.display());
+        }
+        assert!(!message.contains("panicked"), "{message}");
+    }
+    assert_eq!(std::fs::read(file).ok(), before, "{} was changed", file.display());
+}
+
+#[test]
+fn an_empty_save_is_refused() {
+    assert_refused(&fixture("empty.ron"), &["the save is empty"]);
+}
+
+#[test]
+fn a_truncated_save_is_refused_with_its_position() {
+    assert_refused(&fixture("truncated.ron"), &["truncated or corrupt", "truncated.ron:1:"]);
+}
+
+#[test]
+fn garbage_is_refused_as_not_a_save() {
+    assert_refused(&fixture("garbage.ron"), &["not a sgim save"]);
+}
+
+#[test]
+fn a_ron_file_that_is_not_a_save_is_refused() {
+    assert_refused(&fixture("not_a_save.ron"), &["not a sgim save", "format_version"]);
+}
+
+#[test]
+fn a_save_with_the_header_but_another_body_is_refused_as_corrupt() {
+    assert_refused(&fixture("corrupt_body.ron"), &["truncated or corrupt"]);
+}
+
+#[test]
+fn a_save_of_a_newer_format_is_refused() {
+    assert_refused(&fixture("newer_version.ron"), &["format version 99", "newer"]);
+}
+
+#[test]
+fn a_save_whose_urdf_is_missing_is_refused_naming_the_urdf() {
+    let file = fixture("missing_urdf.ron");
+    let before = std::fs::read(&file).unwrap();
+    let output = sgim(&["resume", file.to_str().unwrap(), "--out", "/nonexistent-never-written"]);
+    assert!(!output.status.success());
+    let message = String::from_utf8_lossy(&output.stderr);
+    assert!(message.contains("missing_urdf.ron"), "{message}");
+    assert!(message.contains("/nonexistent/sgim/arm.urdf: cannot read the URDF"), "{message}");
+    assert_eq!(std::fs::read(&file).unwrap(), before);
+}
+
+#[test]
+fn a_folder_or_a_missing_file_is_refused_as_unreadable() {
+    let dir = tempfile::tempdir().unwrap();
+    assert_refused(dir.path(), &["cannot read the save"]);
+    let output = sgim(&["inspect", "tests/fixtures/saves/no_such_save.ron"]);
+    assert!(!output.status.success());
+    assert!(String::from_utf8_lossy(&output.stderr).contains("no_such_save.ron: cannot read the save"));
+}
+
+#[test]
+fn a_save_target_in_a_folder_that_cannot_be_written_is_refused_before_any_work() {
+    let dir = tempfile::tempdir().unwrap();
+    let blocker = dir.path().join("a_file");
+    std::fs::write(&blocker, "").unwrap();
+    let target = blocker.join("save.ron");
+    let out = dir.path().join("run");
+    let output = sgim(&[
+        "run", "scenarios/quick.ron", "--episodes", "10",
+        "--save", target.to_str().unwrap(), "--out", out.to_str().unwrap(),
+    ]);
+    assert!(!output.status.success());
+    let message = String::from_utf8_lossy(&output.stderr);
+    assert!(message.contains(blocker.to_str().unwrap()), "{message}");
+    assert!(!out.exists(), "nothing ran");
+}
+
+#[test]
+fn inspect_summarises_a_save_without_resuming_it() {
+    let output = ok(sgim(&["inspect", fixture("valid.ron").to_str().unwrap()]));
+    let text = String::from_utf8_lossy(&output.stdout);
+    assert!(text.contains("scenario quick (sgim-pb), seed 7"), "{text}");
+    assert!(text.contains("episodes: 20 of a budget of 20"), "{text}");
+    assert!(text.contains("spaces reached:"), "{text}");
+    assert!(text.contains("last errors: global"), "{text}");
+    assert!(text.contains("strategies: "), "{text}");
+}
