@@ -11,11 +11,11 @@ use clap::Parser;
 use cli::{BenchTarget, Cli, Command, EvalModeArg, RunArgs};
 use sgim::bench::{bench_learner, bench_save, bench_world};
 use sgim::headless::check;
-use sgim::teacher::demo_generation::{generate_demo_sets_reported, write_demo_sets};
 use sgim::headless::run::{self as headless_run, RunSettings};
 use sgim::session::{
     self as session_api, EvaluationMode, OperatorScript, Restored, Scenario, Session, inspect,
 };
+use sgim::teacher::demo_generation::{generate_demo_sets_reported, write_demo_sets};
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
@@ -53,9 +53,23 @@ fn run(cli: Cli) -> Result<()> {
                 if json {
                     println!("{}", serde_json::to_string(&report)?);
                 } else {
-                    println!("sgim bench save: {} ({} episodes)", save.display(), report.episodes);
-                    println!("RON      {:>6.1} MB, load {:.2} s, save {:.2} s", report.ron_bytes as f64 / 1e6, report.ron_load_seconds, report.ron_save_seconds);
-                    println!("postcard {:>6.1} MB, load {:.2} s, save {:.2} s", report.binary_bytes as f64 / 1e6, report.binary_load_seconds, report.binary_save_seconds);
+                    println!(
+                        "sgim bench save: {} ({} episodes)",
+                        save.display(),
+                        report.episodes
+                    );
+                    println!(
+                        "RON      {:>6.1} MB, load {:.2} s, save {:.2} s",
+                        report.ron_bytes as f64 / 1e6,
+                        report.ron_load_seconds,
+                        report.ron_save_seconds
+                    );
+                    println!(
+                        "postcard {:>6.1} MB, load {:.2} s, save {:.2} s",
+                        report.binary_bytes as f64 / 1e6,
+                        report.binary_load_seconds,
+                        report.binary_save_seconds
+                    );
                 }
             }
             BenchTarget::Learner {
@@ -179,12 +193,13 @@ fn run_headless(args: RunArgs) -> Result<()> {
     };
     let summary = headless_run::run(&mut session, &settings)?;
     println!(
-        "{} episodes of {} ({}) in {:.1} s ({:.0} episodes/s); outputs in {}",
+        "{} episodes of {} ({}) in {:.1} s ({:.0} episodes/s learning, {:.1} s saving); outputs in {}",
         summary.episodes,
         summary.scenario,
         summary.algorithm,
         summary.seconds,
         summary.episodes_per_second,
+        summary.save_seconds,
         out.display()
     );
     for (name, error) in &summary.final_errors {
@@ -259,17 +274,26 @@ fn demos(out: &Path, seed: u64) -> Result<()> {
     let started = std::time::Instant::now();
     let (sets, report) = generate_demo_sets_reported(&world, seed);
     let seconds = started.elapsed().as_secs_f64();
-    write_demo_sets(&sets, out).map_err(|e| anyhow::anyhow!("{}: cannot write the demonstrations: {e}", out.display()))?;
+    write_demo_sets(&sets, out)
+        .map_err(|e| anyhow::anyhow!("{}: cannot write the demonstrations: {e}", out.display()))?;
     for set in &sets {
         println!("{}: {} demonstrations", set.teacher, set.demos.len());
     }
     let stats = |errors: &[f64]| {
         let mean = errors.iter().sum::<f64>() / errors.len().max(1) as f64;
         let max = errors.iter().cloned().fold(0.0, f64::max);
-        format!("mean {:.2} mm, max {:.2} mm over {}", mean * 1e3, max * 1e3, errors.len())
+        format!(
+            "mean {:.2} mm, max {:.2} mm over {}",
+            mean * 1e3,
+            max * 1e3,
+            errors.len()
+        )
     };
     println!("touches and places: {}", stats(&report.touch_errors));
-    println!("picks (to the object's centre): {}", stats(&report.pick_errors));
+    println!(
+        "picks (to the object's centre): {}",
+        stats(&report.pick_errors)
+    );
     for (teacher, short) in &report.missing {
         println!("warning: {teacher} is {short} demonstrations short");
     }

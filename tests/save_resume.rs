@@ -17,7 +17,11 @@ fn sgim(args: &[&str]) -> Output {
 }
 
 fn ok(output: Output) -> Output {
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
     output
 }
 
@@ -26,7 +30,9 @@ fn read(path: &Path) -> String {
 }
 
 fn fixture(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/saves").join(name)
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fixtures/saves")
+        .join(name)
 }
 
 /// The learner state and evaluations of a save: everything after the scenario and the run
@@ -39,30 +45,60 @@ fn state_part(save: &str) -> &str {
 fn a_resumed_run_continues_exactly_like_the_uninterrupted_one() {
     let dir = tempfile::tempdir().unwrap();
     let (straight, split) = (dir.path().join("straight"), dir.path().join("split"));
-    let (straight_save, split_save) = (dir.path().join("straight.ron"), dir.path().join("split.ron"));
+    let (straight_save, split_save) = (
+        dir.path().join("straight.ron"),
+        dir.path().join("split.ron"),
+    );
     let path = |p: &Path| p.to_str().unwrap().to_string();
     ok(sgim(&[
-        "run", "scenarios/quick.ron", "--episodes", "300", "--out", &path(&straight),
-        "--save", &path(&straight_save), "--save-every", "0",
+        "run",
+        "scenarios/quick.ron",
+        "--episodes",
+        "300",
+        "--out",
+        &path(&straight),
+        "--save",
+        &path(&straight_save),
+        "--save-every",
+        "0",
     ]));
     ok(sgim(&[
-        "run", "scenarios/quick.ron", "--episodes", "200", "--out", &path(&split),
-        "--save", &path(&split_save), "--save-every", "50",
+        "run",
+        "scenarios/quick.ron",
+        "--episodes",
+        "200",
+        "--out",
+        &path(&split),
+        "--save",
+        &path(&split_save),
+        "--save-every",
+        "50",
     ]));
     // A fresh process picks the run up and appends to its own folder.
     let resumed = ok(sgim(&["resume", &path(&split_save), "--episodes", "100"]));
     assert!(String::from_utf8_lossy(&resumed.stdout).contains("(appended)"));
     for file in ["episodes.csv", "eval.csv"] {
-        assert_eq!(read(&straight.join(file)), read(&split.join(file)), "{file}");
+        assert_eq!(
+            read(&straight.join(file)),
+            read(&split.join(file)),
+            "{file}"
+        );
     }
     assert_eq!(read(&straight.join("episodes.csv")).lines().count(), 301);
-    assert_eq!(state_part(&read(&straight_save)), state_part(&read(&split_save)));
+    assert_eq!(
+        state_part(&read(&straight_save)),
+        state_part(&read(&split_save))
+    );
 }
 
 #[test]
 fn a_pending_operator_request_is_saved_and_answered_after_loading() {
     let dir = tempfile::tempdir().unwrap();
-    let mut scenario = Scenario::from_file(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/quick.ron"))).unwrap();
+    let mut scenario = Scenario::from_file(Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenarios/quick.ron"
+    )))
+    .unwrap();
     scenario.learner.operator = true;
     let mut straight = Session::new(scenario.clone()).unwrap();
     let request = loop {
@@ -75,7 +111,11 @@ fn a_pending_operator_request_is_saved_and_answered_after_loading() {
     let path = dir.path().join("pending.ron");
     save(&straight, &path, None).unwrap();
     let mut restored = load(&path).unwrap().session;
-    assert_eq!(restored.step(), SessionEvent::AwaitingOperator(request.clone()), "the request is still open");
+    assert_eq!(
+        restored.step(),
+        SessionEvent::AwaitingOperator(request.clone()),
+        "the request is still open"
+    );
     let drive = |session: &mut Session| {
         let mut events = Vec::new();
         for _ in 0..150 {
@@ -88,7 +128,10 @@ fn a_pending_operator_request_is_saved_and_answered_after_loading() {
         events
     };
     assert_eq!(drive(&mut straight), drive(&mut restored));
-    assert_eq!(straight.learner().memory().episodes(), restored.learner().memory().episodes());
+    assert_eq!(
+        straight.learner().memory().episodes(),
+        restored.learner().memory().episodes()
+    );
 }
 
 #[test]
@@ -99,7 +142,14 @@ fn killing_the_process_while_it_autosaves_always_leaves_a_loadable_save() {
     let mut kills = 0;
     for round in 0..8u64 {
         let mut child = Command::new(env!("CARGO_BIN_EXE_sgim"))
-            .args(["run", "scenarios/quick.ron", "--episodes", "100000", "--save-every", "3"])
+            .args([
+                "run",
+                "scenarios/quick.ron",
+                "--episodes",
+                "100000",
+                "--save-every",
+                "3",
+            ])
             .arg("--save")
             .arg(&save_path)
             .arg("--out")
@@ -138,15 +188,28 @@ fn assert_refused(file: &Path, expected: &[&str]) {
     let before = std::fs::read(file).ok();
     for command in ["inspect", "resume"] {
         let output = sgim(&[command, file.to_str().unwrap()]);
-        assert!(!output.status.success(), "{command} accepted {}", file.display());
+        assert!(
+            !output.status.success(),
+            "{command} accepted {}",
+            file.display()
+        );
         let message = String::from_utf8_lossy(&output.stderr);
         assert!(message.contains(&file.display().to_string()), "{message}");
         for part in expected {
-            assert!(message.contains(part), "{command} {}: {message}", file.display());
+            assert!(
+                message.contains(part),
+                "{command} {}: {message}",
+                file.display()
+            );
         }
         assert!(!message.contains("panicked"), "{message}");
     }
-    assert_eq!(std::fs::read(file).ok(), before, "{} was changed", file.display());
+    assert_eq!(
+        std::fs::read(file).ok(),
+        before,
+        "{} was changed",
+        file.display()
+    );
 }
 
 #[test]
@@ -156,7 +219,10 @@ fn an_empty_save_is_refused() {
 
 #[test]
 fn a_truncated_save_is_refused_with_its_position() {
-    assert_refused(&fixture("truncated.ron"), &["truncated or corrupt", "truncated.ron:1:"]);
+    assert_refused(
+        &fixture("truncated.ron"),
+        &["truncated or corrupt", "truncated.ron:1:"],
+    );
 }
 
 #[test]
@@ -166,7 +232,10 @@ fn garbage_is_refused_as_not_a_save() {
 
 #[test]
 fn a_ron_file_that_is_not_a_save_is_refused() {
-    assert_refused(&fixture("not_a_save.ron"), &["not a sgim save", "format_version"]);
+    assert_refused(
+        &fixture("not_a_save.ron"),
+        &["not a sgim save", "format_version"],
+    );
 }
 
 #[test]
@@ -176,18 +245,29 @@ fn a_save_with_the_header_but_another_body_is_refused_as_corrupt() {
 
 #[test]
 fn a_save_of_a_newer_format_is_refused() {
-    assert_refused(&fixture("newer_version.ron"), &["format version 99", "newer"]);
+    assert_refused(
+        &fixture("newer_version.ron"),
+        &["format version 99", "newer"],
+    );
 }
 
 #[test]
 fn a_save_whose_urdf_is_missing_is_refused_naming_the_urdf() {
     let file = fixture("missing_urdf.ron");
     let before = std::fs::read(&file).unwrap();
-    let output = sgim(&["resume", file.to_str().unwrap(), "--out", "/nonexistent-never-written"]);
+    let output = sgim(&[
+        "resume",
+        file.to_str().unwrap(),
+        "--out",
+        "/nonexistent-never-written",
+    ]);
     assert!(!output.status.success());
     let message = String::from_utf8_lossy(&output.stderr);
     assert!(message.contains("missing_urdf.ron"), "{message}");
-    assert!(message.contains("/nonexistent/sgim/arm.urdf: cannot read the URDF"), "{message}");
+    assert!(
+        message.contains("/nonexistent/sgim/arm.urdf: cannot read the URDF"),
+        "{message}"
+    );
     assert_eq!(std::fs::read(&file).unwrap(), before);
 }
 
@@ -197,7 +277,9 @@ fn a_folder_or_a_missing_file_is_refused_as_unreadable() {
     assert_refused(dir.path(), &["cannot read the save"]);
     let output = sgim(&["inspect", "tests/fixtures/saves/no_such_save.ron"]);
     assert!(!output.status.success());
-    assert!(String::from_utf8_lossy(&output.stderr).contains("no_such_save.ron: cannot read the save"));
+    assert!(
+        String::from_utf8_lossy(&output.stderr).contains("no_such_save.ron: cannot read the save")
+    );
 }
 
 #[test]
@@ -208,8 +290,14 @@ fn a_save_target_in_a_folder_that_cannot_be_written_is_refused_before_any_work()
     let target = blocker.join("save.ron");
     let out = dir.path().join("run");
     let output = sgim(&[
-        "run", "scenarios/quick.ron", "--episodes", "10",
-        "--save", target.to_str().unwrap(), "--out", out.to_str().unwrap(),
+        "run",
+        "scenarios/quick.ron",
+        "--episodes",
+        "10",
+        "--save",
+        target.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
     ]);
     assert!(!output.status.success());
     let message = String::from_utf8_lossy(&output.stderr);

@@ -7,8 +7,8 @@ use std::time::Instant;
 use serde::Serialize;
 
 use crate::math::Real;
-use crate::session::save::{load, restore_binary, save, save_bytes_binary};
 use crate::session::SaveError;
+use crate::session::save::{load, restore_binary, save, save_bytes_binary};
 
 /// The figures of one save benchmark (the `--json` keys).
 #[derive(Clone, Debug, Serialize)]

@@ -56,9 +56,12 @@ pub struct RunSummary {
     pub seed: u64,
     /// Episodes in the memory at the end.
     pub episodes: usize,
-    /// Wall-clock seconds of this process's part of the run, evaluations included.
+    /// Wall-clock seconds of this process's part of the run, evaluations and saves included.
     pub seconds: Real,
-    /// Episodes run by this process per second.
+    /// Of which writing saves.
+    pub save_seconds: Real,
+    /// Episodes run by this process per second of learning (evaluations included, saves
+    /// excluded: they are the save benchmark's figure).
     pub episodes_per_second: Real,
     /// Final errors: `global` and one per space.
     pub final_errors: BTreeMap<String, Real>,
@@ -75,6 +78,7 @@ pub fn run(session: &mut Session, settings: &RunSettings) -> Result<RunSummary, 
     let mut script = settings.operator.clone().unwrap_or_default();
     let mut acted_at = None;
     let mut refused = 0usize;
+    let mut save_seconds = 0.0;
     let spaces = session.world().spaces().to_vec();
     let mut outputs = RunOutputs::open(&settings.out, &spaces, settings.append)?;
     let start_episodes = session.learner().memory().len();
@@ -124,7 +128,9 @@ pub fn run(session: &mut Session, settings: &RunSettings) -> Result<RunSummary, 
                     && (number + 1) % every == 0
                 {
                     outputs.flush()?;
+                    let saving = Instant::now();
                     save(session, path, Some(&settings.out))?;
+                    save_seconds += saving.elapsed().as_secs_f64();
                 }
             }
             SessionEvent::Evaluation(evaluation) => {
@@ -169,11 +175,18 @@ pub fn run(session: &mut Session, settings: &RunSettings) -> Result<RunSummary, 
     }
     outputs.flush()?;
     if let Some((path, _)) = &settings.save {
+        let saving = Instant::now();
         save(session, path, Some(&settings.out))?;
+        save_seconds += saving.elapsed().as_secs_f64();
     }
     let seconds = started.elapsed().as_secs_f64();
     bar.finish_and_clear();
-    finish(session, outputs.folder(), start_episodes, seconds)
+    finish(
+        session,
+        outputs.folder(),
+        start_episodes,
+        (seconds, save_seconds),
+    )
 }
 
 fn progress_bar(show: bool, budget: usize, done: usize) -> ProgressBar {
@@ -197,7 +210,7 @@ fn finish(
     session: &Session,
     folder: &Path,
     start_episodes: usize,
-    seconds: Real,
+    (seconds, save_seconds): (Real, Real),
 ) -> Result<RunSummary, OutputError> {
     let world = session.world();
     let spaces = world.spaces();
@@ -273,7 +286,8 @@ fn finish(
         seed: session.scenario().seed,
         episodes: memory.len(),
         seconds,
-        episodes_per_second: run_here as Real / seconds.max(1e-9),
+        save_seconds,
+        episodes_per_second: run_here as Real / (seconds - save_seconds).max(1e-9),
         final_errors,
         world: world.name().to_string(),
         geometry: world.yumi().map(|yumi| TableGeometry {

@@ -130,11 +130,12 @@ pub fn load(path: &Path) -> Result<Restored, SaveError> {
 fn restore(save: SaveOwned, file: &str) -> Result<Restored, SaveError> {
     let mut scenario = save.scenario;
     scenario.source = file.to_string();
-    let session = Session::restore(scenario, save.state, save.evaluations, save.budget)
-        .map_err(|source| SaveError::Scenario {
+    let session = Session::restore(scenario, save.state, save.evaluations, save.budget).map_err(
+        |source| SaveError::Scenario {
             file: file.to_string(),
             source: Box::new(source),
-        })?;
+        },
+    )?;
     Ok(Restored {
         session,
         run_folder: save.run_folder,

@@ -193,7 +193,10 @@ mod tests {
             [0.9, -0.3, 0.7],
         ] {
             let (first, second) = teacher.placement_for_sound(sound);
-            assert!(table.contains(first) && table.contains(second), "{first:?} {second:?}");
+            assert!(
+                table.contains(first) && table.contains(second),
+                "{first:?} {second:?}"
+            );
             let made = table.sound(first, second);
             for (asked, got) in sound.iter().zip(made) {
                 assert!((asked - got).abs() < 1e-9, "{sound:?} -> {made:?}");
