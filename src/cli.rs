@@ -9,7 +9,8 @@ use clap::{Parser, Subcommand};
 #[derive(Debug, Parser)]
 #[command(name = "sgim", version, about, long_about = None)]
 pub struct Cli {
-    /// What to do; without a command, sgim checks the embedded default scenario.
+    /// What to do; without a command, sgim runs the embedded default scenario headless
+    /// (the console will take this place).
     #[command(subcommand)]
     pub command: Option<Command>,
 }
@@ -65,7 +66,7 @@ pub enum Command {
 }
 
 /// Arguments of `sgim run`.
-#[derive(Debug, clap::Args)]
+#[derive(Debug, Default, clap::Args)]
 pub struct RunArgs {
     /// Scenario file (RON); the embedded default when omitted.
     pub scenario: Option<PathBuf>,

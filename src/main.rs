@@ -30,10 +30,7 @@ fn main() -> ExitCode {
 
 fn run(cli: Cli) -> Result<()> {
     match cli.command {
-        None => {
-            let report = check(&Scenario::embedded_default())?;
-            print!("{report}");
-        }
+        None => run_headless(RunArgs::default())?,
         Some(Command::Check { scenario }) => {
             let report = check(&load(scenario.as_deref())?)?;
             print!("{report}");
