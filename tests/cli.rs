@@ -1,14 +1,10 @@
 //! The `sgim` binary driven the way a user drives it: help, check, bench, and refusals.
 
-use std::process::{Command, Output};
+mod common;
 
-fn sgim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_sgim"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("sgim runs")
-}
+use common::sgim;
+
+use std::process::Output;
 
 fn stdout(output: &Output) -> String {
     String::from_utf8_lossy(&output.stdout).into_owned()

@@ -3,6 +3,10 @@
 //! that its touches pick and place as its teacher means. Also the generation itself on one
 //! demonstration: accurate and deterministic.
 
+mod common;
+
+use common::distance;
+
 use std::path::PathBuf;
 
 use rand::SeedableRng;
@@ -126,14 +130,6 @@ fn every_primitive_touches_the_table_and_picks_and_places_in_order() {
             assert_eq!(effects, expected, "{teacher} demo {index}");
         }
     }
-}
-
-fn distance(a: &[Real], b: &[Real]) -> Real {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).powi(2))
-        .sum::<Real>()
-        .sqrt()
 }
 
 #[test]

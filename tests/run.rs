@@ -1,15 +1,11 @@
 //! `sgim run` driven as a user drives it: outputs, determinism, arguments, refusals.
 
-use std::path::Path;
-use std::process::{Command, Output};
+mod common;
 
-fn sgim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_sgim"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("sgim runs")
-}
+use common::sgim;
+
+use std::path::Path;
+use std::process::Output;
 
 fn read(path: &Path) -> String {
     std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))

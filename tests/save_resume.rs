@@ -1,20 +1,16 @@
 //! Save and resume, driven as a user drives them: exact resumption in a fresh process,
 //! crash safety under SIGKILL, and the refusals of broken saves.
 
+mod common;
+
+use common::sgim;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 use std::time::Duration;
 
 use sgim::learner::OperatorAnswer;
 use sgim::session::{Scenario, Session, SessionEvent, load, save};
-
-fn sgim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_sgim"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("sgim runs")
-}
 
 fn ok(output: Output) -> Output {
     assert!(

@@ -1,6 +1,10 @@
 //! Procedural teachers end to end: their procedures adapted over a memory of known
 //! outcomes and executed in the YuMi world do what the teacher meant.
 
+mod common;
+
+use common::distance;
+
 use sgim::learner::{Algorithm, Goal, Learner, LearnerSettings, Strategy};
 use sgim::math::Real;
 use sgim::session::Scenario;
@@ -34,14 +38,6 @@ fn remember(learner: &mut Learner, world: &YumiWorld, points: &[[Real; 2]], spac
         .outcome
         .point(space)
         .is_some()
-}
-
-fn distance(a: &[Real], b: &[Real]) -> Real {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).powi(2))
-        .sum::<Real>()
-        .sqrt()
 }
 
 #[test]

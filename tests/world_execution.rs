@@ -2,6 +2,10 @@
 //! holding at the end, the sound, collisions. Policies are scripted touches
 //! ([`TouchScript`]), built from inverse kinematics postures.
 
+mod common;
+
+use common::distance;
+
 use sgim::math::{Point3, Real};
 use sgim::session::Scenario;
 use sgim::world::inverse_kinematics::{IkSettings, solve_tip};
@@ -30,14 +34,6 @@ fn posture_at(world: &YumiWorld, point: [Real; 2], height: Real, seed: &[Real]) 
 fn touching(world: &YumiWorld, points: &[[Real; 2]]) -> ComplexPolicy {
     TouchScript::through(world, points)
         .unwrap_or_else(|| panic!("{points:?} cannot all be reached"))
-}
-
-fn distance(a: &[Real], b: &[Real]) -> Real {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).powi(2))
-        .sum::<Real>()
-        .sqrt()
 }
 
 const OBJECT_1: [Real; 2] = [-0.12, 0.0];

@@ -6,6 +6,10 @@
 //! Random policies almost never move an object, so the last property is also checked on
 //! pick-and-place policies built by inverse kinematics towards random place points.
 
+mod common;
+
+use common::distance;
+
 use std::sync::LazyLock;
 
 use proptest::prelude::*;
@@ -35,14 +39,6 @@ fn policies() -> impl Strategy<Value = ComplexPolicy> {
 
 const OBJECT_1: [Real; 2] = [-0.12, 0.0];
 const OBJECT_2: [Real; 2] = [0.12, 0.0];
-
-fn distance(a: &[Real], b: &[Real]) -> Real {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).powi(2))
-        .sum::<Real>()
-        .sqrt()
-}
 
 /// Place points for object 1 then object 2, on the inner table, such that no touch of the
 /// script is within reach of the other object (placing object 1 near object 2's start, or

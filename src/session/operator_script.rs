@@ -77,12 +77,7 @@ impl OperatorScript {
             file: file.clone(),
             source,
         })?;
-        ron::from_str(&text).map_err(|error| ScenarioError::Parse {
-            file,
-            line: error.span.start.line,
-            column: error.span.start.col,
-            message: error.code.to_string(),
-        })
+        ron::from_str(&text).map_err(|error| ScenarioError::parse(&file, error))
     }
 
     /// The actions due when the memory holds `episode` episodes.

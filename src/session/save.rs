@@ -71,17 +71,22 @@ pub struct SaveSummary {
     pub run_folder: Option<PathBuf>,
 }
 
+impl<'a> SaveRef<'a> {
+    fn of(session: &'a Session, run_folder: Option<&'a Path>) -> Self {
+        Self {
+            format_version: SAVE_FORMAT_VERSION,
+            scenario: session.scenario(),
+            budget: session.budget(),
+            run_folder,
+            evaluations: session.evaluations(),
+            state: &session.learner().state,
+        }
+    }
+}
+
 /// The save text of a session.
 pub fn save_text(session: &Session, run_folder: Option<&Path>) -> String {
-    let save = SaveRef {
-        format_version: SAVE_FORMAT_VERSION,
-        scenario: session.scenario(),
-        budget: session.budget(),
-        run_folder,
-        evaluations: session.evaluations(),
-        state: &session.learner().state,
-    };
-    let mut text = ron::to_string(&save).expect("a session serialises");
+    let mut text = ron::to_string(&SaveRef::of(session, run_folder)).expect("a session serialises");
     text.push('\n');
     text
 }
@@ -99,15 +104,7 @@ pub fn save(session: &Session, path: &Path, run_folder: Option<&Path>) -> Result
 /// The same save as a compact binary body (postcard), for the save benchmark's
 /// comparison with RON.
 pub fn save_bytes_binary(session: &Session, run_folder: Option<&Path>) -> Vec<u8> {
-    let save = SaveRef {
-        format_version: SAVE_FORMAT_VERSION,
-        scenario: session.scenario(),
-        budget: session.budget(),
-        run_folder,
-        evaluations: session.evaluations(),
-        state: &session.learner().state,
-    };
-    postcard::to_allocvec(&save).expect("a session serialises")
+    postcard::to_allocvec(&SaveRef::of(session, run_folder)).expect("a session serialises")
 }
 
 /// Parses a binary body made by [`save_bytes_binary`] and restores its learner state and

@@ -158,15 +158,9 @@ impl Scenario {
     pub fn from_ron(text: &str, file: &str, base: &Path) -> Result<Self, ScenarioError> {
         let options =
             ron::Options::default().with_default_extension(Extensions::UNWRAP_VARIANT_NEWTYPES);
-        let mut scenario: Scenario =
-            options
-                .from_str(text)
-                .map_err(|error| ScenarioError::Parse {
-                    file: file.to_string(),
-                    line: error.span.start.line,
-                    column: error.span.start.col,
-                    message: error.code.to_string(),
-                })?;
+        let mut scenario: Scenario = options
+            .from_str(text)
+            .map_err(|error| ScenarioError::parse(file, error))?;
         scenario.source = file.to_string();
         if let Some(problem) = scenario.problem() {
             return Err(ScenarioError::Invalid {

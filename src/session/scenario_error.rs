@@ -6,6 +6,18 @@ use thiserror::Error;
 use crate::world::urdf::UrdfError;
 use crate::world::yumi_world::WorldError;
 
+impl ScenarioError {
+    /// A RON reader's error in `file`, with its position.
+    pub fn parse(file: &str, error: ron::error::SpannedError) -> Self {
+        Self::Parse {
+            file: file.to_string(),
+            line: error.span.start.line,
+            column: error.span.start.col,
+            message: error.code.to_string(),
+        }
+    }
+}
+
 /// A scenario that cannot be used.
 #[derive(Debug, Error)]
 pub enum ScenarioError {

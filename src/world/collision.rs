@@ -208,24 +208,7 @@ fn to_pose(iso: &Isometry3) -> Pose {
 mod tests {
     use super::*;
     use crate::world::kinematics::pose_at;
-    use crate::world::urdf::{EMBEDDED_YUMI_SOURCE, EMBEDDED_YUMI_URDF, arm_from_str};
-
-    fn yumi() -> ArmModel {
-        arm_from_str(
-            EMBEDDED_YUMI_URDF,
-            EMBEDDED_YUMI_SOURCE,
-            "yumi_link_7_r",
-            Vector3::new(0.0, 0.0, 0.143),
-        )
-        .unwrap()
-    }
-
-    fn start() -> Vec<f64> {
-        [0.0, -130.0, -135.0, 30.0, 0.0, 40.0, 0.0]
-            .iter()
-            .map(|d: &f64| d.to_radians())
-            .collect()
-    }
+    use crate::world::test_arm::{start_posture as start, yumi};
 
     #[test]
     fn the_start_posture_is_clear_of_everything() {

@@ -51,25 +51,7 @@ pub fn pose_at(arm: &ArmModel, posture: &[Real]) -> ArmPose {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::math::Vector3;
-    use crate::world::urdf::{EMBEDDED_YUMI_SOURCE, EMBEDDED_YUMI_URDF, arm_from_str};
-
-    fn yumi() -> ArmModel {
-        arm_from_str(
-            EMBEDDED_YUMI_URDF,
-            EMBEDDED_YUMI_SOURCE,
-            "yumi_link_7_r",
-            Vector3::new(0.0, 0.0, 0.143),
-        )
-        .unwrap()
-    }
-
-    fn start_posture() -> Vec<Real> {
-        [0.0, -130.0, -135.0, 30.0, 0.0, 40.0, 0.0]
-            .iter()
-            .map(|d: &Real| d.to_radians())
-            .collect()
-    }
+    use crate::world::test_arm::{start_posture, yumi};
 
     fn assert_within_mm(actual: &Point3, expected: [Real; 3]) {
         let error = (actual - Point3::from(expected)).norm();

@@ -14,6 +14,8 @@ pub mod policy;
 pub mod reachability;
 pub mod table;
 pub mod table_state;
+#[cfg(test)]
+pub(crate) mod test_arm;
 pub mod touch_script;
 pub mod trace;
 pub mod urdf;

@@ -333,19 +333,9 @@ fn pose_of(pose: &urdf_rs::Pose) -> Isometry3 {
 mod tests {
     use super::*;
 
-    fn embedded() -> ArmModel {
-        arm_from_str(
-            EMBEDDED_YUMI_URDF,
-            EMBEDDED_YUMI_SOURCE,
-            "yumi_link_7_r",
-            Vector3::new(0.0, 0.0, 0.143),
-        )
-        .expect("the embedded URDF loads")
-    }
-
     #[test]
     fn embedded_yumi_has_seven_limited_joints_in_chain_order() {
-        let arm = embedded();
+        let arm = crate::world::test_arm::yumi();
         let names: Vec<&str> = arm.joints.iter().map(|j| j.name.as_str()).collect();
         assert_eq!(
             names,
@@ -365,7 +355,7 @@ mod tests {
 
     #[test]
     fn embedded_yumi_has_six_capsules_a_hand_box_and_a_torso() {
-        let arm = embedded();
+        let arm = crate::world::test_arm::yumi();
         let capsules = arm
             .link_shapes
             .iter()
