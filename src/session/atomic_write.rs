@@ -15,11 +15,9 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     let name = path.file_name().ok_or_else(|| {
         std::io::Error::new(std::io::ErrorKind::InvalidInput, "the path names no file")
     })?;
-    let temporary = folder.join(format!(
-        ".{}.{}.tmp",
-        name.to_string_lossy(),
-        std::process::id()
-    ));
+    // One fixed temporary per target: a write killed half-way leaves at most this file,
+    // which the next write replaces.
+    let temporary = folder.join(format!(".{}.tmp", name.to_string_lossy()));
     let result = (|| {
         let mut file = OpenOptions::new()
             .write(true)
