@@ -219,11 +219,14 @@ impl Learner {
         }
         let memory = &self.state.memory;
         let unit = memory.spaces()[goal.space].normalise(&goal.point);
-        let nearest = memory.index(goal.space).nearest_one(&unit).map(|found| {
-            memory.episodes()[memory.index(goal.space).entries(found.id)[0]]
-                .policy
-                .clone()
-        });
+        let nearest = memory
+            .outcome_index(goal.space)
+            .nearest_one(&unit)
+            .map(|found| {
+                memory.episodes()[memory.outcome_index(goal.space).entries(found.id)[0]]
+                    .policy
+                    .clone()
+            });
         match nearest {
             Some(policy) => self.perturbed(&policy, GOAL_BABBLING_NOISE),
             None => self.random_policy(),

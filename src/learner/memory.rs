@@ -89,7 +89,7 @@ impl Memory {
     }
 
     /// The index of a space (for evaluation and the inverse model).
-    pub fn index(&self, space: usize) -> &OutcomeIndex {
+    pub fn outcome_index(&self, space: usize) -> &OutcomeIndex {
         &self.indices[space]
     }
 

@@ -109,7 +109,7 @@ impl Session {
     pub fn step(&mut self) -> SessionEvent {
         let done = self.learner.memory().len();
         let last = self.evaluations.last().map(|e| e.episode);
-        let due = done % self.scenario.evaluation.every == 0 || done >= self.budget;
+        let due = done.is_multiple_of(self.scenario.evaluation.every) || done >= self.budget;
         if due && last != Some(done) {
             let evaluation = self.evaluate();
             self.evaluations.push(evaluation.clone());
