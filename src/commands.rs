@@ -1,0 +1,226 @@
+//! The handlers of the commands that do more than call one library function: `run`,
+//! `resume`, `inspect`, `demos`, and the checks they make before any work.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::Result;
+
+use crate::cli::{EvalModeArg, RunArgs};
+use sgim::headless::run::{self as headless_run, RunSettings};
+use sgim::session::{
+    self as session_api, EvaluationMode, OperatorScript, Restored, Scenario, Session, inspect,
+};
+use sgim::teacher::demo_generation::{generate_demo_sets_reported, write_demo_sets};
+
+/// `sgim run`: patches the scenario with the arguments, checks everything (scenario,
+/// benchmark, output folder) before the first episode, then runs.
+pub(crate) fn run_headless(args: RunArgs) -> Result<()> {
+    let mut scenario = load(args.scenario.as_deref())?;
+    if let Some(episodes) = args.episodes {
+        scenario.episodes = episodes;
+    }
+    if let Some(seed) = args.seed {
+        scenario.seed = seed;
+    }
+    if let Some(every) = args.eval_every {
+        scenario.evaluation.every = every as usize;
+    }
+    if let Some(mode) = args.eval_mode {
+        scenario.evaluation.mode = match mode {
+            EvalModeArg::Nn => EvaluationMode::Nn,
+            EvalModeArg::Exec => EvaluationMode::Exec,
+        };
+    }
+    if let Some(benchmark) = args.benchmark {
+        scenario.evaluation.benchmark = Some(benchmark);
+    }
+    let operator = match &args.operator {
+        Some(path) => {
+            scenario.learner.operator = true;
+            Some(OperatorScript::from_file(path)?)
+        }
+        None => None,
+    };
+    let out = args
+        .out
+        .unwrap_or_else(|| PathBuf::from(format!("runs/{}-{}", scenario.name, scenario.seed)));
+    let save_every = args.save_every.unwrap_or(scenario.autosave_every);
+    let save_path = args
+        .save
+        .unwrap_or_else(|| PathBuf::from(format!("saves/{}-{}.ron", scenario.name, scenario.seed)));
+    check_save_folder(&save_path)?;
+    let mut session = Session::new(scenario)?;
+    let settings = RunSettings {
+        out: out.clone(),
+        append: false,
+        progress: true,
+        operator,
+        save: Some((save_path, save_every)),
+    };
+    let summary = headless_run::run(&mut session, &settings)?;
+    println!(
+        "{} episodes of {} ({}) in {:.1} s ({:.0} episodes/s learning, {:.1} s saving); outputs in {}",
+        summary.episodes,
+        summary.scenario,
+        summary.algorithm,
+        summary.seconds,
+        summary.episodes_per_second,
+        summary.save_seconds,
+        out.display()
+    );
+    for (name, error) in &summary.final_errors {
+        println!("final error {name:<8} {error:.4}");
+    }
+    Ok(())
+}
+
+/// Refuses a save path whose folder cannot take it, before any work.
+pub(crate) fn check_save_folder(path: &Path) -> Result<()> {
+    let folder = match path.parent() {
+        Some(parent) if !parent.as_os_str().is_empty() => parent.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    std::fs::create_dir_all(&folder)
+        .map_err(|e| anyhow::anyhow!("{}: cannot make the save folder: {e}", folder.display()))?;
+    if path.is_dir() {
+        anyhow::bail!("{}: is a folder; name a save file", path.display());
+    }
+    let probe = folder.join(format!(".sgim-write-test-{}", std::process::id()));
+    std::fs::write(&probe, b"").map_err(|e| {
+        anyhow::anyhow!("{}: the save folder is not writable: {e}", folder.display())
+    })?;
+    let _ = std::fs::remove_file(&probe);
+    Ok(())
+}
+
+/// `sgim resume`: continues a save into its run folder (or another).
+pub(crate) fn resume(
+    save_path: &Path,
+    episodes: Option<usize>,
+    out: Option<PathBuf>,
+    save_every: Option<usize>,
+) -> Result<()> {
+    let Restored {
+        mut session,
+        run_folder,
+    } = session_api::load(save_path)?;
+    check_save_folder(save_path)?;
+    let done = session.learner().memory().len();
+    if let Some(more) = episodes {
+        session.set_budget(done + more);
+    }
+    let scenario = session.scenario();
+    let own = run_folder
+        .unwrap_or_else(|| PathBuf::from(format!("runs/{}-{}", scenario.name, scenario.seed)));
+    let out = out.unwrap_or_else(|| own.clone());
+    let append = out == own && out.join("episodes.csv").exists();
+    let every = save_every.unwrap_or(scenario.autosave_every);
+    let settings = RunSettings {
+        out: out.clone(),
+        append,
+        progress: true,
+        operator: None,
+        save: Some((save_path.to_path_buf(), every)),
+    };
+    let summary = headless_run::run(&mut session, &settings)?;
+    println!(
+        "resumed {} at episode {done}: now {} episodes in {:.1} s; outputs in {}{}",
+        save_path.display(),
+        summary.episodes,
+        summary.seconds,
+        out.display(),
+        if append { " (appended)" } else { "" }
+    );
+    Ok(())
+}
+
+/// `sgim demos`: generates and writes the four demonstration sets, with their accuracy.
+pub(crate) fn demos(out: &Path, seed: u64) -> Result<()> {
+    let world = Scenario::embedded_default().build_yumi_world()?;
+    let started = std::time::Instant::now();
+    let (sets, report) = generate_demo_sets_reported(&world, seed);
+    let seconds = started.elapsed().as_secs_f64();
+    write_demo_sets(&sets, out)
+        .map_err(|e| anyhow::anyhow!("{}: cannot write the demonstrations: {e}", out.display()))?;
+    for set in &sets {
+        println!("{}: {} demonstrations", set.teacher, set.demos.len());
+    }
+    let stats = |errors: &[f64]| {
+        let mean = errors.iter().sum::<f64>() / errors.len().max(1) as f64;
+        let max = errors.iter().cloned().fold(0.0, f64::max);
+        format!(
+            "mean {:.2} mm, max {:.2} mm over {}",
+            mean * 1e3,
+            max * 1e3,
+            errors.len()
+        )
+    };
+    println!("touches and places: {}", stats(&report.touch_errors));
+    println!(
+        "picks (to the object's centre): {}",
+        stats(&report.pick_errors)
+    );
+    for (teacher, short) in &report.missing {
+        println!("warning: {teacher} is {short} demonstrations short");
+    }
+    println!("seed {seed}, {seconds:.1} s, written to {}", out.display());
+    Ok(())
+}
+
+/// `sgim inspect`.
+pub(crate) fn print_inspection(path: &Path) -> Result<()> {
+    let summary = inspect(path)?;
+    println!(
+        "save {}: scenario {} ({}), seed {}",
+        path.display(),
+        summary.scenario,
+        summary.algorithm,
+        summary.seed
+    );
+    println!(
+        "episodes: {} of a budget of {}",
+        summary.episodes, summary.budget
+    );
+    println!(
+        "spaces reached: {}",
+        if summary.spaces_reached.is_empty() {
+            "none".to_string()
+        } else {
+            summary.spaces_reached.join(", ")
+        }
+    );
+    let errors: Vec<String> = summary
+        .last_errors
+        .iter()
+        .map(|(k, v)| format!("{k} {v:.4}"))
+        .collect();
+    println!(
+        "last errors: {}",
+        if errors.is_empty() {
+            "none yet".to_string()
+        } else {
+            errors.join(", ")
+        }
+    );
+    let counts: Vec<String> = summary
+        .strategy_counts
+        .iter()
+        .map(|(k, v)| format!("{k} {v}"))
+        .collect();
+    println!("strategies: {}", counts.join(", "));
+    if summary.pending_request {
+        println!("an operator request is waiting for an answer");
+    }
+    if let Some(folder) = &summary.run_folder {
+        println!("run folder: {}", folder.display());
+    }
+    Ok(())
+}
+
+/// The scenario at `path`, or the embedded default.
+pub(crate) fn load(path: Option<&Path>) -> Result<Scenario> {
+    Ok(match path {
+        Some(path) => Scenario::from_file(path)?,
+        None => Scenario::embedded_default(),
+    })
+}
