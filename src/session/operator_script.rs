@@ -72,11 +72,7 @@ pub struct OperatorScript {
 impl OperatorScript {
     /// Reads a script; errors name the file, line and column.
     pub fn from_file(path: &Path) -> Result<Self, ScenarioError> {
-        let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Read {
-            file: file.clone(),
-            source,
-        })?;
+        let (file, text) = ScenarioError::read(path)?;
         ron::from_str(&text).map_err(|error| ScenarioError::parse(&file, error))
     }
 

@@ -145,11 +145,7 @@ impl Scenario {
 
     /// Reads a scenario file; relative paths in it are taken from the file's folder.
     pub fn from_file(path: &Path) -> Result<Self, ScenarioError> {
-        let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Read {
-            file: file.clone(),
-            source,
-        })?;
+        let (file, text) = ScenarioError::read(path)?;
         let base = path.parent().unwrap_or(Path::new("."));
         Self::from_ron(&text, &file, base)
     }

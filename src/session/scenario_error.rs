@@ -7,6 +7,15 @@ use crate::world::urdf::UrdfError;
 use crate::world::yumi_world::WorldError;
 
 impl ScenarioError {
+    /// Reads a RON file's text, naming it if it cannot: `(file name, text)`.
+    pub fn read(path: &std::path::Path) -> Result<(String, String), Self> {
+        let file = path.display().to_string();
+        match std::fs::read_to_string(path) {
+            Ok(text) => Ok((file, text)),
+            Err(source) => Err(Self::Read { file, source }),
+        }
+    }
+
     /// A RON reader's error in `file`, with its position.
     pub fn parse(file: &str, error: ron::error::SpannedError) -> Self {
         Self::Parse {
