@@ -58,7 +58,7 @@ pub(crate) fn run_headless(args: RunArgs) -> Result<()> {
         save: Some((save_path, save_every)),
     };
     let summary = headless_run::run(&mut session, &settings)?;
-    println!(
+    say!(
         "{} episodes of {} ({}) in {:.1} s ({:.0} episodes/s learning, {:.1} s saving); outputs in {}",
         summary.episodes,
         summary.scenario,
@@ -69,7 +69,7 @@ pub(crate) fn run_headless(args: RunArgs) -> Result<()> {
         out.display()
     );
     for (name, error) in &summary.final_errors {
-        println!("final error {name:<8} {error:.4}");
+        say!("final error {name:<8} {error:.4}");
     }
     Ok(())
 }
@@ -123,7 +123,7 @@ pub(crate) fn resume(
         save: Some((save_path.to_path_buf(), every)),
     };
     let summary = headless_run::run(&mut session, &settings)?;
-    println!(
+    say!(
         "resumed {} at episode {done}: now {} episodes in {:.1} s; outputs in {}{}",
         save_path.display(),
         summary.episodes,
@@ -143,7 +143,7 @@ pub(crate) fn demos(out: &Path, seed: u64) -> Result<()> {
     write_demo_sets(&sets, out)
         .map_err(|e| anyhow::anyhow!("{}: cannot write the demonstrations: {e}", out.display()))?;
     for set in &sets {
-        println!("{}: {} demonstrations", set.teacher, set.demos.len());
+        say!("{}: {} demonstrations", set.teacher, set.demos.len());
     }
     let stats = |errors: &[f64]| {
         let mean = errors.iter().sum::<f64>() / errors.len().max(1) as f64;
@@ -155,33 +155,34 @@ pub(crate) fn demos(out: &Path, seed: u64) -> Result<()> {
             errors.len()
         )
     };
-    println!("touches and places: {}", stats(&report.touch_errors));
-    println!(
+    say!("touches and places: {}", stats(&report.touch_errors));
+    say!(
         "picks (to the object's centre): {}",
         stats(&report.pick_errors)
     );
     for (teacher, short) in &report.missing {
-        println!("warning: {teacher} is {short} demonstrations short");
+        say!("warning: {teacher} is {short} demonstrations short");
     }
-    println!("seed {seed}, {seconds:.1} s, written to {}", out.display());
+    say!("seed {seed}, {seconds:.1} s, written to {}", out.display());
     Ok(())
 }
 
 /// `sgim inspect`.
 pub(crate) fn print_inspection(path: &Path) -> Result<()> {
     let summary = inspect(path)?;
-    println!(
+    say!(
         "save {}: scenario {} ({}), seed {}",
         path.display(),
         summary.scenario,
         summary.algorithm,
         summary.seed
     );
-    println!(
+    say!(
         "episodes: {} of a budget of {}",
-        summary.episodes, summary.budget
+        summary.episodes,
+        summary.budget
     );
-    println!(
+    say!(
         "spaces reached: {}",
         if summary.spaces_reached.is_empty() {
             "none".to_string()
@@ -194,7 +195,7 @@ pub(crate) fn print_inspection(path: &Path) -> Result<()> {
         .iter()
         .map(|(k, v)| format!("{k} {v:.4}"))
         .collect();
-    println!(
+    say!(
         "last errors: {}",
         if errors.is_empty() {
             "none yet".to_string()
@@ -207,12 +208,12 @@ pub(crate) fn print_inspection(path: &Path) -> Result<()> {
         .iter()
         .map(|(k, v)| format!("{k} {v}"))
         .collect();
-    println!("strategies: {}", counts.join(", "));
+    say!("strategies: {}", counts.join(", "));
     if summary.pending_request {
-        println!("an operator request is waiting for an answer");
+        say!("an operator request is waiting for an answer");
     }
     if let Some(folder) = &summary.run_folder {
-        println!("run folder: {}", folder.display());
+        say!("run folder: {}", folder.display());
     }
     Ok(())
 }

@@ -1,5 +1,22 @@
 //! The `sgim` binary: parses the command line and dispatches to the library.
 
+/// A line on standard output; a closed pipe (`sgim ... | head`) is not an error worth a
+/// panic, so write errors are dropped.
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout(), $($arg)*);
+    }};
+}
+
+/// Text on standard output, as [`say!`] without the newline.
+macro_rules! say_raw {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = write!(std::io::stdout(), $($arg)*);
+    }};
+}
+
 mod cli;
 mod commands;
 
@@ -29,7 +46,7 @@ fn run(cli: Cli) -> Result<()> {
         None => run_headless(RunArgs::default())?,
         Some(Command::Check { scenario }) => {
             let report = check(&load(scenario.as_deref())?)?;
-            print!("{report}");
+            say_raw!("{report}");
         }
         Some(Command::Run(args)) => run_headless(args)?,
         Some(Command::Resume {
@@ -44,20 +61,20 @@ fn run(cli: Cli) -> Result<()> {
             BenchTarget::Save { save, json } => {
                 let report = bench_save(&save)?;
                 if json {
-                    println!("{}", serde_json::to_string(&report)?);
+                    say!("{}", serde_json::to_string(&report)?);
                 } else {
-                    println!(
+                    say!(
                         "sgim bench save: {} ({} episodes)",
                         save.display(),
                         report.episodes
                     );
-                    println!(
+                    say!(
                         "RON      {:>6.1} MB, load {:.2} s, save {:.2} s",
                         report.ron_bytes as f64 / 1e6,
                         report.ron_load_seconds,
                         report.ron_save_seconds
                     );
-                    println!(
+                    say!(
                         "postcard {:>6.1} MB, load {:.2} s, save {:.2} s",
                         report.binary_bytes as f64 / 1e6,
                         report.binary_load_seconds,
@@ -75,28 +92,34 @@ fn run(cli: Cli) -> Result<()> {
                 let episodes = episodes.unwrap_or(scenario.episodes);
                 let report = bench_learner(scenario, episodes, segment)?;
                 if json {
-                    println!("{}", serde_json::to_string(&report)?);
+                    say!("{}", serde_json::to_string(&report)?);
                 } else {
-                    println!(
+                    say!(
                         "sgim bench learner: {} ({}), {} episodes, {} evaluations, one thread",
-                        report.scenario, report.algorithm, report.episodes, report.evaluations
+                        report.scenario,
+                        report.algorithm,
+                        report.episodes,
+                        report.evaluations
                     );
-                    println!(
+                    say!(
                         "total                   {:.2} s ({:.2} s evaluating)",
-                        report.seconds, report.evaluation_seconds
+                        report.seconds,
+                        report.evaluation_seconds
                     );
-                    println!(
+                    say!(
                         "episodes per second     {:.0} (evaluations included)",
                         report.episodes_per_second
                     );
-                    println!(
+                    say!(
                         "per episode             {:.2} us (evaluations excluded)",
                         report.us_per_episode
                     );
                     for segment in &report.segments {
-                        println!(
+                        say!(
                             "  episodes {:>7}..{:<7} {:.2} us each",
-                            segment.from, segment.to, segment.us_per_episode
+                            segment.from,
+                            segment.to,
+                            segment.us_per_episode
                         );
                     }
                 }
@@ -110,25 +133,26 @@ fn run(cli: Cli) -> Result<()> {
                 let world = load(scenario.as_deref())?.build_yumi_world()?;
                 let report = bench_world(&world, primitives, seed);
                 if json {
-                    println!("{}", serde_json::to_string(&report)?);
+                    say!("{}", serde_json::to_string(&report)?);
                 } else {
-                    println!(
+                    say!(
                         "sgim bench world: {} random primitives (seed {seed}), one thread",
                         report.primitives
                     );
-                    println!(
+                    say!(
                         "primitives per second   {:.0}",
                         report.primitives_per_second
                     );
-                    println!(
+                    say!(
                         "simulation step         {:.1} ns ({} steps)",
-                        report.step_ns, report.steps
+                        report.step_ns,
+                        report.steps
                     );
-                    println!("bare forward kinematics {:.1} ns", report.fk_ns);
-                    println!("step / kinematics       {:.2}", report.step_to_fk_ratio);
-                    println!("touched the table       {:.1}%", report.touch_share * 100.0);
-                    println!("picked an object up     {:.1}%", report.pick_share * 100.0);
-                    println!(
+                    say!("bare forward kinematics {:.1} ns", report.fk_ns);
+                    say!("step / kinematics       {:.2}", report.step_to_fk_ratio);
+                    say!("touched the table       {:.1}%", report.touch_share * 100.0);
+                    say!("picked an object up     {:.1}%", report.pick_share * 100.0);
+                    say!(
                         "collided                {:.1}%",
                         report.collision_share * 100.0
                     );

@@ -133,3 +133,26 @@ fn bench_world_shares_are_fixed_by_the_seed() {
     };
     assert_eq!(run(), run());
 }
+
+#[test]
+fn a_reader_that_stops_early_does_not_make_sgim_panic() {
+    use std::io::{BufRead, BufReader};
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_sgim"))
+        .args(["check"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = String::new();
+    BufReader::new(child.stdout.take().unwrap())
+        .read_line(&mut first)
+        .unwrap();
+    // The pipe is closed here, like `sgim check | head -1`.
+    let output = child.wait_with_output().unwrap();
+    assert!(first.starts_with("scenario yumi_sgim_pb"), "{first}");
+    let errors = String::from_utf8_lossy(&output.stderr);
+    assert!(!errors.contains("panicked"), "{errors}");
+    assert!(output.status.success());
+}
