@@ -257,3 +257,39 @@ fn an_output_folder_that_cannot_be_made_is_refused_naming_it() {
     let message = String::from_utf8_lossy(&output.stderr);
     assert!(message.contains(file.to_str().unwrap()), "{message}");
 }
+
+#[test]
+fn the_teachers_reference_replays_every_demonstration_once() {
+    let dir = tempfile::tempdir().unwrap();
+    run_into(dir.path(), &["scenarios/yumi_teachers.ron"]);
+    let episodes = read(&dir.path().join("episodes.csv"));
+    let strategies: Vec<&str> = episodes
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(1).unwrap())
+        .collect();
+    assert_eq!(strategies.len(), 11 + 10 + 8 + 73);
+    assert!(
+        strategies[..11]
+            .iter()
+            .all(|s| *s == "mimic:PolicyTeacher0")
+    );
+    assert!(
+        strategies[29..]
+            .iter()
+            .all(|s| *s == "mimic:PolicyTeacher34")
+    );
+    let eval = read(&dir.path().join("eval.csv"));
+    let last: Vec<f64> = eval
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .map(|v| v.parse().unwrap())
+        .collect();
+    assert_eq!(last[0], 102.0);
+    assert!(
+        last[2..7].iter().all(|e| *e < 0.2),
+        "every space reached by the demonstrations: {eval}"
+    );
+}

@@ -144,6 +144,9 @@ impl Learner {
         if let Some(request) = &self.state.pending {
             return LearnerStep::AwaitingOperator(request.clone());
         }
+        if self.algorithm == Algorithm::Teachers {
+            return LearnerStep::Episode(self.replay_next_demonstration(world));
+        }
         let (strategy, goal) = self.choose(world);
         if let (Strategy::OperatorProcedure | Strategy::OperatorPolicy, Some(goal)) =
             (strategy, &goal)
@@ -200,6 +203,40 @@ impl Learner {
         policy: ComplexPolicy,
     ) -> usize {
         self.execute(world, strategy, None, None, policy, false)
+    }
+
+    /// For the "teachers" reference, how many demonstrations it replays; `None` for the
+    /// learners.
+    pub fn demonstration_count(&self) -> Option<usize> {
+        (self.algorithm == Algorithm::Teachers)
+            .then(|| self.policy_teachers.iter().map(|t| t.demos.len()).sum())
+    }
+
+    /// The "teachers" reference's episode: the next demonstration, in teacher order,
+    /// executed as is (the last one again once all have run).
+    fn replay_next_demonstration<W: World>(&mut self, world: &W) -> usize {
+        let mut index = self.state.memory.len();
+        let mut found = None;
+        for (teacher, set) in self.policy_teachers.iter().enumerate() {
+            if index < set.demos.len() {
+                found = Some((teacher, set.demos[index].policy.clone()));
+                break;
+            }
+            index -= set.demos.len();
+        }
+        let (teacher, policy) = found.unwrap_or_else(|| {
+            let last = self.policy_teachers.len() - 1;
+            (
+                last,
+                self.policy_teachers[last]
+                    .demos
+                    .last()
+                    .expect("a demonstration")
+                    .policy
+                    .clone(),
+            )
+        });
+        self.replay(world, Strategy::Mimicry(teacher), policy)
     }
 
     /// Runs an operator injection (a procedure or policy) as the next episode.

@@ -7,8 +7,7 @@ use crate::eval::benchmark::Benchmark;
 use crate::eval::benchmark_error::BenchmarkError;
 use crate::eval::evaluation::{Evaluation, evaluate_execution, evaluate_nearest};
 use crate::learner::{
-    Algorithm, AnswerError, Learner, LearnerState, LearnerStep, OperatorAnswer, OperatorRequest,
-    Strategy,
+    AnswerError, Learner, LearnerState, LearnerStep, OperatorAnswer, OperatorRequest,
 };
 use crate::session::scenario::{EvaluationMode, Scenario};
 use crate::session::scenario_error::ScenarioError;
@@ -62,7 +61,7 @@ impl Session {
             (None, AnyWorld::PlanarArm(_)) => Benchmark::planar(world.spaces())?,
         };
         let (policy_teachers, procedural_teachers) = teachers(&scenario, &world)?;
-        let mut learner = Learner::new(
+        let learner = Learner::new(
             &world,
             scenario.algorithm,
             scenario.learner.clone(),
@@ -70,15 +69,11 @@ impl Session {
             procedural_teachers,
             scenario.seed,
         );
-        let mut budget = scenario.episodes;
-        if scenario.algorithm == Algorithm::Teachers {
-            for (index, teacher) in learner.policy_teachers.clone().iter().enumerate() {
-                for demo in &teacher.demos {
-                    learner.replay(&world, Strategy::Mimicry(index), demo.policy.clone());
-                }
-            }
-            budget = learner.memory().len();
-        }
+        // The "teachers" reference replays every demonstration once, then stops.
+        let budget = match learner.demonstration_count() {
+            Some(count) => count,
+            None => scenario.episodes,
+        };
         Ok(Self {
             scenario,
             world,
