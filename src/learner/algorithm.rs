@@ -80,7 +80,8 @@ impl Algorithm {
         operator: bool,
     ) -> Vec<Strategy> {
         let mut strategies = match self {
-            Self::RandomPolicy | Self::Teachers => vec![Strategy::RandomPolicy],
+            Self::RandomPolicy => vec![Strategy::RandomPolicy],
+            Self::Teachers => (0..policy_teachers).map(Strategy::Mimicry).collect(),
             Self::GoalBabbling => vec![Strategy::GoalBabbling],
             Self::SaggRiac => vec![Strategy::PolicyExploration],
             Self::SgimActs => std::iter::once(Strategy::PolicyExploration)

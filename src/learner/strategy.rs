@@ -57,12 +57,4 @@ impl Strategy {
             Self::GoalBabbling => "goal-babbling".into(),
         }
     }
-
-    /// Whether the episode is built from a procedure.
-    pub fn uses_procedure(self) -> bool {
-        matches!(
-            self,
-            Self::ProcedureExploration | Self::Imitation(_) | Self::OperatorProcedure
-        )
-    }
 }

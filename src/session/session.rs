@@ -171,11 +171,6 @@ impl Session {
         &self.learner
     }
 
-    /// The learner, mutably (to restore a saved state).
-    pub fn learner_mut(&mut self) -> &mut Learner {
-        &mut self.learner
-    }
-
     /// The benchmark.
     pub fn benchmark(&self) -> &Benchmark {
         &self.benchmark
@@ -189,11 +184,6 @@ impl Session {
     /// Adds an evaluation made outside the schedule (the last one of a stopped run).
     pub fn push_evaluation(&mut self, evaluation: Evaluation) {
         self.evaluations.push(evaluation);
-    }
-
-    /// Replaces the evaluation history (a save's).
-    pub fn set_evaluations(&mut self, evaluations: Vec<Evaluation>) {
-        self.evaluations = evaluations;
     }
 }
 

@@ -13,16 +13,6 @@ use crate::math::Real;
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Primitive(pub Vec<Real>);
 
-impl Primitive {
-    /// The parameters, each clipped to `[-1, 1]`.
-    pub fn clipped(mut self) -> Self {
-        for value in &mut self.0 {
-            *value = value.clamp(-1.0, 1.0);
-        }
-        self
-    }
-}
-
 /// A complex policy: any number of primitives executed one after the other.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ComplexPolicy(pub Vec<Primitive>);
@@ -41,11 +31,5 @@ impl ComplexPolicy {
     /// The primitives in order.
     pub fn primitives(&self) -> &[Primitive] {
         &self.0
-    }
-}
-
-impl From<Vec<Primitive>> for ComplexPolicy {
-    fn from(primitives: Vec<Primitive>) -> Self {
-        Self(primitives)
     }
 }
