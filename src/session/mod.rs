@@ -1,5 +1,5 @@
-//! Sessions and what they are made from: scenarios (RON) and, later, saves and operator
-//! scripts.
+//! Sessions and what they are made from and kept in: scenarios (RON), the session the
+//! callers step, saves (RON, written atomically) and operator scripts.
 
 pub mod atomic_write;
 pub mod operator_script;
