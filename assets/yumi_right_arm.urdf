@@ -1,31 +1,39 @@
 <?xml version="1.0"?>
 <!-- The right arm of an ABB YuMi (IRB 14000), written for sgim from the kinematic figures
-     in yumi-kinematics.md. Collision shapes: one capsule per link from its origin to the
-     next joint's origin, a box for the hand, and the torso as the base link's box. -->
+     in yumi-kinematics.md. The robot stands on the work surface z = -0.10 of yumi_body.
+     Collision shapes are boxes fitted to the public coarse meshes (their bounding boxes in
+     each link's frame, yumi-kinematics.md); link 2 is two boxes, the half at the shoulder
+     and the far half, so that the far half can be tested against the torso. The torso is
+     the four boxes of the body mesh by height. The hand is the box of the figures. -->
 <robot name="yumi_right_arm">
   <link name="yumi_body">
-    <!-- Torso: x in [-0.361, 0.135], z in [0, 0.471]; y narrowed to [-0.11, 0.11] (see docs/world.md). -->
-    <collision><origin xyz="-0.113 0 0.2355" rpy="0 0 0"/><geometry><box size="0.496 0.22 0.471"/></geometry></collision>
+    <collision name="foot_plate"><origin xyz="-0.1125 0 -0.025" rpy="0 0 0"/><geometry><box size="0.495 0.4 0.15"/></geometry></collision>
+    <collision name="plate_top"><origin xyz="-0.1595 0 0.075" rpy="0 0 0"/><geometry><box size="0.401 0.4 0.05"/></geometry></collision>
+    <collision name="column"><origin xyz="-0.24 0 0.2" rpy="0 0 0"/><geometry><box size="0.24 0.23 0.2"/></geometry></collision>
+    <collision name="upper_body"><origin xyz="-0.135 0 0.3855" rpy="0 0 0"/><geometry><box size="0.45 0.26 0.171"/></geometry></collision>
   </link>
   <link name="yumi_link_1_r">
-    <collision><origin xyz="0.015 0 0.05" rpy="0 0.29145679447786693 0"/><geometry><capsule radius="0.065" length="0.1044030650891055"/></geometry></collision>
+    <collision><origin xyz="0.009 -0.008 0.0745" rpy="0 0 0"/><geometry><box size="0.14 0.14 0.149"/></geometry></collision>
   </link>
   <link name="yumi_link_2_r">
-    <collision><origin xyz="-0.015 0.086415 0" rpy="0 1.5707963267948966 1.74266480409099"/><geometry><capsule radius="0.05" length="0.17541439194091232"/></geometry></collision>
+    <collision name="shoulder_half"><origin xyz="-0.0185 0.00725 -0.012" rpy="0 0 0"/><geometry><box size="0.133 0.1105 0.132"/></geometry></collision>
+    <collision name="far_half"><origin xyz="-0.03 0.105 -0.012" rpy="1.5707963267948966 0 0"/><geometry><capsule radius="0.055" length="0.03"/></geometry></collision>
   </link>
   <link name="yumi_link_3_r">
-    <collision><origin xyz="-0.02094 0 0.039365" rpy="0 0.4888755253445933 3.141592653589793"/><geometry><capsule radius="0.05" length="0.08917593453393129"/></geometry></collision>
+    <collision><origin xyz="-0.0215 -0.016 0.0635" rpy="0 0 0"/><geometry><box size="0.137 0.126 0.127"/></geometry></collision>
   </link>
   <link name="yumi_link_4_r">
-    <collision><origin xyz="0.02025 0.082305 0" rpy="0 1.5707963267948966 1.3295518724247708"/><geometry><capsule radius="0.048" length="0.16951903167491253"/></geometry></collision>
+    <collision name="elbow"><origin xyz="0 0 -0.015" rpy="0 0 0"/><geometry><capsule radius="0.048" length="0.03"/></geometry></collision>
+    <collision name="forearm"><origin xyz="0.0185 0.1065 0" rpy="0 0 0"/><geometry><box size="0.133 0.117 0.096"/></geometry></collision>
   </link>
   <link name="yumi_link_5_r">
-    <collision><origin xyz="-0.0135 0 0.050195" rpy="0 0.2627339372999848 3.141592653589793"/><geometry><capsule radius="0.042" length="0.10395745331624856"/></geometry></collision>
+    <collision><origin xyz="-0.009 -0.0145 0.066" rpy="0 0 0"/><geometry><box size="0.1 0.111 0.132"/></geometry></collision>
   </link>
   <link name="yumi_link_6_r">
-    <collision><origin xyz="0.0135 0.0145 0" rpy="0 1.5707963267948966 0.8210972760767723"/><geometry><capsule radius="0.035" length="0.0396232255123179"/></geometry></collision>
+    <collision><origin xyz="0.017 -0.0165 -0.02" rpy="0 0 0"/><geometry><box size="0.102 0.099 0.094"/></geometry></collision>
   </link>
   <link name="yumi_link_7_r">
+    <collision><origin xyz="0 0 0.001" rpy="0 0 0"/><geometry><box size="0.064 0.064 0.024"/></geometry></collision>
   </link>
   <link name="yumi_hand_r">
     <collision><origin xyz="0 0 0.047" rpy="0 0 0"/><geometry><box size="0.084 0.07 0.094"/></geometry></collision>

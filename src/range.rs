@@ -18,6 +18,18 @@ pub fn positive<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Real, D::E
     }
 }
 
+/// A finite number.
+pub fn finite<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Real, D::Error> {
+    let value = Real::deserialize(deserializer)?;
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(D::Error::custom(format!(
+            "{value} is out of range: expected a finite number"
+        )))
+    }
+}
+
 /// A finite number at least zero.
 pub fn non_negative<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Real, D::Error> {
     let value = Real::deserialize(deserializer)?;

@@ -36,7 +36,7 @@ fn check_of_the_default_scenario_reports_the_table_and_at_least_90_percent_reach
     let text = stdout(&output);
     assert!(text.contains("table: 0.60 m wide x 0.40 m deep"), "{text}");
     assert!(
-        text.contains("x in [0.150, 0.550], y in [-0.450, 0.150]"),
+        text.contains("x in [0.150, 0.550], y in [-0.425, 0.175]"),
         "{text}"
     );
     let line = text

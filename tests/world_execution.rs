@@ -10,6 +10,7 @@ use sgim::math::{Point3, Real};
 use sgim::session::Scenario;
 use sgim::world::inverse_kinematics::{IkSettings, solve_tip};
 use sgim::world::touch_script::TouchScript;
+use sgim::world::table_state::TouchEffect;
 use sgim::world::trace::ExecutionTrace;
 use sgim::world::{Cancellation, ComplexPolicy, Primitive, World, YumiWorld};
 
@@ -23,7 +24,7 @@ fn posture_at(world: &YumiWorld, point: [Real; 2], height: Real, seed: &[Real]) 
     let [x, y] = world.table().to_robot(point);
     solve_tip(
         world,
-        &Point3::new(x, y, height),
+        &Point3::new(x, y, world.surface_z() + height),
         seed,
         &IkSettings::default(),
     )
@@ -69,9 +70,10 @@ fn a_touch_on_the_table_reaches_omega0_near_the_aimed_point_only() {
     assert!(distance(touched, &aim) < 0.02, "touched {touched:?}");
     assert!((1..5).all(|space| outcome.point(space).is_none()));
     // The guarded motion stopped the primitive at the crossing point, before the goal.
-    let primitive = &trace.primitives[trace.primitives.len() - 2];
+    let primitive = trace.primitives.last().unwrap();
     assert!(primitive.tip_path.len() < 100);
-    assert_eq!(primitive.tip_path.last().unwrap().z, 0.0);
+    let z = primitive.tip_path.last().unwrap().z;
+    assert!((z - world.surface_z()).abs() < 1e-4, "{z}");
     assert_eq!(
         primitive.touch.as_ref().unwrap().on_table,
         Some([touched[0], touched[1]])
@@ -172,29 +174,85 @@ fn an_obstacle_above_the_aimed_point_cancels_the_policy_as_a_collision() {
 }
 
 #[test]
-fn a_primitive_that_starts_on_the_surface_and_moves_down_touches_at_once() {
+fn a_tap_is_one_contact_and_brings_the_arm_back_to_where_its_primitive_started() {
     let world = world();
-    let mut script = TouchScript::new(&world).unwrap().touch([0.0, 0.1]).unwrap();
-    script.pop(); // stay on the surface
-    let deeper = posture_at(&world, [0.05, 0.1], -0.02, script.posture());
-    script.push(world.primitive_to(&deeper));
-    let (outcome, trace) = world.execute_traced(&script.into_policy(), ExecutionTrace::default());
+    let script = TouchScript::new(&world).unwrap();
+    let above = script.posture().to_vec();
+    let down = posture_at(&world, [0.05, 0.1], -0.02, &above);
+    let mut policy = script.into_policy();
+    let tap = policy.0.len();
+    policy.0.push(world.primitive_to(&down));
+    policy.0.push(world.primitive_to(&down));
+    let (outcome, trace) = world.execute_traced(&policy, ExecutionTrace::with_postures());
     assert_eq!(outcome.cancelled, None);
-    let last = trace.primitives.last().unwrap();
-    assert!(
-        last.tip_path.len() <= 2,
-        "touched after {} steps",
-        last.tip_path.len()
-    );
-    let previous_touch = trace.primitives[trace.primitives.len() - 2]
-        .touch
-        .as_ref()
-        .unwrap();
-    let touch = last.touch.as_ref().unwrap();
-    assert!(
-        (touch.at - previous_touch.at).norm() < 1e-3,
-        "it touched where it stood"
-    );
+    for index in [tap, tap + 1] {
+        let record = &trace.primitives[index];
+        let touch = record.touch.as_ref().expect("each primitive taps");
+        // The recorded point is on the surface and is where the tip is.
+        assert!((touch.at.z - world.surface_z()).abs() < 1e-4, "{}", touch.at.z);
+        let tip = record.tip_path.last().unwrap();
+        assert!((tip - touch.at).norm() < 1e-4, "{tip} vs {}", touch.at);
+        // The first step of a DMP never moves: it starts exactly where the arm stands.
+        assert_eq!(record.postures[0], above, "primitive {index} starts above the point");
+    }
+    // The second tap is its own approach from above, not a press continued.
+    assert!(trace.primitives[tap + 1].tip_path.len() > 2);
+}
+
+#[test]
+fn a_primitive_that_never_reaches_the_surface_leaves_the_arm_where_it_ends() {
+    let world = world();
+    let script = TouchScript::new(&world).unwrap();
+    let high = posture_at(&world, [0.1, 0.1], 0.12, script.posture());
+    let mut policy = script.into_policy();
+    policy.0.push(world.primitive_to(&high));
+    policy.0.push(world.primitive_to(&high));
+    let (outcome, trace) = world.execute_traced(&policy, ExecutionTrace::with_postures());
+    assert_eq!(outcome.cancelled, None);
+    let n = trace.primitives.len();
+    assert!(trace.primitives[n - 2].touch.is_none());
+    let ended = trace.primitives[n - 2].postures.last().unwrap();
+    assert_eq!(&trace.primitives[n - 1].postures[0], ended);
+}
+
+#[test]
+fn a_pick_and_a_place_are_separate_primitives() {
+    let world = world();
+    let policy = touching(&world, &[OBJECT_1]);
+    let (_, trace) = world.execute_traced(&policy, ExecutionTrace::default());
+    let effects: Vec<_> = trace
+        .primitives
+        .iter()
+        .filter_map(|p| p.touch.as_ref().and_then(|t| t.effect))
+        .collect();
+    assert_eq!(effects, [TouchEffect::Picked(0)]);
+    let policy = touching(&world, &[OBJECT_1, [0.2, 0.1]]);
+    let (outcome, trace) = world.execute_traced(&policy, ExecutionTrace::default());
+    let effects: Vec<_> = trace
+        .primitives
+        .iter()
+        .filter_map(|p| p.touch.as_ref().and_then(|t| t.effect))
+        .collect();
+    assert_eq!(effects, [TouchEffect::Picked(0), TouchEffect::Placed(0)]);
+    assert!(outcome.points[1].is_some());
+}
+
+#[test]
+fn a_policy_reports_its_robot_time_within_the_joint_velocity_limits() {
+    let world = world();
+    // Back to the start posture: no motion, the nominal 1 s.
+    let stay = ComplexPolicy(vec![world.primitive_to(world.start_posture())]);
+    assert_eq!(world.execute(&stay).duration_s, Some(1.0));
+    // A fast swing of joint 1 across its range needs more than the nominal second.
+    let mut far = world.start_posture().to_vec();
+    far[0] = 2.5;
+    let swing = ComplexPolicy(vec![world.primitive_to(&far)]);
+    let outcome = world.execute(&swing);
+    let seconds = outcome.duration_s.unwrap();
+    assert!(seconds > 1.0, "{seconds}");
+    // Two such primitives take twice as long.
+    let twice = ComplexPolicy(vec![swing.0[0].clone(), world.primitive_to(world.start_posture())]);
+    assert!(world.execute(&twice).duration_s.unwrap() > seconds);
 }
 
 #[test]

@@ -205,6 +205,7 @@ mod tests {
             outcome: Outcome {
                 points,
                 cancelled: None,
+                duration_s: None,
             },
             operator_made: false,
         }
@@ -232,6 +233,7 @@ mod tests {
             Outcome {
                 points: vec![Some(vec![p[0], p[1]]), b, None],
                 cancelled: None,
+                duration_s: None,
             }
         }
     }

@@ -73,6 +73,7 @@ mod tests {
             outcome: Outcome {
                 points,
                 cancelled: None,
+                duration_s: None,
             },
             operator_made: false,
         }

@@ -8,10 +8,13 @@ use serde::{Deserialize, Serialize};
 use crate::math::{Real, Vector3};
 use crate::session::ScenarioError;
 use crate::world::YumiWorld;
-use crate::world::collision::BoxObstacle;
+use crate::world::collision::{BoxObstacle, CollisionSettings};
 use crate::world::dmp::DmpConstants;
 use crate::world::table::Table;
 use crate::world::urdf::{EMBEDDED_YUMI_SOURCE, EMBEDDED_YUMI_URDF, arm_from_file, arm_from_str};
+
+/// The work surface of the YuMi: the plane of its feet, 0.10 m below `yumi_body`.
+pub const DEFAULT_SURFACE_Z: Real = -0.10;
 
 /// Settings of the YuMi world (SPEC 1): the arm, its start, the table, the DMPs, obstacles.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -31,6 +34,13 @@ pub struct YumiSettings {
     pub dmp: DmpConstants,
     /// Extra box obstacles, axis-aligned in the base frame.
     pub obstacles: Vec<BoxObstacle>,
+    /// Height of the work surface in the base frame, metres (the YuMi's feet stand 0.10 m
+    /// below `yumi_body`).
+    #[serde(deserialize_with = "crate::range::finite")]
+    pub surface_z: Real,
+    /// Whether the arm's mirror image at the start posture stands beside it as an
+    /// obstacle (the YuMi's left arm); `false` for a single arm.
+    pub left_arm: bool,
 }
 
 impl Default for YumiSettings {
@@ -43,6 +53,8 @@ impl Default for YumiSettings {
             table: Table::default(),
             dmp: DmpConstants::default(),
             obstacles: Vec::new(),
+            surface_z: DEFAULT_SURFACE_Z,
+            left_arm: true,
         }
     }
 }
@@ -103,7 +115,19 @@ impl YumiSettings {
             .iter()
             .map(|d| d.to_radians())
             .collect();
-        YumiWorld::new(arm, posture, self.table.clone(), self.dmp, &self.obstacles).map_err(
+        let collision = CollisionSettings {
+            surface_z: self.surface_z,
+            left_arm: self.left_arm,
+        };
+        YumiWorld::new(
+            arm,
+            posture,
+            self.table.clone(),
+            self.dmp,
+            collision,
+            &self.obstacles,
+        )
+        .map_err(
             |source| ScenarioError::World {
                 file: file.to_string(),
                 source,

@@ -210,7 +210,7 @@ pub fn reachable(world: &YumiWorld, point: TablePoint) -> bool {
     let seeds = [world.start_posture().to_vec()];
     touch_posture(
         world,
-        &Point3::new(x, y, 0.0),
+        &Point3::new(x, y, world.surface_z()),
         &seeds,
         &IkSettings::default(),
     )

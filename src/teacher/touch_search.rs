@@ -40,11 +40,6 @@ const CANCELLED: Real = 10.0;
 /// Cost of a primitive that does not touch the surface (plus how far it stays from the
 /// target).
 const NO_TOUCH: Real = 1.0;
-/// Cost of a primitive that starts on the surface and touches again without lifting.
-const NO_LIFT: Real = 2.0;
-/// Height (metres) a primitive that starts on the surface must reach before its touch
-/// counts as aimed.
-pub const LIFT: Real = 0.01;
 /// Depths below the surface (metres) of the IK seeds' goal postures; the negative ones,
 /// heights above it, seed primitives that lift off without touching.
 const SEED_DEPTHS: [Real; 5] = [0.01, 0.03, 0.06, -0.02, -0.05];
@@ -206,10 +201,8 @@ pub fn touch_of(world: &YumiWorld, policy: &ComplexPolicy) -> Option<TablePoint>
 
 /// The cost the search minimises for `policy`'s last primitive, in tiers (lower is
 /// better): the distance from its touch point to `target` (below 1) for a primitive that
-/// touches after lifting at least [`LIFT`] off the surface (or that started above it); 1
-/// plus the lowest tip height and the horizontal distance from there to the target for one
-/// that does not touch; 2 plus the height it lacked for one that touched again without
-/// lifting; 10 more for a cancelled policy.
+/// touches; 1 plus the lowest tip height above the surface and the horizontal distance
+/// from there to the target for one that does not; 10 more for a cancelled policy.
 pub fn touch_cost(world: &YumiWorld, policy: &ComplexPolicy, target: TablePoint) -> Real {
     let (outcome, trace) = world.execute_traced(policy, ExecutionTrace::default());
     let penalty = if outcome.cancelled.is_some() {
@@ -220,19 +213,7 @@ pub fn touch_cost(world: &YumiWorld, policy: &ComplexPolicy, target: TablePoint)
     let Some(record) = trace.primitives.get(policy.len() - 1) else {
         return 2.0 * CANCELLED;
     };
-    let highest = record
-        .tip_path
-        .iter()
-        .map(|p| p.z)
-        .fold(Real::NEG_INFINITY, Real::max);
-    let started_above = match policy.len() {
-        1 => true,
-        n => trace.primitives[n - 2].touch.is_none(),
-    };
     match &record.touch {
-        Some(_) if !started_above && highest < LIFT => {
-            penalty + NO_LIFT + (LIFT - highest.max(0.0)) / LIFT
-        }
         Some(touch) => {
             let point = world.table().to_table(touch.at.x, touch.at.y);
             penalty + distance(point, target)
@@ -245,7 +226,8 @@ pub fn touch_cost(world: &YumiWorld, policy: &ComplexPolicy, target: TablePoint)
                 .copied()
                 .unwrap_or(Point3::origin());
             let point = world.table().to_table(lowest.x, lowest.y);
-            penalty + NO_TOUCH + lowest.z.max(0.0) + distance(point, target)
+            let height = (lowest.z - world.surface_z()).max(0.0);
+            penalty + NO_TOUCH + height + distance(point, target)
         }
     }
 }
@@ -267,15 +249,16 @@ pub fn end_posture(world: &YumiWorld, prefix: &ComplexPolicy) -> Vec<Real> {
 /// start posture and from a posture above the target.
 fn seed_primitives(world: &YumiWorld, from: &[Real], target: TablePoint) -> Vec<Primitive> {
     let [x, y] = world.table().to_robot(target);
+    let surface = world.surface_z();
     let settings = IkSettings::default();
     let mut starts = vec![from.to_vec(), world.start_posture().to_vec()];
-    if let Some(above) = solve_tip(world, &Point3::new(x, y, ABOVE), from, &settings) {
+    if let Some(above) = solve_tip(world, &Point3::new(x, y, surface + ABOVE), from, &settings) {
         starts.push(above);
     }
     let mut seeds = Vec::new();
     for depth in SEED_DEPTHS {
         for start in &starts {
-            if let Some(posture) = solve_tip(world, &Point3::new(x, y, -depth), start, &settings) {
+            if let Some(posture) = solve_tip(world, &Point3::new(x, y, surface - depth), start, &settings) {
                 seeds.push(world.primitive_to(&posture));
             }
         }

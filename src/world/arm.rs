@@ -21,6 +21,9 @@ pub struct ArmJoint {
     pub lower: Real,
     /// Upper limit (radians).
     pub upper: Real,
+    /// Largest speed (radians per second), the URDF's `<limit velocity>`; infinite when
+    /// the URDF gives none (0 or absent). Sets the robot time of a primitive (SPEC 1.3).
+    pub max_speed: Real,
 }
 
 /// The geometry of one collision shape, in the frame it is attached to.

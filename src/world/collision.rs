@@ -1,25 +1,48 @@
-//! The only user of parry: the arm's shapes against the work surface, the torso and the
-//! scenario's box obstacles.
+//! The only user of parry: the arm's shapes against the work surface, the torso, the left
+//! arm, the scenario's box obstacles and one another (SPEC 1.3).
 //!
-//! The work surface is the plane z = 0 and every obstacle is tested first against its
-//! axis-aligned bounds, both in closed form on nalgebra values; parry's exact
-//! intersection test runs only when a shape's bounds overlap an obstacle's, so the common
-//! case (the arm well clear of everything) costs a few comparisons per shape.
+//! The work surface is the plane `z = surface_z` and every shape is tested first against
+//! axis-aligned bounds, in closed form on nalgebra values; parry's exact intersection test
+//! runs only when two shapes' bounds overlap, so the common case (the arm well clear of
+//! everything) costs a few comparisons per shape.
+//!
+//! Which pairs are tested follows the convention of MoveIt's setup assistant (its SRDF
+//! "adjacent" and "default" disabled pairs): two shapes of neighbouring frames in the chain
+//! are never tested (they share a joint); a pair already in contact at the start posture
+//! is never tested when it is one of the arm's own pairs, or a shape of the first two
+//! moving frames (the shoulder, which turns on the torso) against the torso or the left
+//! arm. Any other contact at the start posture is an error of the scenario
+//! ([`CollisionModel::new`] reports it), so no pair is silently dropped. Then, as MoveIt's
+//! "never in collision" pairs, a pair of the arm's own shapes, or of a shape and the torso
+//! or the left arm, that is in contact in none of [`NEVER_SAMPLES`] postures drawn
+//! uniformly within the joint limits (a fixed seed) is not tested: the joint limits keep
+//! those shapes apart. On the embedded YuMi this drops the pairs that sit close by
+//! construction and were tested at every step without ever touching (link 1 and link 3
+//! around the short link 2, the far half of link 2 and the elbow, the forearm and link 6),
+//! which made the collision test 6 times the cost of the kinematics. Scenario obstacles
+//! are always tested.
 
 use parry3d_f64::math::{Pose, Rot3, Vector};
 use parry3d_f64::query::intersection_test;
 use parry3d_f64::shape::{Ball, Capsule, Cuboid, Shape};
 
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
-use crate::math::{Isometry3, Point3, Vector3};
+use crate::math::{Isometry3, Point3, Real, Vector3};
 use crate::range;
 use crate::world::arm::{ArmModel, ShapeGeometry};
-use crate::world::kinematics::ArmPose;
+use crate::world::kinematics::{ArmPose, forward_kinematics, pose_at};
 
-/// Frames up to this index (links 1 and 2) sit on the torso by construction and are not
-/// tested against it.
-pub const TORSO_EXEMPT_FRAMES: usize = 2;
+/// Frames up to this index (links 1 and 2) sit on the shoulder: their shapes in contact with
+/// the torso or the left arm at the start posture are not tested against them.
+pub const SHOULDER_FRAMES: usize = 2;
+/// Postures sampled to find the pairs that are never in contact (module docs); MoveIt's
+/// setup assistant samples as many by default.
+pub const NEVER_SAMPLES: usize = 10_000;
+/// Seed of that sample, fixed so that every build of a world tests the same pairs.
+const NEVER_SEED: u64 = 0x5eed_c011;
 
 /// A box obstacle a scenario declares, axis-aligned in the base frame.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -38,98 +61,444 @@ pub struct BoxObstacle {
 pub struct Contact {
     /// The link whose shape collided.
     pub link: String,
-    /// `work surface`, `torso` or `obstacle N` (1-based, in the scenario's order).
+    /// `work surface`, `torso`, `left arm`, `obstacle N` (1-based, in the scenario's order)
+    /// or the name of another link of the arm.
     pub with: String,
 }
 
-/// A static obstacle: its bounds, its parry shape and pose, and which frames it concerns.
+/// What the arm can hit besides the surface and the scenario's boxes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CollisionSettings {
+    /// Height of the work surface in the base frame, metres.
+    pub surface_z: Real,
+    /// Whether the arm's mirror image through the base's xz plane, standing at the start
+    /// posture, is an obstacle (the YuMi's left arm).
+    pub left_arm: bool,
+}
+
+/// What a static obstacle is, for the pair rules.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum ObstacleKind {
+    Torso,
+    LeftArm,
+    Scenario,
+}
+
+/// A static obstacle: its bounds, its parry shape and pose.
 struct Obstacle {
     name: String,
+    kind: ObstacleKind,
     lower: Vector3,
     upper: Vector3,
     pose: Pose,
     shape: Box<dyn Shape>,
-    /// Frames at or below this index are not tested against this obstacle.
-    exempt_frames: usize,
 }
+
+/// A moving shape of the arm, its parry shape built once in its frame, and the obstacles
+/// and shapes it is tested against.
+struct MovingShape {
+    link: String,
+    frame: usize,
+    geometry: ShapeGeometry,
+    /// The parry shape and its pose in the frame: each step only composes the frame's pose.
+    local_pose: Isometry3,
+    shape: Box<dyn Shape>,
+    obstacles: Vec<usize>,
+    others: Vec<usize>,
+}
+
+impl MovingShape {
+    /// The shape's parry pose when its frame is at `frame`.
+    fn pose(&self, frame: &Isometry3) -> Pose {
+        to_pose(&(frame * self.local_pose))
+    }
+}
+
+/// Buffers of [`CollisionModel::first_contact_in`], kept by the caller between steps.
+#[derive(Clone, Debug, Default)]
+pub struct CollisionScratch {
+    bounds: Vec<(Vector3, Vector3)>,
+}
+
+/// A contact at the start posture that no rule allows: the scenario cannot be run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StartContact(pub Contact);
 
 /// The arm's collision shapes and the world's obstacles, ready to test postures against.
 pub struct CollisionModel {
-    shapes: Vec<(String, usize, ShapeGeometry)>,
+    surface_z: Real,
+    shapes: Vec<MovingShape>,
     obstacles: Vec<Obstacle>,
+    /// The union of every obstacle's bounds: a shape outside it skips the obstacles.
+    obstacles_lower: Vector3,
+    obstacles_upper: Vector3,
 }
 
 impl CollisionModel {
-    /// Gathers the arm's shapes, its base shapes (the torso) and the scenario's boxes.
-    pub fn new(arm: &ArmModel, boxes: &[BoxObstacle]) -> Self {
-        let shapes = arm
-            .link_shapes
-            .iter()
-            .map(|s| (s.link.clone(), s.frame, s.geometry.clone()))
-            .collect();
+    /// Gathers the arm's shapes, its base shapes (the torso), the left arm and the
+    /// scenario's boxes, and decides which pairs to test from the start posture (module
+    /// docs); a contact at the start posture that no rule allows is returned as an error.
+    pub fn new(
+        arm: &ArmModel,
+        start_posture: &[Real],
+        settings: &CollisionSettings,
+        boxes: &[BoxObstacle],
+    ) -> Result<Self, StartContact> {
+        let start = pose_at(arm, start_posture);
         let mut obstacles = Vec::new();
         for base in &arm.base_shapes {
-            let (lower, upper) = bounds(&base.geometry, &Isometry3::identity());
-            let (pose, shape) = parry_shape(&base.geometry, &Isometry3::identity());
-            obstacles.push(Obstacle {
-                name: "torso".to_string(),
-                lower,
-                upper,
-                pose,
-                shape,
-                exempt_frames: TORSO_EXEMPT_FRAMES,
-            });
+            obstacles.push(static_obstacle(
+                "torso",
+                ObstacleKind::Torso,
+                &base.geometry,
+                &Isometry3::identity(),
+            ));
+        }
+        if settings.left_arm {
+            for shape in &arm.link_shapes {
+                let mirrored = mirror(&shape.geometry, &start.frames[shape.frame]);
+                obstacles.push(static_obstacle(
+                    "left arm",
+                    ObstacleKind::LeftArm,
+                    &mirrored,
+                    &Isometry3::identity(),
+                ));
+            }
         }
         for (index, obstacle) in boxes.iter().enumerate() {
             obstacles.push(Obstacle {
                 name: format!("obstacle {}", index + 1),
+                kind: ObstacleKind::Scenario,
                 lower: obstacle.centre - obstacle.half_extents,
                 upper: obstacle.centre + obstacle.half_extents,
                 pose: Pose::from_translation(to_vector(&obstacle.centre)),
                 shape: Box::new(Cuboid::new(to_vector(&obstacle.half_extents))),
-                exempt_frames: 0,
             });
         }
-        Self { shapes, obstacles }
+        let mut shapes: Vec<MovingShape> = arm
+            .link_shapes
+            .iter()
+            .map(|s| {
+                let (local_pose, shape) = local_shape(&s.geometry);
+                MovingShape {
+                    link: s.link.clone(),
+                    frame: s.frame,
+                    geometry: s.geometry.clone(),
+                    local_pose,
+                    shape,
+                    obstacles: Vec::new(),
+                    others: Vec::new(),
+                }
+            })
+            .collect();
+        for a in 0..shapes.len() {
+            let frame_a = &start.frames[shapes[a].frame];
+            for (o, obstacle) in obstacles.iter().enumerate() {
+                let touching = hits_obstacle(&shapes[a], frame_a, obstacle);
+                let allowed = shapes[a].frame <= SHOULDER_FRAMES
+                    && obstacle.kind != ObstacleKind::Scenario;
+                match (touching, allowed) {
+                    (false, _) => shapes[a].obstacles.push(o),
+                    (true, true) => {}
+                    (true, false) => {
+                        return Err(StartContact(Contact {
+                            link: shapes[a].link.clone(),
+                            with: obstacle.name.clone(),
+                        }));
+                    }
+                }
+            }
+            for b in a + 1..shapes.len() {
+                if shapes[b].frame.abs_diff(shapes[a].frame) < 2 {
+                    continue;
+                }
+                let frame_b = &start.frames[shapes[b].frame];
+                if !hits_each_other(&shapes[a], frame_a, &shapes[b], frame_b) {
+                    shapes[a].others.push(b);
+                }
+            }
+        }
+        prune_never_in_contact(arm, &mut shapes, &obstacles);
+        let mut obstacles_lower = Vector3::repeat(Real::INFINITY);
+        let mut obstacles_upper = Vector3::repeat(Real::NEG_INFINITY);
+        for obstacle in &obstacles {
+            obstacles_lower = obstacles_lower.inf(&obstacle.lower);
+            obstacles_upper = obstacles_upper.sup(&obstacle.upper);
+        }
+        Ok(Self {
+            surface_z: settings.surface_z,
+            shapes,
+            obstacles,
+            obstacles_lower,
+            obstacles_upper,
+        })
+    }
+
+    /// The height of the work surface, metres.
+    pub fn surface_z(&self) -> Real {
+        self.surface_z
+    }
+
+    /// Pairs of the arm's own shapes that are tested.
+    pub fn self_pairs(&self) -> usize {
+        self.shapes.iter().map(|s| s.others.len()).sum()
+    }
+
+    /// Every tested pair, as (link, what it is tested against), for `sgim check` and tests.
+    pub fn tested_pairs(&self) -> Vec<(String, String)> {
+        let mut pairs = Vec::new();
+        for shape in &self.shapes {
+            for &o in &shape.obstacles {
+                pairs.push((shape.link.clone(), self.obstacles[o].name.clone()));
+            }
+            for &b in &shape.others {
+                pairs.push((shape.link.clone(), self.shapes[b].link.clone()));
+            }
+        }
+        pairs
+    }
+
+    /// Pairs of an arm shape and a static obstacle that are tested.
+    pub fn obstacle_pairs(&self) -> usize {
+        self.shapes.iter().map(|s| s.obstacles.len()).sum()
+    }
+
+    /// Static obstacles: the torso's boxes, the left arm's shapes, the scenario's boxes.
+    pub fn obstacle_count(&self) -> usize {
+        self.obstacles.len()
     }
 
     /// The first contact of the arm at `pose`, or `None` when it is clear of everything.
     pub fn first_contact(&self, pose: &ArmPose) -> Option<Contact> {
-        for (link, frame, geometry) in &self.shapes {
-            let frame_pose = &pose.frames[*frame];
-            let (lower, upper) = bounds(geometry, frame_pose);
+        self.first_contact_in(pose, &mut CollisionScratch::default())
+    }
+
+    /// [`CollisionModel::first_contact`] with the caller's buffers, so that the hot loop
+    /// allocates nothing.
+    pub fn first_contact_in(
+        &self,
+        pose: &ArmPose,
+        scratch: &mut CollisionScratch,
+    ) -> Option<Contact> {
+        // Each shape's bounds serve the surface, the obstacles and the pairs.
+        let all_bounds = &mut scratch.bounds;
+        all_bounds.resize(self.shapes.len(), (Vector3::zeros(), Vector3::zeros()));
+        for (shape, slot) in self.shapes.iter().zip(all_bounds.iter_mut()) {
+            let frame = &pose.frames[shape.frame];
+            let (lower, upper) = bounds(&shape.geometry, frame);
+            *slot = (lower, upper);
             // The bounds are exact in z for capsules, balls and boxes (the lowest corner).
-            if lower.z < 0.0 {
+            if lower.z < self.surface_z {
                 return Some(Contact {
-                    link: link.clone(),
+                    link: shape.link.clone(),
                     with: "work surface".to_string(),
                 });
             }
-            for obstacle in &self.obstacles {
-                if *frame <= obstacle.exempt_frames || !overlaps(&lower, &upper, obstacle) {
+            if !boxes_overlap(&lower, &upper, &self.obstacles_lower, &self.obstacles_upper) {
+                continue;
+            }
+            for &o in &shape.obstacles {
+                let obstacle = &self.obstacles[o];
+                if boxes_overlap(&lower, &upper, &obstacle.lower, &obstacle.upper)
+                    && hits_obstacle(shape, frame, obstacle)
+                {
+                    return Some(Contact {
+                        link: shape.link.clone(),
+                        with: obstacle.name.clone(),
+                    });
+                }
+            }
+        }
+        for (a, shape) in self.shapes.iter().enumerate() {
+            let (lower_a, upper_a) = all_bounds[a];
+            for &b in &shape.others {
+                let (lower_b, upper_b) = all_bounds[b];
+                if !boxes_overlap(&lower_a, &upper_a, &lower_b, &upper_b) {
                     continue;
                 }
-                let (shape_pose, shape) = parry_shape(geometry, frame_pose);
-                let hit = intersection_test(
-                    &shape_pose,
-                    shape.as_ref(),
-                    &obstacle.pose,
-                    obstacle.shape.as_ref(),
-                )
-                .map(|result| result.intersecting)
-                // Every pair used here (capsule, box, ball) is supported; an unsupported
-                // pair would be a bug, and counting it as a hit keeps the arm safe.
-                .unwrap_or(true);
-                if hit {
+                let other = &self.shapes[b];
+                if hits_each_other(
+                    shape,
+                    &pose.frames[shape.frame],
+                    other,
+                    &pose.frames[other.frame],
+                ) {
                     return Some(Contact {
-                        link: link.clone(),
-                        with: obstacle.name.clone(),
+                        link: shape.link.clone(),
+                        with: other.link.clone(),
                     });
                 }
             }
         }
         None
     }
+}
+
+/// Drops the candidate pairs (other than scenario obstacles) that are in contact in none of
+/// [`NEVER_SAMPLES`] uniform postures (module docs).
+fn prune_never_in_contact(arm: &ArmModel, shapes: &mut [MovingShape], obstacles: &[Obstacle]) {
+    let mut rng = ChaCha8Rng::seed_from_u64(NEVER_SEED);
+    let mut pose = ArmPose::new(arm.dof());
+    let mut posture = vec![0.0; arm.dof()];
+    let mut obstacle_hits: Vec<Vec<bool>> =
+        shapes.iter().map(|s| vec![false; s.obstacles.len()]).collect();
+    let mut other_hits: Vec<Vec<bool>> =
+        shapes.iter().map(|s| vec![false; s.others.len()]).collect();
+    for _ in 0..NEVER_SAMPLES {
+        for (angle, joint) in posture.iter_mut().zip(&arm.joints) {
+            *angle = rng.random_range(joint.lower..=joint.upper);
+        }
+        forward_kinematics(arm, &posture, &mut pose);
+        for (a, shape) in shapes.iter().enumerate() {
+            let frame = &pose.frames[shape.frame];
+            let (lower, upper) = bounds(&shape.geometry, frame);
+            for (k, &o) in shape.obstacles.iter().enumerate() {
+                let obstacle = &obstacles[o];
+                if !obstacle_hits[a][k]
+                    && boxes_overlap(&lower, &upper, &obstacle.lower, &obstacle.upper)
+                    && hits_obstacle(shape, frame, obstacle)
+                {
+                    obstacle_hits[a][k] = true;
+                }
+            }
+            for (k, &b) in shape.others.iter().enumerate() {
+                let other = &shapes[b];
+                let other_frame = &pose.frames[other.frame];
+                let (other_lower, other_upper) = bounds(&other.geometry, other_frame);
+                if !other_hits[a][k]
+                    && boxes_overlap(&lower, &upper, &other_lower, &other_upper)
+                    && hits_each_other(shape, frame, other, other_frame)
+                {
+                    other_hits[a][k] = true;
+                }
+            }
+        }
+    }
+    for (a, shape) in shapes.iter_mut().enumerate() {
+        let mut k = 0;
+        shape.obstacles.retain(|&o| {
+            let keep = obstacle_hits[a][k] || obstacles[o].kind == ObstacleKind::Scenario;
+            k += 1;
+            keep
+        });
+        let mut k = 0;
+        shape.others.retain(|_| {
+            let keep = other_hits[a][k];
+            k += 1;
+            keep
+        });
+    }
+}
+
+/// A static obstacle from a shape attached to `frame`.
+fn static_obstacle(
+    name: &str,
+    kind: ObstacleKind,
+    geometry: &ShapeGeometry,
+    frame: &Isometry3,
+) -> Obstacle {
+    let (lower, upper) = bounds(geometry, frame);
+    let (pose, shape) = parry_shape(geometry, frame);
+    Obstacle {
+        name: name.to_string(),
+        kind,
+        lower,
+        upper,
+        pose,
+        shape,
+    }
+}
+
+/// The mirror image through the base's xz plane (y -> -y) of a shape attached to `frame`,
+/// in the base frame. A box's mirrored rotation M R M (M = diag(1, -1, 1)) is a rotation.
+fn mirror(geometry: &ShapeGeometry, frame: &Isometry3) -> ShapeGeometry {
+    let flip = |p: Point3| Point3::new(p.x, -p.y, p.z);
+    match geometry {
+        ShapeGeometry::Capsule { a, b, radius } => ShapeGeometry::Capsule {
+            a: flip(frame * a),
+            b: flip(frame * b),
+            radius: *radius,
+        },
+        ShapeGeometry::Ball { centre, radius } => ShapeGeometry::Ball {
+            centre: flip(frame * centre),
+            radius: *radius,
+        },
+        ShapeGeometry::Cuboid { pose, half_extents } => {
+            let world = frame * pose;
+            let m = nalgebra::Matrix3::from_diagonal(&Vector3::new(1.0, -1.0, 1.0));
+            let rotation = m * world.rotation.to_rotation_matrix().into_inner() * m;
+            let rotation = nalgebra::Rotation3::from_matrix_unchecked(rotation);
+            let centre = flip(Point3::from(world.translation.vector));
+            ShapeGeometry::Cuboid {
+                pose: Isometry3::from_parts(
+                    centre.coords.into(),
+                    nalgebra::UnitQuaternion::from_rotation_matrix(&rotation),
+                ),
+                half_extents: *half_extents,
+            }
+        }
+    }
+}
+
+/// Whether a moving shape whose frame is at `frame` intersects a static obstacle.
+fn hits_obstacle(shape: &MovingShape, frame: &Isometry3, obstacle: &Obstacle) -> bool {
+    intersects(
+        &shape.pose(frame),
+        shape.shape.as_ref(),
+        &obstacle.pose,
+        obstacle.shape.as_ref(),
+    )
+}
+
+/// Whether two moving shapes intersect.
+fn hits_each_other(
+    a: &MovingShape,
+    frame_a: &Isometry3,
+    b: &MovingShape,
+    frame_b: &Isometry3,
+) -> bool {
+    intersects(
+        &a.pose(frame_a),
+        a.shape.as_ref(),
+        &b.pose(frame_b),
+        b.shape.as_ref(),
+    )
+}
+
+/// The parry shape of a geometry and its pose in the frame it is attached to; a capsule
+/// is placed along its own y axis (parry's convention), so it too moves by a pose only.
+fn local_shape(geometry: &ShapeGeometry) -> (Isometry3, Box<dyn Shape>) {
+    match geometry {
+        ShapeGeometry::Capsule { a, b, radius } => {
+            let axis = b - a;
+            let half = axis.norm() / 2.0;
+            let rotation = nalgebra::UnitQuaternion::rotation_between(&Vector3::y(), &axis)
+                .unwrap_or_else(|| {
+                    // Antiparallel (or degenerate): a half turn about x.
+                    nalgebra::UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI)
+                });
+            let centre = nalgebra::center(a, b);
+            (
+                Isometry3::from_parts(centre.coords.into(), rotation),
+                Box::new(Capsule::new_y(half, *radius)),
+            )
+        }
+        ShapeGeometry::Cuboid { pose, half_extents } => {
+            (*pose, Box::new(Cuboid::new(to_vector(half_extents))))
+        }
+        ShapeGeometry::Ball { centre, radius } => (
+            Isometry3::from_parts(centre.coords.into(), nalgebra::UnitQuaternion::identity()),
+            Box::new(Ball::new(*radius)),
+        ),
+    }
+}
+
+fn intersects(pose_a: &Pose, a: &dyn Shape, pose_b: &Pose, b: &dyn Shape) -> bool {
+    intersection_test(pose_a, a, pose_b, b)
+        .map(|result| result.intersecting)
+        // Every pair used here (capsule, box, ball) is supported; an unsupported pair
+        // would be a bug, and counting it as a hit keeps the arm safe.
+        .unwrap_or(true)
 }
 
 /// Axis-aligned world bounds of a shape attached to a frame at `frame`.
@@ -156,8 +525,8 @@ fn bounds(geometry: &ShapeGeometry, frame: &Isometry3) -> (Vector3, Vector3) {
     }
 }
 
-fn overlaps(lower: &Vector3, upper: &Vector3, obstacle: &Obstacle) -> bool {
-    (0..3).all(|i| lower[i] <= obstacle.upper[i] && upper[i] >= obstacle.lower[i])
+fn boxes_overlap(lower_a: &Vector3, upper_a: &Vector3, lower_b: &Vector3, upper_b: &Vector3) -> bool {
+    (0..3).all(|i| lower_a[i] <= upper_b[i] && upper_a[i] >= lower_b[i])
 }
 
 /// The parry shape and pose of a shape attached to `frame`.
@@ -205,76 +574,5 @@ fn to_pose(iso: &Isometry3) -> Pose {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::world::kinematics::pose_at;
-    use crate::world::test_arm::{start_posture as start, yumi};
-
-    #[test]
-    fn the_start_posture_is_clear_of_everything() {
-        let arm = yumi();
-        let model = CollisionModel::new(&arm, &[]);
-        assert_eq!(model.first_contact(&pose_at(&arm, &start())), None);
-    }
-
-    #[test]
-    fn the_torso_of_the_kinematic_figures_would_hold_the_start_posture() {
-        // Why the embedded torso is narrower than yumi-kinematics.md's rough box: with
-        // y in [-0.2, 0.2] the forearm and hand at the start posture are inside it.
-        let arm = yumi();
-        let rough = BoxObstacle {
-            centre: Vector3::new(-0.113, 0.0, 0.2355),
-            half_extents: Vector3::new(0.248, 0.2, 0.2355),
-        };
-        let mut no_torso = arm.clone();
-        no_torso.base_shapes.clear();
-        let model = CollisionModel::new(&no_torso, &[rough]);
-        let contact = model
-            .first_contact(&pose_at(&arm, &start()))
-            .expect("a contact");
-        assert_eq!(contact.with, "obstacle 1");
-    }
-
-    #[test]
-    fn an_arm_swung_through_the_plane_collides_with_the_surface() {
-        let mut arm = yumi();
-        arm.base_shapes.clear();
-        let model = CollisionModel::new(&arm, &[]);
-        // A posture found by sampling: the forearm swung down through the plane.
-        let posture = [2.2, -2.3, -1.1, -1.4, -3.4, 1.2, 0.5];
-        let pose = pose_at(&arm, &posture);
-        assert!(pose.frames.iter().any(|f| f.translation.vector.z < -0.1));
-        let contact = model.first_contact(&pose).expect("a contact");
-        assert_eq!(contact.with, "work surface");
-    }
-
-    #[test]
-    fn a_box_around_the_hand_is_hit_and_one_beside_its_bounds_is_not() {
-        let arm = yumi();
-        let pose = pose_at(&arm, &start());
-        let around = BoxObstacle {
-            centre: pose.tip.coords,
-            half_extents: Vector3::new(0.01, 0.01, 0.01),
-        };
-        let hit = CollisionModel::new(&arm, &[around]).first_contact(&pose);
-        // The tip itself is no collision shape: a small box at the tip touches only what
-        // reaches it; the hand box ends 4.2 cm above the tip.
-        assert_eq!(hit, None);
-        let flange = pose.flange().translation.vector;
-        let on_hand = BoxObstacle {
-            centre: flange,
-            half_extents: Vector3::new(0.01, 0.01, 0.01),
-        };
-        let hit = CollisionModel::new(&arm, &[on_hand]).first_contact(&pose);
-        assert_eq!(hit.map(|c| c.with), Some("obstacle 1".to_string()));
-    }
-
-    #[test]
-    fn links_one_and_two_are_not_tested_against_the_torso() {
-        let arm = yumi();
-        let model = CollisionModel::new(&arm, &[]);
-        // The shoulder capsules overlap the torso box at every posture by construction.
-        let pose = pose_at(&arm, &[0.0; 7]);
-        assert_eq!(model.first_contact(&pose), None);
-    }
-}
+#[path = "collision_tests.rs"]
+mod tests;

@@ -65,6 +65,11 @@ pub struct Outcome {
     pub points: Vec<Option<Vec<Real>>>,
     /// Set when the policy was cancelled; then every point is `None`.
     pub cancelled: Option<Cancellation>,
+    /// Robot time of what was executed, seconds, in worlds that know it (SPEC 1.3: the
+    /// time the real arm needs within its joint velocity limits); information for the
+    /// operator, not a learning cost.
+    #[serde(default)]
+    pub duration_s: Option<Real>,
 }
 
 impl Outcome {
@@ -73,6 +78,7 @@ impl Outcome {
         Self {
             points: vec![None; space_count],
             cancelled: Some(why),
+            duration_s: None,
         }
     }
 

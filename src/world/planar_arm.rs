@@ -265,6 +265,7 @@ impl World for PlanarArm {
             return Outcome {
                 points: vec![None; spaces],
                 cancelled: None,
+                duration_s: None,
             };
         };
         let draws = if self.settings.noise > 0.0 {
@@ -278,6 +279,7 @@ impl World for PlanarArm {
         Outcome {
             points: vec![Some(point)],
             cancelled: None,
+            duration_s: None,
         }
     }
 }

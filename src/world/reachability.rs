@@ -7,6 +7,12 @@ use rand_chacha::ChaCha8Rng;
 use crate::math::{Point3, Real};
 use crate::world::YumiWorld;
 use crate::world::inverse_kinematics::{IkSettings, touch_posture};
+use crate::world::table::Table;
+
+/// Fixed random postures each point is also solved from.
+pub const FIXED_SEEDS: usize = 8;
+/// The weight of the tool-down wish in the second, tilted try.
+pub const TILTED_ORIENTATION_WEIGHT: Real = 0.02;
 
 /// The result of a reachability sweep.
 #[derive(Clone, Debug, PartialEq)]
@@ -30,11 +36,19 @@ impl Reachability {
 /// the previous point's posture, then from the start posture, then from eight fixed seeded
 /// postures, so the figure is the same on every run.
 pub fn sweep(world: &YumiWorld, grid: usize) -> Reachability {
-    let table = world.table();
+    sweep_table(world, world.table(), grid)
+}
+
+/// [`sweep`] over another placement of the table before the same arm.
+pub fn sweep_table(world: &YumiWorld, table: &Table, grid: usize) -> Reachability {
     let [hx, hy] = table.half_extents();
     let settings = IkSettings::default();
+    let tilted = IkSettings {
+        orientation_weight: TILTED_ORIENTATION_WEIGHT,
+        ..settings
+    };
     let mut rng = ChaCha8Rng::seed_from_u64(0x5e1f);
-    let fixed: Vec<Vec<Real>> = (0..8)
+    let fixed: Vec<Vec<Real>> = (0..FIXED_SEEDS)
         .map(|_| {
             world
                 .arm()
@@ -58,7 +72,13 @@ pub fn sweep(world: &YumiWorld, grid: usize) -> Reachability {
             seeds.extend(previous.clone());
             seeds.push(world.start_posture().to_vec());
             seeds.extend(fixed.iter().cloned());
-            match touch_posture(world, &Point3::new(x, y, 0.0), &seeds, &settings) {
+            let target = Point3::new(x, y, world.surface_z());
+            // The tool pointing down first; then tilted, for points beside the torso where
+            // the forearm cannot come down upright.
+            let found = touch_posture(world, &target, &seeds, &settings).or_else(|| {
+                touch_posture(world, &target, &seeds, &tilted)
+            });
+            match found {
                 Some(posture) => {
                     reached += 1;
                     previous = Some(posture);
@@ -72,4 +92,47 @@ pub fn sweep(world: &YumiWorld, grid: usize) -> Reachability {
         reached,
         missed,
     }
+}
+
+/// A table placement and the share of its grid the arm reaches.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Placement {
+    /// The table centre in the base frame (x, y), metres.
+    pub centre: [Real; 2],
+    /// Its reachability sweep.
+    pub reachability: Reachability,
+}
+
+/// Tries the table's placements on a lattice of `step`-metre offsets of its centre, up to
+/// `reach` metres along each axis of the surface, and returns every one, best first (most
+/// points reached; ties: the nearest to the current placement). The first placement of
+/// SPEC 1.3 is re-chosen this way when the arm or the surface changes.
+pub fn search_placements(world: &YumiWorld, grid: usize, step: Real, reach: Real) -> Vec<Placement> {
+    let steps = (reach / step).round() as i64;
+    let base = world.table().clone();
+    let mut placements = Vec::new();
+    for dx in -steps..=steps {
+        for dy in -steps..=steps {
+            let centre = [
+                base.centre[0] + dx as Real * step,
+                base.centre[1] + dy as Real * step,
+            ];
+            let table = Table {
+                centre,
+                ..base.clone()
+            };
+            placements.push(Placement {
+                centre,
+                reachability: sweep_table(world, &table, grid),
+            });
+        }
+    }
+    let moved = |p: &Placement| (p.centre[0] - base.centre[0]).hypot(p.centre[1] - base.centre[1]);
+    placements.sort_by(|a, b| {
+        b.reachability
+            .reached
+            .cmp(&a.reachability.reached)
+            .then(moved(a).total_cmp(&moved(b)))
+    });
+    placements
 }

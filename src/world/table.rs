@@ -32,7 +32,10 @@ pub struct Table {
 impl Default for Table {
     fn default() -> Self {
         Self {
-            centre: [0.35, -0.15],
+            // The first placement of SPEC 1.3 (x in [0.15, 0.55], y in [-0.45, 0.15]) moved
+            // 2.5 cm to the robot's left: the best of a 5 x 5 search of 2.5 cm steps around
+            // it (92.2% of the grid reachable against 91.7%; docs/world.md).
+            centre: [0.35, -0.125],
             width: 0.60,
             depth: 0.40,
             object_radius: 0.04,
@@ -126,12 +129,12 @@ mod tests {
     #[test]
     fn the_default_table_spans_the_specified_rectangle() {
         let table = Table::default();
-        // Bottom-right corner of the table, seen from behind the robot: robot (0.15, -0.45).
-        let [tx, ty] = table.to_table(0.15, -0.45);
+        // Bottom-right corner of the table, seen from behind the robot: robot (0.15, -0.425).
+        let [tx, ty] = table.to_table(0.15, -0.425);
         assert!((tx - 0.30).abs() < 1e-15 && (ty + 0.20).abs() < 1e-15);
         let [x, y] = table.to_robot([0.30, -0.20]);
-        assert!((x - 0.15).abs() < 1e-15 && (y + 0.45).abs() < 1e-15);
-        assert!(table.contains(table.to_table(0.54, 0.14)));
+        assert!((x - 0.15).abs() < 1e-15 && (y + 0.425).abs() < 1e-15);
+        assert!(table.contains(table.to_table(0.54, 0.17)));
         assert!(!table.contains(table.to_table(0.56, 0.0)));
     }
 

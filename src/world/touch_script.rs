@@ -1,11 +1,12 @@
 //! Turning table points into a complex policy: the way a person points at the table. The
 //! arm goes above the near middle of the table, then for each point hops 8 cm above the
-//! surface towards it in four steps, touches 3 mm below its surface and lifts again. Each
+//! surface towards it in four steps and taps it, aiming 3 mm below the surface (the tap
+//! stops at the surface and brings the arm back above the point, SPEC 1.3). Each
 //! posture comes from inverse kinematics seeded with the one before, so neighbouring
 //! primitives stay close in joint space (a joint-space line straight from the start posture
 //! sweeps the hand down into the surface or the torso).
 //!
-//! The policies are long (6 primitives per point and one to start): they are a reliable
+//! The policies are long (5 primitives per point and one to start): they are a reliable
 //! way to reach given points, for tests and for the operator's pointing, not short
 //! demonstrations.
 
@@ -53,7 +54,7 @@ impl<'w> TouchScript<'w> {
     /// Adds one primitive moving the tip to `height` above the table point `point`.
     pub fn go(&mut self, point: [Real; 2], height: Real) -> Option<()> {
         let [x, y] = self.world.table().to_robot(point);
-        let target = Point3::new(x, y, height);
+        let target = Point3::new(x, y, self.world.surface_z() + height);
         let settings = IkSettings::default();
         self.posture = solve_tip(self.world, &target, &self.posture, &settings)
             .or_else(|| solve_tip(self.world, &target, self.world.start_posture(), &settings))?;
@@ -62,7 +63,7 @@ impl<'w> TouchScript<'w> {
         Some(())
     }
 
-    /// Hops above `point`, touches it and lifts again.
+    /// Hops above `point` and taps it; the tap brings the arm back above it.
     pub fn touch(mut self, point: [Real; 2]) -> Option<Self> {
         let from = self.at;
         for k in 1..=4 {
@@ -73,19 +74,16 @@ impl<'w> TouchScript<'w> {
             ];
             self.go(via, Self::HOP)?;
         }
+        let above = self.posture.clone();
         self.go(point, -Self::DEPTH)?;
-        self.go(point, Self::HOP)?;
+        // The tap retraces its path: the next primitive starts from the hop above.
+        self.posture = above;
         Some(self)
     }
 
     /// The posture the script ends in.
     pub fn posture(&self) -> &[Real] {
         &self.posture
-    }
-
-    /// Drops the last primitive (to end on the surface after a touch, say).
-    pub fn pop(&mut self) -> Option<Primitive> {
-        self.primitives.pop()
     }
 
     /// Appends a primitive.

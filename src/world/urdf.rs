@@ -223,6 +223,11 @@ pub fn arm_from_str(
                     axis: Unit::new_normalize(axis),
                     lower: limit.lower,
                     upper: limit.upper,
+                    max_speed: if limit.velocity > 0.0 && limit.velocity.is_finite() {
+                        limit.velocity
+                    } else {
+                        Real::INFINITY
+                    },
                 });
                 attachment.insert(
                     joint.child.link.as_str(),
@@ -354,28 +359,32 @@ mod tests {
     }
 
     #[test]
-    fn embedded_yumi_has_six_capsules_a_hand_box_and_a_torso() {
+    fn embedded_yumi_has_shapes_on_every_link_and_a_torso_of_four_boxes() {
         let arm = crate::world::test_arm::yumi();
-        let capsules = arm
-            .link_shapes
-            .iter()
-            .filter(|s| matches!(s.geometry, ShapeGeometry::Capsule { .. }))
-            .count();
-        assert_eq!(capsules, 6);
+        // One shape per link, two for link 2 (shoulder and far half) and link 4 (elbow and
+        // forearm), the hand's box.
+        assert_eq!(arm.link_shapes.len(), 10);
+        let frames: Vec<usize> = arm.link_shapes.iter().map(|s| s.frame).collect();
+        assert_eq!(frames, [1, 2, 2, 3, 4, 4, 5, 6, 7, 7]);
         let hand = arm
             .link_shapes
             .iter()
             .find(|s| s.link == "yumi_hand_r")
             .expect("hand shape");
         assert_eq!(hand.frame, 7);
-        assert_eq!(arm.base_shapes.len(), 1);
-        // The link-1 capsule runs from the link origin to joint 2's origin.
-        let link1 = &arm.link_shapes[0];
-        let ShapeGeometry::Capsule { a, b, radius } = link1.geometry else {
-            panic!("link 1 is a capsule");
+        assert_eq!(arm.base_shapes.len(), 4);
+        // Link 1's box is its mesh's bounding box.
+        let ShapeGeometry::Cuboid { pose, half_extents } = &arm.link_shapes[0].geometry else {
+            panic!("link 1 is a box");
         };
-        assert!((a - Point3::origin()).norm() < 1e-12);
-        assert!((b - Point3::new(0.03, 0.0, 0.1)).norm() < 1e-12);
-        assert_eq!(radius, 0.065);
+        assert!((pose.translation.vector - Vector3::new(0.009, -0.008, 0.0745)).norm() < 1e-12);
+        assert!((half_extents - Vector3::new(0.07, 0.07, 0.0745)).norm() < 1e-12);
+    }
+
+    #[test]
+    fn joints_carry_their_velocity_limits() {
+        let arm = crate::world::test_arm::yumi();
+        assert_eq!(arm.joints[0].max_speed, 3.1416);
+        assert_eq!(arm.joints[6].max_speed, 6.9813);
     }
 }

@@ -6,7 +6,9 @@ use thiserror::Error;
 use crate::math::{Point3, Real};
 use crate::space::OutcomeSpace;
 use crate::world::arm::ArmModel;
-use crate::world::collision::{BoxObstacle, CollisionModel};
+use crate::world::collision::{
+    BoxObstacle, CollisionModel, CollisionScratch, CollisionSettings, Contact,
+};
 use crate::world::dmp::{DmpConstants, DmpRollout};
 use crate::world::kinematics::{ArmPose, forward_kinematics, pose_at};
 use crate::world::table::Table;
@@ -57,11 +59,52 @@ pub enum WorldError {
         with: String,
     },
     /// The start posture has the tip on or below the surface.
-    #[error("start_posture_deg: the tool tip is at z = {z:.4} m, on or below the work surface")]
+    #[error(
+        "start_posture_deg: the tool tip is at z = {z:.4} m, on or below the work surface (surface_z = {surface_z} m)"
+    )]
     StartTipOnSurface {
         /// Tip height.
         z: Real,
+        /// The surface's height.
+        surface_z: Real,
     },
+}
+
+/// How close below the surface (metres) the bisected crossing must be: the recorded touch
+/// point is where the tip is, on the surface within this distance.
+pub const CROSSING_TOLERANCE: Real = 1e-5;
+/// Most bisection steps for a crossing (2^-40 of a step is far below the tolerance).
+const CROSSING_ITERATIONS: usize = 40;
+
+/// Buffers one execution reuses between steps, so that the hot loop allocates nothing.
+struct Scratch {
+    pose: ArmPose,
+    collision: CollisionScratch,
+    previous: Vec<Real>,
+    crossing: Vec<Real>,
+    end: Vec<Real>,
+}
+
+impl Scratch {
+    fn new(dof: usize) -> Self {
+        Self {
+            pose: ArmPose::new(dof),
+            collision: CollisionScratch::default(),
+            previous: vec![0.0; dof],
+            crossing: vec![0.0; dof],
+            end: vec![0.0; dof],
+        }
+    }
+}
+
+/// How one primitive's approach ended.
+struct Approach {
+    /// Where the tip reached the surface, if it did without colliding (base frame).
+    touch: Option<Point3>,
+    /// What it hit, if it collided.
+    contact: Option<Contact>,
+    /// Robot time of the primitive, seconds (SPEC 1.3).
+    duration: Real,
 }
 
 /// The YuMi arm on its work surface, with the interactive table.
@@ -69,7 +112,6 @@ pub struct YumiWorld {
     arm: ArmModel,
     collisions: CollisionModel,
     start_posture: Vec<Real>,
-    start_tip: Point3,
     table: Table,
     dmp: DmpConstants,
     lower: Vec<Real>,
@@ -84,6 +126,7 @@ impl YumiWorld {
         start_posture: Vec<Real>,
         table: Table,
         dmp: DmpConstants,
+        collision: CollisionSettings,
         obstacles: &[BoxObstacle],
     ) -> Result<Self, WorldError> {
         if start_posture.len() != arm.dof() {
@@ -102,7 +145,11 @@ impl YumiWorld {
                 upper: joint.upper.to_degrees(),
             });
         }
-        let collisions = CollisionModel::new(&arm, obstacles);
+        let collisions = CollisionModel::new(&arm, &start_posture, &collision, obstacles)
+            .map_err(|start| WorldError::StartPostureCollides {
+                link: start.0.link,
+                with: start.0.with,
+            })?;
         let start_pose = pose_at(&arm, &start_posture);
         if let Some(contact) = collisions.first_contact(&start_pose) {
             return Err(WorldError::StartPostureCollides {
@@ -110,9 +157,10 @@ impl YumiWorld {
                 with: contact.with,
             });
         }
-        if start_pose.tip.z <= 0.0 {
+        if start_pose.tip.z <= collision.surface_z {
             return Err(WorldError::StartTipOnSurface {
                 z: start_pose.tip.z,
+                surface_z: collision.surface_z,
             });
         }
         let lower = arm.joints.iter().map(|j| j.lower).collect();
@@ -122,7 +170,6 @@ impl YumiWorld {
             arm,
             collisions,
             start_posture,
-            start_tip: start_pose.tip,
             table,
             dmp,
             lower,
@@ -149,6 +196,11 @@ impl YumiWorld {
     /// The start posture, radians.
     pub fn start_posture(&self) -> &[Real] {
         &self.start_posture
+    }
+
+    /// The height of the work surface in the base frame, metres.
+    pub fn surface_z(&self) -> Real {
+        self.collisions.surface_z()
     }
 
     /// The collision model (for reachability checks and inverse kinematics).
@@ -196,9 +248,11 @@ impl YumiWorld {
     fn run(&self, policy: &ComplexPolicy, mut trace: Option<&mut ExecutionTrace>) -> Outcome {
         let spaces = self.spaces.len();
         let mut state = TableState::reset(&self.table);
+        // Where the current primitive starts: the start posture, then wherever a primitive
+        // that did not touch ended, or the start of one that tapped (it retraces its path).
         let mut posture = self.start_posture.clone();
-        let mut previous_tip = self.start_tip;
-        let mut pose = ArmPose::new(self.arm.dof());
+        let mut scratch = Scratch::new(self.arm.dof());
+        let mut duration = 0.0;
         for (index, primitive) in policy.primitives().iter().enumerate() {
             if primitive.0.len() != self.primitive_dims() {
                 return Outcome::cancelled(
@@ -210,93 +264,171 @@ impl YumiWorld {
                     },
                 );
             }
+            let keep_postures = trace.as_ref().is_some_and(|t| t.keep_postures);
             let mut record = trace.as_ref().map(|_| PrimitiveTrace::default());
-            let (goal, weight) = self.dmp_parameters(&primitive.0);
-            let mut rollout = DmpRollout::new(self.dmp, &posture, &goal, &weight);
-            let mut touch = None;
-            for _ in 0..self.dmp.steps {
-                rollout.step(&self.lower, &self.upper);
-                forward_kinematics(&self.arm, rollout.position(), &mut pose);
-                // Guarded motion: stop where the tip crossed the surface, interpolated
-                // between the two steps; a primitive that starts on the surface touches at
-                // its first step that lowers the tip (the first Euler step never moves,
-                // v being 0), and may leave the surface by moving up.
-                if pose.tip.z <= 0.0 && (previous_tip.z > 0.0 || pose.tip.z < previous_tip.z) {
-                    let t = if previous_tip.z > 0.0 {
-                        previous_tip.z / (previous_tip.z - pose.tip.z)
-                    } else {
-                        0.0
-                    };
-                    let crossing = previous_tip + (pose.tip - previous_tip) * t;
-                    for (angle, next) in posture.iter_mut().zip(rollout.position()) {
-                        *angle += (next - *angle) * t;
-                    }
-                    forward_kinematics(&self.arm, &posture, &mut pose);
-                    touch = Some(Point3::new(crossing.x, crossing.y, 0.0));
+            let approach = self.approach(&posture, primitive, &mut scratch, record.as_mut(), keep_postures);
+            duration += approach.duration;
+            let push = |trace: &mut Option<&mut ExecutionTrace>, record: Option<PrimitiveTrace>| {
+                if let (Some(trace), Some(record)) = (trace.as_deref_mut(), record) {
+                    trace.primitives.push(record);
                 }
-                if let Some(record) = record.as_mut() {
-                    record.tip_path.push(touch.unwrap_or(pose.tip));
-                    if trace.as_ref().is_some_and(|t| t.keep_postures) {
-                        let angles = if touch.is_some() {
-                            &posture[..]
-                        } else {
-                            rollout.position()
-                        };
-                        record.postures.push(angles.to_vec());
-                    }
-                }
-                if let Some(contact) = self.collisions.first_contact(&pose) {
-                    if let (Some(trace), Some(record)) = (trace.as_deref_mut(), record) {
-                        trace.primitives.push(record);
-                    }
-                    return Outcome::cancelled(
-                        spaces,
-                        Cancellation::Collision {
-                            primitive: index,
-                            link: contact.link,
-                            with: contact.with,
-                        },
-                    );
-                }
-                if touch.is_some() {
-                    break;
-                }
-                posture.copy_from_slice(rollout.position());
-                previous_tip = pose.tip;
+            };
+            if let Some(contact) = approach.contact {
+                push(&mut trace, record);
+                let mut outcome = Outcome::cancelled(
+                    spaces,
+                    Cancellation::Collision {
+                        primitive: index,
+                        link: contact.link,
+                        with: contact.with,
+                    },
+                );
+                outcome.duration_s = Some(duration);
+                return outcome;
             }
-            previous_tip = pose.tip;
-            let mut surface_touch = touch.map(|at| SurfaceTouch {
+            let Some(at) = approach.touch else {
+                // No contact: the arm stays where the primitive ended.
+                posture.copy_from_slice(&scratch.end);
+                push(&mut trace, record);
+                continue;
+            };
+            // A tap: the arm retraces its path to where the primitive started, so
+            // `posture` is unchanged.
+            let point = self.table.to_table(at.x, at.y);
+            let mut surface_touch = SurfaceTouch {
                 at,
                 on_table: None,
                 effect: None,
-            });
-            if let Some(at) = touch {
-                let point = self.table.to_table(at.x, at.y);
-                if self.table.contains(point) {
-                    let effect = state.touch(&self.table, point);
-                    if let Some(surface) = surface_touch.as_mut() {
-                        surface.on_table = Some(point);
-                        surface.effect = Some(effect);
-                    }
-                    if effect == TouchEffect::Blocked {
-                        if let (Some(trace), Some(mut record)) = (trace.as_deref_mut(), record) {
-                            record.touch = surface_touch;
-                            trace.primitives.push(record);
-                        }
-                        return Outcome::cancelled(
-                            spaces,
-                            Cancellation::TableBlocked { primitive: index },
-                        );
-                    }
-                }
+            };
+            let mut blocked = false;
+            if self.table.contains(point) {
+                let effect = state.touch(&self.table, point);
+                surface_touch.on_table = Some(point);
+                surface_touch.effect = Some(effect);
+                blocked = effect == TouchEffect::Blocked;
             }
-            if let (Some(trace), Some(mut record)) = (trace.as_deref_mut(), record) {
-                record.touch = surface_touch;
-                trace.primitives.push(record);
+            if let Some(record) = record.as_mut() {
+                record.touch = Some(surface_touch);
+            }
+            push(&mut trace, record);
+            if blocked {
+                let mut outcome =
+                    Outcome::cancelled(spaces, Cancellation::TableBlocked { primitive: index });
+                outcome.duration_s = Some(duration);
+                return outcome;
             }
         }
         state.end_policy();
-        self.outcome_of(&state)
+        let mut outcome = self.outcome_of(&state);
+        outcome.duration_s = Some(duration);
+        outcome
+    }
+
+    /// Integrates one primitive from `from` until it ends, collides or reaches the surface
+    /// (the crossing found by bisection, SPEC 1.3). The posture it ends in (when it does not
+    /// touch) is left in `scratch.end`.
+    fn approach(
+        &self,
+        from: &[Real],
+        primitive: &Primitive,
+        scratch: &mut Scratch,
+        mut record: Option<&mut PrimitiveTrace>,
+        keep_postures: bool,
+    ) -> Approach {
+        let (goal, weight) = self.dmp_parameters(&primitive.0);
+        let mut rollout = DmpRollout::new(self.dmp, from, &goal, &weight);
+        let surface = self.collisions.surface_z();
+        scratch.previous.copy_from_slice(from);
+        let mut fastest: Real = 0.0;
+        let mut steps_taken = 0.0;
+        let mut touch = None;
+        let mut contact = None;
+        for _ in 0..self.dmp.steps {
+            rollout.step(&self.lower, &self.upper);
+            let next = rollout.position();
+            forward_kinematics(&self.arm, next, &mut scratch.pose);
+            for (j, joint) in self.arm.joints.iter().enumerate() {
+                let speed = (next[j] - scratch.previous[j]).abs() / self.dmp.dt;
+                fastest = fastest.max(speed / joint.max_speed);
+            }
+            let mut fraction = 1.0;
+            let reached_surface = scratch.pose.tip.z <= surface;
+            if reached_surface {
+                // Every primitive starts above the surface (the start posture is, a tap
+                // returns to where its primitive started, and a primitive that does not
+                // touch stayed above): the crossing lies within this step.
+                fraction = self.crossing(next, scratch);
+                touch = Some(Point3::new(scratch.pose.tip.x, scratch.pose.tip.y, surface));
+            }
+            steps_taken += fraction;
+            if let Some(record) = record.as_deref_mut() {
+                record.tip_path.push(scratch.pose.tip);
+                if keep_postures {
+                    let angles = if reached_surface { &scratch.crossing[..] } else { next };
+                    record.postures.push(angles.to_vec());
+                }
+            }
+            if let Some(found) = self.collisions
+                .first_contact_in(&scratch.pose, &mut scratch.collision) {
+                contact = Some(found);
+                touch = None;
+                break;
+            }
+            if reached_surface {
+                break;
+            }
+            scratch.previous.copy_from_slice(next);
+        }
+        scratch.end.copy_from_slice(rollout.position());
+        // Robot time: the simulated path, slowed (tau stretched) until the fastest joint
+        // keeps within its velocity limit; a tap follows the same path back.
+        let stretch = fastest.max(1.0);
+        let taps = if touch.is_some() { 2.0 } else { 1.0 };
+        Approach {
+            touch,
+            contact,
+            duration: stretch * steps_taken * self.dmp.dt * taps,
+        }
+    }
+
+    /// Bisects the joint-space step from `scratch.previous` (tip above the surface) to
+    /// `next` (tip on or below it) for the posture whose tip is on the surface within
+    /// [`CROSSING_TOLERANCE`] (on or just below it); leaves that posture in
+    /// `scratch.crossing` and its pose in `scratch.pose`, and returns the share of the step
+    /// taken.
+    fn crossing(&self, next: &[Real], scratch: &mut Scratch) -> Real {
+        let surface = self.collisions.surface_z();
+        let (mut above, mut below) = (0.0, 1.0);
+        scratch.crossing.copy_from_slice(next);
+        for _ in 0..CROSSING_ITERATIONS {
+            if scratch.pose.tip.z >= surface - CROSSING_TOLERANCE {
+                break;
+            }
+            let middle = 0.5 * (above + below);
+            for (angle, (a, b)) in scratch
+                .crossing
+                .iter_mut()
+                .zip(scratch.previous.iter().zip(next))
+            {
+                *angle = a + (b - a) * middle;
+            }
+            forward_kinematics(&self.arm, &scratch.crossing, &mut scratch.pose);
+            if scratch.pose.tip.z > surface {
+                above = middle;
+            } else {
+                below = middle;
+            }
+        }
+        // Leave the pose at the accepted (on or below) end of the interval.
+        for (angle, (a, b)) in scratch
+            .crossing
+            .iter_mut()
+            .zip(scratch.previous.iter().zip(next))
+        {
+            *angle = a + (b - a) * below;
+        }
+        forward_kinematics(&self.arm, &scratch.crossing, &mut scratch.pose);
+        below
     }
 
     fn outcome_of(&self, state: &TableState) -> Outcome {
@@ -315,6 +447,7 @@ impl YumiWorld {
         Outcome {
             points,
             cancelled: None,
+            duration_s: None,
         }
     }
 }

@@ -1,0 +1,170 @@
+//! The collision model on the embedded YuMi: the start posture, the surface, the torso,
+//! the left arm, self-collision and the pair rules.
+
+use super::*;
+use crate::world::kinematics::pose_at;
+use crate::world::test_arm::{start_posture as start, yumi};
+
+const SURFACE: Real = -0.10;
+
+fn settings(left_arm: bool) -> CollisionSettings {
+    CollisionSettings {
+        surface_z: SURFACE,
+        left_arm,
+    }
+}
+
+fn model(boxes: &[BoxObstacle]) -> CollisionModel {
+    CollisionModel::new(&yumi(), &start(), &settings(true), boxes).expect("the start is clear")
+}
+
+/// The first contact at `posture` (radians), by the full model.
+fn contact_at(posture: &[Real]) -> Option<Contact> {
+    model(&[]).first_contact(&pose_at(&yumi(), posture))
+}
+
+#[test]
+fn the_start_posture_is_clear_of_everything() {
+    assert_eq!(contact_at(&start()), None);
+}
+
+#[test]
+fn every_kind_of_pair_is_tested() {
+    let model = model(&[]);
+    // 4 torso boxes and the 10 mirrored shapes of the left arm.
+    assert_eq!(model.obstacle_count(), 14);
+    assert!(model.self_pairs() > 0, "self-collision pairs are tested");
+    assert!(model.obstacle_pairs() > 0);
+}
+
+/// The first of `samples` uniform postures (seeded) whose contact satisfies `wanted`.
+fn sampled_contact(seed: u64, wanted: impl Fn(&Contact) -> bool) -> Option<(Vec<Real>, Contact)> {
+    let arm = yumi();
+    let model = model(&[]);
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    (0..20_000).find_map(|_| {
+        let posture: Vec<Real> = arm
+            .joints
+            .iter()
+            .map(|j| rng.random_range(j.lower..j.upper))
+            .collect();
+        let contact = model.first_contact(&pose_at(&arm, &posture))?;
+        wanted(&contact).then_some((posture, contact))
+    })
+}
+
+#[test]
+fn an_arm_swung_through_the_plane_collides_with_the_surface() {
+    let (posture, _) =
+        sampled_contact(3, |c| c.with == "work surface").expect("some posture reaches down");
+    let pose = pose_at(&yumi(), &posture);
+    assert!(pose.frames.iter().any(|f| f.translation.vector.z < SURFACE + 0.05));
+}
+
+#[test]
+fn the_surface_is_at_its_height_not_at_the_base() {
+    // The all-zero posture stretches the arm forward at shoulder height (the flange at
+    // z = 0.418): clear of a surface at -0.10 and at 0, not of one at 0.45.
+    let arm = yumi();
+    let pose = pose_at(&arm, &[0.0; 7]);
+    for (surface, hit) in [(SURFACE, false), (0.0, false), (0.45, true)] {
+        let settings = CollisionSettings {
+            surface_z: surface,
+            left_arm: false,
+        };
+        let model = CollisionModel::new(&arm, &[0.0; 7], &settings, &[]).unwrap();
+        let found = model.first_contact(&pose);
+        assert_eq!(
+            found.as_ref().is_some_and(|c| c.with == "work surface"),
+            hit,
+            "surface at {surface}: {found:?}"
+        );
+    }
+}
+
+#[test]
+fn a_box_around_the_tip_is_not_hit_and_one_on_the_hand_is() {
+    let arm = yumi();
+    let pose = pose_at(&arm, &start());
+    let around_tip = BoxObstacle {
+        centre: pose.tip.coords,
+        half_extents: Vector3::new(0.01, 0.01, 0.01),
+    };
+    // The tip itself is no collision shape; the hand box ends 4.2 cm above the tip.
+    assert_eq!(model(&[around_tip]).first_contact(&pose), None);
+    let on_hand = BoxObstacle {
+        centre: pose.flange().translation.vector,
+        half_extents: Vector3::new(0.01, 0.01, 0.01),
+    };
+    let result = CollisionModel::new(&arm, &start(), &settings(true), &[on_hand]);
+    // A scenario box the start posture already hits is an error, never a dropped pair.
+    assert!(matches!(result, Err(StartContact(c)) if c.with == "obstacle 1"));
+}
+
+#[test]
+fn the_arm_folded_onto_itself_is_a_self_collision() {
+    let links: Vec<String> = yumi().link_shapes.iter().map(|s| s.link.clone()).collect();
+    let (_, contact) = sampled_contact(5, |c| links.contains(&c.with)).expect("a self-collision");
+    assert_ne!(contact.link, contact.with);
+}
+
+#[test]
+fn some_posture_reaches_into_the_left_arm_and_it_can_be_switched_off() {
+    let arm = yumi();
+    let with = model(&[]);
+    let without = CollisionModel::new(&arm, &start(), &settings(false), &[]).unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    let mut hits = 0;
+    for _ in 0..20_000 {
+        let posture: Vec<Real> = arm
+            .joints
+            .iter()
+            .map(|j| rng.random_range(j.lower..j.upper))
+            .collect();
+        let pose = pose_at(&arm, &posture);
+        if with.first_contact(&pose).is_some_and(|c| c.with == "left arm") {
+            hits += 1;
+            assert!(
+                without
+                    .first_contact(&pose)
+                    .is_none_or(|c| c.with != "left arm")
+            );
+        }
+    }
+    assert!(hits > 0, "no sampled posture touched the left arm");
+}
+
+#[test]
+fn the_far_half_of_link_two_is_tested_against_the_torso() {
+    // The link-2 shape away from the shoulder is not exempt: some sampled posture puts it
+    // into the torso.
+    let found = sampled_contact(11, |c| c.link == "yumi_link_2_r" && c.with == "torso");
+    assert!(found.is_some());
+}
+
+#[test]
+fn the_mirror_of_a_box_is_a_proper_rotation_through_the_xz_plane() {
+    let frame = Isometry3::from_parts(
+        nalgebra::Translation3::new(0.1, -0.2, 0.3),
+        nalgebra::UnitQuaternion::from_euler_angles(0.3, -0.4, 1.1),
+    );
+    let shape = ShapeGeometry::Cuboid {
+        pose: Isometry3::translation(0.01, 0.02, 0.03),
+        half_extents: Vector3::new(0.05, 0.02, 0.01),
+    };
+    let ShapeGeometry::Cuboid { pose, .. } = mirror(&shape, &frame) else {
+        panic!("a box stays a box");
+    };
+    // Every corner maps to the mirror of the original corner.
+    for corner in [
+        Point3::new(0.05, 0.02, 0.01),
+        Point3::new(-0.05, 0.02, -0.01),
+        Point3::new(0.05, -0.02, 0.01),
+    ] {
+        let original = frame * Isometry3::translation(0.01, 0.02, 0.03) * corner;
+        let flipped = Point3::new(corner.x, -corner.y, corner.z);
+        let mirrored = pose * flipped;
+        let expected = Point3::new(original.x, -original.y, original.z);
+        assert!((mirrored - expected).norm() < 1e-12, "{mirrored} vs {expected}");
+    }
+}
