@@ -4,7 +4,8 @@
 //! distance (SPEC 1.4) to the nearest outcome the learner has reached in its space. It is
 //! cheap (no simulation) and run every evaluation period. The execution mode is stricter: it
 //! re-executes the inverse model's policy for a seeded sample of points and measures what
-//! the world actually reaches, so it also catches policies that do not repeat their outcome.
+//! the world actually reaches, so it also catches policies that do not repeat their outcome
+//! (in a noisy world each re-execution draws fresh noise).
 //!
 //! A space never reached gives every one of its points the error [`UNREACHED_ERROR`], far
 //! above any distance between points inside a space (at most 1), so that reaching a space at
@@ -18,7 +19,7 @@ use serde::{Deserialize, Serialize};
 use crate::eval::benchmark::Benchmark;
 use crate::learner::memory::Memory;
 use crate::math::Real;
-use crate::world::World;
+use crate::world::{World, evaluation_noise_key};
 
 /// The error of a benchmark point whose space was never reached (or, in the execution mode,
 /// not reached by the executed policy), in both the normalised and the raw means.
@@ -66,7 +67,10 @@ pub fn evaluate_nearest(memory: &Memory, benchmark: &Benchmark, episode: usize) 
 /// L(point) in `world` and measures the normalised distance between the point and what the
 /// policy reaches in the point's space. The error is [`UNREACHED_ERROR`] when the space was
 /// never reached in memory, when the policy was cancelled, or when it does not reach the
-/// space. The same memory, benchmark, sample and seed give the same evaluation.
+/// space. Each execution draws fresh noise, keyed by `seed`, `episode` and the point's index
+/// in the benchmark ([`evaluation_noise_key`]), so a noisy world does not replay the noise
+/// its remembered outcome had. The same memory, benchmark, sample, seed and episode give the
+/// same evaluation.
 pub fn evaluate_execution<W: World>(
     memory: &Memory,
     world: &W,
@@ -95,7 +99,8 @@ pub fn evaluate_execution<W: World>(
         for number in chosen {
             let target = &benchmark.points[number].point;
             let reached = memory.inverse_policy(space, target).and_then(|policy| {
-                let outcome = world.execute(policy);
+                let noise_key = evaluation_noise_key(seed, episode, number);
+                let outcome = world.execute_keyed(policy, noise_key);
                 if outcome.cancelled.is_some() {
                     return None;
                 }
@@ -173,13 +178,18 @@ impl ErrorTotals {
 
 #[cfg(test)]
 mod tests {
+    use std::cell::RefCell;
+
+    use rand::Rng;
+
     use super::*;
     use crate::eval::benchmark::BenchmarkPoint;
     use crate::learner::{Episode, Strategy};
     use crate::space::OutcomeSpace;
+    use crate::world::planar_arm::{PlanarArm, PlanarArmSettings};
     use crate::world::table::Table;
     use crate::world::yumi_world::yumi_spaces;
-    use crate::world::{Cancellation, ComplexPolicy, Outcome, Primitive};
+    use crate::world::{Cancellation, ComplexPolicy, Outcome, Primitive, episode_noise_key};
 
     /// Space `a` is [0, 2] x [0, 1], `b` is [0, 4], `c` is [0, 1] and has no benchmark point.
     fn spaces() -> Vec<OutcomeSpace> {
@@ -383,5 +393,95 @@ mod tests {
         assert_close(&[whole.global], &[nearest.global]);
         assert_close(&whole.per_space, &nearest.per_space);
         assert_close(&whole.per_space_raw, &nearest.per_space_raw);
+    }
+
+    /// An [`EchoWorld`] that records the noise key of every execution.
+    struct KeyRecorder(EchoWorld, RefCell<Vec<u64>>);
+
+    impl World for KeyRecorder {
+        fn spaces(&self) -> &[OutcomeSpace] {
+            self.0.spaces()
+        }
+
+        fn primitive_dims(&self) -> usize {
+            self.0.primitive_dims()
+        }
+
+        fn execute(&self, _: &ComplexPolicy) -> Outcome {
+            unreachable!("the execution evaluation always passes a key")
+        }
+
+        fn execute_keyed(&self, policy: &ComplexPolicy, noise_key: u64) -> Outcome {
+            self.1.borrow_mut().push(noise_key);
+            self.0.execute(policy)
+        }
+    }
+
+    #[test]
+    fn every_point_and_every_evaluation_gets_its_own_noise_key() {
+        let mut memory = Memory::new(spaces());
+        let policy = ComplexPolicy(vec![Primitive(vec![0.5, 0.5, 0.5])]);
+        memory.push(episode(
+            vec![Some(vec![0.5, 0.5]), Some(vec![0.5]), None],
+            policy,
+        ));
+        let world = KeyRecorder(EchoWorld(spaces()), RefCell::new(Vec::new()));
+        let benchmark = benchmark();
+        let keys = |seed: u64, episode: usize| {
+            world.1.borrow_mut().clear();
+            evaluate_execution(&memory, &world, &benchmark, 100, seed, episode);
+            world.1.borrow().clone()
+        };
+        // Every point of a and b, in benchmark order.
+        let expected: Vec<u64> = (0..6).map(|n| evaluation_noise_key(7, 300, n)).collect();
+        assert_eq!(keys(7, 300), expected);
+        let mut all: Vec<u64> = [keys(7, 300), keys(7, 400), keys(8, 300)].concat();
+        all.sort_unstable();
+        all.dedup();
+        assert_eq!(all.len(), 18, "fresh keys per point, evaluation and seed");
+    }
+
+    /// A memory of `episodes` random planar arm episodes, executed as the learner would.
+    fn planar_memory(arm: &PlanarArm, episodes: usize) -> Memory {
+        let mut memory = Memory::new(arm.spaces().to_vec());
+        let mut rng = ChaCha8Rng::seed_from_u64(4);
+        for number in 0..episodes {
+            let policy = ComplexPolicy(vec![Primitive(
+                (0..7).map(|_| rng.random_range(-1.0..=1.0)).collect(),
+            )]);
+            let outcome = arm.execute_keyed(&policy, episode_noise_key(4, number));
+            memory.push(episode(outcome.points, policy));
+        }
+        memory
+    }
+
+    fn bits(evaluation: &Evaluation) -> Vec<u64> {
+        [evaluation.global]
+            .iter()
+            .chain(&evaluation.per_space)
+            .chain(&evaluation.per_space_raw)
+            .map(|value| value.to_bits())
+            .collect()
+    }
+
+    #[test]
+    fn execution_on_the_planar_arm_is_deterministic_for_a_seed_and_fresh_per_evaluation() {
+        let arm = PlanarArm::new(PlanarArmSettings::default());
+        let memory = planar_memory(&arm, 500);
+        let benchmark = Benchmark::planar(arm.spaces()).unwrap();
+        let evaluate = |seed: u64, episode: usize| {
+            evaluate_execution(&memory, &arm, &benchmark, 200, seed, episode)
+        };
+        let first = evaluate(4, 500);
+        assert_eq!(bits(&first), bits(&evaluate(4, 500)));
+        // Another evaluation of the same memory re-executes with other noise.
+        assert_ne!(first.global, evaluate(4, 600).global);
+        // Without noise, only the seed's choice of points matters.
+        let quiet = PlanarArm::new(PlanarArmSettings {
+            noise: 0.0,
+            ..PlanarArmSettings::default()
+        });
+        let at = |episode: usize| evaluate_execution(&memory, &quiet, &benchmark, 200, 4, episode);
+        assert_eq!(bits(&at(500)), bits(&at(600)));
     }
 }

@@ -16,7 +16,7 @@ use crate::learner::procedure::Procedure;
 use crate::learner::strategy::Strategy;
 use crate::math::Real;
 use crate::teacher::{PolicyTeacher, ProceduralTeacher};
-use crate::world::{ComplexPolicy, World};
+use crate::world::{ComplexPolicy, World, episode_noise_key};
 
 /// The performance counted for a target in a space never reached: the largest normalised
 /// distance, so the first outcome in a space is as novel as an outcome can be at size 0.
@@ -73,6 +73,9 @@ pub struct Learner {
     pub(crate) policy_teachers: Vec<PolicyTeacher>,
     pub(crate) procedural_teachers: Vec<ProceduralTeacher>,
     primitive_dims: usize,
+    /// The run's seed, which keys each episode's execution noise with the episode's number;
+    /// a save restores it with its scenario.
+    seed: u64,
 }
 
 impl Learner {
@@ -110,6 +113,7 @@ impl Learner {
             policy_teachers,
             procedural_teachers,
             primitive_dims: world.primitive_dims(),
+            seed,
         }
     }
 
@@ -375,7 +379,8 @@ impl Learner {
             .as_ref()
             .filter(|_| interested)
             .map(|g| performance(memory, g.space, &g.point));
-        let outcome = world.execute(&policy);
+        let noise_key = episode_noise_key(self.seed, self.state.memory.len());
+        let outcome = world.execute_keyed(&policy, noise_key);
         let novelties: Vec<(usize, Vec<Real>, Real)> = outcome
             .reached_spaces()
             .filter(|_| interested)

@@ -63,7 +63,8 @@ fn policy_exploration_turns_local_near_a_well_known_goal() {
         };
         learner.replay(&world, Strategy::PolicyExploration, policy);
     }
-    let target = world.execute(&ComplexPolicy(vec![known.clone()])).points[0]
+    // The outcome episode 200 remembers (executing `known` again would draw other noise).
+    let target = learner.memory().episodes()[200].outcome.points[0]
         .clone()
         .unwrap();
     let at_goal = goal([target[0], target[1]]);
@@ -207,27 +208,55 @@ fn a_decline_records_no_progress_and_runs_nothing() {
 #[test]
 fn the_same_seed_gives_the_same_episodes_bit_for_bit() {
     let world = arm();
-    let run = || {
-        let mut learner = learner(&world, Algorithm::SaggRiac, false);
-        for _ in 0..500 {
-            learner.step(&world);
-        }
-        learner.state.memory.episodes().to_vec()
-    };
-    let (first, second) = (run(), run());
-    assert_eq!(first, second);
+    // Policies and noisy outcomes, as bits.
     let bits = |episodes: &[Episode]| -> Vec<u64> {
         episodes
             .iter()
             .flat_map(|e| {
-                e.policy
-                    .0
-                    .iter()
-                    .flat_map(|p| p.0.iter().map(|x| x.to_bits()))
+                let policy = e.policy.0.iter().flat_map(|p| p.0.clone());
+                let outcome = e.outcome.points.iter().flatten().flatten().copied();
+                policy.chain(outcome).map(Real::to_bits).collect::<Vec<_>>()
             })
             .collect()
     };
-    assert_eq!(bits(&first), bits(&second));
+    for algorithm in [Algorithm::SaggRiac, Algorithm::GoalBabbling] {
+        let run = || {
+            let mut learner = learner(&world, algorithm, false);
+            for _ in 0..500 {
+                learner.step(&world);
+            }
+            learner.state.memory.episodes().to_vec()
+        };
+        let (first, second) = (run(), run());
+        assert_eq!(first, second, "{algorithm:?}");
+        assert_eq!(bits(&first), bits(&second), "{algorithm:?}");
+    }
+}
+
+#[test]
+fn a_repeated_policy_gets_fresh_noise_keyed_by_the_seed_and_the_episode() {
+    let world = arm();
+    let policy = ComplexPolicy(vec![Primitive(vec![0.1, -0.2, 0.3, 0.0, 0.1, 0.2, -0.1])]);
+    let replays = |seed: u64| {
+        let settings = LearnerSettings::default();
+        let mut learner = Learner::new(&world, Algorithm::SaggRiac, settings, vec![], vec![], seed);
+        (0..3)
+            .map(|_| {
+                let number = learner.replay(&world, Strategy::PolicyExploration, policy.clone());
+                learner.memory().episodes()[number].outcome.clone()
+            })
+            .collect::<Vec<_>>()
+    };
+    let outcomes = replays(11);
+    for (number, outcome) in outcomes.iter().enumerate() {
+        let expected = world.execute_keyed(&policy, episode_noise_key(11, number));
+        assert_eq!(outcome, &expected, "episode {number}");
+    }
+    assert!(outcomes[0] != outcomes[1] && outcomes[1] != outcomes[2]);
+    assert!(outcomes[0] != outcomes[2]);
+    // Another seed, other noise at the same episodes.
+    let other = replays(12);
+    assert!(outcomes.iter().zip(&other).all(|(a, b)| a != b));
 }
 
 #[test]

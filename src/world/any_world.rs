@@ -51,4 +51,11 @@ impl World for AnyWorld {
             Self::PlanarArm(world) => world.execute(policy),
         }
     }
+
+    fn execute_keyed(&self, policy: &ComplexPolicy, noise_key: u64) -> Outcome {
+        match self {
+            Self::Yumi(world) => world.execute_keyed(policy, noise_key),
+            Self::PlanarArm(world) => world.execute_keyed(policy, noise_key),
+        }
+    }
 }

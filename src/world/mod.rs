@@ -8,6 +8,7 @@ pub mod dmp;
 pub mod environment;
 pub mod inverse_kinematics;
 pub mod kinematics;
+pub mod noise_key;
 pub mod outcome;
 pub mod planar_arm;
 pub mod policy;
@@ -23,6 +24,7 @@ pub mod yumi_world;
 
 pub use any_world::AnyWorld;
 pub use environment::World;
+pub use noise_key::{episode_noise_key, evaluation_noise_key};
 pub use outcome::{Cancellation, Outcome};
 pub use policy::{ComplexPolicy, Primitive};
 pub use yumi_world::YumiWorld;

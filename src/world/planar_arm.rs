@@ -23,7 +23,7 @@
 //! A primitive has one parameter per joint in `[-1, 1]` (clipped first), mapped linearly to
 //! `[-joint_limit, joint_limit]`: it is a posture. A complex policy of several primitives
 //! moves through the postures in order and the hand position reported is that of the
-//! **last** primitive's posture (the earlier ones change nothing but the noise draw). The
+//! **last** primitive's posture (the earlier ones change nothing, not even the noise). The
 //! empty policy reaches nothing (no space, no cancellation); a primitive with the wrong
 //! number of parameters cancels the whole policy with
 //! [`Cancellation::MalformedPrimitive`].
@@ -32,17 +32,27 @@
 //!
 //! One outcome space, `hand`: `x` in `[-0.5, 1]`, `y` in `[-1, 1]`. Each coordinate of the
 //! hand gets independent Gaussian noise of standard deviation [`PlanarArmSettings::noise`]
-//! (0.02 by default), then the point is clipped into the space's bounds. So that
-//! [`World::execute`] stays deterministic, the noise is drawn from splitmix64 outputs of a
-//! hash of [`PlanarArmSettings::noise_seed`] and the bit patterns of every
-//! parameter of the policy, as given (before clipping), primitive by primitive: the same
-//! policy always gets the same noise, bit for bit, and different policies get unrelated
-//! noise.
+//! (0.02 by default), then the point is clipped into the space's bounds.
+//!
+//! The noise is drawn afresh at every execution, as explauto draws it, yet reproducibly:
+//! [`World::execute_keyed`] takes its two standard normal draws from splitmix64 outputs of
+//! the noise key mixed with [`PlanarArmSettings::noise_seed`], and from nothing else. The
+//! learner keys each episode by the run's seed and the episode's number, the execution
+//! evaluation each point by the seed, the evaluation's episode and the point (see
+//! [`crate::world::noise_key`]), so repeating a policy gives a new noisy outcome while a
+//! run with the same seed repeats bit for bit. [`World::execute`], for callers without a
+//! key, uses key 0: every such execution gets the same draw.
+//!
+//! The noise used to be a hash of the policy's parameters, so that the same policy always
+//! got the same noise. That froze the noise per policy: re-executing a remembered policy
+//! reproduced its remembered outcome exactly, which flattered the execution evaluation
+//! and the comparison with explauto, whose arm never repeats a noisy outcome.
 
 use serde::{Deserialize, Serialize};
 
 use crate::math::Real;
 use crate::space::OutcomeSpace;
+use crate::world::noise_key::{mix, splitmix64};
 use crate::world::{Cancellation, ComplexPolicy, Outcome, Primitive, World};
 
 /// Name of the planar arm's only outcome space.
@@ -216,16 +226,9 @@ impl PlanarArm {
             .map(|last| self.hand(&self.angles(&last.0)))
     }
 
-    /// The two standard normal draws for `policy`'s noise.
-    fn noise_draws(&self, policy: &ComplexPolicy) -> [Real; 2] {
-        let mut state = splitmix64(self.settings.noise_seed);
-        for primitive in policy.primitives() {
-            // The length separates primitives so that regrouping parameters changes the seed.
-            state = splitmix64(state ^ primitive.0.len() as u64);
-            for value in &primitive.0 {
-                state = splitmix64(state ^ value.to_bits());
-            }
-        }
+    /// The two standard normal draws of the execution keyed by `noise_key`.
+    fn noise_draws(&self, noise_key: u64) -> [Real; 2] {
+        let state = mix(&[self.settings.noise_seed, noise_key]);
         // Two more splitmix64 outputs as uniforms (a generator seeded per execution would cost
         // more than the arm); Box-Muller with u in (0, 1] keeps the logarithm finite.
         let unit = |bits: u64| (bits >> 11) as Real / (1u64 << 53) as Real;
@@ -247,6 +250,10 @@ impl World for PlanarArm {
     }
 
     fn execute(&self, policy: &ComplexPolicy) -> Outcome {
+        self.execute_keyed(policy, 0)
+    }
+
+    fn execute_keyed(&self, policy: &ComplexPolicy, noise_key: u64) -> Outcome {
         let spaces = self.spaces.len();
         let expected = self.primitive_dims();
         for (index, primitive) in policy.primitives().iter().enumerate() {
@@ -268,7 +275,7 @@ impl World for PlanarArm {
             };
         };
         let draws = if self.settings.noise > 0.0 {
-            self.noise_draws(policy)
+            self.noise_draws(noise_key)
         } else {
             [0.0, 0.0]
         };
@@ -290,19 +297,12 @@ pub fn link_lengths(joints: usize, ratio: Real) -> Vec<Real> {
     raw.into_iter().map(|l| l / total).collect()
 }
 
-/// One step of splitmix64: a well-mixed 64-bit hash of `x`.
-fn splitmix64(x: u64) -> u64 {
-    let mut z = x.wrapping_add(0x9e37_79b9_7f4a_7c15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-    z ^ (z >> 31)
-}
-
 #[cfg(test)]
 mod tests {
     use std::f64::consts::FRAC_PI_3;
 
     use super::*;
+    use crate::world::episode_noise_key;
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
 
@@ -514,47 +514,109 @@ mod tests {
         );
     }
 
+    fn bits(outcome: &Outcome) -> [u64; 2] {
+        let point = outcome.point(0).expect("the hand is reached");
+        [point[0].to_bits(), point[1].to_bits()]
+    }
+
     #[test]
-    fn noise_is_deterministic_per_policy() {
+    fn the_same_key_gives_the_same_noise_bit_for_bit() {
         let arm = arm();
         let mut rng = ChaCha8Rng::seed_from_u64(1);
-        for _ in 0..50 {
+        for key in 0..50 {
             let policy = random_policy(&mut rng, 7);
-            let a = arm.execute(&policy).point(0).unwrap().to_vec();
-            let b = arm.execute(&policy.clone()).point(0).unwrap().to_vec();
-            assert_eq!(a[0].to_bits(), b[0].to_bits());
-            assert_eq!(a[1].to_bits(), b[1].to_bits());
+            let first = arm.execute_keyed(&policy, key);
+            assert_eq!(bits(&first), bits(&arm.execute_keyed(&policy.clone(), key)));
         }
         // A rebuilt world with the same seed agrees; another seed does not.
         let policy = single(vec![0.1; 7]);
-        let first = arm.execute(&policy);
-        assert_eq!(
-            PlanarArm::new(PlanarArmSettings::default()).execute(&policy),
-            first
-        );
+        let first = arm.execute_keyed(&policy, 5);
+        let rebuilt = PlanarArm::new(PlanarArmSettings::default());
+        assert_eq!(bits(&rebuilt.execute_keyed(&policy, 5)), bits(&first));
         let other = PlanarArm::new(PlanarArmSettings {
             noise_seed: 9,
             ..PlanarArmSettings::default()
         });
-        assert_ne!(other.execute(&policy), first);
+        assert_ne!(other.execute_keyed(&policy, 5), first);
+        // Without a key, key 0.
+        assert_eq!(
+            bits(&arm.execute(&policy)),
+            bits(&arm.execute_keyed(&policy, 0))
+        );
     }
 
     #[test]
-    fn different_policies_get_different_noise() {
+    fn one_policy_gets_fresh_noise_at_every_episode_and_the_same_for_the_same_episode() {
         let arm = arm();
-        // Two policies with the same last posture: same noise-free hand, different noise.
+        let policy = single(vec![0.2, -0.1, 0.3, 0.0, 0.1, -0.2, 0.05]);
+        let at = |seed: u64, episode: usize| {
+            arm.execute_keyed(&policy, episode_noise_key(seed, episode))
+        };
+        // Same seed and episode: bit for bit, also from a rebuilt world.
+        let rebuilt = PlanarArm::new(PlanarArmSettings::default());
+        let key = episode_noise_key(3, 41);
+        assert_eq!(bits(&at(3, 41)), bits(&at(3, 41)));
+        assert_eq!(bits(&at(3, 41)), bits(&rebuilt.execute_keyed(&policy, key)));
+        // Another episode or another seed: another draw, in both coordinates.
+        let [x, y] = bits(&at(3, 41));
+        for [ox, oy] in [bits(&at(3, 42)), bits(&at(4, 41))] {
+            assert!(x != ox && y != oy, "{x} {y} vs {ox} {oy}");
+        }
+    }
+
+    #[test]
+    fn the_noise_depends_on_the_key_alone() {
+        let arm = arm();
+        // Two policies with the same last posture: same noise-free hand, and under one key
+        // the same outcome (the earlier primitive does not change the draw).
         let a = single(vec![0.2; 7]);
         let b = ComplexPolicy(vec![Primitive(vec![0.5; 7]), Primitive(vec![0.2; 7])]);
         assert_eq!(arm.noise_free_hand(&a), arm.noise_free_hand(&b));
-        assert_ne!(arm.execute(&a), arm.execute(&b));
-        // Nearby postures get unrelated noise.
-        let mut c = vec![0.2; 7];
-        c[3] = 0.2 + 1e-12;
-        let hand = arm.hand(&arm.angles(&[0.2; 7]));
-        let pa = arm.execute(&a).point(0).unwrap().to_vec();
-        let pc = arm.execute(&single(c)).point(0).unwrap().to_vec();
-        assert_ne!(pa, pc);
-        assert!(((pa[0] - hand[0]) - (pc[0] - hand[0])).abs() > 1e-9);
+        assert_eq!(
+            bits(&arm.execute_keyed(&a, 8)),
+            bits(&arm.execute_keyed(&b, 8))
+        );
+        assert_ne!(arm.execute_keyed(&a, 8), arm.execute_keyed(&a, 9));
+        // Two postures inside the bounds (mirror images) under one key: the same offset from
+        // the noise-free hand.
+        let c = single(vec![-0.2; 7]);
+        let offset = |policy: &ComplexPolicy| {
+            let clean = arm.noise_free_hand(policy).unwrap();
+            let point = arm.execute_keyed(policy, 8).point(0).unwrap().to_vec();
+            [point[0] - clean[0], point[1] - clean[1]]
+        };
+        let (offset_a, offset_c) = (offset(&a), offset(&c));
+        assert!(offset_a[0] != 0.0 && offset_a[1] != 0.0, "{offset_a:?}");
+        for k in 0..2 {
+            assert!(
+                (offset_a[k] - offset_c[k]).abs() < 1e-12,
+                "{offset_a:?} {offset_c:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn one_policy_repeated_under_fresh_keys_spreads_with_the_set_deviation() {
+        let arm = arm();
+        let policy = single(vec![0.2, -0.1, 0.3, 0.0, 0.1, -0.2, 0.05]);
+        let clean = arm.noise_free_hand(&policy).unwrap();
+        let deltas: Vec<Real> = (0..2_000)
+            .flat_map(|episode| {
+                let key = episode_noise_key(0, episode);
+                let point = arm.execute_keyed(&policy, key).point(0).unwrap().to_vec();
+                [point[0] - clean[0], point[1] - clean[1]]
+            })
+            .collect();
+        let (mean, std) = mean_and_deviation(&deltas);
+        assert!(mean.abs() < 0.002, "mean {mean}");
+        assert!((0.018..=0.022).contains(&std), "std {std}");
+    }
+
+    fn mean_and_deviation(values: &[Real]) -> (Real, Real) {
+        let n = values.len() as Real;
+        let mean = values.iter().sum::<Real>() / n;
+        let variance = values.iter().map(|d| (d - mean).powi(2)).sum::<Real>() / (n - 1.0);
+        (mean, variance.sqrt())
     }
 
     #[test]
@@ -563,9 +625,9 @@ mod tests {
         let space = arm.spaces()[0].clone();
         let mut rng = ChaCha8Rng::seed_from_u64(2);
         let mut deltas = Vec::new();
-        for _ in 0..2_000 {
+        for key in 0..2_000 {
             let policy = random_policy(&mut rng, 7);
-            let outcome = arm.execute(&policy);
+            let outcome = arm.execute_keyed(&policy, key);
             assert_eq!(outcome.cancelled, None);
             let point = outcome.point(0).unwrap();
             assert!(space.contains(point), "{point:?}");
@@ -585,9 +647,7 @@ mod tests {
             "only {} coordinates kept",
             deltas.len()
         );
-        let n = deltas.len() as Real;
-        let mean = deltas.iter().sum::<Real>() / n;
-        let std = (deltas.iter().map(|d| (d - mean).powi(2)).sum::<Real>() / (n - 1.0)).sqrt();
+        let (mean, std) = mean_and_deviation(&deltas);
         assert!(mean.abs() < 0.002, "mean {mean}");
         assert!((0.018..=0.022).contains(&std), "std {std}");
     }
@@ -601,9 +661,9 @@ mod tests {
         });
         let space = arm.spaces()[0].clone();
         let mut rng = ChaCha8Rng::seed_from_u64(3);
-        for _ in 0..200 {
+        for key in 0..200 {
             let point = arm
-                .execute(&random_policy(&mut rng, 7))
+                .execute_keyed(&random_policy(&mut rng, 7), key)
                 .point(0)
                 .unwrap()
                 .to_vec();
