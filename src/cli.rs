@@ -24,7 +24,7 @@ pub enum Command {
         scenario: Option<PathBuf>,
     },
     /// Run a scenario headless to its episode budget and write its outputs (eval.csv,
-    /// episodes.csv, policy_sizes.csv, summary.json, SVG figures).
+    /// episodes.csv, policy_sizes.csv, strategy_choices.csv, summary.json, SVG figures).
     Run(RunArgs),
     /// Continue a saved run exactly where it stopped; its outputs continue the earlier ones
     /// (appending to the same CSVs when the folder is the run's own).

@@ -283,6 +283,19 @@ fn zero_dmp_steps_are_refused_as_out_of_range_at_their_line() {
 }
 
 #[test]
+fn an_inverse_model_of_zero_nearest_entries_is_refused_at_its_line() {
+    let (error, message) = refused_scenario("inverse_k_zero.ron");
+    assert!(matches!(error, ScenarioError::Invalid { .. }), "{error:?}");
+    assert!(
+        message
+            .starts_with("tests/fixtures/scenarios/inverse_k_zero.ron:5:26: learner.inverse.k: "),
+        "{message}"
+    );
+    assert_contains(&message, "Nearest(k: 0) is out of range");
+    assert_contains(&message, "Nearest(k: 10) (the default) or WholeMemory");
+}
+
+#[test]
 fn a_missing_scenario_file_is_refused_naming_the_path() {
     let (error, message) = refused_scenario("no_such_scenario.ron");
     assert!(matches!(error, ScenarioError::Read { .. }), "{error:?}");

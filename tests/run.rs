@@ -11,10 +11,14 @@ fn read(path: &Path) -> String {
     std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
+/// Runs into `dir`, saving there too: tests running at once on one scenario and seed would
+/// otherwise share the default save `saves/<scenario>-<seed>.ron` and its lock.
 fn run_into(dir: &Path, args: &[&str]) -> Output {
+    let save = dir.join("save.ron");
     let mut all = vec!["run"];
     all.extend_from_slice(args);
     all.extend_from_slice(&["--out", dir.to_str().unwrap()]);
+    all.extend_from_slice(&["--save", save.to_str().unwrap()]);
     let output = sgim(&all);
     assert!(
         output.status.success(),
@@ -74,6 +78,11 @@ fn a_run_writes_every_output_with_the_specified_headers() {
     }
     let sizes = read(&dir.path().join("policy_sizes.csv"));
     assert!(sizes.starts_with("space,size,share\n"), "{sizes}");
+    let choices = read(&dir.path().join("strategy_choices.csv"));
+    assert!(
+        choices.starts_with("space,strategy,uniform,interest\n"),
+        "{choices}"
+    );
     let summary: serde_json::Value =
         serde_json::from_str(&read(&dir.path().join("summary.json"))).unwrap();
     assert_eq!(summary["scenario"], "yumi_sagg_riac");
@@ -85,6 +94,10 @@ fn a_run_writes_every_output_with_the_specified_headers() {
     for space in ["global", "omega0", "omega4"] {
         assert!(summary["final_errors"][space].is_number(), "{summary}");
     }
+    assert!(
+        summary["interest_shares"]["omega0"].is_object(),
+        "{summary}"
+    );
     for figure in ["evaluation.svg", "strategies.svg", "policy_sizes.svg"] {
         assert!(
             read(&dir.path().join(figure)).starts_with("<svg"),
@@ -134,6 +147,80 @@ fn the_same_seed_gives_the_same_files_and_another_seed_does_not() {
         read(&a.path().join("episodes.csv")),
         read(&c.path().join("episodes.csv"))
     );
+}
+
+#[test]
+fn strategy_choices_count_every_episode_with_a_goal_and_the_shares_follow_the_interest() {
+    let dir = tempfile::tempdir().unwrap();
+    run_into(dir.path(), &["scenarios/quick.ron", "--eval-every", "300"]);
+    let choices = read(&dir.path().join("strategy_choices.csv"));
+    let mut lines = choices.lines();
+    assert_eq!(lines.next(), Some("space,strategy,uniform,interest"));
+    // (space, strategy) -> (uniform, interest)
+    let mut counts = std::collections::BTreeMap::new();
+    for line in lines {
+        let fields: Vec<&str> = line.split(',').collect();
+        assert_eq!(fields.len(), 4, "{line}");
+        let parse = |f: &str| f.parse::<usize>().unwrap();
+        let cell = (parse(fields[2]), parse(fields[3]));
+        assert!(
+            counts
+                .insert((fields[0].to_string(), fields[1].to_string()), cell)
+                .is_none()
+        );
+    }
+    // Every space and every SGIM-PB strategy has its row, zeros included.
+    assert_eq!(counts.len(), 5 * 7, "{choices}");
+    let mut with_goal = std::collections::BTreeMap::new();
+    for row in read(&dir.path().join("episodes.csv")).lines().skip(1) {
+        let fields: Vec<&str> = row.split(',').collect();
+        if !fields[2].is_empty() {
+            *with_goal
+                .entry((fields[2].to_string(), fields[1].to_string()))
+                .or_insert(0usize) += 1;
+        }
+    }
+    assert_eq!(
+        with_goal.values().sum::<usize>(),
+        300,
+        "SGIM-PB always has a goal"
+    );
+    for (key, (uniform, interest)) in &counts {
+        assert_eq!(
+            uniform + interest,
+            with_goal.get(key).copied().unwrap_or(0),
+            "{key:?}"
+        );
+    }
+    let interest_total: usize = counts.values().map(|c| c.1).sum();
+    assert!(
+        interest_total > 0,
+        "some draws followed the interest: {choices}"
+    );
+    let summary: serde_json::Value =
+        serde_json::from_str(&read(&dir.path().join("summary.json"))).unwrap();
+    let shares = summary["interest_shares"].as_object().unwrap();
+    assert_eq!(shares.len(), 5, "{summary}");
+    for (space, per_strategy) in shares {
+        let space_total: usize = counts
+            .iter()
+            .filter(|((s, _), _)| s == space)
+            .map(|(_, c)| c.1)
+            .sum();
+        let per_strategy = per_strategy.as_object().unwrap();
+        if space_total == 0 {
+            assert!(per_strategy.is_empty(), "{space}: {per_strategy:?}");
+            continue;
+        }
+        let mut sum = 0.0;
+        for (strategy, share) in per_strategy {
+            let share = share.as_f64().unwrap();
+            let count = counts[&(space.clone(), strategy.clone())].1;
+            assert!((share - count as f64 / space_total as f64).abs() < 1e-12);
+            sum += share;
+        }
+        assert!((sum - 1.0).abs() < 1e-12, "{space}: {sum}");
+    }
 }
 
 #[test]

@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 use std::time::Duration;
 
-use sgim::learner::OperatorAnswer;
+use sgim::learner::{InverseRule, OperatorAnswer};
 use sgim::session::{Scenario, Session, SessionEvent, load, save};
 
 fn ok(output: Output) -> Output {
@@ -120,6 +120,53 @@ fn a_pending_operator_request_is_saved_and_answered_after_loading() {
                 session.answer(OperatorAnswer::Decline).unwrap();
             }
             events.push(event);
+        }
+        events
+    };
+    assert_eq!(drive(&mut straight), drive(&mut restored));
+    assert_eq!(
+        straight.learner().memory().episodes(),
+        restored.learner().memory().episodes()
+    );
+}
+
+#[test]
+fn the_inverse_rule_goes_from_the_scenario_file_into_the_save_and_back() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario_file = dir.path().join("whole.ron");
+    std::fs::write(
+        &scenario_file,
+        "(name: \"whole\", algorithm: \"sgim-pb\", seed: 7, episodes: 300,\n \
+         evaluation: (every: 1000), learner: (inverse: WholeMemory))\n",
+    )
+    .unwrap();
+    let scenario = Scenario::from_file(&scenario_file).unwrap();
+    assert_eq!(scenario.learner.inverse, InverseRule::WholeMemory);
+    let mut straight = Session::new(scenario).unwrap();
+    assert_eq!(
+        straight.learner().memory().inverse_rule(),
+        InverseRule::WholeMemory
+    );
+    while straight.learner().memory().len() < 150 {
+        straight.step();
+    }
+    let path = dir.path().join("whole-save.ron");
+    save(&straight, &path, None).unwrap();
+    assert!(read(&path).contains("inverse:WholeMemory"));
+    let mut restored = load(&path).unwrap().session;
+    assert_eq!(
+        restored.scenario().learner.inverse,
+        InverseRule::WholeMemory
+    );
+    assert_eq!(
+        restored.learner().memory().inverse_rule(),
+        InverseRule::WholeMemory,
+        "the restored memory's L follows the saved scenario"
+    );
+    let drive = |session: &mut Session| {
+        let mut events = Vec::new();
+        while events.last() != Some(&SessionEvent::Finished) {
+            events.push(session.step());
         }
         events
     };
@@ -244,6 +291,14 @@ fn a_save_of_a_newer_format_is_refused() {
     assert_refused(
         &fixture("newer_version.ron"),
         &["format version 99", "newer"],
+    );
+}
+
+#[test]
+fn a_save_of_an_older_format_is_refused() {
+    assert_refused(
+        &fixture("older_version.ron"),
+        &["format version 1", "older than this sgim reads (2)"],
     );
 }
 

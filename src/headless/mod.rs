@@ -4,5 +4,6 @@ pub mod check;
 pub mod figures;
 pub mod run;
 pub mod run_outputs;
+pub mod strategy_choices;
 
 pub use check::{CheckReport, check};

@@ -13,6 +13,7 @@ use crate::headless::figures::{
     EvaluationRow, evaluation_figure, policy_size_figure, strategy_figure,
 };
 use crate::headless::run_outputs::{OutputError, RunOutputs, write_policy_sizes, write_summary};
+use crate::headless::strategy_choices::StrategyChoices;
 use crate::learner::OperatorAnswer;
 use crate::math::Real;
 use crate::session::operator_script::to_answer;
@@ -65,6 +66,9 @@ pub struct RunSummary {
     pub episodes_per_second: Real,
     /// Final errors: `global` and one per space.
     pub final_errors: BTreeMap<String, Real>,
+    /// Per goal space, per strategy: the share of the space's interest-driven draws
+    /// (`strategy_choices.csv` has the counts); empty for a space with none.
+    pub interest_shares: BTreeMap<String, BTreeMap<String, Real>>,
     /// The world's name.
     pub world: String,
     /// The table's geometry (the YuMi world only).
@@ -240,29 +244,13 @@ fn finish(
         &names,
         &rows,
     ))?;
-    let learner = session.learner();
-    let strategy_names: Vec<String> = learner
-        .strategies()
-        .iter()
-        .map(|s| learner.strategy_name(*s))
-        .collect();
-    let mut counts = vec![vec![0usize; strategy_names.len()]; spaces.len()];
-    for episode in memory.episodes() {
-        if let (Some(goal), Some(column)) = (
-            &episode.goal,
-            learner
-                .strategies()
-                .iter()
-                .position(|s| *s == episode.strategy),
-        ) {
-            counts[goal.space][column] += 1;
-        }
-    }
+    let choices = StrategyChoices::of(session.learner());
+    choices.write_csv(folder)?;
     figure(strategy_figure(
         &folder.join("strategies.svg"),
         &names,
-        &strategy_names,
-        &counts,
+        &choices.strategies,
+        &choices.totals(),
     ))?;
     let triples: Vec<(usize, usize, Real)> =
         shares.iter().map(|s| (s.space, s.size, s.share)).collect();
@@ -289,6 +277,7 @@ fn finish(
         save_seconds,
         episodes_per_second: run_here as Real / (seconds - save_seconds).max(1e-9),
         final_errors,
+        interest_shares: choices.interest_shares(),
         world: world.name().to_string(),
         geometry: world.yumi().map(|yumi| TableGeometry {
             table_width: yumi.table().width,

@@ -1,6 +1,6 @@
 //! The files a headless run writes into its folder (SPEC 5): `eval.csv` and
-//! `episodes.csv` as the run goes, then `policy_sizes.csv`, `summary.json` and the SVG
-//! figures at the end.
+//! `episodes.csv` as the run goes, then `policy_sizes.csv`, `strategy_choices.csv`,
+//! `summary.json` and the SVG figures at the end.
 
 use std::fs::{File, OpenOptions};
 use std::path::{Path, PathBuf};
@@ -105,7 +105,10 @@ impl RunOutputs {
     ) -> Result<(), OutputError> {
         let spaces = learner.memory().spaces();
         let (goal_space, goal) = match &episode.goal {
-            Some(goal) => (spaces[goal.space].name.clone(), format_point(&goal.point)),
+            Some(chosen) => (
+                spaces[chosen.goal.space].name.clone(),
+                format_point(&chosen.goal.point),
+            ),
             None => (String::new(), String::new()),
         };
         let procedure = episode
@@ -184,7 +187,8 @@ pub fn write_summary<S: Serialize>(folder: &Path, summary: &S) -> Result<(), Out
     std::fs::write(&path, text + "\n").map_err(|source| io_error(&path, source))
 }
 
-fn csv_file(
+/// A CSV writer on `path`, its header written unless `append` finds the file started.
+pub(crate) fn csv_file(
     path: &Path,
     header: &[String],
     append: bool,
@@ -212,7 +216,8 @@ fn csv_file(
     Ok(writer)
 }
 
-fn io_error(path: &Path, source: std::io::Error) -> OutputError {
+/// An I/O error naming its path.
+pub(crate) fn io_error(path: &Path, source: std::io::Error) -> OutputError {
     OutputError::Io {
         path: path.display().to_string(),
         source,

@@ -2,6 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::learner::interest::ChoiceMode;
 use crate::learner::procedure::Procedure;
 use crate::learner::strategy::Strategy;
 use crate::math::Real;
@@ -16,13 +17,23 @@ pub struct Goal {
     pub point: Vec<Real>,
 }
 
+/// An episode's goal and how the learner chose it (with its strategy).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct EpisodeGoal {
+    /// The goal.
+    pub goal: Goal,
+    /// How the (space, strategy, goal) was drawn: uniformly or by interest (SPEC 2.5).
+    /// Goal babbling's uniform goals are `Uniform`; an operator answer keeps its request's.
+    pub choice: ChoiceMode,
+}
+
 /// Everything kept of an episode (SPEC 2.1).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Episode {
     /// The strategy that built the policy.
     pub strategy: Strategy,
-    /// The goal, if the strategy had one.
-    pub goal: Option<Goal>,
+    /// The goal and how it was chosen, if the strategy had one.
+    pub goal: Option<EpisodeGoal>,
     /// The procedure the policy was adapted from, if any.
     pub procedure: Option<Procedure>,
     /// The executed complex policy.

@@ -8,8 +8,9 @@ use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use crate::learner::algorithm::Algorithm;
-use crate::learner::episode::{Episode, Goal};
-use crate::learner::interest::InterestModel;
+use crate::learner::episode::{Episode, EpisodeGoal, Goal};
+use crate::learner::interest::{ChoiceMode, InterestModel};
+use crate::learner::inverse_rule::InverseRule;
 use crate::learner::memory::Memory;
 use crate::learner::operator_request::{AnswerError, OperatorAnswer, OperatorRequest};
 use crate::learner::procedure::Procedure;
@@ -18,9 +19,11 @@ use crate::math::Real;
 use crate::teacher::{PolicyTeacher, ProceduralTeacher};
 use crate::world::{ComplexPolicy, World};
 
-/// The performance counted for a target in a space never reached: the largest normalised
-/// distance, so the first outcome in a space is as novel as an outcome can be at size 0.
-pub const UNREACHED_PERFORMANCE: Real = 1.0;
+/// The competence counted for a target in a space that holds no outcome (SPEC 2.5): the
+/// largest normalised distance, so a space's first outcome has novelty 1 and a goal in a
+/// space still unreached gains 0. Distances are capped at it, so progress stays in [-1, 1]
+/// even for an outcome outside its space's bounds.
+pub const UNREACHED_DISTANCE: Real = 1.0;
 
 /// Settings of the learner that scenarios may change.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -30,6 +33,9 @@ pub struct LearnerSettings {
     pub max_random_primitives: usize,
     /// Whether the operator strategies are offered.
     pub operator: bool,
+    /// Which entries the inverse model compares: `Nearest(k: 10)` (SPEC 2.1, the default)
+    /// or `WholeMemory`.
+    pub inverse: InverseRule,
 }
 
 impl Default for LearnerSettings {
@@ -37,6 +43,7 @@ impl Default for LearnerSettings {
         Self {
             max_random_primitives: 4,
             operator: false,
+            inverse: InverseRule::default(),
         }
     }
 }
@@ -96,9 +103,12 @@ impl Learner {
         } else {
             &[]
         };
+        let interest = InterestModel::new(&spaces, interest_strategies);
+        let mut memory = Memory::new(spaces);
+        memory.set_inverse_rule(settings.inverse);
         let state = LearnerState {
-            interest: InterestModel::new(&spaces, interest_strategies),
-            memory: Memory::new(spaces),
+            interest,
+            memory,
             rng: ChaCha8Rng::seed_from_u64(seed),
             pending: None,
         };
@@ -115,8 +125,15 @@ impl Learner {
 
     /// The learner with a restored state (a save's).
     pub fn with_state(mut self, state: LearnerState) -> Self {
-        self.state = state;
+        self.set_state(state);
         self
+    }
+
+    /// Restores a state (a save's), its inverse model on this learner's rule (the rule is
+    /// a setting, saved with the scenario).
+    pub fn set_state(&mut self, mut state: LearnerState) {
+        state.memory.set_inverse_rule(self.settings.inverse);
+        self.state = state;
     }
 
     /// The algorithm.
@@ -153,12 +170,13 @@ impl Learner {
         {
             let request = OperatorRequest {
                 strategy,
-                goal: goal.clone(),
+                goal: goal.goal.clone(),
+                choice: goal.choice,
             };
             self.state.pending = Some(request.clone());
             return LearnerStep::AwaitingOperator(request);
         }
-        let (policy, procedure) = self.build(world, strategy, goal.as_ref());
+        let (policy, procedure) = self.build(world, strategy, goal.as_ref().map(|g| &g.goal));
         LearnerStep::Episode(self.execute(world, strategy, goal, procedure, policy, false))
     }
 
@@ -186,7 +204,7 @@ impl Learner {
             other => Some(self.run_operator(
                 world,
                 request.strategy,
-                Some(request.goal.clone()),
+                Some(request.episode_goal()),
                 other,
             )?),
         };
@@ -256,7 +274,7 @@ impl Learner {
         &mut self,
         world: &W,
         strategy: Strategy,
-        goal: Option<Goal>,
+        goal: Option<EpisodeGoal>,
         answer: OperatorAnswer,
     ) -> Result<usize, AnswerError> {
         let (policy, procedure) = match answer {
@@ -334,7 +352,7 @@ impl Learner {
         Ok(())
     }
 
-    fn choose<W: World>(&mut self, world: &W) -> (Strategy, Option<Goal>) {
+    fn choose<W: World>(&mut self, world: &W) -> (Strategy, Option<EpisodeGoal>) {
         let spaces = world.spaces();
         match self.algorithm {
             Algorithm::RandomPolicy => (Strategy::RandomPolicy, None),
@@ -343,13 +361,20 @@ impl Learner {
                 let space = rng.random_range(0..spaces.len());
                 let unit: Vec<Real> = (0..spaces[space].dims()).map(|_| rng.random()).collect();
                 let point = spaces[space].denormalise(&unit);
-                (Strategy::GoalBabbling, Some(Goal { space, point }))
+                let goal = EpisodeGoal {
+                    goal: Goal { space, point },
+                    choice: ChoiceMode::Uniform,
+                };
+                (Strategy::GoalBabbling, Some(goal))
             }
             _ => {
                 let choice = self.state.interest.choose(spaces, &mut self.state.rng);
-                let goal = Goal {
-                    space: choice.space,
-                    point: choice.goal,
+                let goal = EpisodeGoal {
+                    goal: Goal {
+                        space: choice.space,
+                        point: choice.goal,
+                    },
+                    choice: choice.mode,
                 };
                 (choice.strategy, Some(goal))
             }
@@ -357,12 +382,14 @@ impl Learner {
     }
 
     /// Executes a policy, remembers the episode and feeds the interest model with the
-    /// goal's progress and every reached outcome's novelty. Returns the episode number.
+    /// goal's progress and every reached outcome's novelty, both on competence (SPEC 2.5:
+    /// the plain distance to the nearest reached outcome, not L's performance). Returns the
+    /// episode number.
     fn execute<W: World>(
         &mut self,
         world: &W,
         strategy: Strategy,
-        goal: Option<Goal>,
+        goal: Option<EpisodeGoal>,
         procedure: Option<Procedure>,
         policy: ComplexPolicy,
         operator_made: bool,
@@ -374,14 +401,14 @@ impl Learner {
         let before = goal
             .as_ref()
             .filter(|_| interested)
-            .map(|g| performance(memory, g.space, &g.point));
+            .map(|g| competence(memory, g.goal.space, &g.goal.point));
         let outcome = world.execute(&policy);
         let novelties: Vec<(usize, Vec<Real>, Real)> = outcome
             .reached_spaces()
             .filter(|_| interested)
             .map(|space| {
                 let point = outcome.point(space).expect("reached");
-                let novelty = performance(memory, space, point);
+                let novelty = competence(memory, space, point);
                 (space, world.spaces()[space].normalise(point), novelty)
             })
             .collect();
@@ -393,8 +420,8 @@ impl Learner {
             outcome,
             operator_made,
         });
-        if let (Some(goal), Some(before)) = (goal, before) {
-            let after = performance(&self.state.memory, goal.space, &goal.point);
+        if let (Some(EpisodeGoal { goal, .. }), Some(before)) = (goal, before) {
+            let after = competence(&self.state.memory, goal.space, &goal.point);
             let unit = world.spaces()[goal.space].normalise(&goal.point);
             self.state
                 .interest
@@ -415,11 +442,12 @@ impl Learner {
     }
 }
 
-/// The best achievable performance for a target, or [`UNREACHED_PERFORMANCE`].
-fn performance(memory: &Memory, space: usize, point: &[Real]) -> Real {
+/// Competence at a target (SPEC 2.5): the normalised distance to the nearest outcome
+/// reached in its space, [`UNREACHED_DISTANCE`] while the space holds none, and never more.
+fn competence(memory: &Memory, space: usize, point: &[Real]) -> Real {
     memory
-        .best_performance(space, point)
-        .unwrap_or(UNREACHED_PERFORMANCE)
+        .nearest_distance(space, point)
+        .map_or(UNREACHED_DISTANCE, |d| d.min(UNREACHED_DISTANCE))
 }
 
 #[cfg(test)]

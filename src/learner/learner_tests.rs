@@ -1,13 +1,16 @@
 //! Tests of the learner's strategies and state machine on small hand-built situations, in
 //! the planar arm (fast, one space) unless a test needs the table.
 
+use proptest::prelude::{ProptestConfig, prop, prop_assert, proptest};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 use super::*;
+use crate::learner::interest::InterestPoint;
 use crate::learner::{Episode, ProcedureStep};
-use crate::world::Primitive;
+use crate::space::OutcomeSpace;
 use crate::world::planar_arm::{PlanarArm, PlanarArmSettings};
+use crate::world::{Outcome, Primitive};
 
 fn arm() -> PlanarArm {
     PlanarArm::new(PlanarArmSettings::default())
@@ -17,6 +20,7 @@ fn learner(world: &PlanarArm, algorithm: Algorithm, operator: bool) -> Learner {
     let settings = LearnerSettings {
         max_random_primitives: 4,
         operator,
+        inverse: InverseRule::default(),
     };
     Learner::new(world, algorithm, settings, Vec::new(), Vec::new(), 11)
 }
@@ -175,7 +179,7 @@ fn an_operator_request_waits_and_a_bad_answer_keeps_it_open() {
     let episode = &learner.memory().episodes()[number];
     assert!(episode.operator_made);
     assert_eq!(episode.policy, policy);
-    assert_eq!(episode.goal.as_ref(), Some(&request.goal));
+    assert_eq!(episode.goal, Some(request.episode_goal()));
     assert_eq!(learner.state.pending, None);
 }
 
@@ -244,4 +248,185 @@ fn a_restored_state_continues_exactly_like_the_original() {
         assert_eq!(original.step(&world), restored.step(&world));
     }
     assert_eq!(original.memory().episodes(), restored.memory().episodes());
+}
+
+/// Two spaces, `a` = [0, 1]^2 and `b` = [0, 1]: a policy's first primitive `[ax, ay, b]`
+/// reaches (ax, ay) in `a`, and b in `b` when b >= 0 (values may lie out of bounds).
+struct EchoWorld(Vec<OutcomeSpace>);
+
+impl EchoWorld {
+    fn new() -> Self {
+        Self(vec![
+            OutcomeSpace::new("a", vec![0.0, 0.0], vec![1.0, 1.0]),
+            OutcomeSpace::new("b", vec![0.0], vec![1.0]),
+        ])
+    }
+}
+
+impl World for EchoWorld {
+    fn spaces(&self) -> &[OutcomeSpace] {
+        &self.0
+    }
+
+    fn primitive_dims(&self) -> usize {
+        3
+    }
+
+    fn execute(&self, policy: &ComplexPolicy) -> Outcome {
+        let p = &policy.primitives()[0].0;
+        Outcome {
+            points: vec![Some(vec![p[0], p[1]]), (p[2] >= 0.0).then(|| vec![p[2]])],
+            cancelled: None,
+        }
+    }
+}
+
+fn echo_learner(world: &EchoWorld) -> Learner {
+    Learner::new(
+        world,
+        Algorithm::SaggRiac,
+        LearnerSettings::default(),
+        Vec::new(),
+        Vec::new(),
+        3,
+    )
+}
+
+/// The last progress recorded for policy exploration in `space`.
+fn last_progress(learner: &Learner, space: usize) -> Real {
+    let tree = learner
+        .state
+        .interest
+        .tree(space, Strategy::PolicyExploration)
+        .unwrap();
+    // One leaf (fewer than 51 points), its points oldest first.
+    tree.leaves()
+        .flat_map(|(_, region)| region.points.iter())
+        .last()
+        .unwrap()
+        .progress
+}
+
+/// Runs `[ax, ay, b]` as a policy-exploration episode aiming at `goal`.
+fn aim(
+    learner: &mut Learner,
+    world: &EchoWorld,
+    goal: Option<(usize, Vec<Real>)>,
+    reach: [Real; 3],
+) {
+    let goal = goal.map(|(space, point)| EpisodeGoal {
+        goal: Goal { space, point },
+        choice: ChoiceMode::Region,
+    });
+    let policy = ComplexPolicy(vec![Primitive(reach.to_vec())]);
+    learner.execute(
+        world,
+        Strategy::PolicyExploration,
+        goal,
+        None,
+        policy,
+        false,
+    );
+}
+
+#[test]
+fn a_first_outcome_has_novelty_one_and_an_exact_repeat_zero() {
+    let world = EchoWorld::new();
+    let mut learner = echo_learner(&world);
+    aim(&mut learner, &world, None, [0.2, 0.3, -1.0]);
+    assert_eq!(last_progress(&learner, 0), 1.0, "the first outcome in a");
+    aim(&mut learner, &world, None, [0.2, 0.3, -1.0]);
+    assert_eq!(last_progress(&learner, 0), 0.0, "an exact repeat");
+    aim(&mut learner, &world, None, [0.6, 0.3, 0.5]);
+    // The plain distance to (0.2, 0.3), no gamma^n and no floor.
+    let expected = (0.4f64 * 0.4 / 2.0).sqrt();
+    assert!((last_progress(&learner, 0) - expected).abs() < 1e-12);
+    assert_eq!(last_progress(&learner, 1), 1.0, "the first outcome in b");
+}
+
+#[test]
+fn a_goal_in_a_space_still_unreached_gains_nothing_and_its_first_outcome_gains_much() {
+    let world = EchoWorld::new();
+    let mut learner = echo_learner(&world);
+    aim(&mut learner, &world, Some((1, vec![0.5])), [0.2, 0.3, -1.0]);
+    let tree = learner
+        .state
+        .interest
+        .tree(1, Strategy::PolicyExploration)
+        .unwrap();
+    let points: Vec<&InterestPoint> = tree.leaves().flat_map(|(_, r)| r.points.iter()).collect();
+    assert_eq!(
+        points.len(),
+        1,
+        "only the goal's progress was recorded in b"
+    );
+    assert_eq!(points[0].progress, 0.0);
+    assert_eq!(points[0].interest, 0.0);
+    // The goal's space is reached for the first time, 0.1 from the goal: 1 - 0.1.
+    aim(&mut learner, &world, Some((1, vec![0.5])), [0.2, 0.3, 0.4]);
+    let tree = learner
+        .state
+        .interest
+        .tree(1, Strategy::PolicyExploration)
+        .unwrap();
+    let progress: Vec<Real> = tree
+        .leaves()
+        .flat_map(|(_, r)| r.points.iter().map(|p| p.progress))
+        .collect();
+    assert_eq!(progress.len(), 3);
+    assert!((progress[1] - 0.9).abs() < 1e-12, "{progress:?}");
+    assert_eq!(progress[2], 1.0, "the novelty of b's first outcome");
+}
+
+#[test]
+fn every_episode_with_a_goal_keeps_how_it_was_chosen() {
+    let world = arm();
+    let mut learner = learner(&world, Algorithm::SaggRiac, false);
+    for _ in 0..300 {
+        learner.step(&world);
+    }
+    let modes: Vec<ChoiceMode> = learner
+        .memory()
+        .episodes()
+        .iter()
+        .map(|e| e.goal.as_ref().expect("SAGG-RIAC always has a goal").choice)
+        .collect();
+    assert_eq!(
+        modes[0],
+        ChoiceMode::Uniform,
+        "no interest before the first episode"
+    );
+    for mode in [
+        ChoiceMode::Uniform,
+        ChoiceMode::Region,
+        ChoiceMode::BestPoint,
+    ] {
+        assert!(modes.contains(&mode), "{mode:?}");
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+
+    #[test]
+    fn progress_and_interest_stay_within_minus_one_and_one(
+        reaches in prop::collection::vec(prop::array::uniform3(-0.5..1.5f64), 1..60),
+        goals in prop::collection::vec((0..2usize, 0.0..1.0f64, 0.0..1.0f64), 60),
+    ) {
+        let world = EchoWorld::new();
+        let mut learner = echo_learner(&world);
+        for (reach, (space, x, y)) in reaches.iter().zip(&goals) {
+            let point = if *space == 0 { vec![*x, *y] } else { vec![*y] };
+            aim(&mut learner, &world, Some((*space, point)), *reach);
+        }
+        for (space, strategy) in learner.state.interest.pairs().to_vec() {
+            let tree = learner.state.interest.tree(space, strategy).unwrap();
+            for (_, region) in tree.leaves() {
+                for point in &region.points {
+                    prop_assert!((-1.0..=1.0).contains(&point.progress), "{point:?}");
+                    prop_assert!((-1.0..=1.0).contains(&point.interest), "{point:?}");
+                }
+            }
+        }
+    }
 }

@@ -1,11 +1,14 @@
 //! Episodic memory: every episode, and per outcome space a nearest-neighbour index of the
-//! outcomes reached (SPEC 2.1). The indices are rebuilt from the episodes on load.
+//! outcomes reached (SPEC 2.1). The indices are rebuilt from the episodes on load; the
+//! inverse model's rule is a learner setting, installed by the learner (it is saved with
+//! the scenario, not with the memory).
 
 use std::collections::BTreeMap;
 
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use crate::learner::episode::Episode;
+use crate::learner::inverse_rule::InverseRule;
 use crate::learner::outcome_index::OutcomeIndex;
 use crate::math::Real;
 use crate::space::OutcomeSpace;
@@ -19,23 +22,42 @@ pub struct Memory {
     /// Per space: outcomes reached by procedure-built episodes (for local regression).
     procedure_indices: Vec<OutcomeIndex>,
     /// Per space, per policy size: the outcomes reached by policies of that size, so the
-    /// inverse model can find the best entry of each size.
+    /// whole-memory inverse model can find the best entry of each size.
     by_size: Vec<BTreeMap<usize, OutcomeIndex>>,
+    /// Per space, per distinct point of `indices`: the (policy size, episode) of its
+    /// shortest policy, the earliest among equals. All entries of a point share its
+    /// distance to any target, so this is the point's best entry for the inverse model.
+    shortest: Vec<Vec<(usize, usize)>>,
+    /// Which entries the inverse model compares.
+    inverse_rule: InverseRule,
 }
 
 impl Memory {
-    /// An empty memory over `spaces`.
+    /// An empty memory over `spaces`, its inverse model on the default rule.
     pub fn new(spaces: Vec<OutcomeSpace>) -> Self {
         let indices = spaces.iter().map(|s| OutcomeIndex::new(s.dims())).collect();
         let procedure_indices = spaces.iter().map(|s| OutcomeIndex::new(s.dims())).collect();
         let by_size = spaces.iter().map(|_| BTreeMap::new()).collect();
+        let shortest = spaces.iter().map(|_| Vec::new()).collect();
         Self {
             spaces,
             episodes: Vec::new(),
             indices,
             procedure_indices,
             by_size,
+            shortest,
+            inverse_rule: InverseRule::default(),
         }
+    }
+
+    /// The rule of the inverse model.
+    pub fn inverse_rule(&self) -> InverseRule {
+        self.inverse_rule
+    }
+
+    /// Sets the rule of the inverse model (the indices serve both rules).
+    pub fn set_inverse_rule(&mut self, rule: InverseRule) {
+        self.inverse_rule = rule;
     }
 
     /// Adds an episode and indexes what it reached; returns its number.
@@ -44,10 +66,17 @@ impl Memory {
         for space in episode.outcome.reached_spaces() {
             let point = episode.outcome.point(space).expect("reached");
             let unit = self.spaces[space].normalise(point);
-            self.indices[space].insert(&unit, number);
+            let id = self.indices[space].insert(&unit, number);
+            let size = episode.policy.len();
+            let shortest = &mut self.shortest[space];
+            if id == shortest.len() {
+                shortest.push((size, number));
+            } else if size < shortest[id].0 {
+                shortest[id] = (size, number);
+            }
             let dims = self.spaces[space].dims();
             self.by_size[space]
-                .entry(episode.policy.len())
+                .entry(size)
                 .or_insert_with(|| OutcomeIndex::new(dims))
                 .insert(&unit, number);
             if episode.procedure.is_some() {
@@ -98,6 +127,12 @@ impl Memory {
         &self.procedure_indices[space]
     }
 
+    /// The (policy size, episode) of the shortest policy that reached a distinct point of
+    /// [`Memory::outcome_index`] (the earliest among equals).
+    pub fn shortest_entry(&self, space: usize, id: usize) -> (usize, usize) {
+        self.shortest[space][id]
+    }
+
     /// A space's outcomes per policy size, smallest size first.
     pub fn indices_by_size(&self, space: usize) -> impl Iterator<Item = (usize, &OutcomeIndex)> {
         self.by_size[space]
@@ -112,6 +147,14 @@ impl Memory {
         let dims = self.spaces[space].dims() as Real;
         let outcome = self.spaces[space].denormalise(self.indices[space].point(found.id));
         Some((outcome, (found.squared_distance / dims).sqrt()))
+    }
+
+    /// The normalised distance from `point` (own units) to the nearest reached outcome of
+    /// its space: the competence of SPEC 2.5; `None` if the space was never reached.
+    pub fn nearest_distance(&self, space: usize, point: &[Real]) -> Option<Real> {
+        let unit = self.spaces[space].normalise(point);
+        let found = self.indices[space].nearest_one(&unit)?;
+        Some((found.squared_distance / self.spaces[space].dims() as Real).sqrt())
     }
 }
 

@@ -6,6 +6,7 @@ pub mod episode;
 pub mod exploration;
 pub mod interest;
 pub mod inverse;
+pub mod inverse_rule;
 #[allow(clippy::module_inception)]
 pub mod learner;
 pub mod memory;
@@ -16,7 +17,8 @@ pub mod regression;
 pub mod strategy;
 
 pub use algorithm::Algorithm;
-pub use episode::{Episode, Goal};
+pub use episode::{Episode, EpisodeGoal, Goal};
+pub use inverse_rule::InverseRule;
 pub use learner::{Learner, LearnerSettings, LearnerState, LearnerStep};
 pub use memory::Memory;
 pub use operator_request::{AnswerError, OperatorAnswer, OperatorRequest};

@@ -3,7 +3,8 @@
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use crate::learner::episode::Goal;
+use crate::learner::episode::{EpisodeGoal, Goal};
+use crate::learner::interest::ChoiceMode;
 use crate::learner::procedure::Procedure;
 use crate::learner::strategy::Strategy;
 use crate::world::ComplexPolicy;
@@ -15,6 +16,18 @@ pub struct OperatorRequest {
     pub strategy: Strategy,
     /// The goal the learner wants help with.
     pub goal: Goal,
+    /// How the learner chose the strategy and goal (kept in the answer's episode).
+    pub choice: ChoiceMode,
+}
+
+impl OperatorRequest {
+    /// The goal as the answer's episode records it.
+    pub fn episode_goal(&self) -> EpisodeGoal {
+        EpisodeGoal {
+            goal: self.goal.clone(),
+            choice: self.choice,
+        }
+    }
 }
 
 /// The operator's answer to a request, or an injection.

@@ -13,8 +13,9 @@ use crate::session::save_error::SaveError;
 use crate::session::scenario::Scenario;
 use crate::session::session::Session;
 
-/// The format this build writes, and the newest it reads.
-pub const SAVE_FORMAT_VERSION: u32 = 1;
+/// The format this build writes and the only one it reads. Version 2: episodes record how
+/// their goal was chosen, operator requests too.
+pub const SAVE_FORMAT_VERSION: u32 = 2;
 /// How far into the file the format version must appear.
 const HEADER_WINDOW: usize = 256;
 
@@ -175,8 +176,8 @@ pub fn inspect(path: &Path) -> Result<SaveSummary, SaveError> {
     })
 }
 
-/// Reads and checks a save: readable, not empty, a sgim save, a version this build reads,
-/// and a body that parses.
+/// Reads and checks a save: readable, not empty, a sgim save, the version this build
+/// reads, and a body that parses.
 fn read(path: &Path) -> Result<SaveOwned, SaveError> {
     let file = path.display().to_string();
     let bytes = std::fs::read(path).map_err(|source| SaveError::Read {
@@ -196,6 +197,13 @@ fn read(path: &Path) -> Result<SaveOwned, SaveError> {
     })?;
     if version > SAVE_FORMAT_VERSION {
         return Err(SaveError::NewerVersion {
+            file,
+            found: version,
+            supported: SAVE_FORMAT_VERSION,
+        });
+    }
+    if version < SAVE_FORMAT_VERSION {
+        return Err(SaveError::OlderVersion {
             file,
             found: version,
             supported: SAVE_FORMAT_VERSION,

@@ -41,6 +41,18 @@ pub enum SaveError {
         /// The newest version this build reads.
         supported: u32,
     },
+    /// An older sgim wrote it, in a format this build no longer reads.
+    #[error(
+        "{file}: the save has format version {found}, older than this sgim reads ({supported}); run its scenario again"
+    )]
+    OlderVersion {
+        /// The file.
+        file: String,
+        /// The version in the file.
+        found: u32,
+        /// The version this build reads.
+        supported: u32,
+    },
     /// The body does not parse: truncated or corrupt.
     #[error("{file}:{line}:{column}: the save is truncated or corrupt: {message}")]
     Corrupt {

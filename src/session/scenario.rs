@@ -217,6 +217,12 @@ impl Scenario {
                 message: "0 is out of range: a random policy has at least 1 primitive".to_string(),
             });
         }
+        if let Some(message) = self.learner.inverse.problem() {
+            return Some(SettingsProblem {
+                field: "learner.inverse.k".to_string(),
+                message,
+            });
+        }
         None
     }
 
@@ -331,6 +337,41 @@ mod tests {
             "{message}"
         );
         assert!(message.contains("(0.5, 0) lies off the table"), "{message}");
+    }
+
+    #[test]
+    fn the_inverse_rule_defaults_to_the_ten_nearest_and_reads_both_values() {
+        use crate::learner::InverseRule;
+        let read = |text: &str| Scenario::from_ron(text, "rule.ron", Path::new(".")).unwrap();
+        assert_eq!(read("()").learner.inverse, InverseRule::Nearest { k: 10 });
+        assert_eq!(
+            Scenario::embedded_default().learner.inverse,
+            InverseRule::Nearest { k: 10 }
+        );
+        let whole = read("(learner: (inverse: WholeMemory))");
+        assert_eq!(whole.learner.inverse, InverseRule::WholeMemory);
+        let three = read("(learner: (inverse: Nearest(k: 3)))");
+        assert_eq!(three.learner.inverse, InverseRule::Nearest { k: 3 });
+        assert_eq!(
+            three.learner.max_random_primitives, 4,
+            "the rest stays default"
+        );
+    }
+
+    #[test]
+    fn an_unknown_inverse_rule_is_refused_with_its_position() {
+        let text = "(\n  learner: (\n    inverse: Closest,\n  ),\n)";
+        let message = Scenario::from_ron(text, "rule.ron", Path::new("."))
+            .unwrap_err()
+            .to_string();
+        assert!(message.starts_with("rule.ron:3:"), "{message}");
+        assert!(message.contains("Closest"), "{message}");
+        let text = "(learner: (inverse: Nearest(k: 3, far: 2)))";
+        let message = Scenario::from_ron(text, "rule.ron", Path::new("."))
+            .unwrap_err()
+            .to_string();
+        assert!(message.starts_with("rule.ron:1:"), "{message}");
+        assert!(message.contains("far"), "{message}");
     }
 
     #[test]

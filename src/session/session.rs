@@ -93,7 +93,7 @@ impl Session {
         budget: usize,
     ) -> Result<Self, SessionError> {
         let mut session = Self::new(scenario)?;
-        session.learner.state = state;
+        session.learner.set_state(state);
         session.evaluations = evaluations;
         session.budget = budget;
         Ok(session)

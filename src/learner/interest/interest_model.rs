@@ -30,6 +30,13 @@ pub enum ChoiceMode {
     BestPoint,
 }
 
+impl ChoiceMode {
+    /// Whether the draw followed the interest (a region chosen by interest).
+    pub fn is_interest_driven(self) -> bool {
+        matches!(self, Self::Region | Self::BestPoint)
+    }
+}
+
 /// What to practise next.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Choice {
