@@ -22,6 +22,13 @@ pub enum Command {
     Check {
         /// Scenario file (RON); the embedded default when omitted.
         scenario: Option<PathBuf>,
+        /// Also execute every PolicyTeacher1 x PolicyTeacher2 demonstration pair in both
+        /// orders and report the share that moves both objects (skills compose).
+        #[arg(long)]
+        compose: bool,
+        /// Print the composition figure as JSON (key `compose_share`); with `--compose`.
+        #[arg(long, requires = "compose")]
+        json: bool,
     },
     /// Run a scenario headless to its episode budget and write its outputs (eval.csv,
     /// episodes.csv, policy_sizes.csv, strategy_choices.csv, summary.json, SVG figures).

@@ -10,7 +10,7 @@ use sgim::headless::run::{self as headless_run, RunSettings};
 use sgim::session::{
     self as session_api, EvaluationMode, OperatorScript, Restored, Scenario, Session, inspect,
 };
-use sgim::teacher::demo_generation::{generate_demo_sets_reported, write_demo_sets};
+use sgim::teacher::demo_generation::{MIMICRY_MARGIN, generate_demo_sets_reported, write_demo_sets};
 
 /// `sgim run`: patches the scenario with the arguments, checks everything (scenario,
 /// benchmark, output folder) before the first episode, then runs.
@@ -160,10 +160,46 @@ pub(crate) fn demos(out: &Path, seed: u64) -> Result<()> {
         "picks (to the object's centre): {}",
         stats(&report.pick_errors)
     );
+    for (teacher, share, below) in &report.mimicry {
+        say!(
+            "{teacher}: noisy repetitions (mimicry, N(0, 0.02^2)) reach its spaces {:.1}% of the time ({below} demonstrations below the {:.0}% margin)",
+            share * 100.0,
+            MIMICRY_MARGIN * 100.0
+        );
+    }
     for (teacher, short) in &report.missing {
         say!("warning: {teacher} is {short} demonstrations short");
     }
     say!("seed {seed}, {seconds:.1} s, written to {}", out.display());
+    Ok(())
+}
+
+/// `sgim check --compose`: the share of PolicyTeacher1 x PolicyTeacher2 demonstration
+/// pairs (both orders) that move both objects, on the scenario's world with the embedded
+/// demonstrations.
+pub(crate) fn compose(scenario: &Scenario, json: bool) -> Result<()> {
+    let world = scenario.build_yumi_world()?;
+    let sets = sgim::teacher::embedded_demo_sets().map_err(|e| anyhow::anyhow!(e))?;
+    let set = |name: &str| {
+        sets.iter()
+            .find(|s| s.teacher == name)
+            .ok_or_else(|| anyhow::anyhow!("the embedded demonstrations lack {name}"))
+    };
+    let found = sgim::teacher::composition::composition(
+        &world,
+        set("PolicyTeacher1")?,
+        set("PolicyTeacher2")?,
+    );
+    if json {
+        say!("{}", serde_json::to_string(&found)?);
+    } else {
+        say!(
+            "composition: {} of {} PolicyTeacher1 x PolicyTeacher2 demonstration pairs (both orders) move both objects ({:.1}%)",
+            found.both_moved,
+            found.pairs,
+            found.compose_share * 100.0
+        );
+    }
     Ok(())
 }
 

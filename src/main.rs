@@ -44,9 +44,18 @@ fn main() -> ExitCode {
 fn run(cli: Cli) -> Result<()> {
     match cli.command {
         None => run_headless(RunArgs::default())?,
-        Some(Command::Check { scenario }) => {
-            let report = check(&load(scenario.as_deref())?)?;
-            say_raw!("{report}");
+        Some(Command::Check {
+            scenario,
+            compose,
+            json,
+        }) => {
+            let scenario = load(scenario.as_deref())?;
+            if compose {
+                commands::compose(&scenario, json)?;
+            } else {
+                let report = check(&scenario)?;
+                say_raw!("{report}");
+            }
         }
         Some(Command::Run(args)) => run_headless(args)?,
         Some(Command::Resume {

@@ -60,18 +60,21 @@ fn a_run_writes_every_output_with_the_specified_headers() {
     let rows: Vec<&str> = episodes.lines().collect();
     assert_eq!(
         rows[0],
-        "episode,strategy,goal_space,goal,procedure,policy_size,cancelled,omega0,omega1,omega2,omega3,omega4"
+        "episode,strategy,goal_space,goal,procedure,policy_size,duration_s,cancelled,omega0,omega1,omega2,omega3,omega4"
     );
     assert_eq!(rows.len(), 251);
     for (i, row) in rows[1..].iter().enumerate() {
         let fields: Vec<&str> = row.split(',').collect();
-        assert_eq!(fields.len(), 12, "{row}");
+        assert_eq!(fields.len(), 13, "{row}");
         assert_eq!(fields[0], i.to_string());
         assert_eq!(fields[1], "policy");
-        assert!(fields[6] == "true" || fields[6] == "false");
-        if fields[6] == "true" {
+        // Robot time: at least the nominal second per primitive started.
+        let seconds: f64 = fields[6].parse().expect("a duration");
+        assert!(seconds > 0.0, "{row}");
+        assert!(fields[7] == "true" || fields[7] == "false");
+        if fields[7] == "true" {
             assert!(
-                fields[7..].iter().all(|f| f.is_empty()),
+                fields[8..].iter().all(|f| f.is_empty()),
                 "a cancelled episode reaches nothing: {row}"
             );
         }
@@ -288,7 +291,7 @@ fn an_operator_script_injects_and_stops_the_run() {
     assert!(injected.starts_with("20,operator-policy,,"), "{injected}");
     let fields: Vec<&str> = injected.split(',').collect();
     assert!(
-        !fields[8].is_empty(),
+        !fields[9].is_empty(),
         "the pointing moved object 1: {injected}"
     );
     let eval = read(&dir.path().join("eval.csv"));

@@ -64,6 +64,7 @@ impl RunOutputs {
             "goal",
             "procedure",
             "policy_size",
+            "duration_s",
             "cancelled",
         ]
         .iter()
@@ -123,6 +124,12 @@ impl RunOutputs {
             goal,
             procedure,
             episode.policy.len().to_string(),
+            // Robot time (SPEC 1.3), empty in worlds that do not know it (the planar arm).
+            episode
+                .outcome
+                .duration_s
+                .map(|seconds| format!("{seconds:.3}"))
+                .unwrap_or_default(),
             episode.outcome.cancelled.is_some().to_string(),
         ];
         row.extend(

@@ -132,21 +132,7 @@ impl Learner {
 
     /// Every parameter plus N(0, sigma^2), clipped to [-1, 1].
     fn perturbed(&mut self, policy: &ComplexPolicy, sigma: Real) -> ComplexPolicy {
-        let noise = Normal::new(0.0, sigma).expect("a positive deviation");
-        let rng = &mut self.state.rng;
-        ComplexPolicy(
-            policy
-                .primitives()
-                .iter()
-                .map(|p| {
-                    Primitive(
-                        p.0.iter()
-                            .map(|x| (x + noise.sample(rng)).clamp(-1.0, 1.0))
-                            .collect(),
-                    )
-                })
-                .collect(),
-        )
+        policy.perturbed(sigma, &mut self.state.rng)
     }
 
     /// A procedure space drawn uniformly among ordered pairs of reached spaces, and two

@@ -23,6 +23,7 @@ fn reach(memory: &mut Memory, point: [Real; 2], size: usize) -> usize {
         outcome: Outcome {
             points: vec![Some(point.to_vec())],
             cancelled: None,
+            duration_s: None,
         },
         operator_made: false,
     })

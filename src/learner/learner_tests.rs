@@ -306,6 +306,7 @@ impl World for EchoWorld {
         Outcome {
             points: vec![Some(vec![p[0], p[1]]), (p[2] >= 0.0).then(|| vec![p[2]])],
             cancelled: None,
+            duration_s: None,
         }
     }
 }

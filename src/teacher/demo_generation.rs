@@ -29,6 +29,7 @@ use std::path::Path;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
+use crate::learner::exploration::MIMICRY_NOISE;
 use crate::math::Real;
 pub use crate::teacher::demo_targets::Aim;
 use crate::teacher::demo_targets::{double_moves, moves, single_touches};
@@ -37,6 +38,12 @@ use crate::teacher::{Demo, DemoSet};
 use crate::world::yumi_world::YUMI_SPACE_NAMES;
 use crate::world::{ComplexPolicy, World, YumiWorld};
 
+/// Noisy repetitions each built demonstration is tried with (SPEC 2.4's margin).
+pub const MARGIN_REPETITIONS: usize = 50;
+/// The share of noisy repetitions that must reach every space of its teacher for a
+/// demonstration to be kept; above the 70% the teacher must reach overall, since the
+/// figure is measured on 50 repetitions only.
+pub const MIMICRY_MARGIN: Real = 0.8;
 /// Searches tried per aim before its candidate is given up.
 pub const ATTEMPTS: usize = 3;
 /// Share of an aim's tolerance at which its search stops early.
@@ -86,6 +93,28 @@ pub struct GenerationReport {
     pub missing: Vec<(String, usize)>,
     /// Primitives evaluated by the searches that ended touching the table.
     pub evaluations: usize,
+    /// Per teacher, the share of noisy repetitions of its kept demonstrations that reach
+    /// all its spaces, and how many demonstrations were kept below [`MIMICRY_MARGIN`]
+    /// (for want of better candidates).
+    pub mimicry: Vec<(String, Real, usize)>,
+}
+
+/// The share of `repetitions` noisy repetitions of `policy` (mimicry's N(0, 0.02^2) in
+/// normalised units, SPEC 2.3) that reach every space of `wanted`.
+pub fn mimicry_share(
+    world: &YumiWorld,
+    policy: &ComplexPolicy,
+    wanted: &[usize],
+    repetitions: usize,
+    rng: &mut ChaCha8Rng,
+) -> Real {
+    let reached = (0..repetitions)
+        .filter(|_| {
+            let outcome = world.execute(&policy.perturbed(MIMICRY_NOISE, rng));
+            wanted.iter().all(|&s| outcome.points[s].is_some())
+        })
+        .count();
+    reached as Real / repetitions.max(1) as Real
 }
 
 /// The four policy teachers' sets, in [`POLICY_TEACHERS`] order, generated from `seed`.
@@ -192,7 +221,9 @@ fn aimed_touch(
     Err(best)
 }
 
-/// The first `count` candidates that can be built and reach every space of `spaces`.
+/// The first `count` candidates that can be built, reach every space of `spaces` and keep
+/// reaching them under mimicry's noise at least [`MIMICRY_MARGIN`] of the time; when too
+/// few do, the best of the others by that share make up the count.
 fn fill(
     world: &YumiWorld,
     teacher: &str,
@@ -206,7 +237,8 @@ fn fill(
         .iter()
         .filter_map(|s| YUMI_SPACE_NAMES.iter().position(|n| n == s))
         .collect();
-    let mut demos = Vec::with_capacity(count);
+    let mut demos: Vec<(Demo, Real)> = Vec::with_capacity(count);
+    let mut spares: Vec<(Demo, Real)> = Vec::new();
     for (index, aims) in candidates.iter().enumerate() {
         if demos.len() == count {
             break;
@@ -224,9 +256,14 @@ fn fill(
         report.evaluations += trial.evaluations;
         match built {
             Ok(demo) => {
-                report.touch_errors.extend(trial.touch_errors);
-                report.pick_errors.extend(trial.pick_errors);
-                demos.push(demo);
+                let share = mimicry_share(world, &demo.policy, &wanted, MARGIN_REPETITIONS, &mut rng);
+                if share >= MIMICRY_MARGIN {
+                    report.touch_errors.extend(trial.touch_errors);
+                    report.pick_errors.extend(trial.pick_errors);
+                    demos.push((demo, share));
+                } else {
+                    spares.push((demo, share));
+                }
             }
             Err((step, best)) => report.failed.push(Failure {
                 teacher: teacher.to_string(),
@@ -236,10 +273,15 @@ fn fill(
             }),
         }
     }
+    let below = count.saturating_sub(demos.len()).min(spares.len());
+    spares.sort_by(|a, b| b.1.total_cmp(&a.1));
+    demos.extend(spares.into_iter().take(below));
     if demos.len() < count {
         report
             .missing
             .push((teacher.to_string(), count - demos.len()));
     }
-    demos
+    let share = demos.iter().map(|d| d.1).sum::<Real>() / demos.len().max(1) as Real;
+    report.mimicry.push((teacher.to_string(), share, below));
+    demos.into_iter().map(|d| d.0).collect()
 }

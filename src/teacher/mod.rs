@@ -3,6 +3,7 @@
 
 pub mod demo_generation;
 pub mod demo_set;
+pub mod composition;
 pub mod demo_targets;
 pub mod embedded_demos;
 pub mod policy_teacher;

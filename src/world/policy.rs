@@ -1,6 +1,8 @@
 //! Policies as the learner sees them: primitives of normalised parameters, and their
 //! sequences.
 
+use rand::Rng;
+use rand_distr::{Distribution, Normal};
 use serde::{Deserialize, Serialize};
 
 use crate::math::Real;
@@ -31,5 +33,26 @@ impl ComplexPolicy {
     /// The primitives in order.
     pub fn primitives(&self) -> &[Primitive] {
         &self.0
+    }
+
+    /// The policy with every parameter plus N(0, sigma^2), clipped to `[-1, 1]`: how
+    /// mimicry repeats a demonstration (SPEC 2.3) and how local exploration perturbs one.
+    /// A non-positive or non-finite `sigma` leaves the policy as it is.
+    pub fn perturbed<R: Rng>(&self, sigma: Real, rng: &mut R) -> ComplexPolicy {
+        let Ok(noise) = Normal::new(0.0, sigma) else {
+            return self.clone();
+        };
+        ComplexPolicy(
+            self.0
+                .iter()
+                .map(|p| {
+                    Primitive(
+                        p.0.iter()
+                            .map(|x| (x + noise.sample(rng)).clamp(-1.0, 1.0))
+                            .collect(),
+                    )
+                })
+                .collect(),
+        )
     }
 }
