@@ -10,7 +10,9 @@ use sgim::headless::run::{self as headless_run, RunSettings};
 use sgim::session::{
     self as session_api, EvaluationMode, OperatorScript, Restored, Scenario, Session, inspect,
 };
-use sgim::teacher::demo_generation::{MIMICRY_MARGIN, generate_demo_sets_reported, write_demo_sets};
+use sgim::teacher::demo_generation::{
+    MIMICRY_MARGIN, generate_demo_sets_reported, write_demo_sets,
+};
 
 /// `sgim run`: patches the scenario with the arguments, checks everything (scenario,
 /// benchmark, output folder) before the first episode, then runs.

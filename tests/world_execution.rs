@@ -9,8 +9,8 @@ use common::distance;
 use sgim::math::{Point3, Real};
 use sgim::session::Scenario;
 use sgim::world::inverse_kinematics::{IkSettings, solve_tip};
-use sgim::world::touch_script::TouchScript;
 use sgim::world::table_state::TouchEffect;
+use sgim::world::touch_script::TouchScript;
 use sgim::world::trace::ExecutionTrace;
 use sgim::world::{Cancellation, ComplexPolicy, Primitive, World, YumiWorld};
 
@@ -62,7 +62,7 @@ fn a_primitive_back_to_the_start_posture_touches_nothing() {
 #[test]
 fn a_touch_on_the_table_reaches_omega0_near_the_aimed_point_only() {
     let world = world();
-    let aim = [0.20, 0.15];
+    let aim = [0.15, 0.12];
     let (outcome, trace) =
         world.execute_traced(&touching(&world, &[aim]), ExecutionTrace::default());
     assert_eq!(outcome.cancelled, None);
@@ -89,7 +89,7 @@ fn a_touch_off_the_table_stops_the_arm_but_reaches_nothing() {
         world.execute_traced(&touching(&world, &[off]), ExecutionTrace::default());
     assert_eq!(outcome.cancelled, None);
     assert!(outcome.points.iter().all(Option::is_none));
-    let touching = &trace.primitives[trace.primitives.len() - 2];
+    let touching = trace.primitives.last().unwrap();
     let touch = touching.touch.as_ref().expect("the surface was touched");
     assert!(touch.at.x < 0.15, "touched at {:?}", touch.at);
     assert_eq!(touch.on_table, None);
@@ -126,7 +126,7 @@ fn an_object_still_held_at_the_end_goes_back_unmoved() {
 fn touching_the_other_object_while_holding_one_blocks_the_table() {
     let world = world();
     let policy = touching(&world, &[OBJECT_1, OBJECT_2]);
-    let blocking = policy.len() - 2;
+    let blocking = policy.len() - 1;
     let outcome = world.execute(&policy);
     assert_eq!(
         outcome.cancelled,
@@ -159,10 +159,11 @@ fn moving_both_objects_reaches_all_five_spaces_with_the_table_sound() {
 
 #[test]
 fn an_obstacle_above_the_aimed_point_cancels_the_policy_as_a_collision() {
-    let text = "(world: Yumi(obstacles: [(centre: (0.50, -0.35, 0.10), half_extents: (0.05, 0.05, 0.04))]))";
+    // A box 12 to 20 cm above the surface over robot (0.45, -0.30).
+    let text = "(world: Yumi(obstacles: [(centre: (0.45, -0.30, 0.06), half_extents: (0.05, 0.05, 0.04))]))";
     let scenario = Scenario::from_ron(text, "obstacle.ron", std::path::Path::new(".")).unwrap();
     let world = scenario.build_yumi_world().unwrap();
-    let aim = world.table().to_table(0.50, -0.35);
+    let aim = world.table().to_table(0.45, -0.30);
     let outcome = world.execute(&touching(&world, &[aim]));
     match outcome.cancelled {
         Some(Cancellation::Collision { with, .. }) => {
@@ -177,8 +178,7 @@ fn an_obstacle_above_the_aimed_point_cancels_the_policy_as_a_collision() {
 fn a_tap_is_one_contact_and_brings_the_arm_back_to_where_its_primitive_started() {
     let world = world();
     let script = TouchScript::new(&world).unwrap();
-    let above = script.posture().to_vec();
-    let down = posture_at(&world, [0.05, 0.1], -0.02, &above);
+    let down = posture_at(&world, [0.05, 0.1], -0.02, script.posture());
     let mut policy = script.into_policy();
     let tap = policy.0.len();
     policy.0.push(world.primitive_to(&down));
@@ -189,11 +189,21 @@ fn a_tap_is_one_contact_and_brings_the_arm_back_to_where_its_primitive_started()
         let record = &trace.primitives[index];
         let touch = record.touch.as_ref().expect("each primitive taps");
         // The recorded point is on the surface and is where the tip is.
-        assert!((touch.at.z - world.surface_z()).abs() < 1e-4, "{}", touch.at.z);
+        assert!(
+            (touch.at.z - world.surface_z()).abs() < 1e-4,
+            "{}",
+            touch.at.z
+        );
         let tip = record.tip_path.last().unwrap();
         assert!((tip - touch.at).norm() < 1e-4, "{tip} vs {}", touch.at);
         // The first step of a DMP never moves: it starts exactly where the arm stands.
-        assert_eq!(record.postures[0], above, "primitive {index} starts above the point");
+        let stood = if index == tap {
+            trace.primitives[tap - 1].postures.last().unwrap()
+        } else {
+            // The first tap retraced its path: back where it started.
+            &trace.primitives[tap].postures[0]
+        };
+        assert_eq!(&record.postures[0], stood, "primitive {index}");
     }
     // The second tap is its own approach from above, not a press continued.
     assert!(trace.primitives[tap + 1].tip_path.len() > 2);
@@ -243,15 +253,19 @@ fn a_policy_reports_its_robot_time_within_the_joint_velocity_limits() {
     // Back to the start posture: no motion, the nominal 1 s.
     let stay = ComplexPolicy(vec![world.primitive_to(world.start_posture())]);
     assert_eq!(world.execute(&stay).duration_s, Some(1.0));
-    // A fast swing of joint 1 across its range needs more than the nominal second.
+    // A fast roll of the wrist across its range needs more than the nominal second.
     let mut far = world.start_posture().to_vec();
-    far[0] = 2.5;
+    far[6] = 3.9;
     let swing = ComplexPolicy(vec![world.primitive_to(&far)]);
     let outcome = world.execute(&swing);
+    assert_eq!(outcome.cancelled, None);
     let seconds = outcome.duration_s.unwrap();
     assert!(seconds > 1.0, "{seconds}");
     // Two such primitives take twice as long.
-    let twice = ComplexPolicy(vec![swing.0[0].clone(), world.primitive_to(world.start_posture())]);
+    let twice = ComplexPolicy(vec![
+        swing.0[0].clone(),
+        world.primitive_to(world.start_posture()),
+    ]);
     assert!(world.execute(&twice).duration_s.unwrap() > seconds);
 }
 

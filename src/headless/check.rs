@@ -60,6 +60,20 @@ pub fn check(scenario: &Scenario) -> Result<CheckReport, ScenarioError> {
     }
 }
 
+/// How many pairs the collision model tests, by kind (docs/world.md: MoveIt's rules).
+fn pairs_line(world: &YumiWorld) -> String {
+    let pairs = world.collisions().tested_pairs();
+    let count = |with: &dyn Fn(&str) -> bool| pairs.iter().filter(|(_, w)| with(w)).count();
+    let torso = count(&|w| w == "torso");
+    let left = count(&|w| w == "left arm");
+    let obstacles = count(&|w| w.starts_with("obstacle"));
+    let own = pairs.len() - torso - left - obstacles;
+    format!(
+        "collision pairs tested: {own} of the arm's own, {torso} with the torso, {left} with the left arm, {obstacles} with obstacles; work surface at z = {} m",
+        world.surface_z()
+    )
+}
+
 fn spaces_line<W: World>(world: &W) -> String {
     let spaces: Vec<String> = world
         .spaces()
@@ -93,6 +107,7 @@ fn check_yumi(header: String, scenario: &Scenario, world: &YumiWorld) -> CheckRe
                 WorldSettings::PlanarArm(_) => 0,
             }
         ),
+        pairs_line(world),
         format!(
             "table: {:.2} m wide x {:.2} m deep, centre ({cx:.3}, {cy:.3}) in the base frame, x in [{:.3}, {:.3}], y in [{:.3}, {:.3}]",
             table.width,

@@ -127,11 +127,9 @@ impl YumiSettings {
             collision,
             &self.obstacles,
         )
-        .map_err(
-            |source| ScenarioError::World {
-                file: file.to_string(),
-                source,
-            },
-        )
+        .map_err(|source| ScenarioError::World {
+            file: file.to_string(),
+            source,
+        })
     }
 }

@@ -256,7 +256,8 @@ fn fill(
         report.evaluations += trial.evaluations;
         match built {
             Ok(demo) => {
-                let share = mimicry_share(world, &demo.policy, &wanted, MARGIN_REPETITIONS, &mut rng);
+                let share =
+                    mimicry_share(world, &demo.policy, &wanted, MARGIN_REPETITIONS, &mut rng);
                 if share >= MIMICRY_MARGIN {
                     report.touch_errors.extend(trial.touch_errors);
                     report.pick_errors.extend(trial.pick_errors);

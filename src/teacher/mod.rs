@@ -1,9 +1,9 @@
 //! Teachers: policy teachers with fixed demonstration sets, procedural teachers with the
 //! paper's rules, and the operator's requests.
 
+pub mod composition;
 pub mod demo_generation;
 pub mod demo_set;
-pub mod composition;
 pub mod demo_targets;
 pub mod embedded_demos;
 pub mod policy_teacher;

@@ -258,7 +258,9 @@ fn seed_primitives(world: &YumiWorld, from: &[Real], target: TablePoint) -> Vec<
     let mut seeds = Vec::new();
     for depth in SEED_DEPTHS {
         for start in &starts {
-            if let Some(posture) = solve_tip(world, &Point3::new(x, y, surface - depth), start, &settings) {
+            if let Some(posture) =
+                solve_tip(world, &Point3::new(x, y, surface - depth), start, &settings)
+            {
                 seeds.push(world.primitive_to(&posture));
             }
         }

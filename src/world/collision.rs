@@ -195,8 +195,8 @@ impl CollisionModel {
             let frame_a = &start.frames[shapes[a].frame];
             for (o, obstacle) in obstacles.iter().enumerate() {
                 let touching = hits_obstacle(&shapes[a], frame_a, obstacle);
-                let allowed = shapes[a].frame <= SHOULDER_FRAMES
-                    && obstacle.kind != ObstacleKind::Scenario;
+                let allowed =
+                    shapes[a].frame <= SHOULDER_FRAMES && obstacle.kind != ObstacleKind::Scenario;
                 match (touching, allowed) {
                     (false, _) => shapes[a].obstacles.push(o),
                     (true, true) => {}
@@ -340,8 +340,10 @@ fn prune_never_in_contact(arm: &ArmModel, shapes: &mut [MovingShape], obstacles:
     let mut rng = ChaCha8Rng::seed_from_u64(NEVER_SEED);
     let mut pose = ArmPose::new(arm.dof());
     let mut posture = vec![0.0; arm.dof()];
-    let mut obstacle_hits: Vec<Vec<bool>> =
-        shapes.iter().map(|s| vec![false; s.obstacles.len()]).collect();
+    let mut obstacle_hits: Vec<Vec<bool>> = shapes
+        .iter()
+        .map(|s| vec![false; s.obstacles.len()])
+        .collect();
     let mut other_hits: Vec<Vec<bool>> =
         shapes.iter().map(|s| vec![false; s.others.len()]).collect();
     for _ in 0..NEVER_SAMPLES {
@@ -475,7 +477,10 @@ fn local_shape(geometry: &ShapeGeometry) -> (Isometry3, Box<dyn Shape>) {
             let rotation = nalgebra::UnitQuaternion::rotation_between(&Vector3::y(), &axis)
                 .unwrap_or_else(|| {
                     // Antiparallel (or degenerate): a half turn about x.
-                    nalgebra::UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI)
+                    nalgebra::UnitQuaternion::from_axis_angle(
+                        &Vector3::x_axis(),
+                        std::f64::consts::PI,
+                    )
                 });
             let centre = nalgebra::center(a, b);
             (
@@ -525,7 +530,12 @@ fn bounds(geometry: &ShapeGeometry, frame: &Isometry3) -> (Vector3, Vector3) {
     }
 }
 
-fn boxes_overlap(lower_a: &Vector3, upper_a: &Vector3, lower_b: &Vector3, upper_b: &Vector3) -> bool {
+fn boxes_overlap(
+    lower_a: &Vector3,
+    upper_a: &Vector3,
+    lower_b: &Vector3,
+    upper_b: &Vector3,
+) -> bool {
     (0..3).all(|i| lower_a[i] <= upper_b[i] && upper_a[i] >= lower_b[i])
 }
 

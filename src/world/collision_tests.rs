@@ -58,7 +58,11 @@ fn an_arm_swung_through_the_plane_collides_with_the_surface() {
     let (posture, _) =
         sampled_contact(3, |c| c.with == "work surface").expect("some posture reaches down");
     let pose = pose_at(&yumi(), &posture);
-    assert!(pose.frames.iter().any(|f| f.translation.vector.z < SURFACE + 0.05));
+    assert!(
+        pose.frames
+            .iter()
+            .any(|f| f.translation.vector.z < SURFACE + 0.05)
+    );
 }
 
 #[test]
@@ -122,7 +126,10 @@ fn some_posture_reaches_into_the_left_arm_and_it_can_be_switched_off() {
             .map(|j| rng.random_range(j.lower..j.upper))
             .collect();
         let pose = pose_at(&arm, &posture);
-        if with.first_contact(&pose).is_some_and(|c| c.with == "left arm") {
+        if with
+            .first_contact(&pose)
+            .is_some_and(|c| c.with == "left arm")
+        {
             hits += 1;
             assert!(
                 without
@@ -165,6 +172,9 @@ fn the_mirror_of_a_box_is_a_proper_rotation_through_the_xz_plane() {
         let flipped = Point3::new(corner.x, -corner.y, corner.z);
         let mirrored = pose * flipped;
         let expected = Point3::new(original.x, -original.y, original.z);
-        assert!((mirrored - expected).norm() < 1e-12, "{mirrored} vs {expected}");
+        assert!(
+            (mirrored - expected).norm() < 1e-12,
+            "{mirrored} vs {expected}"
+        );
     }
 }

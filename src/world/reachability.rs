@@ -75,9 +75,8 @@ pub fn sweep_table(world: &YumiWorld, table: &Table, grid: usize) -> Reachabilit
             let target = Point3::new(x, y, world.surface_z());
             // The tool pointing down first; then tilted, for points beside the torso where
             // the forearm cannot come down upright.
-            let found = touch_posture(world, &target, &seeds, &settings).or_else(|| {
-                touch_posture(world, &target, &seeds, &tilted)
-            });
+            let found = touch_posture(world, &target, &seeds, &settings)
+                .or_else(|| touch_posture(world, &target, &seeds, &tilted));
             match found {
                 Some(posture) => {
                     reached += 1;
@@ -107,7 +106,12 @@ pub struct Placement {
 /// `reach` metres along each axis of the surface, and returns every one, best first (most
 /// points reached; ties: the nearest to the current placement). The first placement of
 /// SPEC 1.3 is re-chosen this way when the arm or the surface changes.
-pub fn search_placements(world: &YumiWorld, grid: usize, step: Real, reach: Real) -> Vec<Placement> {
+pub fn search_placements(
+    world: &YumiWorld,
+    grid: usize,
+    step: Real,
+    reach: Real,
+) -> Vec<Placement> {
     let steps = (reach / step).round() as i64;
     let base = world.table().clone();
     let mut placements = Vec::new();

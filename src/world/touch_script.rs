@@ -12,7 +12,8 @@
 
 use crate::math::{Point3, Real};
 use crate::world::inverse_kinematics::{IkSettings, solve_tip};
-use crate::world::{ComplexPolicy, Primitive, YumiWorld};
+use crate::world::reachability::TILTED_ORIENTATION_WEIGHT;
+use crate::world::{ComplexPolicy, Primitive, World, YumiWorld};
 
 /// A complex policy being built touch by touch.
 pub struct TouchScript<'w> {
@@ -27,19 +28,32 @@ impl<'w> TouchScript<'w> {
     pub const HOP: Real = 0.08;
     /// How far below the surface a touch aims, metres (the guarded motion stops at it).
     pub const DEPTH: Real = 0.003;
-    /// Where the script starts above the table (table coordinates) and how high.
-    const ENTRY: ([Real; 2], Real) = ([0.0, -0.15], 0.15);
+    /// Where the script may start above the table (table coordinates) and how high, in
+    /// order: the first whose primitive from the start posture does not collide is used
+    /// (a joint-space line from the start posture can sweep the hand into the torso).
+    const ENTRIES: [([Real; 2], Real); 6] = [
+        ([0.0, -0.15], 0.15),
+        ([0.15, 0.0], 0.15),
+        ([0.2, -0.1], 0.12),
+        ([0.1, 0.05], 0.2),
+        ([0.2, 0.0], 0.25),
+        ([0.25, 0.1], 0.15),
+    ];
 
-    /// Starts from the world's start posture; `None` if the entry point cannot be reached.
+    /// Starts from the world's start posture; `None` if no entry point can be reached
+    /// without a collision.
     pub fn new(world: &'w YumiWorld) -> Option<Self> {
-        let mut script = Self {
-            world,
-            posture: world.start_posture().to_vec(),
-            at: Self::ENTRY.0,
-            primitives: Vec::new(),
-        };
-        script.go(Self::ENTRY.0, Self::ENTRY.1)?;
-        Some(script)
+        Self::ENTRIES.iter().find_map(|&(point, height)| {
+            let mut script = Self {
+                world,
+                posture: world.start_posture().to_vec(),
+                at: point,
+                primitives: Vec::new(),
+            };
+            script.go(point, height)?;
+            let policy = ComplexPolicy(script.primitives.clone());
+            world.execute(&policy).cancelled.is_none().then_some(script)
+        })
     }
 
     /// The policy touching `points` in order, or `None` if one cannot be reached.
@@ -55,9 +69,18 @@ impl<'w> TouchScript<'w> {
     pub fn go(&mut self, point: [Real; 2], height: Real) -> Option<()> {
         let [x, y] = self.world.table().to_robot(point);
         let target = Point3::new(x, y, self.world.surface_z() + height);
-        let settings = IkSettings::default();
-        self.posture = solve_tip(self.world, &target, &self.posture, &settings)
-            .or_else(|| solve_tip(self.world, &target, self.world.start_posture(), &settings))?;
+        let upright = IkSettings::default();
+        // Tilted where the tool cannot point down (the far side of the table), as in the
+        // reachability sweep.
+        let tilted = IkSettings {
+            orientation_weight: TILTED_ORIENTATION_WEIGHT,
+            ..upright
+        };
+        let start = self.world.start_posture();
+        self.posture = [upright, tilted].iter().find_map(|settings| {
+            solve_tip(self.world, &target, &self.posture, settings)
+                .or_else(|| solve_tip(self.world, &target, start, settings))
+        })?;
         self.primitives.push(self.world.primitive_to(&self.posture));
         self.at = point;
         Some(())

@@ -145,10 +145,12 @@ impl YumiWorld {
                 upper: joint.upper.to_degrees(),
             });
         }
-        let collisions = CollisionModel::new(&arm, &start_posture, &collision, obstacles)
-            .map_err(|start| WorldError::StartPostureCollides {
-                link: start.0.link,
-                with: start.0.with,
+        let collisions =
+            CollisionModel::new(&arm, &start_posture, &collision, obstacles).map_err(|start| {
+                WorldError::StartPostureCollides {
+                    link: start.0.link,
+                    with: start.0.with,
+                }
             })?;
         let start_pose = pose_at(&arm, &start_posture);
         if let Some(contact) = collisions.first_contact(&start_pose) {
@@ -266,7 +268,13 @@ impl YumiWorld {
             }
             let keep_postures = trace.as_ref().is_some_and(|t| t.keep_postures);
             let mut record = trace.as_ref().map(|_| PrimitiveTrace::default());
-            let approach = self.approach(&posture, primitive, &mut scratch, record.as_mut(), keep_postures);
+            let approach = self.approach(
+                &posture,
+                primitive,
+                &mut scratch,
+                record.as_mut(),
+                keep_postures,
+            );
             duration += approach.duration;
             let push = |trace: &mut Option<&mut ExecutionTrace>, record: Option<PrimitiveTrace>| {
                 if let (Some(trace), Some(record)) = (trace.as_deref_mut(), record) {
@@ -364,12 +372,18 @@ impl YumiWorld {
             if let Some(record) = record.as_deref_mut() {
                 record.tip_path.push(scratch.pose.tip);
                 if keep_postures {
-                    let angles = if reached_surface { &scratch.crossing[..] } else { next };
+                    let angles = if reached_surface {
+                        &scratch.crossing[..]
+                    } else {
+                        next
+                    };
                     record.postures.push(angles.to_vec());
                 }
             }
-            if let Some(found) = self.collisions
-                .first_contact_in(&scratch.pose, &mut scratch.collision) {
+            if let Some(found) = self
+                .collisions
+                .first_contact_in(&scratch.pose, &mut scratch.collision)
+            {
                 contact = Some(found);
                 touch = None;
                 break;
@@ -399,9 +413,11 @@ impl YumiWorld {
     fn crossing(&self, next: &[Real], scratch: &mut Scratch) -> Real {
         let surface = self.collisions.surface_z();
         let (mut above, mut below) = (0.0, 1.0);
+        // The tip's height at the `below` end, which is the end kept.
+        let mut below_z = scratch.pose.tip.z;
         scratch.crossing.copy_from_slice(next);
         for _ in 0..CROSSING_ITERATIONS {
-            if scratch.pose.tip.z >= surface - CROSSING_TOLERANCE {
+            if below_z >= surface - CROSSING_TOLERANCE {
                 break;
             }
             let middle = 0.5 * (above + below);
@@ -417,6 +433,7 @@ impl YumiWorld {
                 above = middle;
             } else {
                 below = middle;
+                below_z = scratch.pose.tip.z;
             }
         }
         // Leave the pose at the accepted (on or below) end of the interval.
