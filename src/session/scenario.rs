@@ -21,7 +21,7 @@ pub const DEFAULT_SCENARIO_SOURCE: &str = "embedded:scenarios/yumi_sgim_pb.ron";
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum WorldSettings {
     /// The YuMi arm and the interactive table.
-    Yumi(YumiSettings),
+    Yumi(Box<YumiSettings>),
     /// explauto's planar arm.
     PlanarArm(PlanarArmSettings),
 }
@@ -87,7 +87,7 @@ impl Default for EvaluationSettings {
 
 impl Default for WorldSettings {
     fn default() -> Self {
-        Self::Yumi(YumiSettings::default())
+        Self::Yumi(Box::default())
     }
 }
 
@@ -288,7 +288,7 @@ mod tests {
     #[test]
     fn the_embedded_default_is_the_specified_world() {
         let scenario = Scenario::embedded_default();
-        assert_eq!(scenario.world, WorldSettings::Yumi(YumiSettings::default()));
+        assert_eq!(scenario.world, WorldSettings::Yumi(Box::default()));
         assert_eq!(scenario.name, "yumi_sgim_pb");
     }
 

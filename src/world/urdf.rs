@@ -382,6 +382,7 @@ mod tests {
     }
 
     #[test]
+    #[allow(clippy::approx_constant)] // 3.1416 is the URDF's literal, not pi
     fn joints_carry_their_velocity_limits() {
         let arm = crate::world::test_arm::yumi();
         assert_eq!(arm.joints[0].max_speed, 3.1416);
