@@ -182,7 +182,14 @@ fn a_pick_and_place_is_generated_accurately_and_deterministically() {
     let build = || {
         let mut rng = ChaCha8Rng::seed_from_u64(7);
         let mut report = GenerationReport::default();
-        let policy = demo_policy(&world, &aims, &mut rng, &mut report).expect("generated");
+        let policy = demo_policy(
+            &world,
+            &aims,
+            &mut rng,
+            &mut report,
+            &mut Default::default(),
+        )
+        .expect("generated");
         (policy, report)
     };
     let (policy, report) = build();

@@ -5,25 +5,27 @@
 //! [`super::demo_targets`]): one touch for PolicyTeacher0, pick and place for
 //! PolicyTeacher1 and 2, pick, place, pick, place for PolicyTeacher34. Its policy is built
 //! primitive by primitive: primitive k is searched by
-//! [`super::touch_search::search_touch`] with primitives 0..k fixed, so that it starts
-//! where they stopped (on the surface, after a touch) and its touch is exactly the one the
-//! world executes. Inverse kinematics alone is not enough: a zero-weight primitive from the
-//! start posture touches early, near the robot, and one that starts on the surface touches
-//! again at once, so the DMP goals and weights are optimised in the simulator.
+//! [`super::touch_search::search_touch`] with primitives 0..k fixed, so that its touch is
+//! exactly the one the world executes (every primitive taps, so each starts from the start
+//! posture). Inverse kinematics alone is not enough: a zero-weight primitive from the
+//! start posture touches early, near the robot, so the DMP goals and weights are optimised
+//! in the simulator.
 //!
 //! A primitive is accepted when its touch lies within the aim's tolerance (2 cm of an
 //! object's centre for a pick, 1 cm of the target for a touch or a place); each search
-//! stops early at a tenth of it, and an aim gets [`ATTEMPTS`] searches. Each teacher
-//! tries an ordered list of candidate demonstrations, longer than it needs, and keeps the
-//! first that can be built and whose outcome reaches all the teacher's spaces. Every
-//! candidate draws from its own generator, seeded from the seed, the teacher and the
-//! candidate's index: a seed gives the same sets on every run.
+//! stops early at a tenth of it, and an aim gets [`ATTEMPTS`] searches. The accepted
+//! primitive is then refined against mimicry's noise ([`super::robust_touch`]); a pick is
+//! refined from [`PICK_STARTS`] searches and the most robust kept. Found touches are
+//! cached by aim, so the two picks serve every demonstration.
 //!
-//! With seed 0 (the committed sets) no candidate is given up; the touches and places lie
-//! 0.7 mm from their targets on average (at most 1.2 mm), the picks 1.3 mm from the
-//! object's centre (at most 2.0 mm). The generation takes about 16 s in release on one
-//! core (`cargo run --release --example generate_demos`).
+//! Each teacher tries an ordered list of candidate demonstrations, longer than it needs,
+//! and keeps the first that can be built, reach all the teacher's spaces, and reach them
+//! in at least [`MIMICRY_MARGIN`] of [`MARGIN_REPETITIONS`] noisy repetitions; when too
+//! few pass, the most robust of the others make up the count. Every candidate draws from
+//! its own generator, seeded from the seed, the teacher and the candidate's index: a seed
+//! gives the same sets on every run. `sgim demos` prints each teacher's measured share.
 
+use std::collections::HashMap;
 use std::path::Path;
 
 use rand::SeedableRng;
@@ -33,7 +35,8 @@ use crate::learner::exploration::MIMICRY_NOISE;
 use crate::math::Real;
 pub use crate::teacher::demo_targets::Aim;
 use crate::teacher::demo_targets::{double_moves, moves, single_touches};
-use crate::teacher::touch_search::{SearchSettings, Touch, search_touch};
+use crate::teacher::robust_touch::{PICK_BUDGET, TOUCH_BUDGET, TOUCH_WITHIN, refine};
+use crate::teacher::touch_search::{SearchSettings, Touch, distance, search_touch, touch_of};
 use crate::teacher::{Demo, DemoSet};
 use crate::world::yumi_world::YUMI_SPACE_NAMES;
 use crate::world::{ComplexPolicy, World, YumiWorld};
@@ -44,6 +47,8 @@ pub const MARGIN_REPETITIONS: usize = 50;
 /// demonstration to be kept; above the 70% the teacher must reach overall, since the
 /// figure is measured on 50 repetitions only.
 pub const MIMICRY_MARGIN: Real = 0.8;
+/// Searches whose solutions are refined for a pick, the most robust kept.
+pub const PICK_STARTS: usize = 8;
 /// Searches tried per aim before its candidate is given up.
 pub const ATTEMPTS: usize = 3;
 /// Share of an aim's tolerance at which its search stops early.
@@ -52,8 +57,11 @@ const GOOD_ENOUGH: Real = 0.1;
 const CANDIDATES_PER_DEMO: usize = 3;
 
 /// A policy teacher's name, its file under `assets/demos/`, its spaces and its number of
-/// demonstrations (SPEC 2.4).
-pub const POLICY_TEACHERS: [(&str, &str, &[&str], usize); 4] = [
+/// demonstrations.
+pub type TeacherEntry = (&'static str, &'static str, &'static [&'static str], usize);
+
+/// The four policy teachers of SPEC 2.4.
+pub const POLICY_TEACHERS: [TeacherEntry; 4] = [
     ("PolicyTeacher0", "policy_teacher_0.ron", &["omega0"], 11),
     ("PolicyTeacher1", "policy_teacher_1.ron", &["omega1"], 10),
     ("PolicyTeacher2", "policy_teacher_2.ron", &["omega2"], 8),
@@ -135,13 +143,15 @@ pub fn generate_demo_sets_reported(
         moves(table, 1),
         double_moves(world, POLICY_TEACHERS[3].3 * CANDIDATES_PER_DEMO),
     ];
+    let mut cache = TouchCache::new();
     let sets = POLICY_TEACHERS
         .iter()
         .zip(candidates)
         .enumerate()
-        .map(|(index, (&(name, _, spaces, count), candidates))| {
+        .map(|(index, (entry, candidates))| {
+            let (name, _, spaces, _) = *entry;
             let tag = seed ^ ((index as u64 + 1) << 48);
-            let demos = fill(world, name, spaces, count, &candidates, tag, &mut report);
+            let demos = fill(world, entry, &candidates, tag, &mut report, &mut cache);
             DemoSet {
                 teacher: name.to_string(),
                 spaces: spaces.iter().map(|s| s.to_string()).collect(),
@@ -177,11 +187,13 @@ pub fn demo_policy(
     aims: &[Aim],
     rng: &mut ChaCha8Rng,
     report: &mut GenerationReport,
+    cache: &mut TouchCache,
 ) -> Result<ComplexPolicy, (usize, Option<Real>)> {
     let mut policy = ComplexPolicy::default();
     let mut errors = Vec::with_capacity(aims.len());
     for (step, aim) in aims.iter().enumerate() {
-        let touch = aimed_touch(world, &policy, aim, rng, report).map_err(|best| (step, best))?;
+        let touch =
+            aimed_touch(world, &policy, aim, rng, report, cache).map_err(|best| (step, best))?;
         errors.push((aim.is_pick(), touch.error));
         policy.0.push(touch.primitive);
     }
@@ -195,30 +207,88 @@ pub fn demo_policy(
     Ok(policy)
 }
 
+/// Touches already found and refined, by aim: every primitive of a demonstration starts
+/// from the start posture (each taps), so an aim's primitive serves every demonstration
+/// that has it (the picks of an object's start, above all).
+pub type TouchCache = HashMap<[u64; 3], Touch>;
+
 /// Up to [`ATTEMPTS`] searches for a primitive after `prefix` touching within the aim's
-/// tolerance; on failure, the best distance found, if some search touched the table.
+/// tolerance, then refined against mimicry's noise ([`super::robust_touch`]); on failure,
+/// the best distance found, if some search touched the table.
 fn aimed_touch(
     world: &YumiWorld,
     prefix: &ComplexPolicy,
     aim: &Aim,
     rng: &mut ChaCha8Rng,
     report: &mut GenerationReport,
+    cache: &mut TouchCache,
 ) -> Result<Touch, Option<Real>> {
+    let key = [
+        aim.target[0].to_bits(),
+        aim.target[1].to_bits(),
+        aim.tolerance.to_bits(),
+    ];
+    if let Some(touch) = cache.get(&key) {
+        return Ok(touch.clone());
+    }
     let settings = SearchSettings {
         good_enough: aim.tolerance * GOOD_ENOUGH,
         ..SearchSettings::default()
     };
+    // A pick is refined from several searches' solutions and the most robust is kept (it
+    // serves every demonstration of its object); a place or a touch from the first.
+    let (starts, budget, within) = if aim.is_pick() {
+        (PICK_STARTS, PICK_BUDGET, world.table().object_radius)
+    } else {
+        (1, TOUCH_BUDGET, TOUCH_WITHIN)
+    };
     let mut best: Option<Real> = None;
-    for _ in 0..ATTEMPTS {
+    let mut kept: Option<(Real, Touch)> = None;
+    let mut refined_starts = 0;
+    for _ in 0..ATTEMPTS * starts {
+        if refined_starts == starts {
+            break;
+        }
         let found = search_touch(world, prefix, aim.target, &settings, rng);
         report.evaluations += found.as_ref().map_or(0, |t| t.evaluations);
         match found {
-            Some(touch) if touch.error <= aim.tolerance => return Ok(touch),
+            Some(touch) if touch.error <= aim.tolerance => {
+                let refined = refine(
+                    world,
+                    &touch.primitive,
+                    aim.target,
+                    aim.tolerance,
+                    within,
+                    budget,
+                    rng,
+                );
+                let mut policy = prefix.clone();
+                policy.0.push(refined.primitive.clone());
+                let candidate = match touch_of(world, &policy) {
+                    Some(reached) if distance(reached, aim.target) <= aim.tolerance => Touch {
+                        primitive: refined.primitive,
+                        reached,
+                        error: distance(reached, aim.target),
+                        evaluations: touch.evaluations,
+                    },
+                    _ => touch,
+                };
+                refined_starts += 1;
+                if kept.as_ref().is_none_or(|k| refined.cost < k.0) {
+                    kept = Some((refined.cost, candidate));
+                }
+            }
             Some(touch) => best = Some(best.map_or(touch.error, |b| b.min(touch.error))),
             None => {}
         }
     }
-    Err(best)
+    match kept {
+        Some((_, touch)) => {
+            cache.insert(key, touch.clone());
+            Ok(touch)
+        }
+        None => Err(best),
+    }
 }
 
 /// The first `count` candidates that can be built, reach every space of `spaces` and keep
@@ -226,12 +296,11 @@ fn aimed_touch(
 /// few do, the best of the others by that share make up the count.
 fn fill(
     world: &YumiWorld,
-    teacher: &str,
-    spaces: &[&str],
-    count: usize,
+    &(teacher, _, spaces, count): &TeacherEntry,
     candidates: &[Vec<Aim>],
     tag: u64,
     report: &mut GenerationReport,
+    cache: &mut TouchCache,
 ) -> Vec<Demo> {
     let wanted: Vec<usize> = spaces
         .iter()
@@ -245,7 +314,7 @@ fn fill(
         }
         let mut rng = ChaCha8Rng::seed_from_u64(tag.wrapping_add(index as u64));
         let mut trial = GenerationReport::default();
-        let built = demo_policy(world, aims, &mut rng, &mut trial).and_then(|policy| {
+        let built = demo_policy(world, aims, &mut rng, &mut trial, cache).and_then(|policy| {
             let outcome = world.execute(&policy).points;
             if wanted.iter().all(|&s| outcome[s].is_some()) {
                 Ok(Demo { policy, outcome })

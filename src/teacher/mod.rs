@@ -8,6 +8,7 @@ pub mod demo_targets;
 pub mod embedded_demos;
 pub mod policy_teacher;
 pub mod procedural_teacher;
+pub mod robust_touch;
 pub mod touch_search;
 
 pub use demo_set::{Demo, DemoSet};

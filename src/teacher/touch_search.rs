@@ -3,8 +3,7 @@
 //!
 //! A primitive whose DMPs go straight (zero weights) to an inverse-kinematics posture below
 //! the target rarely touches the target: the joint-space line sweeps the tip down early,
-//! near the robot, and a primitive that starts on the surface touches again at its first
-//! step that lowers the tip. In a DMP each joint's first acceleration is (g - x0)(K + w),
+//! near the robot. In a DMP each joint's first acceleration is (g - x0)(K + w),
 //! so the weights set which joints lead and which lag, and with the goals they shape the
 //! path. The search therefore optimises all 14 normalised parameters in the simulator:
 //!
@@ -16,9 +15,8 @@
 //! 2. A (1 + lambda) evolution strategy with a multiplicative step-size rule starts from the
 //!    cheapest seed and restarts from the next one when its step collapses. Its cost
 //!    ([`touch_cost`]) is tiered: the distance from the touch to the target for a primitive
-//!    that touches after lifting off; 1 and more for one that does not touch (so seeds
-//!    above the target are lowered onto it); 2 and more for one that starts on the surface
-//!    and touches again without lifting; 10 more for a cancelled policy.
+//!    that touches; 1 and more for one that does not touch (so seeds above the target are
+//!    lowered onto it); 10 more for a cancelled policy.
 //!
 //! A CMA-ES was tried in place of the (1 + lambda) strategy and stalled more often on this
 //! cost, whose touch point jumps where the path first grazes the surface. Every primitive
@@ -286,7 +284,7 @@ pub fn distance(a: TablePoint, b: TablePoint) -> Real {
 }
 
 /// A standard normal draw (Box-Muller).
-fn gaussian(rng: &mut ChaCha8Rng) -> Real {
+pub fn gaussian(rng: &mut ChaCha8Rng) -> Real {
     let u: Real = 1.0 - rng.random::<Real>();
     let v: Real = rng.random::<Real>();
     (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()

@@ -1,0 +1,145 @@
+//! Refines a touching primitive so that mimicry's noise keeps its touch near the target: the
+//! margin SPEC 2.4 asks of demonstrations (their noisy repetitions must still reach their
+//! teacher's space most of the time).
+//!
+//! Mimicry adds N(0, 0.02^2) to every normalised parameter; on the YuMi that moves a touch
+//! by several centimetres (joint 1's goal alone by 0.059 rad), so the primitive the search
+//! finds for a point, exact without noise, picks its object in a minority of repetitions.
+//! The refinement is a (1 + lambda) evolution strategy on the expected distance from the
+//! noisy touches to the target, over [`NOISE_DRAWS`] fixed noise vectors (common random
+//! numbers, so that the cost is deterministic), each distance capped at [`CAP`] and a
+//! repetition that does not touch or is cancelled counted as [`CAP`]. The noise-free
+//! touch must stay within the aim's tolerance.
+//!
+//! A tap returns the arm to where its primitive started (SPEC 1.3), and every primitive of a
+//! demonstration taps, so every primitive of a demonstration starts from the start
+//! posture: its touch does not depend on the primitives before it, and each noisy copy is
+//! executed alone.
+
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, Normal};
+
+use crate::learner::exploration::MIMICRY_NOISE;
+use crate::math::Real;
+use crate::teacher::touch_search::{distance, gaussian, touch_of};
+use crate::world::table::TablePoint;
+use crate::world::{ComplexPolicy, Primitive, YumiWorld};
+
+/// How hard a refinement searches: noise vectors the cost is averaged over, and
+/// candidates evaluated (each costs `draws + 1` executions).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RefineBudget {
+    /// Noise vectors.
+    pub draws: usize,
+    /// Candidates.
+    pub candidates: usize,
+}
+
+/// The budget of a place or a single touch, where a few centimetres off still counts.
+pub const TOUCH_BUDGET: RefineBudget = RefineBudget {
+    draws: 16,
+    candidates: 400,
+};
+/// The budget of a pick, which must land within R of the object: the two picks (one per
+/// object) serve every demonstration, so they get a much larger search.
+pub const PICK_BUDGET: RefineBudget = RefineBudget {
+    draws: 24,
+    candidates: 1500,
+};
+/// Largest distance (metres) a noisy touch counts for: beyond it, a miss is a miss.
+pub const CAP: Real = 0.08;
+/// How far (metres) a place or a single touch may land from its target and still count:
+/// the places keep 9 cm from the other object and 2.5 cm from the edges.
+pub const TOUCH_WITHIN: Real = 0.05;
+/// Offspring per generation.
+const OFFSPRING: usize = 6;
+/// Initial mutation step, normalised units.
+const INITIAL_STEP: Real = 0.05;
+/// Largest mutation step, normalised units.
+const MAX_STEP: Real = 0.3;
+/// Penalty for a candidate whose noise-free touch leaves the aim's tolerance.
+const OFF_TARGET: Real = 1.0;
+
+/// The refined primitive and its cost: the share of noisy touches farther than `within`
+/// plus their mean capped distance over [`CAP`] (lower is better).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Refined {
+    /// The primitive.
+    pub primitive: Primitive,
+    /// Its cost.
+    pub cost: Real,
+}
+
+/// Refines `primitive` (which touches within `tolerance` of `target` from the start
+/// posture) to bring its noisy touches nearer the target (module docs).
+pub fn refine(
+    world: &YumiWorld,
+    primitive: &Primitive,
+    target: TablePoint,
+    tolerance: Real,
+    within: Real,
+    budget: RefineBudget,
+    rng: &mut ChaCha8Rng,
+) -> Refined {
+    let noise = Normal::new(0.0, MIMICRY_NOISE).expect("a positive deviation");
+    let draws: Vec<Vec<Real>> = (0..budget.draws)
+        .map(|_| (0..primitive.0.len()).map(|_| noise.sample(rng)).collect())
+        .collect();
+    let cost = |parameters: &[Real]| -> Real {
+        // The distance of a copy's touch, `None` when it does not touch the table or is
+        // cancelled.
+        let touched = |values: Vec<Real>| {
+            touch_of(world, &ComplexPolicy(vec![Primitive(values)]))
+                .map(|point| distance(point, target))
+        };
+        let nominal = touched(parameters.to_vec());
+        let penalty = if nominal.is_some_and(|d| d <= tolerance) {
+            0.0
+        } else {
+            OFF_TARGET
+        };
+        let (mut total, mut missed) = (0.0, 0);
+        for draw in &draws {
+            let distance = touched(
+                parameters
+                    .iter()
+                    .zip(draw)
+                    .map(|(x, n)| (x + n).clamp(-1.0, 1.0))
+                    .collect(),
+            );
+            total += distance.map_or(CAP, |d| d.min(CAP));
+            missed += usize::from(distance.is_none_or(|d| d > within));
+        }
+        let count = draws.len().max(1) as Real;
+        penalty + missed as Real / count + total / count / CAP
+    };
+    let mut parent = (cost(&primitive.0), primitive.0.clone());
+    let mut step = INITIAL_STEP;
+    let mut spent = 1;
+    while spent < budget.candidates && step > 1e-3 {
+        let mut generation: Option<(Real, Vec<Real>)> = None;
+        for _ in 0..OFFSPRING {
+            let child: Vec<Real> = parent
+                .1
+                .iter()
+                .map(|x| (x + step * gaussian(rng)).clamp(-1.0, 1.0))
+                .collect();
+            let value = cost(&child);
+            if generation.as_ref().is_none_or(|g| value < g.0) {
+                generation = Some((value, child));
+            }
+        }
+        spent += OFFSPRING;
+        match generation {
+            Some(better) if better.0 < parent.0 => {
+                parent = better;
+                step = (step * 1.5).min(MAX_STEP);
+            }
+            _ => step *= 0.85,
+        }
+    }
+    Refined {
+        primitive: Primitive(parent.1),
+        cost: parent.0,
+    }
+}
