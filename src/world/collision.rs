@@ -21,6 +21,11 @@
 //! around the short link 2, the far half of link 2 and the elbow, the forearm and link 6),
 //! which made the collision test 6 times the cost of the kinematics. Scenario obstacles
 //! are always tested.
+//!
+//! In front of the exact bounds and parry, each step places an oriented box around every
+//! shape from one rotation matrix per frame, and tests on those boxes skip the shapes
+//! far from the surface and the pairs far apart ([`crate::world::shape_bounds`]); they
+//! only reject pairs the exact tests would find apart, so every result is the same.
 
 use parry3d_f64::math::{Pose, Rot3, Vector};
 use parry3d_f64::query::intersection_test;
@@ -34,6 +39,10 @@ use crate::math::{Isometry3, Point3, Real, Vector3};
 use crate::range;
 use crate::world::arm::{ArmModel, ShapeGeometry};
 use crate::world::kinematics::{ArmPose, forward_kinematics, pose_at};
+use crate::world::shape_bounds::{
+    BoundingBox, MARGIN, PlacedBox, Rotation, ball_outside, balls_apart, boxes_overlap,
+    exact_bounds as bounds, frame_rotations,
+};
 
 /// Frames up to this index (links 1 and 2) sit on the shoulder: their shapes in contact with
 /// the torso or the left arm at the start posture are not tested against them.
@@ -84,12 +93,13 @@ enum ObstacleKind {
     Scenario,
 }
 
-/// A static obstacle: its bounds, its parry shape and pose.
+/// A static obstacle: its bounds, the oriented box around it, its parry shape and pose.
 struct Obstacle {
     name: String,
     kind: ObstacleKind,
     lower: Vector3,
     upper: Vector3,
+    bounding: PlacedBox,
     pose: Pose,
     shape: Box<dyn Shape>,
 }
@@ -103,7 +113,13 @@ struct MovingShape {
     /// The parry shape and its pose in the frame: each step only composes the frame's pose.
     local_pose: Isometry3,
     shape: Box<dyn Shape>,
+    /// The oriented box around the shape, in the frame.
+    bounding: BoundingBox,
     obstacles: Vec<usize>,
+    /// The union of the bounds of the obstacles in `obstacles`: a shape outside it skips
+    /// them all.
+    obstacles_lower: Vector3,
+    obstacles_upper: Vector3,
     others: Vec<usize>,
 }
 
@@ -117,7 +133,25 @@ impl MovingShape {
 /// Buffers of [`CollisionModel::first_contact_in`], kept by the caller between steps.
 #[derive(Clone, Debug, Default)]
 pub struct CollisionScratch {
-    bounds: Vec<(Vector3, Vector3)>,
+    /// Each frame's rotation matrix at this step.
+    rotations: Vec<Rotation>,
+    /// Each shape's bounding centre at this step.
+    centres: Vec<Vector3>,
+    /// Each shape's exact bounds, computed when a test first needs them.
+    exact: Vec<Option<(Vector3, Vector3)>>,
+}
+
+impl CollisionScratch {
+    /// The exact bounds of `shape` (the `index`-th) with its frame at `frame`, computed once
+    /// per step.
+    fn exact(
+        &mut self,
+        index: usize,
+        shape: &MovingShape,
+        frame: &Isometry3,
+    ) -> (Vector3, Vector3) {
+        *self.exact[index].get_or_insert_with(|| bounds(&shape.geometry, frame))
+    }
 }
 
 /// A contact at the start posture that no rule allows: the scenario cannot be run.
@@ -129,9 +163,6 @@ pub struct CollisionModel {
     surface_z: Real,
     shapes: Vec<MovingShape>,
     obstacles: Vec<Obstacle>,
-    /// The union of every obstacle's bounds: a shape outside it skips the obstacles.
-    obstacles_lower: Vector3,
-    obstacles_upper: Vector3,
 }
 
 impl CollisionModel {
@@ -166,11 +197,20 @@ impl CollisionModel {
             }
         }
         for (index, obstacle) in boxes.iter().enumerate() {
+            let geometry = ShapeGeometry::Cuboid {
+                pose: Isometry3::translation(
+                    obstacle.centre.x,
+                    obstacle.centre.y,
+                    obstacle.centre.z,
+                ),
+                half_extents: obstacle.half_extents,
+            };
             obstacles.push(Obstacle {
                 name: format!("obstacle {}", index + 1),
                 kind: ObstacleKind::Scenario,
                 lower: obstacle.centre - obstacle.half_extents,
                 upper: obstacle.centre + obstacle.half_extents,
+                bounding: placed_static(&geometry, &Isometry3::identity()),
                 pose: Pose::from_translation(to_vector(&obstacle.centre)),
                 shape: Box::new(Cuboid::new(to_vector(&obstacle.half_extents))),
             });
@@ -184,9 +224,12 @@ impl CollisionModel {
                     link: s.link.clone(),
                     frame: s.frame,
                     geometry: s.geometry.clone(),
+                    bounding: BoundingBox::new(&s.geometry, &local_pose),
                     local_pose,
                     shape,
                     obstacles: Vec::new(),
+                    obstacles_lower: Vector3::zeros(),
+                    obstacles_upper: Vector3::zeros(),
                     others: Vec::new(),
                 }
             })
@@ -219,18 +262,18 @@ impl CollisionModel {
             }
         }
         prune_never_in_contact(arm, &mut shapes, &obstacles);
-        let mut obstacles_lower = Vector3::repeat(Real::INFINITY);
-        let mut obstacles_upper = Vector3::repeat(Real::NEG_INFINITY);
-        for obstacle in &obstacles {
-            obstacles_lower = obstacles_lower.inf(&obstacle.lower);
-            obstacles_upper = obstacles_upper.sup(&obstacle.upper);
+        for shape in &mut shapes {
+            shape.obstacles_lower = Vector3::repeat(Real::INFINITY);
+            shape.obstacles_upper = Vector3::repeat(Real::NEG_INFINITY);
+            for &o in &shape.obstacles {
+                shape.obstacles_lower = shape.obstacles_lower.inf(&obstacles[o].lower);
+                shape.obstacles_upper = shape.obstacles_upper.sup(&obstacles[o].upper);
+            }
         }
         Ok(Self {
             surface_z: settings.surface_z,
             shapes,
             obstacles,
-            obstacles_lower,
-            obstacles_upper,
         })
     }
 
@@ -280,26 +323,48 @@ impl CollisionModel {
         pose: &ArmPose,
         scratch: &mut CollisionScratch,
     ) -> Option<Contact> {
-        // Each shape's bounds serve the surface, the obstacles and the pairs.
-        let all_bounds = &mut scratch.bounds;
-        all_bounds.resize(self.shapes.len(), (Vector3::zeros(), Vector3::zeros()));
-        for (shape, slot) in self.shapes.iter().zip(all_bounds.iter_mut()) {
+        frame_rotations(pose, &mut scratch.rotations);
+        scratch.exact.clear();
+        scratch.exact.resize(self.shapes.len(), None);
+        scratch.centres.clear();
+        // Each test runs on the bounding ball and box first (module docs), then on the exact
+        // bounds and in parry as it always did.
+        for (index, shape) in self.shapes.iter().enumerate() {
             let frame = &pose.frames[shape.frame];
-            let (lower, upper) = bounds(&shape.geometry, frame);
-            *slot = (lower, upper);
-            // The bounds are exact in z for capsules, balls and boxes (the lowest corner).
-            if lower.z < self.surface_z {
+            // A copy, so that the exact bounds can be cached in `scratch` meanwhile.
+            let rotation = &scratch.rotations[shape.frame].clone();
+            let bounding = &shape.bounding;
+            let centre = bounding.centre(rotation, &frame.translation.vector);
+            scratch.centres.push(centre);
+            // The exact bounds are exact in z for capsules, balls and boxes.
+            if centre.z - bounding.radius() - MARGIN < self.surface_z
+                && scratch.exact(index, shape, frame).0.z < self.surface_z
+            {
                 return Some(Contact {
                     link: shape.link.clone(),
                     with: "work surface".to_string(),
                 });
             }
-            if !boxes_overlap(&lower, &upper, &self.obstacles_lower, &self.obstacles_upper) {
+            if ball_outside(
+                &centre,
+                bounding.radius(),
+                &shape.obstacles_lower,
+                &shape.obstacles_upper,
+            ) {
                 continue;
             }
+            let (lower, upper) = bounding.bounds(rotation, &centre);
+            let mut placed: Option<PlacedBox> = None;
             for &o in &shape.obstacles {
                 let obstacle = &self.obstacles[o];
                 if boxes_overlap(&lower, &upper, &obstacle.lower, &obstacle.upper)
+                    && !placed
+                        .get_or_insert_with(|| bounding.placed(rotation, &centre))
+                        .apart(&obstacle.bounding)
+                    && {
+                        let (lower, upper) = scratch.exact(index, shape, frame);
+                        boxes_overlap(&lower, &upper, &obstacle.lower, &obstacle.upper)
+                    }
                     && hits_obstacle(shape, frame, obstacle)
                 {
                     return Some(Contact {
@@ -310,19 +375,38 @@ impl CollisionModel {
             }
         }
         for (a, shape) in self.shapes.iter().enumerate() {
-            let (lower_a, upper_a) = all_bounds[a];
+            let centre_a = scratch.centres[a];
+            let frame_a = &pose.frames[shape.frame];
             for &b in &shape.others {
-                let (lower_b, upper_b) = all_bounds[b];
-                if !boxes_overlap(&lower_a, &upper_a, &lower_b, &upper_b) {
+                let other = &self.shapes[b];
+                let centre_b = scratch.centres[b];
+                if balls_apart(
+                    &centre_a,
+                    shape.bounding.radius(),
+                    &centre_b,
+                    other.bounding.radius(),
+                ) {
                     continue;
                 }
-                let other = &self.shapes[b];
-                if hits_each_other(
-                    shape,
-                    &pose.frames[shape.frame],
-                    other,
-                    &pose.frames[other.frame],
-                ) {
+                let placed_a = shape
+                    .bounding
+                    .placed(&scratch.rotations[shape.frame], &centre_a);
+                let placed_b = other
+                    .bounding
+                    .placed(&scratch.rotations[other.frame], &centre_b);
+                if placed_a.apart(&placed_b) {
+                    continue;
+                }
+                let frame_b = &pose.frames[other.frame];
+                let (exact_lower_a, exact_upper_a) = scratch.exact(a, shape, frame_a);
+                let (exact_lower_b, exact_upper_b) = scratch.exact(b, other, frame_b);
+                if boxes_overlap(
+                    &exact_lower_a,
+                    &exact_upper_a,
+                    &exact_lower_b,
+                    &exact_upper_b,
+                ) && hits_each_other(shape, frame_a, other, frame_b)
+                {
                     return Some(Contact {
                         link: shape.link.clone(),
                         with: other.link.clone(),
@@ -406,9 +490,21 @@ fn static_obstacle(
         kind,
         lower,
         upper,
+        bounding: placed_static(geometry, frame),
         pose,
         shape,
     }
+}
+
+/// The oriented box around a shape attached to `frame`, in the base frame.
+fn placed_static(geometry: &ShapeGeometry, frame: &Isometry3) -> PlacedBox {
+    let (local_pose, _) = local_shape(geometry);
+    let bounding = BoundingBox::new(geometry, &local_pose);
+    let rotation = frame.rotation.to_rotation_matrix().into_inner();
+    bounding.placed(
+        &rotation,
+        &bounding.centre(&rotation, &frame.translation.vector),
+    )
 }
 
 /// The mirror image through the base's xz plane (y -> -y) of a shape attached to `frame`,
@@ -504,39 +600,6 @@ fn intersects(pose_a: &Pose, a: &dyn Shape, pose_b: &Pose, b: &dyn Shape) -> boo
         // Every pair used here (capsule, box, ball) is supported; an unsupported pair
         // would be a bug, and counting it as a hit keeps the arm safe.
         .unwrap_or(true)
-}
-
-/// Axis-aligned world bounds of a shape attached to a frame at `frame`.
-fn bounds(geometry: &ShapeGeometry, frame: &Isometry3) -> (Vector3, Vector3) {
-    match geometry {
-        ShapeGeometry::Capsule { a, b, radius } => {
-            let a = (frame * a).coords;
-            let b = (frame * b).coords;
-            let r = Vector3::repeat(*radius);
-            (a.inf(&b) - r, a.sup(&b) + r)
-        }
-        ShapeGeometry::Cuboid { pose, half_extents } => {
-            let world = frame * pose;
-            let rotation = world.rotation.to_rotation_matrix();
-            let extent = rotation.matrix().abs() * half_extents;
-            let centre = world.translation.vector;
-            (centre - extent, centre + extent)
-        }
-        ShapeGeometry::Ball { centre, radius } => {
-            let c = (frame * centre).coords;
-            let r = Vector3::repeat(*radius);
-            (c - r, c + r)
-        }
-    }
-}
-
-fn boxes_overlap(
-    lower_a: &Vector3,
-    upper_a: &Vector3,
-    lower_b: &Vector3,
-    upper_b: &Vector3,
-) -> bool {
-    (0..3).all(|i| lower_a[i] <= upper_b[i] && upper_a[i] >= lower_b[i])
 }
 
 /// The parry shape and pose of a shape attached to `frame`.

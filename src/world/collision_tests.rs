@@ -178,3 +178,80 @@ fn the_mirror_of_a_box_is_a_proper_rotation_through_the_xz_plane() {
         );
     }
 }
+
+/// The first contact by the tests before the bounding balls and boxes: exact bounds, then
+/// parry, over the same pairs in the same order.
+fn contact_without_pre_tests(model: &CollisionModel, pose: &ArmPose) -> Option<Contact> {
+    let exact: Vec<_> = model
+        .shapes
+        .iter()
+        .map(|s| bounds(&s.geometry, &pose.frames[s.frame]))
+        .collect();
+    for (shape, (lower, upper)) in model.shapes.iter().zip(&exact) {
+        let frame = &pose.frames[shape.frame];
+        if lower.z < model.surface_z {
+            return Some(Contact {
+                link: shape.link.clone(),
+                with: "work surface".to_string(),
+            });
+        }
+        for &o in &shape.obstacles {
+            let obstacle = &model.obstacles[o];
+            if boxes_overlap(lower, upper, &obstacle.lower, &obstacle.upper)
+                && hits_obstacle(shape, frame, obstacle)
+            {
+                return Some(Contact {
+                    link: shape.link.clone(),
+                    with: obstacle.name.clone(),
+                });
+            }
+        }
+    }
+    for (a, shape) in model.shapes.iter().enumerate() {
+        for &b in &shape.others {
+            let other = &model.shapes[b];
+            if boxes_overlap(&exact[a].0, &exact[a].1, &exact[b].0, &exact[b].1)
+                && hits_each_other(
+                    shape,
+                    &pose.frames[shape.frame],
+                    other,
+                    &pose.frames[other.frame],
+                )
+            {
+                return Some(Contact {
+                    link: shape.link.clone(),
+                    with: other.link.clone(),
+                });
+            }
+        }
+    }
+    None
+}
+
+#[test]
+fn the_bounding_pre_tests_change_no_contact() {
+    let arm = yumi();
+    let model = model(&[BoxObstacle {
+        centre: Vector3::new(0.35, -0.3, 0.05),
+        half_extents: Vector3::new(0.05, 0.05, 0.1),
+    }]);
+    let mut rng = ChaCha8Rng::seed_from_u64(11);
+    let mut scratch = CollisionScratch::default();
+    let mut contacts = 0;
+    for _ in 0..20_000 {
+        let posture: Vec<Real> = arm
+            .joints
+            .iter()
+            .map(|j| rng.random_range(j.lower..j.upper))
+            .collect();
+        let pose = pose_at(&arm, &posture);
+        let expected = contact_without_pre_tests(&model, &pose);
+        contacts += usize::from(expected.is_some());
+        assert_eq!(
+            model.first_contact_in(&pose, &mut scratch),
+            expected,
+            "{posture:?}"
+        );
+    }
+    assert!(contacts > 1_000, "the sample reaches contacts ({contacts})");
+}

@@ -13,6 +13,7 @@ pub mod outcome;
 pub mod planar_arm;
 pub mod policy;
 pub mod reachability;
+pub mod shape_bounds;
 pub mod table;
 pub mod table_state;
 #[cfg(test)]
