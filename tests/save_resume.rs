@@ -137,30 +137,30 @@ fn the_inverse_rule_goes_from_the_scenario_file_into_the_save_and_back() {
     std::fs::write(
         &scenario_file,
         "(name: \"whole\", algorithm: \"sgim-pb\", seed: 7, episodes: 300,\n \
-         evaluation: (every: 1000), learner: (inverse: WholeMemory))\n",
+         evaluation: (every: 1000), learner: (inverse: Nearest(k: 7)))\n",
     )
     .unwrap();
     let scenario = Scenario::from_file(&scenario_file).unwrap();
-    assert_eq!(scenario.learner.inverse, InverseRule::WholeMemory);
+    assert_eq!(scenario.learner.inverse, InverseRule::Nearest { k: 7 });
     let mut straight = Session::new(scenario).unwrap();
     assert_eq!(
         straight.learner().memory().inverse_rule(),
-        InverseRule::WholeMemory
+        InverseRule::Nearest { k: 7 }
     );
     while straight.learner().memory().len() < 150 {
         straight.step();
     }
     let path = dir.path().join("whole-save.ron");
     save(&straight, &path, None).unwrap();
-    assert!(read(&path).contains("inverse:WholeMemory"));
+    assert!(read(&path).contains("inverse:Nearest"));
     let mut restored = load(&path).unwrap().session;
     assert_eq!(
         restored.scenario().learner.inverse,
-        InverseRule::WholeMemory
+        InverseRule::Nearest { k: 7 }
     );
     assert_eq!(
         restored.learner().memory().inverse_rule(),
-        InverseRule::WholeMemory,
+        InverseRule::Nearest { k: 7 },
         "the restored memory's L follows the saved scenario"
     );
     let drive = |session: &mut Session| {

@@ -1,5 +1,13 @@
 //! Which entries the inverse model L compares (SPEC 2.1): a scenario option, written
-//! `inverse: Nearest(k: 10)` (the default) or `inverse: WholeMemory`.
+//! `inverse: WholeMemory` (the default) or `inverse: Nearest(k: 10)`.
+//!
+//! The default is SPEC 2.1's allowed departure, chosen on the corrected world by measure
+//! (`docs/learner.md`, three seeds of 25,000 SGIM-PB episodes): with `WholeMemory` policy
+//! sizes level off (6.0-6.2 primitives on average over the last 5,000 episodes, against
+//! 6.9-9.5 and still growing with `Nearest(k: 10)`) and L's Omega0 policies are of 1-2
+//! primitives for 81-87% of the benchmark (54-61%); final nn errors are the same
+//! (0.0375 against 0.0380). `Nearest` keeps L local: its exec errors on Omega0-Omega2 are
+//! 9-16% lower.
 
 use serde::{Deserialize, Serialize};
 
@@ -18,14 +26,13 @@ pub enum InverseRule {
         /// At least 1.
         k: usize,
     },
-    /// The exact minimum over every entry of w's space, however far: the rule this code
-    /// used until SPEC 2.1 was corrected, kept to measure against it (`docs/learner.md`).
+    /// The exact minimum over every entry of w's space, however far (module docs).
     WholeMemory,
 }
 
 impl Default for InverseRule {
     fn default() -> Self {
-        Self::Nearest { k: DEFAULT_NEAREST }
+        Self::WholeMemory
     }
 }
 
@@ -35,7 +42,7 @@ impl InverseRule {
         match self {
             Self::Nearest { k: 0 } => Some(
                 "Nearest(k: 0) is out of range: L compares at least 1 nearest entry; write \
-                 Nearest(k: 10) (the default) or WholeMemory"
+                 Nearest(k: 10) or WholeMemory (the default)"
                     .to_string(),
             ),
             _ => None,

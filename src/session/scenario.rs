@@ -340,12 +340,16 @@ mod tests {
     }
 
     #[test]
-    fn the_inverse_rule_defaults_to_the_ten_nearest_and_reads_both_values() {
+    fn the_inverse_rule_defaults_to_the_whole_memory_and_reads_both_values() {
         use crate::learner::InverseRule;
         let read = |text: &str| Scenario::from_ron(text, "rule.ron", Path::new(".")).unwrap();
-        assert_eq!(read("()").learner.inverse, InverseRule::Nearest { k: 10 });
+        assert_eq!(read("()").learner.inverse, InverseRule::WholeMemory);
         assert_eq!(
             Scenario::embedded_default().learner.inverse,
+            InverseRule::WholeMemory
+        );
+        assert_eq!(
+            read("(learner: (inverse: Nearest(k: 10)))").learner.inverse,
             InverseRule::Nearest { k: 10 }
         );
         let whole = read("(learner: (inverse: WholeMemory))");

@@ -58,11 +58,64 @@ def run_figures(folder):
     out["segment_sizes"] = [segment_sizes[k][0] / segment_sizes[k][1] for k in sorted(segment_sizes)]
     return out
 
-def main():
-    root = sys.argv[1]
+AUTONOMOUS = ("policy", "procedure")
+
+def choices(folder):
+    """Episodes per goal space, and per space the shares of autonomous strategies, of
+    procedure and policy exploration (strategy_choices.csv: uniform + interest draws)."""
+    path = os.path.join(folder, "strategy_choices.csv")
+    if not os.path.exists(path):
+        return None
+    per = {}
+    with open(path) as f:
+        for row in csv.DictReader(f):
+            n = int(row["uniform"]) + int(row["interest"])
+            per.setdefault(row["space"], {})[row["strategy"]] = n
+    total = sum(sum(v.values()) for v in per.values())
+    out = {}
+    for space, counts in per.items():
+        n = sum(counts.values())
+        out[space] = {
+            "share_of_goals": n / max(total, 1),
+            "autonomous": sum(counts.get(a, 0) for a in AUTONOMOUS) / max(n, 1),
+            "procedure": counts.get("procedure", 0) / max(n, 1),
+            "policy": counts.get("policy", 0) / max(n, 1),
+        }
+    return out
+
+def summary_table(root):
+    """Final errors, mean and sample standard deviation over seeds, per algorithm and mode."""
+    groups = {}
     for name in sorted(os.listdir(root)):
         folder = os.path.join(root, name)
-        if not os.path.exists(os.path.join(folder, "summary.json")):
+        if not os.path.exists(os.path.join(folder, "eval.csv")):
+            continue
+        algorithm, seed, mode = name.rsplit("-", 2)
+        with open(os.path.join(folder, "eval.csv")) as f:
+            final = list(csv.DictReader(f))[-1]
+        groups.setdefault((algorithm, mode), []).append(final)
+    cols = ["global", "omega0", "omega1", "omega2", "omega3", "omega4"]
+    print("| algorithm | mode | seeds | " + " | ".join(cols) + " |")
+    print("|---|---|---|" + "---|" * len(cols))
+    for (algorithm, mode), finals in sorted(groups.items()):
+        cells = []
+        for c in cols:
+            values = [float(f[c]) for f in finals]
+            mean = sum(values) / len(values)
+            if len(values) > 1:
+                std = math.sqrt(sum((v - mean) ** 2 for v in values) / (len(values) - 1))
+                cells.append(f"{mean:.4f} +- {std:.4f}")
+            else:
+                cells.append(f"{mean:.4f}")
+        print(f"| {algorithm} | {mode} | {len(finals)} | " + " | ".join(cells) + " |")
+    print()
+
+def main():
+    root = sys.argv[1]
+    summary_table(root)
+    for name in sorted(os.listdir(root)):
+        folder = os.path.join(root, name)
+        if not os.path.exists(os.path.join(folder, "policy_sizes.csv")):
             continue
         fig = run_figures(folder)
         final = fig["final"]
@@ -84,6 +137,10 @@ def main():
             print(f"own space {strategy}: {hit}/{total} = {hit / max(total, 1):.3f}")
         for space, (near, total) in fig.get("places", {}).items():
             print(f"{space} outcomes within R of the start: {near}/{total} = {near / max(total, 1):.3f}")
+        mix = choices(folder)
+        if mix:
+            for space, m in sorted(mix.items()):
+                print(f"goals {space}: {m['share_of_goals']:.3f} of episodes; autonomous {m['autonomous']:.2f}, procedure {m['procedure']:.2f}, policy {m['policy']:.2f}")
         if "segment_sizes" in fig:
             print("mean policy size per 5k:", [round(v, 1) for v in fig["segment_sizes"]])
         print()
