@@ -292,7 +292,7 @@ fn an_inverse_model_of_zero_nearest_entries_is_refused_at_its_line() {
         "{message}"
     );
     assert_contains(&message, "Nearest(k: 0) is out of range");
-    assert_contains(&message, "Nearest(k: 10) (the default) or WholeMemory");
+    assert_contains(&message, "Nearest(k: 10) or WholeMemory (the default)");
 }
 
 #[test]
