@@ -170,3 +170,89 @@ proptest! {
         prop_assert_eq!(bits(&world.execute(&policy)), bits(&outcome));
     }
 }
+
+/// PolicyTeacher0's demonstration primitives: each taps the table from the start posture.
+static TOUCHES: LazyLock<Vec<Primitive>> = LazyLock::new(|| {
+    let sets = sgim::teacher::embedded_demo_sets().expect("the embedded demonstrations load");
+    sets.into_iter()
+        .find(|s| s.teacher == "PolicyTeacher0")
+        .expect("PolicyTeacher0")
+        .demos
+        .into_iter()
+        .map(|d| d.policy.0[0].clone())
+        .collect()
+});
+
+/// A demonstration touch with every parameter moved by up to `offsets` (clipped).
+fn moved_touch(index: usize, offsets: &[Real]) -> Primitive {
+    let touch = &TOUCHES[index % TOUCHES.len()];
+    Primitive(
+        touch
+            .0
+            .iter()
+            .zip(offsets)
+            .map(|(x, d)| (x + d).clamp(-1.0, 1.0))
+            .collect(),
+    )
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(CASES))]
+
+    /// A tap (SPEC 1.3): the recorded point is on the surface within 0.1 mm and is where
+    /// the tip is; the next primitive starts where the tapping one started.
+    #[test]
+    fn a_tap_is_on_the_surface_where_the_tip_is_and_returns_to_its_start(
+        index in 0usize..64,
+        offsets in prop::collection::vec(-0.03f64..=0.03, 14),
+        next in prop::collection::vec(-1.0f64..=1.0, 14).prop_map(Primitive),
+    ) {
+        use sgim::world::trace::ExecutionTrace;
+        let world = &*WORLD;
+        let policy = ComplexPolicy(vec![moved_touch(index, &offsets), next]);
+        let (_, trace) = world.execute_traced(&policy, ExecutionTrace::with_postures());
+        let first = &trace.primitives[0];
+        let Some(touch) = first.touch.as_ref() else { return Ok(()) };
+        prop_assert!((touch.at.z - world.surface_z()).abs() < 1e-4, "{}", touch.at.z);
+        let tip = first.tip_path.last().unwrap();
+        prop_assert!((tip - touch.at).norm() < 1e-4, "{} vs {}", tip, touch.at);
+        if let Some(second) = trace.primitives.get(1) {
+            prop_assert_eq!(&second.postures[0], &world.start_posture().to_vec());
+        }
+    }
+
+    /// A primitive that never reaches the surface leaves the arm where it ends: the next
+    /// primitive starts from its last posture.
+    #[test]
+    fn a_primitive_above_the_surface_leaves_the_arm_where_it_ends(
+        first in prop::collection::vec(-1.0f64..=1.0, 14).prop_map(Primitive),
+        index in 0usize..64,
+    ) {
+        use sgim::world::trace::ExecutionTrace;
+        let world = &*WORLD;
+        let policy = ComplexPolicy(vec![first, moved_touch(index, &[0.0; 14])]);
+        let (_, trace) = world.execute_traced(&policy, ExecutionTrace::with_postures());
+        prop_assume!(trace.primitives.len() == 2 && trace.primitives[0].touch.is_none());
+        prop_assert_eq!(
+            &trace.primitives[1].postures[0],
+            trace.primitives[0].postures.last().unwrap()
+        );
+    }
+}
+
+#[test]
+fn most_moved_demonstration_touches_tap_the_table_so_the_tap_property_is_not_vacuous() {
+    use sgim::world::trace::ExecutionTrace;
+    let world = &*WORLD;
+    let mut tapped = 0;
+    let total = 3 * TOUCHES.len();
+    for index in 0..total {
+        let offsets: Vec<Real> = (0..14)
+            .map(|k| 0.02 * (((index * 14 + k) * 7919 % 13) as Real / 6.0 - 1.0))
+            .collect();
+        let policy = ComplexPolicy(vec![moved_touch(index, &offsets)]);
+        let (_, trace) = world.execute_traced(&policy, ExecutionTrace::default());
+        tapped += usize::from(trace.primitives[0].touch.is_some());
+    }
+    assert!(2 * tapped >= total, "{tapped} of {total} tapped");
+}
