@@ -37,17 +37,21 @@ fn every_kind_of_pair_is_tested() {
     assert!(model.obstacle_pairs() > 0);
 }
 
+/// A posture drawn uniformly within the joint limits.
+fn random_posture(arm: &ArmModel, rng: &mut ChaCha8Rng) -> Vec<Real> {
+    arm.joints
+        .iter()
+        .map(|j| rng.random_range(j.lower..j.upper))
+        .collect()
+}
+
 /// The first of `samples` uniform postures (seeded) whose contact satisfies `wanted`.
 fn sampled_contact(seed: u64, wanted: impl Fn(&Contact) -> bool) -> Option<(Vec<Real>, Contact)> {
     let arm = yumi();
     let model = model(&[]);
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     (0..20_000).find_map(|_| {
-        let posture: Vec<Real> = arm
-            .joints
-            .iter()
-            .map(|j| rng.random_range(j.lower..j.upper))
-            .collect();
+        let posture = random_posture(&arm, &mut rng);
         let contact = model.first_contact(&pose_at(&arm, &posture))?;
         wanted(&contact).then_some((posture, contact))
     })
@@ -120,11 +124,7 @@ fn some_posture_reaches_into_the_left_arm_and_it_can_be_switched_off() {
     let mut rng = ChaCha8Rng::seed_from_u64(7);
     let mut hits = 0;
     for _ in 0..20_000 {
-        let posture: Vec<Real> = arm
-            .joints
-            .iter()
-            .map(|j| rng.random_range(j.lower..j.upper))
-            .collect();
+        let posture = random_posture(&arm, &mut rng);
         let pose = pose_at(&arm, &posture);
         if with
             .first_contact(&pose)
@@ -239,11 +239,7 @@ fn the_bounding_pre_tests_change_no_contact() {
     let mut scratch = CollisionScratch::default();
     let mut contacts = 0;
     for _ in 0..20_000 {
-        let posture: Vec<Real> = arm
-            .joints
-            .iter()
-            .map(|j| rng.random_range(j.lower..j.upper))
-            .collect();
+        let posture = random_posture(&arm, &mut rng);
         let pose = pose_at(&arm, &posture);
         let expected = contact_without_pre_tests(&model, &pose);
         contacts += usize::from(expected.is_some());
