@@ -11,11 +11,11 @@
 
 use serde::{Deserialize, Serialize};
 
-/// How many nearest entries [`InverseRule::Nearest`] compares by default (SPEC 2.1).
+/// The k of SPEC 2.1's rule, `Nearest(k: 10)`.
 pub const DEFAULT_NEAREST: usize = 10;
 
 /// The entries among which L(w) takes the one of lowest performance max(d, 0.01) * gamma^n.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub enum InverseRule {
     /// SPEC 2.1's rule: the entries (episodes) whose outcomes are the `k` nearest to w in
@@ -26,15 +26,12 @@ pub enum InverseRule {
         /// At least 1.
         k: usize,
     },
-    /// The exact minimum over every entry of w's space, however far (module docs).
+    /// The exact minimum over every entry of w's space, however far (module docs): the
+    /// default.
+    #[default]
     WholeMemory,
 }
 
-impl Default for InverseRule {
-    fn default() -> Self {
-        Self::WholeMemory
-    }
-}
 
 impl InverseRule {
     /// What is wrong with the rule's value, for a scenario's message; `None` if usable.
