@@ -32,7 +32,6 @@ pub enum InverseRule {
     WholeMemory,
 }
 
-
 impl InverseRule {
     /// What is wrong with the rule's value, for a scenario's message; `None` if usable.
     pub fn problem(&self) -> Option<String> {
