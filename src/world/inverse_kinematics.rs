@@ -94,7 +94,7 @@ pub fn solve_tip(
     ((target - pose.tip).norm() <= settings.tolerance).then_some(posture)
 }
 
-/// A collision-free posture with the tip on the surface at `target` (z = 0), trying each
+/// A collision-free posture with the tip at `target` (on the surface, for a touch), trying each
 /// seed in turn.
 pub fn touch_posture(
     world: &YumiWorld,

@@ -9,7 +9,7 @@ use crate::world::table_state::TouchEffect;
 /// A touch of the work surface that ended a primitive.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SurfaceTouch {
-    /// Where the tip crossed z = 0, base frame.
+    /// Where the tip reached the work surface (bisected to within 0.01 mm), base frame.
     pub at: Point3,
     /// The same point in table coordinates, when it lies on the table.
     pub on_table: Option<TablePoint>,
@@ -20,8 +20,8 @@ pub struct SurfaceTouch {
 /// One primitive of an execution.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct PrimitiveTrace {
-    /// The tip after each simulated step (the last point is the crossing point when the
-    /// primitive ended in a touch).
+    /// The tip after each simulated step of the approach (the last point is the crossing
+    /// point when the primitive ended in a tap; the way back retraces this path).
     pub tip_path: Vec<Point3>,
     /// Joint angles after each step, kept only when the trace asked for them.
     pub postures: Vec<Vec<Real>>,

@@ -1,5 +1,7 @@
-//! The YuMi world: the arm driven by one DMP per joint, stopped by guarded touches, on the
-//! interactive table; `execute` turns a complex policy into an outcome in the five spaces.
+//! The YuMi world: the arm driven by one DMP per joint, each primitive ending in a tap when
+//! it reaches the work surface (the crossing bisected, the path retraced, SPEC 1.3), on
+//! the interactive table; `execute` turns a complex policy into an outcome in the five
+//! spaces, with its robot time.
 
 use thiserror::Error;
 
