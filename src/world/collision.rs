@@ -31,14 +31,12 @@ use parry3d_f64::math::{Pose, Rot3, Vector};
 use parry3d_f64::query::intersection_test;
 use parry3d_f64::shape::{Ball, Capsule, Cuboid, Shape};
 
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use crate::math::{Isometry3, Point3, Real, Vector3};
 use crate::range;
 use crate::world::arm::{ArmModel, ShapeGeometry};
-use crate::world::kinematics::{ArmPose, forward_kinematics, pose_at};
+use crate::world::kinematics::{ArmPose, pose_at};
 use crate::world::shape_bounds::{
     BoundingBox, MARGIN, PlacedBox, Rotation, ball_outside, balls_apart, boxes_overlap,
     exact_bounds as bounds, frame_rotations,
@@ -234,34 +232,8 @@ impl CollisionModel {
                 }
             })
             .collect();
-        for a in 0..shapes.len() {
-            let frame_a = &start.frames[shapes[a].frame];
-            for (o, obstacle) in obstacles.iter().enumerate() {
-                let touching = hits_obstacle(&shapes[a], frame_a, obstacle);
-                let allowed =
-                    shapes[a].frame <= SHOULDER_FRAMES && obstacle.kind != ObstacleKind::Scenario;
-                match (touching, allowed) {
-                    (false, _) => shapes[a].obstacles.push(o),
-                    (true, true) => {}
-                    (true, false) => {
-                        return Err(StartContact(Contact {
-                            link: shapes[a].link.clone(),
-                            with: obstacle.name.clone(),
-                        }));
-                    }
-                }
-            }
-            for b in a + 1..shapes.len() {
-                if shapes[b].frame.abs_diff(shapes[a].frame) < 2 {
-                    continue;
-                }
-                let frame_b = &start.frames[shapes[b].frame];
-                if !hits_each_other(&shapes[a], frame_a, &shapes[b], frame_b) {
-                    shapes[a].others.push(b);
-                }
-            }
-        }
-        prune_never_in_contact(arm, &mut shapes, &obstacles);
+        pairs::start_pairs(&start, &mut shapes, &obstacles)?;
+        pairs::prune_never_in_contact(arm, &mut shapes, &obstacles);
         for shape in &mut shapes {
             shape.obstacles_lower = Vector3::repeat(Real::INFINITY);
             shape.obstacles_upper = Vector3::repeat(Real::NEG_INFINITY);
@@ -415,64 +387,6 @@ impl CollisionModel {
             }
         }
         None
-    }
-}
-
-/// Drops the candidate pairs (other than scenario obstacles) that are in contact in none of
-/// [`NEVER_SAMPLES`] uniform postures (module docs).
-fn prune_never_in_contact(arm: &ArmModel, shapes: &mut [MovingShape], obstacles: &[Obstacle]) {
-    let mut rng = ChaCha8Rng::seed_from_u64(NEVER_SEED);
-    let mut pose = ArmPose::new(arm.dof());
-    let mut posture = vec![0.0; arm.dof()];
-    let mut obstacle_hits: Vec<Vec<bool>> = shapes
-        .iter()
-        .map(|s| vec![false; s.obstacles.len()])
-        .collect();
-    let mut other_hits: Vec<Vec<bool>> =
-        shapes.iter().map(|s| vec![false; s.others.len()]).collect();
-    for _ in 0..NEVER_SAMPLES {
-        for (angle, joint) in posture.iter_mut().zip(&arm.joints) {
-            *angle = rng.random_range(joint.lower..=joint.upper);
-        }
-        forward_kinematics(arm, &posture, &mut pose);
-        for (a, shape) in shapes.iter().enumerate() {
-            let frame = &pose.frames[shape.frame];
-            let (lower, upper) = bounds(&shape.geometry, frame);
-            for (k, &o) in shape.obstacles.iter().enumerate() {
-                let obstacle = &obstacles[o];
-                if !obstacle_hits[a][k]
-                    && boxes_overlap(&lower, &upper, &obstacle.lower, &obstacle.upper)
-                    && hits_obstacle(shape, frame, obstacle)
-                {
-                    obstacle_hits[a][k] = true;
-                }
-            }
-            for (k, &b) in shape.others.iter().enumerate() {
-                let other = &shapes[b];
-                let other_frame = &pose.frames[other.frame];
-                let (other_lower, other_upper) = bounds(&other.geometry, other_frame);
-                if !other_hits[a][k]
-                    && boxes_overlap(&lower, &upper, &other_lower, &other_upper)
-                    && hits_each_other(shape, frame, other, other_frame)
-                {
-                    other_hits[a][k] = true;
-                }
-            }
-        }
-    }
-    for (a, shape) in shapes.iter_mut().enumerate() {
-        let mut k = 0;
-        shape.obstacles.retain(|&o| {
-            let keep = obstacle_hits[a][k] || obstacles[o].kind == ObstacleKind::Scenario;
-            k += 1;
-            keep
-        });
-        let mut k = 0;
-        shape.others.retain(|_| {
-            let keep = other_hits[a][k];
-            k += 1;
-            keep
-        });
     }
 }
 
@@ -645,6 +559,9 @@ fn to_pose(iso: &Isometry3) -> Pose {
         Rot3::from_xyzw(q.i, q.j, q.k, q.w),
     )
 }
+
+#[path = "collision_pairs.rs"]
+mod pairs;
 
 #[cfg(test)]
 #[path = "collision_tests.rs"]

@@ -1,6 +1,9 @@
 //! The collision model on the embedded YuMi: the start posture, the surface, the torso,
 //! the left arm, self-collision and the pair rules.
 
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
 use super::*;
 use crate::world::kinematics::pose_at;
 use crate::world::test_arm::{start_posture as start, yumi};
