@@ -306,8 +306,9 @@ fn fill(
         .iter()
         .filter_map(|s| YUMI_SPACE_NAMES.iter().position(|n| n == s))
         .collect();
-    let mut demos: Vec<(Demo, Real)> = Vec::with_capacity(count);
-    let mut spares: Vec<(Demo, Real)> = Vec::new();
+    // Each built demonstration with its mimicry share and the accuracy of its touches.
+    let mut demos: Vec<(Demo, Real, GenerationReport)> = Vec::with_capacity(count);
+    let mut spares: Vec<(Demo, Real, GenerationReport)> = Vec::new();
     for (index, aims) in candidates.iter().enumerate() {
         if demos.len() == count {
             break;
@@ -328,11 +329,9 @@ fn fill(
                 let share =
                     mimicry_share(world, &demo.policy, &wanted, MARGIN_REPETITIONS, &mut rng);
                 if share >= MIMICRY_MARGIN {
-                    report.touch_errors.extend(trial.touch_errors);
-                    report.pick_errors.extend(trial.pick_errors);
-                    demos.push((demo, share));
+                    demos.push((demo, share, trial));
                 } else {
-                    spares.push((demo, share));
+                    spares.push((demo, share, trial));
                 }
             }
             Err((step, best)) => report.failed.push(Failure {
@@ -353,5 +352,12 @@ fn fill(
     }
     let share = demos.iter().map(|d| d.1).sum::<Real>() / demos.len().max(1) as Real;
     report.mimicry.push((teacher.to_string(), share, below));
-    demos.into_iter().map(|d| d.0).collect()
+    demos
+        .into_iter()
+        .map(|(demo, _, trial)| {
+            report.touch_errors.extend(trial.touch_errors);
+            report.pick_errors.extend(trial.pick_errors);
+            demo
+        })
+        .collect()
 }

@@ -21,7 +21,7 @@ use rand_distr::{Distribution, Normal};
 
 use crate::learner::exploration::MIMICRY_NOISE;
 use crate::math::Real;
-use crate::teacher::touch_search::{distance, gaussian, touch_of};
+use crate::teacher::touch_search::{SearchSettings, distance, evolve, touch_of};
 use crate::world::table::TablePoint;
 use crate::world::{ComplexPolicy, Primitive, YumiWorld};
 
@@ -57,6 +57,8 @@ const OFFSPRING: usize = 6;
 const INITIAL_STEP: Real = 0.05;
 /// Largest mutation step, normalised units.
 const MAX_STEP: Real = 0.3;
+/// Step at which the refinement ends.
+const SMALLEST_STEP: Real = 1e-3;
 /// Penalty for a candidate whose noise-free touch leaves the aim's tolerance.
 const OFF_TARGET: Real = 1.0;
 
@@ -85,7 +87,7 @@ pub fn refine(
     let draws: Vec<Vec<Real>> = (0..budget.draws)
         .map(|_| (0..primitive.0.len()).map(|_| noise.sample(rng)).collect())
         .collect();
-    let cost = |parameters: &[Real]| -> Real {
+    let mut cost = |parameters: &[Real]| -> Real {
         // The distance of a copy's touch, `None` when it does not touch the table or is
         // cancelled.
         let touched = |values: Vec<Real>| {
@@ -113,33 +115,20 @@ pub fn refine(
         let count = draws.len().max(1) as Real;
         penalty + missed as Real / count + total / count / CAP
     };
-    let mut parent = (cost(&primitive.0), primitive.0.clone());
-    let mut step = INITIAL_STEP;
-    let mut spent = 1;
-    while spent < budget.candidates && step > 1e-3 {
-        let mut generation: Option<(Real, Vec<Real>)> = None;
-        for _ in 0..OFFSPRING {
-            let child: Vec<Real> = parent
-                .1
-                .iter()
-                .map(|x| (x + step * gaussian(rng)).clamp(-1.0, 1.0))
-                .collect();
-            let value = cost(&child);
-            if generation.as_ref().is_none_or(|g| value < g.0) {
-                generation = Some((value, child));
-            }
-        }
-        spent += OFFSPRING;
-        match generation {
-            Some(better) if better.0 < parent.0 => {
-                parent = better;
-                step = (step * 1.5).min(MAX_STEP);
-            }
-            _ => step *= 0.85,
-        }
-    }
+    // One start, no restart: the search ends when its step collapses.
+    let settings = SearchSettings {
+        evaluations: budget.candidates,
+        offspring: OFFSPRING,
+        initial_step: INITIAL_STEP,
+        smallest_step: SMALLEST_STEP,
+        good_enough: Real::NEG_INFINITY,
+        random_seeds: 0,
+        max_step: MAX_STEP,
+        restart: false,
+    };
+    let (cost, parameters, _) = evolve(&mut cost, vec![primitive.clone()], &settings, rng);
     Refined {
-        primitive: Primitive(parent.1),
-        cost: parent.0,
+        primitive: Primitive(parameters),
+        cost,
     }
 }

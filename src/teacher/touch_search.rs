@@ -61,6 +61,10 @@ pub struct SearchSettings {
     pub good_enough: Real,
     /// Extra seeds: IK seeds with uniformly random weights.
     pub random_seeds: usize,
+    /// Largest mutation step, normalised units.
+    pub max_step: Real,
+    /// Whether a collapsed step restarts from the next seed (else the search ends).
+    pub restart: bool,
 }
 
 impl Default for SearchSettings {
@@ -72,6 +76,8 @@ impl Default for SearchSettings {
             smallest_step: 2e-3,
             good_enough: 0.002,
             random_seeds: 300,
+            max_step: MAX_STEP,
+            restart: true,
         }
     }
 }
@@ -125,7 +131,7 @@ pub fn search_touch(
         policy.0[last].0.copy_from_slice(parameters);
         touch_cost(world, &policy, target)
     };
-    let (best, evaluations) = evolve(&mut cost, seeds, settings, rng);
+    let (_, best, evaluations) = evolve(&mut cost, seeds, settings, rng);
     let mut policy = prefix.clone();
     policy.0.push(Primitive(best));
     let reached = touch_of(world, &policy)?;
@@ -139,14 +145,15 @@ pub fn search_touch(
 
 /// The (1 + lambda) evolution strategy: starts from the cheapest seed, grows the step by
 /// 1.5 after a generation that improved on the parent and shrinks it by 0.85 otherwise,
-/// and restarts from the next seed in cost order when the step collapses. Returns the best
-/// parameters found and the evaluations spent.
-fn evolve(
+/// and restarts from the next seed in cost order when the step collapses (or ends, without
+/// [`SearchSettings::restart`]). Returns the best cost and parameters found and the
+/// evaluations spent.
+pub fn evolve(
     cost: &mut impl FnMut(&[Real]) -> Real,
     seeds: Vec<Primitive>,
     settings: &SearchSettings,
     rng: &mut ChaCha8Rng,
-) -> (Vec<Real>, usize) {
+) -> (Real, Vec<Real>, usize) {
     let mut ranked: Vec<(Real, Vec<Real>)> = seeds
         .into_iter()
         .map(|seed| (cost(&seed.0), seed.0))
@@ -171,7 +178,7 @@ fn evolve(
         match generation {
             Some(better) if better.0 < parent.0 => {
                 parent = better;
-                step = (step * 1.5).min(MAX_STEP);
+                step = (step * 1.5).min(settings.max_step);
             }
             _ => step *= 0.85,
         }
@@ -179,12 +186,15 @@ fn evolve(
             best = parent.clone();
         }
         if step < settings.smallest_step {
+            if !settings.restart {
+                break;
+            }
             parent = ranked[next_seed % ranked.len()].clone();
             next_seed += 1;
             step = settings.initial_step;
         }
     }
-    (best.1, spent)
+    (best.0, best.1, spent)
 }
 
 /// The table point where the last primitive of `policy` touches, if the policy is not
@@ -284,7 +294,7 @@ pub fn distance(a: TablePoint, b: TablePoint) -> Real {
 }
 
 /// A standard normal draw (Box-Muller).
-pub fn gaussian(rng: &mut ChaCha8Rng) -> Real {
+fn gaussian(rng: &mut ChaCha8Rng) -> Real {
     let u: Real = 1.0 - rng.random::<Real>();
     let v: Real = rng.random::<Real>();
     (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
