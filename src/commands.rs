@@ -195,12 +195,7 @@ pub(crate) fn compose(scenario: &Scenario, json: bool) -> Result<()> {
     if json {
         say!("{}", serde_json::to_string(&found)?);
     } else {
-        say!(
-            "composition: {} of {} PolicyTeacher1 x PolicyTeacher2 demonstration pairs (both orders) move both objects ({:.1}%)",
-            found.both_moved,
-            found.pairs,
-            found.compose_share * 100.0
-        );
+        say!("{found}");
     }
     Ok(())
 }

@@ -156,3 +156,23 @@ fn a_reader_that_stops_early_does_not_make_sgim_panic() {
     assert!(!errors.contains("panicked"), "{errors}");
     assert!(output.status.success());
 }
+
+#[test]
+fn check_compose_reports_the_share_of_demonstration_pairs_that_move_both_objects() {
+    let output = sgim(&["check", "--compose", "--json"]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let report: serde_json::Value = serde_json::from_str(stdout(&output).trim()).unwrap();
+    // 10 PolicyTeacher1 x 8 PolicyTeacher2 demonstrations, in both orders.
+    assert_eq!(report["pairs"], 160);
+    let both = report["both_moved"].as_u64().unwrap();
+    let share = report["compose_share"].as_f64().unwrap();
+    assert_eq!(share, both as f64 / 160.0);
+    assert!(share >= 0.7, "{share}");
+    let text = stdout(&sgim(&["check", "--compose"]));
+    assert!(
+        text.contains(&format!("composition: {both} of 160 ")),
+        "{text}"
+    );
+    // --json needs --compose.
+    assert!(!sgim(&["check", "--json"]).status.success());
+}

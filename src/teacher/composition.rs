@@ -22,6 +22,18 @@ pub struct Composition {
     pub compose_share: Real,
 }
 
+impl std::fmt::Display for Composition {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "composition: {} of {} PolicyTeacher1 x PolicyTeacher2 demonstration pairs (both orders) move both objects ({:.1}%)",
+            self.both_moved,
+            self.pairs,
+            self.compose_share * 100.0
+        )
+    }
+}
+
 /// Executes every pair of a demonstration of `first` and one of `second`, in both orders.
 pub fn composition(world: &YumiWorld, first: &DemoSet, second: &DemoSet) -> Composition {
     let mut pairs = 0;

@@ -37,6 +37,21 @@ impl Default for IkSettings {
     }
 }
 
+impl IkSettings {
+    /// The same solver with the tool-down wish almost off ([`TILTED_ORIENTATION_WEIGHT`]):
+    /// the second try for points beside the torso, where the forearm cannot come down
+    /// upright, and at the far side of the table.
+    pub fn tilted(self) -> Self {
+        Self {
+            orientation_weight: TILTED_ORIENTATION_WEIGHT,
+            ..self
+        }
+    }
+}
+
+/// The weight of the tool-down wish in the tilted try.
+pub const TILTED_ORIENTATION_WEIGHT: Real = 0.02;
+
 /// Finds a posture with the tip at `target`, starting from `seed`; `None` if the solver did
 /// not converge within the tolerance. The posture respects the joint limits; collisions are
 /// the caller's to check.

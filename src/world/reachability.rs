@@ -11,8 +11,6 @@ use crate::world::table::Table;
 
 /// Fixed random postures each point is also solved from.
 pub const FIXED_SEEDS: usize = 8;
-/// The weight of the tool-down wish in the second, tilted try.
-pub const TILTED_ORIENTATION_WEIGHT: Real = 0.02;
 
 /// The result of a reachability sweep.
 #[derive(Clone, Debug, PartialEq)]
@@ -43,10 +41,7 @@ pub fn sweep(world: &YumiWorld, grid: usize) -> Reachability {
 pub fn sweep_table(world: &YumiWorld, table: &Table, grid: usize) -> Reachability {
     let [hx, hy] = table.half_extents();
     let settings = IkSettings::default();
-    let tilted = IkSettings {
-        orientation_weight: TILTED_ORIENTATION_WEIGHT,
-        ..settings
-    };
+    let tilted = settings.tilted();
     let mut rng = ChaCha8Rng::seed_from_u64(0x5e1f);
     let fixed: Vec<Vec<Real>> = (0..FIXED_SEEDS)
         .map(|_| {
@@ -139,4 +134,25 @@ pub fn search_placements(
             .then(moved(a).total_cmp(&moved(b)))
     });
     placements
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::session::Scenario;
+
+    #[test]
+    fn placements_are_searched_around_the_table_best_first() {
+        let world = Scenario::embedded_default().build_yumi_world().unwrap();
+        let placements = search_placements(&world, 8, 0.025, 0.025);
+        assert_eq!(placements.len(), 9);
+        let reached: Vec<usize> = placements.iter().map(|p| p.reachability.reached).collect();
+        assert!(reached.windows(2).all(|w| w[0] >= w[1]), "{reached:?}");
+        // The current placement is among them, swept exactly as `sweep` does.
+        let current = placements
+            .iter()
+            .find(|p| p.centre == world.table().centre)
+            .expect("the current placement");
+        assert_eq!(current.reachability, sweep(&world, 8));
+    }
 }

@@ -12,7 +12,6 @@
 
 use crate::math::{Point3, Real};
 use crate::world::inverse_kinematics::{IkSettings, solve_tip};
-use crate::world::reachability::TILTED_ORIENTATION_WEIGHT;
 use crate::world::{ComplexPolicy, Primitive, World, YumiWorld};
 
 /// A complex policy being built touch by touch.
@@ -72,10 +71,7 @@ impl<'w> TouchScript<'w> {
         let upright = IkSettings::default();
         // Tilted where the tool cannot point down (the far side of the table), as in the
         // reachability sweep.
-        let tilted = IkSettings {
-            orientation_weight: TILTED_ORIENTATION_WEIGHT,
-            ..upright
-        };
+        let tilted = upright.tilted();
         let start = self.world.start_posture();
         self.posture = [upright, tilted].iter().find_map(|settings| {
             solve_tip(self.world, &target, &self.posture, settings)
