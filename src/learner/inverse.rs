@@ -1,6 +1,6 @@
 //! The inverse model L (SPEC 2.1) and procedure adaptation (SPEC 2.2, the paper's
-//! Algorithm 1), on top of the memory. L compares the k nearest entries by default, or the
-//! whole memory ([`InverseRule`]); both count distances below 1% as 1%.
+//! Algorithm 1), on top of the memory. L compares the whole memory by default, or the k
+//! nearest entries ([`InverseRule`]); both count distances below 1% as 1%.
 
 use crate::learner::inverse_rule::InverseRule;
 use crate::learner::memory::Memory;

@@ -33,8 +33,8 @@ pub struct LearnerSettings {
     pub max_random_primitives: usize,
     /// Whether the operator strategies are offered.
     pub operator: bool,
-    /// Which entries the inverse model compares: `Nearest(k: 10)` (SPEC 2.1, the default)
-    /// or `WholeMemory`.
+    /// Which entries the inverse model compares: `WholeMemory` (the default, measured in
+    /// `docs/learner.md`) or `Nearest(k: 10)` (SPEC 2.1's rule).
     pub inverse: InverseRule,
 }
 

@@ -19,7 +19,8 @@
 //! those shapes apart. On the embedded YuMi this drops the pairs that sit close by
 //! construction and were tested at every step without ever touching (link 1 and link 3
 //! around the short link 2, the far half of link 2 and the elbow, the forearm and link 6),
-//! which made the collision test 6 times the cost of the kinematics. Scenario obstacles
+//! which made a simulation step 7.3 times the cost of the kinematics (4.6 without them,
+//! `docs/performance.md`). Scenario obstacles
 //! are always tested.
 //!
 //! In front of the exact bounds and parry, each step places an oriented box around every
