@@ -39,8 +39,8 @@ use crate::range;
 use crate::world::arm::{ArmModel, ShapeGeometry};
 use crate::world::kinematics::{ArmPose, pose_at};
 use crate::world::shape_bounds::{
-    BoundingBox, MARGIN, PlacedBox, Rotation, ball_outside, balls_apart, boxes_overlap,
-    exact_bounds as bounds, frame_rotations,
+    BoundingBox, MARGIN, PlacedBox, Rotation, ball_outside, boxes_overlap, exact_bounds as bounds,
+    frame_rotations,
 };
 
 /// Frames up to this index (links 1 and 2) sit on the shoulder: their shapes in contact with
@@ -136,8 +136,11 @@ pub struct CollisionScratch {
     rotations: Vec<Rotation>,
     /// Each shape's bounding centre at this step.
     centres: Vec<Vector3>,
-    /// Each shape's exact bounds, computed when a test first needs them.
-    exact: Vec<Option<(Vector3, Vector3)>>,
+    /// Each shape's exact bounds, computed when a test first needs them, and the step they
+    /// were computed at (`exact[i]` holds this step's bounds when `stamps[i] == step`).
+    exact: Vec<(Vector3, Vector3)>,
+    stamps: Vec<u64>,
+    step: u64,
 }
 
 impl CollisionScratch {
@@ -149,7 +152,11 @@ impl CollisionScratch {
         shape: &MovingShape,
         frame: &Isometry3,
     ) -> (Vector3, Vector3) {
-        *self.exact[index].get_or_insert_with(|| bounds(&shape.geometry, frame))
+        if self.stamps[index] != self.step {
+            self.exact[index] = bounds(&shape.geometry, frame);
+            self.stamps[index] = self.step;
+        }
+        self.exact[index]
     }
 }
 
@@ -162,6 +169,10 @@ pub struct CollisionModel {
     surface_z: Real,
     shapes: Vec<MovingShape>,
     obstacles: Vec<Obstacle>,
+    /// The tested pairs of the arm's own shapes, in the order of each shape's `others`,
+    /// with the square of the distance between their bounding centres beyond which they
+    /// are apart (the radii and [`MARGIN`]).
+    self_pairs: Vec<(usize, usize, Real)>,
 }
 
 impl CollisionModel {
@@ -243,10 +254,22 @@ impl CollisionModel {
                 shape.obstacles_upper = shape.obstacles_upper.sup(&obstacles[o].upper);
             }
         }
+        let self_pairs = shapes
+            .iter()
+            .enumerate()
+            .flat_map(|(a, shape)| {
+                let shapes = &shapes;
+                shape.others.iter().map(move |&b| {
+                    let reach = shape.bounding.radius() + shapes[b].bounding.radius() + MARGIN;
+                    (a, b, reach * reach)
+                })
+            })
+            .collect();
         Ok(Self {
             surface_z: settings.surface_z,
             shapes,
             obstacles,
+            self_pairs,
         })
     }
 
@@ -257,7 +280,7 @@ impl CollisionModel {
 
     /// Pairs of the arm's own shapes that are tested.
     pub fn self_pairs(&self) -> usize {
-        self.shapes.iter().map(|s| s.others.len()).sum()
+        self.self_pairs.len()
     }
 
     /// Every tested pair, as (link, what it is tested against), for `sgim check` and tests.
@@ -297,8 +320,12 @@ impl CollisionModel {
         scratch: &mut CollisionScratch,
     ) -> Option<Contact> {
         frame_rotations(pose, &mut scratch.rotations);
-        scratch.exact.clear();
-        scratch.exact.resize(self.shapes.len(), None);
+        // Stamps start at 0 and steps count from 1, so no stale bounds are ever used.
+        scratch.step += 1;
+        scratch
+            .exact
+            .resize(self.shapes.len(), (Vector3::zeros(), Vector3::zeros()));
+        scratch.stamps.resize(self.shapes.len(), 0);
         scratch.centres.clear();
         // Each test runs on the bounding ball and box first (module docs), then on the exact
         // bounds and in parry as it always did.
@@ -347,44 +374,35 @@ impl CollisionModel {
                 }
             }
         }
-        for (a, shape) in self.shapes.iter().enumerate() {
-            let centre_a = scratch.centres[a];
-            let frame_a = &pose.frames[shape.frame];
-            for &b in &shape.others {
-                let other = &self.shapes[b];
-                let centre_b = scratch.centres[b];
-                if balls_apart(
-                    &centre_a,
-                    shape.bounding.radius(),
-                    &centre_b,
-                    other.bounding.radius(),
-                ) {
-                    continue;
-                }
-                let placed_a = shape
-                    .bounding
-                    .placed(&scratch.rotations[shape.frame], &centre_a);
-                let placed_b = other
-                    .bounding
-                    .placed(&scratch.rotations[other.frame], &centre_b);
-                if placed_a.apart(&placed_b) {
-                    continue;
-                }
-                let frame_b = &pose.frames[other.frame];
-                let (exact_lower_a, exact_upper_a) = scratch.exact(a, shape, frame_a);
-                let (exact_lower_b, exact_upper_b) = scratch.exact(b, other, frame_b);
-                if boxes_overlap(
-                    &exact_lower_a,
-                    &exact_upper_a,
-                    &exact_lower_b,
-                    &exact_upper_b,
-                ) && hits_each_other(shape, frame_a, other, frame_b)
-                {
-                    return Some(Contact {
-                        link: shape.link.clone(),
-                        with: other.link.clone(),
-                    });
-                }
+        for &(a, b, reach_squared) in &self.self_pairs {
+            let (centre_a, centre_b) = (scratch.centres[a], scratch.centres[b]);
+            if (centre_b - centre_a).norm_squared() > reach_squared {
+                continue;
+            }
+            let (shape, other) = (&self.shapes[a], &self.shapes[b]);
+            let placed_a = shape
+                .bounding
+                .placed(&scratch.rotations[shape.frame], &centre_a);
+            let placed_b = other
+                .bounding
+                .placed(&scratch.rotations[other.frame], &centre_b);
+            if placed_a.apart(&placed_b) {
+                continue;
+            }
+            let (frame_a, frame_b) = (&pose.frames[shape.frame], &pose.frames[other.frame]);
+            let (exact_lower_a, exact_upper_a) = scratch.exact(a, shape, frame_a);
+            let (exact_lower_b, exact_upper_b) = scratch.exact(b, other, frame_b);
+            if boxes_overlap(
+                &exact_lower_a,
+                &exact_upper_a,
+                &exact_lower_b,
+                &exact_upper_b,
+            ) && hits_each_other(shape, frame_a, other, frame_b)
+            {
+                return Some(Contact {
+                    link: shape.link.clone(),
+                    with: other.link.clone(),
+                });
             }
         }
         None

@@ -254,3 +254,94 @@ fn the_bounding_pre_tests_change_no_contact() {
     }
     assert!(contacts > 1_000, "the sample reaches contacts ({contacts})");
 }
+
+/// A capsule or a box of random size, at a random pose within 0.08 m of the origin.
+fn random_shape(rng: &mut ChaCha8Rng) -> (ShapeGeometry, Isometry3) {
+    let mut around = |reach: Real| Vector3::from_fn(|_, _| rng.random_range(-reach..reach));
+    let geometry = if around(1.0).x > 0.0 {
+        let a = Point3::from(around(0.05));
+        ShapeGeometry::Capsule {
+            a,
+            b: a + around(0.06),
+            radius: 0.01 + around(0.04).x.abs(),
+        }
+    } else {
+        ShapeGeometry::Cuboid {
+            pose: Isometry3::new(around(0.03), around(3.0)),
+            half_extents: around(0.06).abs() + Vector3::repeat(0.005),
+        }
+    };
+    (geometry, Isometry3::new(around(0.08), around(3.0)))
+}
+
+#[test]
+fn the_shape_tests_past_the_boxes_never_part_shapes_in_contact() {
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    let (mut apart, mut touching, mut capsule_box_apart) = (0, 0, 0);
+    for _ in 0..200_000 {
+        let (geometry_a, frame_a) = random_shape(&mut rng);
+        let (geometry_b, frame_b) = random_shape(&mut rng);
+        let (pose_a, shape_a) = parry_shape(&geometry_a, &frame_a);
+        let (pose_b, shape_b) = parry_shape(&geometry_b, &frame_b);
+        let in_contact = intersects(&pose_a, shape_a.as_ref(), &pose_b, shape_b.as_ref());
+        let placed_a = placed_static(&geometry_a, &frame_a);
+        let placed_b = placed_static(&geometry_b, &frame_b);
+        let parted = placed_a.apart(&placed_b);
+        assert_eq!(
+            parted,
+            placed_b.apart(&placed_a),
+            "{geometry_a:?} {geometry_b:?}"
+        );
+        assert!(
+            !(parted && in_contact),
+            "parted in contact: {geometry_a:?} at {frame_a:?}, {geometry_b:?} at {frame_b:?}"
+        );
+        if let (ShapeGeometry::Cuboid { .. }, ShapeGeometry::Cuboid { .. }) =
+            (&geometry_a, &geometry_b)
+        {
+            // Fifteen axes make the separating-axis test exact for two boxes.
+            assert_eq!(parted, !in_contact, "{geometry_a:?} {geometry_b:?}");
+        }
+        touching += usize::from(in_contact);
+        apart += usize::from(parted);
+        let mixed = matches!(
+            (&geometry_a, &geometry_b),
+            (ShapeGeometry::Capsule { .. }, ShapeGeometry::Cuboid { .. })
+                | (ShapeGeometry::Cuboid { .. }, ShapeGeometry::Capsule { .. })
+        );
+        capsule_box_apart += usize::from(mixed && parted);
+    }
+    // Not vacuous: many pairs in contact, many parted, capsules and boxes among them.
+    assert!(touching > 50_000 && apart > 50_000, "{touching} {apart}");
+    assert!(capsule_box_apart > 10_000, "{capsule_box_apart}");
+}
+
+#[test]
+fn a_capsule_five_millimetres_from_an_edge_is_parted() {
+    // A capsule along z beside a box's vertical edge, 5 mm away on the diagonal: the box
+    // around the capsule overlaps the cuboid, so only the segment's distance parts them.
+    let cuboid = ShapeGeometry::Cuboid {
+        pose: Isometry3::identity(),
+        half_extents: Vector3::new(0.1, 0.1, 0.1),
+    };
+    let radius = 0.055;
+    let offset = (radius + 0.005) / (2.0 as Real).sqrt();
+    let capsule = |gap: Real| ShapeGeometry::Capsule {
+        a: Point3::new(0.1 + offset + gap, 0.1 + offset + gap, -0.015),
+        b: Point3::new(0.1 + offset + gap, 0.1 + offset + gap, 0.015),
+        radius,
+    };
+    let placed_cuboid = placed_static(&cuboid, &Isometry3::identity());
+    let at_origin = Isometry3::identity();
+    assert!(placed_static(&capsule(0.0), &at_origin).apart(&placed_cuboid));
+    // Moved 8 mm closer along each axis, it touches the edge and is not parted.
+    assert!(!placed_static(&capsule(-0.008), &at_origin).apart(&placed_cuboid));
+    let (pose, shape) = parry_shape(&capsule(-0.008), &at_origin);
+    let (pose_cuboid, shape_cuboid) = parry_shape(&cuboid, &at_origin);
+    assert!(intersects(
+        &pose,
+        shape.as_ref(),
+        &pose_cuboid,
+        shape_cuboid.as_ref()
+    ));
+}

@@ -45,7 +45,7 @@ impl Default for DmpConstants {
 
 /// The state of one primitive being integrated: per joint start, goal, weight, angle and
 /// velocity, and the shared phase `s`.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Default)]
 pub struct DmpRollout {
     constants: DmpConstants,
     start: Vec<Real>,
@@ -70,6 +70,24 @@ impl DmpRollout {
             velocity: vec![0.0; start.len()],
             phase: 1.0,
         }
+    }
+
+    /// Starts a new primitive in this rollout's buffers, as [`DmpRollout::new`] does, so that
+    /// a world executing many primitives allocates once.
+    pub fn restart(&mut self, start: &[Real], goal: &[Real], weight: &[Real]) {
+        debug_assert!(start.len() == goal.len() && goal.len() == weight.len());
+        for (buffer, values) in [
+            (&mut self.start, start),
+            (&mut self.goal, goal),
+            (&mut self.weight, weight),
+            (&mut self.position, start),
+        ] {
+            buffer.clear();
+            buffer.extend_from_slice(values);
+        }
+        self.velocity.clear();
+        self.velocity.resize(start.len(), 0.0);
+        self.phase = 1.0;
     }
 
     /// One Euler step, derivatives taken at the old state, then each angle clamped to
@@ -116,6 +134,27 @@ mod tests {
 
     fn round4(x: Real) -> Real {
         (x * 1e4).round() / 1e4
+    }
+
+    #[test]
+    fn a_restarted_rollout_is_a_new_one() {
+        let mut reused = DmpRollout::new(
+            DmpConstants::default(),
+            &[0.3, 0.1],
+            &[1.0, 0.0],
+            &[5.0, 0.0],
+        );
+        for _ in 0..40 {
+            reused.step(&[-10.0; 2], &[10.0; 2]);
+        }
+        reused.restart(&[0.0], &[1.0], &[50.0]);
+        let mut fresh = DmpRollout::new(DmpConstants::default(), &[0.0], &[1.0], &[50.0]);
+        for _ in 0..100 {
+            reused.step(&[-10.0], &[10.0]);
+            fresh.step(&[-10.0], &[10.0]);
+            assert_eq!(reused.position(), fresh.position());
+            assert_eq!(reused.phase(), fresh.phase());
+        }
     }
 
     #[test]

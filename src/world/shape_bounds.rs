@@ -12,6 +12,13 @@
 //! within about 2e-14 m, the box SAT at separation 0), so a pair they reject is one the
 //! exact bounds or parry would have found apart too: skipping it changes no result, and a
 //! pair they do not reject goes through the exact bounds and parry as before.
+//!
+//! Two boxes are tested on all fifteen axes of the separating-axis theorem, so a pair of
+//! cuboids reaches parry only when they are within [`MARGIN`] of contact; a capsule and a
+//! cuboid are tested, past the boxes, by a lower bound of the distance from the capsule's
+//! segment to the cuboid, which leaves for parry only the pairs within a few millimetres. Pairs close to one another at every step (link 2 by the
+//! torso, the left arm and the elbow) made parry the largest cost of a step without these
+//! (`docs/performance.md`).
 
 use nalgebra::Matrix3;
 
@@ -25,6 +32,20 @@ pub const MARGIN: Real = 1e-9;
 /// A rotation as a matrix.
 pub type Rotation = Matrix3<Real>;
 
+/// What an oriented bounding box holds, for the tests past the boxes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Core {
+    /// The box is the shape.
+    Cuboid,
+    /// A capsule along the box's y axis: its segment is the box's y extent less the radius.
+    Capsule {
+        /// The capsule's radius.
+        radius: Real,
+    },
+    /// A ball: only the box is tested.
+    Ball,
+}
+
 /// An oriented box and a ball that contain a shape, in the frame the shape is attached to.
 #[derive(Clone, Debug)]
 pub struct BoundingBox {
@@ -37,6 +58,8 @@ pub struct BoundingBox {
     frame_half_extents: Vector3,
     /// The ball's radius.
     radius: Real,
+    /// What the box holds.
+    core: Core,
 }
 
 impl BoundingBox {
@@ -45,13 +68,19 @@ impl BoundingBox {
     /// convention) or a ball the box that just contains it; and the ball around the same
     /// centre that contains the shape.
     pub fn new(geometry: &ShapeGeometry, pose: &Isometry3) -> Self {
-        let (half_extents, radius) = match geometry {
-            ShapeGeometry::Cuboid { half_extents, .. } => (*half_extents, half_extents.norm()),
+        let (half_extents, radius, core) = match geometry {
+            ShapeGeometry::Cuboid { half_extents, .. } => {
+                (*half_extents, half_extents.norm(), Core::Cuboid)
+            }
             ShapeGeometry::Capsule { a, b, radius } => {
                 let reach = (b - a).norm() / 2.0 + radius;
-                (Vector3::new(*radius, reach, *radius), reach)
+                (
+                    Vector3::new(*radius, reach, *radius),
+                    reach,
+                    Core::Capsule { radius: *radius },
+                )
             }
-            ShapeGeometry::Ball { radius, .. } => (Vector3::repeat(*radius), *radius),
+            ShapeGeometry::Ball { radius, .. } => (Vector3::repeat(*radius), *radius, Core::Ball),
         };
         let rotation = (pose.rotation != nalgebra::UnitQuaternion::identity())
             .then(|| pose.rotation.to_rotation_matrix().into_inner());
@@ -65,6 +94,7 @@ impl BoundingBox {
             half_extents,
             frame_half_extents,
             radius,
+            core,
         }
     }
 
@@ -100,6 +130,7 @@ impl BoundingBox {
                 None => *rotation,
             },
             half_extents: self.half_extents,
+            core: self.core,
         }
     }
 }
@@ -112,27 +143,33 @@ pub fn ball_outside(centre: &Vector3, radius: Real, lower: &Vector3, upper: &Vec
     (0..3).any(|i| centre[i] - reach > upper[i] || centre[i] + reach < lower[i])
 }
 
-/// Whether two balls are more than [`MARGIN`] apart.
-#[inline]
-pub fn balls_apart(centre_a: &Vector3, radius_a: Real, centre_b: &Vector3, radius_b: Real) -> bool {
-    let reach = radius_a + radius_b + MARGIN;
-    (centre_b - centre_a).norm_squared() > reach * reach
-}
-
-/// An oriented box in the base frame.
+/// An oriented box in the base frame, and what it holds.
 #[derive(Clone, Copy, Debug)]
 pub struct PlacedBox {
     centre: Vector3,
     /// Its axes, as columns.
     rotation: Rotation,
     half_extents: Vector3,
+    core: Core,
 }
 
 impl PlacedBox {
-    /// Whether the two boxes are more than [`MARGIN`] apart along a face normal of either:
-    /// the face axes of the separating-axis test, enough to skip most pairs whose
-    /// bounds overlap; the exact test (edge axes, capsules) stays parry's.
+    /// Whether the two shapes are more than [`MARGIN`] apart by a test that needs no
+    /// parry: a capsule's segment against a cuboid grown by the radius (the tighter and
+    /// cheaper test, so first), then the boxes on every separating axis (module docs).
+    /// `false` means "maybe in contact".
     pub fn apart(&self, other: &PlacedBox) -> bool {
+        let segment = match (self.core, other.core) {
+            (Core::Capsule { radius }, Core::Cuboid) => other.segment_apart(self, radius),
+            (Core::Cuboid, Core::Capsule { radius }) => self.segment_apart(other, radius),
+            _ => false,
+        };
+        segment || self.boxes_apart(other)
+    }
+
+    /// The separating-axis test of the two boxes: the six face axes, then the nine edge
+    /// axes.
+    fn boxes_apart(&self, other: &PlacedBox) -> bool {
         // The other box's axes and centre in this box's frame.
         let axes = self.rotation.transpose() * other.rotation;
         let offset = self.rotation.transpose() * (other.centre - self.centre);
@@ -140,21 +177,88 @@ impl PlacedBox {
         let other_reach = spread * other.half_extents;
         let own_reach = spread.transpose() * self.half_extents;
         let offset_in_other = axes.transpose() * offset;
-        (0..3).any(|i| {
+        let faces = (0..3).any(|i| {
             offset[i].abs() > self.half_extents[i] + other_reach[i] + MARGIN
                 || offset_in_other[i].abs() > other.half_extents[i] + own_reach[i] + MARGIN
+        });
+        faces || self.edges_apart(&axes, &spread, &offset, other)
+    }
+
+    /// The nine axes `a_i x b_j` of the separating-axis test, with `axes`, `spread` and
+    /// `offset` as in [`PlacedBox::apart`]. An axis is not normalised, and its length is at
+    /// most 1, so a gap of more than [`MARGIN`] along it is more than that along the unit
+    /// axis; a near-zero axis (parallel edges) never separates.
+    fn edges_apart(
+        &self,
+        axes: &Rotation,
+        spread: &Rotation,
+        offset: &Vector3,
+        other: &PlacedBox,
+    ) -> bool {
+        let (a, b) = (&self.half_extents, &other.half_extents);
+        (0..3).any(|i| {
+            let (i1, i2) = ((i + 1) % 3, (i + 2) % 3);
+            (0..3).any(|j| {
+                let (j1, j2) = ((j + 1) % 3, (j + 2) % 3);
+                let distance = (offset[i2] * axes[(i1, j)] - offset[i1] * axes[(i2, j)]).abs();
+                let own = a[i1] * spread[(i2, j)] + a[i2] * spread[(i1, j)];
+                let theirs = b[j1] * spread[(i, j2)] + b[j2] * spread[(i, j1)];
+                distance > own + theirs + MARGIN
+            })
+        })
+    }
+
+    /// Whether the capsule `capsule` (radius `radius`) is more than [`MARGIN`] from this
+    /// cuboid: its segment's distance to the cuboid, bounded below, exceeds the radius.
+    ///
+    /// Along the segment, `f(t)` = the distance from its point at `t` to the cuboid is
+    /// convex (the distance to a convex set is), so on each half of the segment `f` lies
+    /// above the tangents at the half's two ends, and the lowest point of the higher of
+    /// the two tangents bounds `f` below there. Three points on the segment: clamping
+    /// each into the cuboid gives `f` and its slope.
+    fn segment_apart(&self, capsule: &PlacedBox, radius: Real) -> bool {
+        let half_length = capsule.half_extents.y - radius;
+        let axis = capsule.rotation.column(1) * half_length;
+        let start = self.rotation.transpose() * (capsule.centre - axis - self.centre);
+        let span = self.rotation.transpose() * (axis * 2.0);
+        let clearance = radius + MARGIN;
+        // Distance and its slope along the segment at `t` (a point inside: distance 0).
+        let at = |t: Real| -> (Real, Real) {
+            let point = start + span * t;
+            let gap = point - point.sup(&-self.half_extents).inf(&self.half_extents);
+            let distance = gap.norm();
+            if distance == 0.0 {
+                (0.0, 0.0)
+            } else {
+                (distance, gap.dot(&span) / distance)
+            }
+        };
+        let ends = [at(0.0), at(0.5), at(1.0)];
+        if ends.iter().any(|&(distance, _)| distance <= clearance) {
+            return false;
+        }
+        ends.windows(2).zip([0.0, 0.5]).all(|(pair, from)| {
+            let ((f_a, g_a), (f_b, g_b)) = (pair[0], pair[1]);
+            let lowest = if g_a >= 0.0 {
+                f_a
+            } else if g_b <= 0.0 {
+                f_b
+            } else {
+                // The tangents meet inside the half: there the higher one is lowest.
+                let meet = (f_b - f_a + g_a * from - g_b * (from + 0.5)) / (g_a - g_b);
+                f_a + g_a * (meet.clamp(from, from + 0.5) - from)
+            };
+            lowest > clearance
         })
     }
 }
 
 /// Every frame's rotation as a matrix, once per step, into `rotations`.
 pub fn frame_rotations(pose: &ArmPose, rotations: &mut Vec<Rotation>) {
-    rotations.clear();
-    rotations.extend(
-        pose.frames
-            .iter()
-            .map(|frame| frame.rotation.to_rotation_matrix().into_inner()),
-    );
+    rotations.resize(pose.frames.len(), Rotation::identity());
+    for (rotation, frame) in rotations.iter_mut().zip(&pose.frames) {
+        *rotation = frame.rotation.to_rotation_matrix().into_inner();
+    }
 }
 
 /// Axis-aligned world bounds of a shape attached to a frame at `frame`; exact in z for

@@ -82,21 +82,51 @@ const CROSSING_ITERATIONS: usize = 40;
 struct Scratch {
     pose: ArmPose,
     collision: CollisionScratch,
+    rollout: DmpRollout,
+    goal: Vec<Real>,
+    weight: Vec<Real>,
     previous: Vec<Real>,
+    /// Each joint's largest change in one step of the current primitive.
+    largest_step: Vec<Real>,
     crossing: Vec<Real>,
     end: Vec<Real>,
 }
 
 impl Scratch {
     fn new(dof: usize) -> Self {
+        let zeros = vec![0.0; dof];
         Self {
             pose: ArmPose::new(dof),
             collision: CollisionScratch::default(),
-            previous: vec![0.0; dof],
-            crossing: vec![0.0; dof],
-            end: vec![0.0; dof],
+            rollout: DmpRollout::default(),
+            goal: Vec::with_capacity(dof),
+            weight: Vec::with_capacity(dof),
+            previous: zeros.clone(),
+            largest_step: zeros.clone(),
+            crossing: zeros.clone(),
+            end: zeros,
         }
     }
+
+    /// A spare from this thread's last execution when there is one of the right size, or
+    /// new buffers. What a spare holds is overwritten before it is read, so reusing one
+    /// changes no result; it saves a dozen allocations per execution.
+    fn take(dof: usize) -> Self {
+        SPARE_SCRATCH
+            .with_borrow_mut(Option::take)
+            .filter(|spare| spare.previous.len() == dof)
+            .unwrap_or_else(|| Self::new(dof))
+    }
+
+    /// Leaves these buffers for this thread's next execution.
+    fn give_back(self) {
+        SPARE_SCRATCH.with_borrow_mut(|spare| *spare = Some(self));
+    }
+}
+
+thread_local! {
+    /// The buffers of this thread's last execution ([`Scratch::take`]).
+    static SPARE_SCRATCH: std::cell::RefCell<Option<Scratch>> = const { std::cell::RefCell::new(None) };
 }
 
 /// How one primitive's approach ended.
@@ -217,12 +247,24 @@ impl YumiWorld {
     pub fn dmp_parameters(&self, parameters: &[Real]) -> (Vec<Real>, Vec<Real>) {
         let mut goal = Vec::with_capacity(self.arm.dof());
         let mut weight = Vec::with_capacity(self.arm.dof());
+        self.dmp_parameters_into(parameters, &mut goal, &mut weight);
+        (goal, weight)
+    }
+
+    /// [`YumiWorld::dmp_parameters`] into the caller's buffers.
+    fn dmp_parameters_into(
+        &self,
+        parameters: &[Real],
+        goal: &mut Vec<Real>,
+        weight: &mut Vec<Real>,
+    ) {
+        goal.clear();
+        weight.clear();
         for (j, pair) in parameters.chunks_exact(2).enumerate() {
             let (g, w) = (pair[0].clamp(-1.0, 1.0), pair[1].clamp(-1.0, 1.0));
             goal.push(self.lower[j] + (g + 1.0) / 2.0 * (self.upper[j] - self.lower[j]));
             weight.push(w * self.dmp.stiffness);
         }
-        (goal, weight)
     }
 
     /// The primitive whose DMPs go straight to `posture` (radians) with no forcing term: the
@@ -249,13 +291,24 @@ impl YumiWorld {
         (outcome, trace)
     }
 
-    fn run(&self, policy: &ComplexPolicy, mut trace: Option<&mut ExecutionTrace>) -> Outcome {
+    fn run(&self, policy: &ComplexPolicy, trace: Option<&mut ExecutionTrace>) -> Outcome {
+        let mut scratch = Scratch::take(self.arm.dof());
+        let outcome = self.run_in(policy, trace, &mut scratch);
+        scratch.give_back();
+        outcome
+    }
+
+    fn run_in(
+        &self,
+        policy: &ComplexPolicy,
+        mut trace: Option<&mut ExecutionTrace>,
+        scratch: &mut Scratch,
+    ) -> Outcome {
         let spaces = self.spaces.len();
         let mut state = TableState::reset(&self.table);
         // Where the current primitive starts: the start posture, then wherever a primitive
         // that did not touch ended, or the start of one that tapped (it retraces its path).
         let mut posture = self.start_posture.clone();
-        let mut scratch = Scratch::new(self.arm.dof());
         let mut duration = 0.0;
         for (index, primitive) in policy.primitives().iter().enumerate() {
             if primitive.0.len() != self.primitive_dims() {
@@ -270,13 +323,8 @@ impl YumiWorld {
             }
             let keep_postures = trace.as_ref().is_some_and(|t| t.keep_postures);
             let mut record = trace.as_ref().map(|_| PrimitiveTrace::default());
-            let approach = self.approach(
-                &posture,
-                primitive,
-                &mut scratch,
-                record.as_mut(),
-                keep_postures,
-            );
+            let approach =
+                self.approach(&posture, primitive, scratch, record.as_mut(), keep_postures);
             duration += approach.duration;
             let push = |trace: &mut Option<&mut ExecutionTrace>, record: Option<PrimitiveTrace>| {
                 if let (Some(trace), Some(record)) = (trace.as_deref_mut(), record) {
@@ -345,11 +393,15 @@ impl YumiWorld {
         mut record: Option<&mut PrimitiveTrace>,
         keep_postures: bool,
     ) -> Approach {
-        let (goal, weight) = self.dmp_parameters(&primitive.0);
-        let mut rollout = DmpRollout::new(self.dmp, from, &goal, &weight);
+        self.dmp_parameters_into(&primitive.0, &mut scratch.goal, &mut scratch.weight);
+        // Taken out of `scratch` for the loop (an empty rollout allocates nothing), so that
+        // the crossing's bisection can borrow the rest.
+        let mut rollout = std::mem::take(&mut scratch.rollout);
+        rollout.restart(from, &scratch.goal, &scratch.weight);
         let surface = self.collisions.surface_z();
         scratch.previous.copy_from_slice(from);
-        let mut fastest: Real = 0.0;
+        scratch.largest_step.clear();
+        scratch.largest_step.resize(from.len(), 0.0);
         let mut steps_taken = 0.0;
         let mut touch = None;
         let mut contact = None;
@@ -357,9 +409,13 @@ impl YumiWorld {
             rollout.step(&self.lower, &self.upper);
             let next = rollout.position();
             forward_kinematics(&self.arm, next, &mut scratch.pose);
-            for (j, joint) in self.arm.joints.iter().enumerate() {
-                let speed = (next[j] - scratch.previous[j]).abs() / self.dmp.dt;
-                fastest = fastest.max(speed / joint.max_speed);
+            for ((largest, angle), previous) in scratch
+                .largest_step
+                .iter_mut()
+                .zip(next)
+                .zip(&scratch.previous)
+            {
+                *largest = largest.max((angle - previous).abs());
             }
             let mut fraction = 1.0;
             let reached_surface = scratch.pose.tip.z <= surface;
@@ -396,8 +452,18 @@ impl YumiWorld {
             scratch.previous.copy_from_slice(next);
         }
         scratch.end.copy_from_slice(rollout.position());
+        scratch.rollout = rollout;
         // Robot time: the simulated path, slowed (tau stretched) until the fastest joint
         // keeps within its velocity limit; a tap follows the same path back.
+        // Each joint's fastest step, divided once: division by a positive number is
+        // monotonic, so this is the largest of the per-step speeds, to the bit.
+        let fastest =
+            self.arm.joints.iter().zip(&scratch.largest_step).fold(
+                0.0,
+                |fastest: Real, (joint, largest)| {
+                    fastest.max(largest / self.dmp.dt / joint.max_speed)
+                },
+            );
         let stretch = fastest.max(1.0);
         let taps = if touch.is_some() { 2.0 } else { 1.0 };
         Approach {
