@@ -94,24 +94,41 @@ fn a_tip_link_not_connected_to_the_base_is_refused_as_a_broken_chain() {
 }
 
 #[test]
-fn a_mesh_collision_shape_is_refused_naming_the_link() {
+fn a_mesh_that_cannot_be_found_is_refused_naming_the_link_and_the_fix() {
     let (error, message) = refused_urdf("mesh_collision.urdf");
-    assert!(
-        matches!(error, UrdfError::UnsupportedGeometry { .. }),
-        "{error:?}"
+    assert!(matches!(error, UrdfError::MeshNotFound { .. }), "{error:?}");
+    assert_contains(
+        &message,
+        "link `yumi_link_5_r`: mesh `package://yumi/meshes/link_5.stl` not found",
     );
-    assert_contains(&message, "link `yumi_link_5_r` has a mesh collision shape");
+    assert_contains(&message, "world.package_paths");
+    assert_eq!(message.matches("not found").count(), 1, "{message}");
 }
 
 #[test]
-fn a_continuous_joint_in_the_chain_is_refused_naming_the_joint() {
-    let (error, message) = refused_urdf("continuous_joint.urdf");
+fn a_continuous_joint_in_the_chain_gets_one_turn_of_range() {
+    let path = urdf_fixture("continuous_joint.urdf");
+    let arm = arm_from_file(&path, "yumi_link_7_r", yumi_tip()).expect("a continuous joint loads");
+    let joint = arm
+        .joints
+        .iter()
+        .find(|j| j.name == "yumi_joint_6_r")
+        .expect("joint 6");
+    assert_eq!(
+        (joint.lower, joint.upper),
+        (-std::f64::consts::PI, std::f64::consts::PI)
+    );
+}
+
+#[test]
+fn a_prismatic_joint_in_the_chain_is_refused_naming_the_joint() {
+    let (error, message) = refused_urdf("prismatic_joint.urdf");
     assert!(
         matches!(error, UrdfError::UnsupportedJoint { .. }),
         "{error:?}"
     );
-    assert_contains(&message, "joint `yumi_joint_6_r` is Continuous");
-    assert_contains(&message, "revolute and fixed joints only");
+    assert_contains(&message, "joint `yumi_joint_6_r` is Prismatic");
+    assert_contains(&message, "revolute, continuous and fixed joints only");
 }
 
 #[test]
@@ -312,13 +329,7 @@ fn a_missing_scenario_file_is_refused_naming_the_path() {
 fn a_scenario_naming_a_missing_urdf_is_refused_with_the_resolved_path() {
     let (error, message) = unbuildable_scenario("missing_urdf.ron");
     assert!(
-        matches!(
-            error,
-            ScenarioError::Urdf {
-                source: UrdfError::Read { .. },
-                ..
-            }
-        ),
+        matches!(&error, ScenarioError::Urdf { source, .. } if matches!(**source, UrdfError::Read { .. })),
         "{error:?}"
     );
     // The relative path is taken from the scenario's folder.
@@ -335,13 +346,7 @@ fn a_scenario_naming_a_missing_urdf_is_refused_with_the_resolved_path() {
 fn a_scenario_urdf_path_resolves_against_the_scenario_folder() {
     let (error, message) = unbuildable_scenario("urdf_missing_limits.ron");
     assert!(
-        matches!(
-            error,
-            ScenarioError::Urdf {
-                source: UrdfError::MissingLimits { .. },
-                ..
-            }
-        ),
+        matches!(&error, ScenarioError::Urdf { source, .. } if matches!(**source, UrdfError::MissingLimits { .. })),
         "{error:?}"
     );
     assert!(
@@ -358,13 +363,7 @@ fn a_scenario_urdf_path_resolves_against_the_scenario_folder() {
 fn an_unknown_tip_link_is_refused_naming_it_and_the_embedded_urdf() {
     let (error, message) = unbuildable_scenario("bad_tip_link.ron");
     assert!(
-        matches!(
-            error,
-            ScenarioError::Urdf {
-                source: UrdfError::MissingTipLink { .. },
-                ..
-            }
-        ),
+        matches!(&error, ScenarioError::Urdf { source, .. } if matches!(**source, UrdfError::MissingTipLink { .. })),
         "{error:?}"
     );
     assert!(

@@ -103,7 +103,7 @@ fn check_yumi(header: String, scenario: &Scenario, world: &YumiWorld) -> CheckRe
             arm.link_shapes.len(),
             arm.base_shapes.len(),
             match &scenario.world {
-                WorldSettings::Yumi(s) => s.obstacles.len(),
+                WorldSettings::Arm(s) => s.obstacles.len(),
                 WorldSettings::PlanarArm(_) => 0,
             }
         ),

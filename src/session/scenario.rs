@@ -20,8 +20,10 @@ pub const DEFAULT_SCENARIO_SOURCE: &str = "embedded:scenarios/yumi_sgim_pb.ron";
 /// Which world a scenario runs in, with its settings.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum WorldSettings {
-    /// The YuMi arm and the interactive table.
-    Yumi(Box<YumiSettings>),
+    /// An arm before the interactive table: the embedded YuMi unless `urdf` names
+    /// another. `Yumi(...)`, its first name, is still read.
+    #[serde(alias = "Yumi")]
+    Arm(Box<YumiSettings>),
     /// explauto's planar arm.
     PlanarArm(PlanarArmSettings),
 }
@@ -87,7 +89,7 @@ impl Default for EvaluationSettings {
 
 impl Default for WorldSettings {
     fn default() -> Self {
-        Self::Yumi(Box::default())
+        Self::Arm(Box::default())
     }
 }
 
@@ -166,7 +168,7 @@ impl Scenario {
                 message: problem.message,
             });
         }
-        if let WorldSettings::Yumi(settings) = &mut scenario.world {
+        if let WorldSettings::Arm(settings) = &mut scenario.world {
             settings.resolve_paths(base);
         }
         if let Some(path) = scenario.evaluation.benchmark.as_mut()
@@ -180,7 +182,7 @@ impl Scenario {
     /// Checks what serde cannot check field by field.
     fn problem(&self) -> Option<SettingsProblem> {
         let world = match &self.world {
-            WorldSettings::Yumi(settings) => settings.problem(),
+            WorldSettings::Arm(settings) => settings.problem(),
             WorldSettings::PlanarArm(settings) => {
                 settings.problem().map(|message| SettingsProblem {
                     field: "world".to_string(),
@@ -229,9 +231,7 @@ impl Scenario {
     /// Builds the scenario's world (loading its URDF).
     pub fn build_world(&self) -> Result<AnyWorld, ScenarioError> {
         Ok(match &self.world {
-            WorldSettings::Yumi(settings) => {
-                AnyWorld::Yumi(Box::new(settings.build(&self.source)?))
-            }
+            WorldSettings::Arm(settings) => AnyWorld::Yumi(Box::new(settings.build(&self.source)?)),
             WorldSettings::PlanarArm(settings) => {
                 AnyWorld::PlanarArm(PlanarArm::new(settings.clone()))
             }
@@ -241,7 +241,7 @@ impl Scenario {
     /// Builds the scenario's world, which must be the YuMi one.
     pub fn build_yumi_world(&self) -> Result<YumiWorld, ScenarioError> {
         match &self.world {
-            WorldSettings::Yumi(settings) => settings.build(&self.source),
+            WorldSettings::Arm(settings) => settings.build(&self.source),
             WorldSettings::PlanarArm(_) => Err(ScenarioError::Invalid {
                 file: self.source.clone(),
                 position: None,
@@ -288,7 +288,7 @@ mod tests {
     #[test]
     fn the_embedded_default_is_the_specified_world() {
         let scenario = Scenario::embedded_default();
-        assert_eq!(scenario.world, WorldSettings::Yumi(Box::default()));
+        assert_eq!(scenario.world, WorldSettings::Arm(Box::default()));
         assert_eq!(scenario.name, "yumi_sgim_pb");
     }
 
@@ -296,7 +296,7 @@ mod tests {
     fn a_patch_changes_only_what_it_names() {
         let text = "(name: \"small\", world: Yumi(table: (width: 0.5)))";
         let scenario = Scenario::from_ron(text, "patch.ron", Path::new(".")).unwrap();
-        let WorldSettings::Yumi(settings) = scenario.world else {
+        let WorldSettings::Arm(settings) = scenario.world else {
             panic!("a YuMi world");
         };
         assert_eq!(settings.table.width, 0.5);

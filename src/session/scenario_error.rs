@@ -67,8 +67,8 @@ pub enum ScenarioError {
     Urdf {
         /// The scenario file.
         file: String,
-        /// What is wrong with the URDF.
-        source: UrdfError,
+        /// What is wrong with the URDF (boxed: its messages carry several paths).
+        source: Box<UrdfError>,
     },
     /// The arm, the start posture and the obstacles do not make a usable world.
     #[error("{file}: world.{source}")]

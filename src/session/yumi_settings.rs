@@ -11,7 +11,9 @@ use crate::world::YumiWorld;
 use crate::world::collision::{BoxObstacle, CollisionSettings};
 use crate::world::dmp::DmpConstants;
 use crate::world::table::Table;
-use crate::world::urdf::{EMBEDDED_YUMI_SOURCE, EMBEDDED_YUMI_URDF, arm_from_file, arm_from_str};
+use crate::world::urdf::{
+    EMBEDDED_YUMI_SOURCE, EMBEDDED_YUMI_URDF, UrdfOptions, arm_from_file_with, arm_from_str,
+};
 
 /// The work surface of the YuMi: the plane of its feet, 0.10 m below `yumi_body`.
 pub const DEFAULT_SURFACE_Z: Real = -0.10;
@@ -22,6 +24,11 @@ pub const DEFAULT_SURFACE_Z: Real = -0.10;
 pub struct YumiSettings {
     /// A URDF file (relative to the scenario's folder); `None` uses the embedded YuMi arm.
     pub urdf: Option<PathBuf>,
+    /// Folders holding ROS packages, for the URDF's `package://` mesh names (relative to
+    /// the scenario's folder), searched after the environment's `ROS_PACKAGE_PATH`.
+    pub package_paths: Vec<PathBuf>,
+    /// The range, degrees, given to the URDF's `continuous` joints (they have no limits).
+    pub continuous_range_deg: [Real; 2],
     /// The link carrying the tool.
     pub tip_link: String,
     /// The tool tip in the tip link's frame, metres.
@@ -47,6 +54,8 @@ impl Default for YumiSettings {
     fn default() -> Self {
         Self {
             urdf: None,
+            package_paths: Vec::new(),
+            continuous_range_deg: [-180.0, 180.0],
             tip_link: "yumi_link_7_r".to_string(),
             tip_offset: [0.0, 0.0, 0.143],
             start_posture_deg: vec![0.0, -130.0, -135.0, 30.0, 0.0, 40.0, 0.0],
@@ -76,6 +85,16 @@ impl YumiSettings {
                 message,
             });
         }
+        let [low, high] = self.continuous_range_deg;
+        if !(low.is_finite() && high.is_finite() && low < high) {
+            return Some(SettingsProblem {
+                field: "world.continuous_range_deg".to_string(),
+                message: format!(
+                    "{:?} must be two finite numbers, the lower first",
+                    self.continuous_range_deg
+                ),
+            });
+        }
         if !self.tip_offset.iter().all(|v| v.is_finite()) {
             return Some(SettingsProblem {
                 field: "world.tip_offset".to_string(),
@@ -92,6 +111,11 @@ impl YumiSettings {
         {
             *path = base.join(&*path);
         }
+        for path in &mut self.package_paths {
+            if path.is_relative() {
+                *path = base.join(&*path);
+            }
+        }
     }
 
     /// Loads the arm and builds the world; `file` (the scenario) is named in errors.
@@ -104,11 +128,18 @@ impl YumiSettings {
                 &self.tip_link,
                 offset,
             ),
-            Some(path) => arm_from_file(path, &self.tip_link, offset),
+            Some(path) => arm_from_file_with(
+                path,
+                &UrdfOptions {
+                    package_paths: self.package_paths.clone(),
+                    continuous_range: self.continuous_range_deg.map(Real::to_radians),
+                    ..UrdfOptions::new(&self.tip_link, offset)
+                },
+            ),
         }
         .map_err(|source| ScenarioError::Urdf {
             file: file.to_string(),
-            source,
+            source: Box::new(source),
         })?;
         let posture = self
             .start_posture_deg

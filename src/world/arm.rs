@@ -53,6 +53,11 @@ pub enum ShapeGeometry {
         /// Radius.
         radius: Real,
     },
+    /// The convex hull of a collision mesh: its vertices (every one on the hull).
+    Hull {
+        /// The hull's vertices.
+        points: Vec<Point3>,
+    },
 }
 
 /// A collision shape attached to one of the chain's frames.

@@ -28,9 +28,11 @@
 //! far from the surface and the pairs far apart ([`crate::world::shape_bounds`]); they
 //! only reject pairs the exact tests would find apart, so every result is the same.
 
+use std::cmp::Ordering;
+
 use parry3d_f64::math::{Pose, Rot3, Vector};
 use parry3d_f64::query::intersection_test;
-use parry3d_f64::shape::{Ball, Capsule, Cuboid, Shape};
+use parry3d_f64::shape::{Ball, Capsule, ConvexPolyhedron, Cuboid, Shape};
 
 use serde::{Deserialize, Serialize};
 
@@ -454,6 +456,9 @@ fn mirror(geometry: &ShapeGeometry, frame: &Isometry3) -> ShapeGeometry {
             centre: flip(frame * centre),
             radius: *radius,
         },
+        ShapeGeometry::Hull { points } => ShapeGeometry::Hull {
+            points: points.iter().map(|p| flip(frame * p)).collect(),
+        },
         ShapeGeometry::Cuboid { pose, half_extents } => {
             let world = frame * pose;
             let m = nalgebra::Matrix3::from_diagonal(&Vector3::new(1.0, -1.0, 1.0));
@@ -524,6 +529,20 @@ fn local_shape(geometry: &ShapeGeometry) -> (Isometry3, Box<dyn Shape>) {
             Isometry3::from_parts(centre.coords.into(), nalgebra::UnitQuaternion::identity()),
             Box::new(Ball::new(*radius)),
         ),
+        ShapeGeometry::Hull { points } => {
+            // Placed at the centre of its box in the frame, so that its bounding box and
+            // ball (`shape_bounds`) are centred on it.
+            let (lower, upper) = bounds(geometry, &Isometry3::identity());
+            let centre = (lower + upper) / 2.0;
+            let local: Vec<Vector> = points
+                .iter()
+                .map(|p| to_vector(&(p.coords - centre)))
+                .collect();
+            (
+                Isometry3::translation(centre.x, centre.y, centre.z),
+                hull_shape(&local),
+            )
+        }
     }
 }
 
@@ -564,7 +583,83 @@ fn parry_shape(geometry: &ShapeGeometry, frame: &Isometry3) -> (Pose, Box<dyn Sh
                 Box::new(Ball::new(*radius)),
             )
         }
+        ShapeGeometry::Hull { points } => {
+            let placed: Vec<Vector> = points
+                .iter()
+                .map(|p| to_vector(&(frame * p).coords))
+                .collect();
+            (Pose::IDENTITY, hull_shape(&placed))
+        }
     }
+}
+
+/// The parry shape of a hull's vertices. [`convex_hull`] made them, so the hull exists;
+/// were it ever refused, a ball around the vertices stands in, which only adds contacts.
+fn hull_shape(points: &[Vector]) -> Box<dyn Shape> {
+    match ConvexPolyhedron::from_convex_hull(points) {
+        Some(hull) => Box::new(hull),
+        None => Box::new(Ball::new(
+            points.iter().map(|p| p.length()).fold(0.0, Real::max),
+        )),
+    }
+}
+
+/// Smallest volume (cubic metres, a 1 mm cube) of a usable hull.
+const MIN_HULL_VOLUME: Real = 1e-9;
+
+/// Most vertices a mesh's hull keeps: a larger hull is replaced by the hull of its support
+/// points along this many fixed directions, which keeps a step cheap (parry's GJK visits
+/// every vertex of a polyhedron for each support point).
+pub const MAX_HULL_VERTICES: usize = 48;
+
+/// The convex hull of `points` (a collision mesh's vertices in its frame), at most
+/// [`MAX_HULL_VERTICES`] vertices; `None` when the points span no volume (a flat or
+/// degenerate mesh).
+///
+/// A simplified hull is the hull of the farthest vertices along [`MAX_HULL_VERTICES`]
+/// directions spread evenly over the sphere (a Fibonacci lattice): it lies inside the
+/// full hull and touches it in those directions; the gap is largest at a hull's small
+/// features and is reported by `sgim check` as the hull sizes it prints.
+pub fn convex_hull(points: &[Point3]) -> Option<Vec<Point3>> {
+    let vectors: Vec<Vector> = points.iter().map(|p| to_vector(&p.coords)).collect();
+    let full = parry3d_f64::transformation::try_convex_hull(&vectors).ok()?;
+    let (hull, faces) = if full.0.len() > MAX_HULL_VERTICES {
+        let golden = std::f64::consts::PI * (3.0 - (5.0 as Real).sqrt());
+        let mut support: Vec<Vector> = (0..MAX_HULL_VERTICES)
+            .filter_map(|i| {
+                let z = 1.0 - 2.0 * (i as Real + 0.5) / MAX_HULL_VERTICES as Real;
+                let ring = (1.0 - z * z).sqrt();
+                let angle = golden * i as Real;
+                let direction = Vector::new(ring * angle.cos(), ring * angle.sin(), z);
+                full.0
+                    .iter()
+                    .copied()
+                    .max_by(|a, b| a.dot(direction).total_cmp(&b.dot(direction)))
+            })
+            .collect();
+        support.sort_by(|a, b| {
+            a.to_array()
+                .partial_cmp(&b.to_array())
+                .unwrap_or(Ordering::Equal)
+        });
+        support.dedup();
+        parry3d_f64::transformation::try_convex_hull(&support).ok()?
+    } else {
+        full
+    };
+    // A flat set of points has a hull of no volume: nothing to collide with. The volume
+    // of a closed triangulated hull is the sum of its faces' signed tetrahedra.
+    let volume: Real = faces
+        .iter()
+        .map(|&[a, b, c]| {
+            let (a, b, c) = (hull[a as usize], hull[b as usize], hull[c as usize]);
+            a.dot(b.cross(c)) / 6.0
+        })
+        .sum();
+    if hull.len() < 4 || volume.abs() < MIN_HULL_VOLUME {
+        return None;
+    }
+    Some(hull.iter().map(|v| Point3::new(v.x, v.y, v.z)).collect())
 }
 
 fn to_vector(v: &Vector3) -> Vector {

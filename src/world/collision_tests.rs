@@ -258,7 +258,13 @@ fn the_bounding_pre_tests_change_no_contact() {
 /// A capsule or a box of random size, at a random pose within 0.08 m of the origin.
 fn random_shape(rng: &mut ChaCha8Rng) -> (ShapeGeometry, Isometry3) {
     let mut around = |reach: Real| Vector3::from_fn(|_, _| rng.random_range(-reach..reach));
-    let geometry = if around(1.0).x > 0.0 {
+    let kind = around(1.0).x;
+    let geometry = if kind > 0.5 {
+        let cloud: Vec<Point3> = (0..12).map(|_| Point3::from(around(0.06))).collect();
+        ShapeGeometry::Hull {
+            points: convex_hull(&cloud).expect("twelve random points span a volume"),
+        }
+    } else if kind > 0.0 {
         let a = Point3::from(around(0.05));
         ShapeGeometry::Capsule {
             a,
@@ -344,4 +350,29 @@ fn a_capsule_five_millimetres_from_an_edge_is_parted() {
         &pose_cuboid,
         shape_cuboid.as_ref()
     ));
+}
+
+#[test]
+fn a_large_hull_is_simplified_to_its_support_points_and_a_flat_one_refused() {
+    // 2,000 points on a sphere of radius 0.1: the full hull keeps most of them.
+    let mut rng = ChaCha8Rng::seed_from_u64(3);
+    let sphere: Vec<Point3> = (0..2000)
+        .map(|_| {
+            let v = Vector3::from_fn(|_, _| rng.random_range(-1.0..1.0));
+            Point3::from(v.normalize() * 0.1)
+        })
+        .collect();
+    let hull = convex_hull(&sphere).expect("a sphere has a hull");
+    assert!(
+        hull.len() <= MAX_HULL_VERTICES && hull.len() >= 40,
+        "{}",
+        hull.len()
+    );
+    // Every kept vertex is one of the mesh's, so the simplified hull lies inside the full one.
+    assert!(hull.iter().all(|p| sphere.contains(p)));
+    let small = convex_hull(&sphere[..20]).expect("20 points span a volume");
+    assert!(small.len() <= 20);
+    let flat: Vec<Point3> = sphere.iter().map(|p| Point3::new(p.x, p.y, 0.0)).collect();
+    assert_eq!(convex_hull(&flat), None);
+    assert_eq!(convex_hull(&sphere[..3]), None);
 }

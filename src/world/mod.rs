@@ -8,12 +8,15 @@ pub mod dmp;
 pub mod environment;
 pub mod inverse_kinematics;
 pub mod kinematics;
+pub mod mesh_path;
 pub mod noise_key;
+pub mod obj_mesh;
 pub mod outcome;
 pub mod planar_arm;
 pub mod policy;
 pub mod reachability;
 pub mod shape_bounds;
+pub mod stl_mesh;
 pub mod table;
 pub mod table_state;
 #[cfg(test)]

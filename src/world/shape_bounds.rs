@@ -42,8 +42,8 @@ pub enum Core {
         /// The capsule's radius.
         radius: Real,
     },
-    /// A ball: only the box is tested.
-    Ball,
+    /// A ball or a mesh's hull: only the box is tested.
+    Other,
 }
 
 /// An oriented box and a ball that contain a shape, in the frame the shape is attached to.
@@ -80,7 +80,20 @@ impl BoundingBox {
                     Core::Capsule { radius: *radius },
                 )
             }
-            ShapeGeometry::Ball { radius, .. } => (Vector3::repeat(*radius), *radius, Core::Ball),
+            ShapeGeometry::Ball { radius, .. } => (Vector3::repeat(*radius), *radius, Core::Other),
+            ShapeGeometry::Hull { points } => {
+                // The hull's box in the frame, around the pose's centre (which
+                // `collision::local_shape` puts at the box's centre).
+                let centre = pose.translation.vector;
+                let (half, radius) = points.iter().fold(
+                    (Vector3::zeros(), 0.0),
+                    |(half, radius): (Vector3, Real), p| {
+                        let offset = p.coords - centre;
+                        (half.sup(&offset.abs()), radius.max(offset.norm()))
+                    },
+                );
+                (half, radius, Core::Other)
+            }
         };
         let rotation = (pose.rotation != nalgebra::UnitQuaternion::identity())
             .then(|| pose.rotation.to_rotation_matrix().into_inner());
@@ -262,7 +275,7 @@ pub fn frame_rotations(pose: &ArmPose, rotations: &mut Vec<Rotation>) {
 }
 
 /// Axis-aligned world bounds of a shape attached to a frame at `frame`; exact in z for
-/// capsules, balls and boxes (the lowest point, or corner).
+/// capsules, balls, boxes and hulls (the lowest point, corner or vertex).
 pub fn exact_bounds(geometry: &ShapeGeometry, frame: &Isometry3) -> (Vector3, Vector3) {
     match geometry {
         ShapeGeometry::Capsule { a, b, radius } => {
@@ -283,6 +296,16 @@ pub fn exact_bounds(geometry: &ShapeGeometry, frame: &Isometry3) -> (Vector3, Ve
             let r = Vector3::repeat(*radius);
             (c - r, c + r)
         }
+        ShapeGeometry::Hull { points } => points.iter().fold(
+            (
+                Vector3::repeat(Real::INFINITY),
+                Vector3::repeat(Real::NEG_INFINITY),
+            ),
+            |(lower, upper), p| {
+                let q = (frame * p).coords;
+                (lower.inf(&q), upper.sup(&q))
+            },
+        ),
     }
 }
 

@@ -1,5 +1,10 @@
 //! The only user of urdf-rs: reads a URDF into an [`ArmModel`], refusing what the simulator
 //! cannot drive with a message naming the file and the problem.
+//!
+//! Collision shapes: boxes, cylinders (as capsules), capsules and spheres as they are;
+//! STL and OBJ meshes as their convex hulls (what PyBullet does by default for collision
+//! meshes), at most [`crate::world::collision::MAX_HULL_VERTICES`] vertices. Joints:
+//! revolute, `continuous` (given the scenario's range) and fixed, any number of them.
 
 use std::collections::HashMap;
 
@@ -9,6 +14,10 @@ use urdf_rs::{Geometry, JointType};
 
 use crate::math::{Isometry3, Point3, Real, UnitQuaternion, Vector3};
 use crate::world::arm::{ArmJoint, ArmModel, LinkShape, ShapeGeometry};
+use crate::world::collision::convex_hull;
+use crate::world::mesh_path::MeshSearch;
+use crate::world::obj_mesh::obj_vertices;
+use crate::world::stl_mesh::stl_vertices;
 
 /// The embedded default arm: the right arm of an ABB YuMi.
 pub const EMBEDDED_YUMI_URDF: &str = include_str!("../../assets/yumi_right_arm.urdf");
@@ -78,9 +87,9 @@ pub enum UrdfError {
         /// Its upper limit as read.
         upper: Real,
     },
-    /// A joint of the chain is neither revolute nor fixed.
+    /// A joint of the chain is neither revolute, continuous nor fixed.
     #[error(
-        "{file}: joint `{joint}` is {kind:?}; the chain to the tip may hold revolute and fixed joints only"
+        "{file}: joint `{joint}` is {kind:?}; the chain to the tip may hold revolute, continuous and fixed joints only"
     )]
     UnsupportedJoint {
         /// The file.
@@ -90,15 +99,57 @@ pub enum UrdfError {
         /// Its type.
         kind: JointType,
     },
-    /// A collision shape the simulator cannot test.
-    #[error(
-        "{file}: link `{link}` has a mesh collision shape; use box, cylinder, capsule or sphere"
-    )]
-    UnsupportedGeometry {
+    /// A mesh file that is not where the URDF says.
+    #[error("{file}: link `{link}`: mesh `{mesh}` not found (tried {tried}); {hint}")]
+    MeshNotFound {
         /// The file.
         file: String,
         /// The link.
         link: String,
+        /// The file name as the URDF gives it.
+        mesh: String,
+        /// The paths tried, comma separated (`nothing` when none could be formed).
+        tried: String,
+        /// How to fix it.
+        hint: String,
+    },
+    /// A mesh format the simulator does not read.
+    #[error(
+        "{file}: link `{link}`: mesh `{mesh}` is {format}; collision meshes must be STL or OBJ{advice}"
+    )]
+    MeshFormat {
+        /// The file.
+        file: String,
+        /// The link.
+        link: String,
+        /// The mesh file name.
+        mesh: String,
+        /// What it is (its extension).
+        format: String,
+        /// What to do (converting a Collada file, for one).
+        advice: String,
+    },
+    /// A mesh file that cannot be read, or whose vertices make no solid.
+    #[error("{file}: link `{link}`: mesh `{mesh}`: {reason}")]
+    MeshUnusable {
+        /// The file.
+        file: String,
+        /// The link.
+        link: String,
+        /// The mesh file (as resolved).
+        mesh: String,
+        /// Why.
+        reason: String,
+    },
+    /// A mesh scale that is not three finite non-zero numbers.
+    #[error("{file}: link `{link}`: mesh scale {scale:?} must be three finite, non-zero numbers")]
+    MeshScale {
+        /// The file.
+        file: String,
+        /// The link.
+        link: String,
+        /// The scale as read.
+        scale: [Real; 3],
     },
     /// The chain to the tip has no moving joint.
     #[error("{file}: the chain to `{tip_link}` has no revolute joint")]
@@ -110,18 +161,58 @@ pub enum UrdfError {
     },
 }
 
+/// What a scenario says about reading its URDF.
+#[derive(Clone, Debug, PartialEq)]
+pub struct UrdfOptions {
+    /// The link carrying the tool.
+    pub tip_link: String,
+    /// The tool tip in the tip link's frame, metres.
+    pub tip_offset: Vector3,
+    /// Folders holding ROS packages, for `package://` mesh names (after the environment's
+    /// `ROS_PACKAGE_PATH`).
+    pub package_paths: Vec<std::path::PathBuf>,
+    /// The range (radians) given to `continuous` joints, which have no limits.
+    pub continuous_range: [Real; 2],
+}
+
+/// The range of a continuous joint when the scenario names none: one turn.
+pub const DEFAULT_CONTINUOUS_RANGE: [Real; 2] = [-std::f64::consts::PI, std::f64::consts::PI];
+
+impl UrdfOptions {
+    /// The options of an arm whose tool is at `tip_offset` in `tip_link`, everything else
+    /// as defaults.
+    pub fn new(tip_link: &str, tip_offset: Vector3) -> Self {
+        Self {
+            tip_link: tip_link.to_string(),
+            tip_offset,
+            package_paths: Vec::new(),
+            continuous_range: DEFAULT_CONTINUOUS_RANGE,
+        }
+    }
+}
+
 /// Reads a URDF file and builds the arm from its base to `tip_link`.
 pub fn arm_from_file(
     path: &std::path::Path,
     tip_link: &str,
     tip_offset: Vector3,
 ) -> Result<ArmModel, UrdfError> {
+    arm_from_file_with(path, &UrdfOptions::new(tip_link, tip_offset))
+}
+
+/// Reads a URDF file and builds the arm as `options` say; mesh files are looked up from
+/// the URDF's folder and the package folders.
+pub fn arm_from_file_with(
+    path: &std::path::Path,
+    options: &UrdfOptions,
+) -> Result<ArmModel, UrdfError> {
     let file = path.display().to_string();
     let text = std::fs::read_to_string(path).map_err(|source| UrdfError::Read {
         file: file.clone(),
         source,
     })?;
-    arm_from_str(&text, &file, tip_link, tip_offset)
+    let search = MeshSearch::for_urdf(Some(path), &options.package_paths);
+    arm_from_text(&text, &file, options, &search)
 }
 
 /// Builds the arm from URDF text; `file` names it in messages.
@@ -131,6 +222,18 @@ pub fn arm_from_str(
     tip_link: &str,
     tip_offset: Vector3,
 ) -> Result<ArmModel, UrdfError> {
+    let options = UrdfOptions::new(tip_link, tip_offset);
+    arm_from_text(text, file, &options, &MeshSearch::for_urdf(None, &[]))
+}
+
+fn arm_from_text(
+    text: &str,
+    file: &str,
+    options: &UrdfOptions,
+    search: &MeshSearch,
+) -> Result<ArmModel, UrdfError> {
+    let tip_link = options.tip_link.as_str();
+    let tip_offset = options.tip_offset;
     let robot = urdf_rs::read_from_string(text).map_err(|error| UrdfError::Malformed {
         file: file.to_string(),
         message: error.to_string(),
@@ -203,16 +306,21 @@ pub fn arm_from_str(
             JointType::Fixed => {
                 attachment.insert(joint.child.link.as_str(), (frame, origin));
             }
-            JointType::Revolute => {
+            JointType::Revolute | JointType::Continuous => {
                 let limit = &joint.limit;
-                let usable =
-                    limit.lower.is_finite() && limit.upper.is_finite() && limit.lower < limit.upper;
+                // A continuous joint has no limits: it gets the scenario's range.
+                let (lower, upper) = if joint.joint_type == JointType::Continuous {
+                    (options.continuous_range[0], options.continuous_range[1])
+                } else {
+                    (limit.lower, limit.upper)
+                };
+                let usable = lower.is_finite() && upper.is_finite() && lower < upper;
                 if !usable {
                     return Err(UrdfError::MissingLimits {
                         file,
                         joint: joint.name.clone(),
-                        lower: limit.lower,
-                        upper: limit.upper,
+                        lower,
+                        upper,
                     });
                 }
                 let axis = Vector3::from(joint.axis.xyz.0);
@@ -221,8 +329,8 @@ pub fn arm_from_str(
                     child_link: joint.child.link.clone(),
                     origin,
                     axis: Unit::new_normalize(axis),
-                    lower: limit.lower,
-                    upper: limit.upper,
+                    lower,
+                    upper,
                     max_speed: if limit.velocity > 0.0 && limit.velocity.is_finite() {
                         limit.velocity
                     } else {
@@ -294,11 +402,8 @@ pub fn arm_from_str(
                     centre: pose * Point3::origin(),
                     radius: *radius,
                 },
-                Geometry::Mesh { .. } => {
-                    return Err(UrdfError::UnsupportedGeometry {
-                        file,
-                        link: link.name.clone(),
-                    });
+                Geometry::Mesh { filename, scale } => {
+                    mesh_geometry(&file, &link.name, filename, scale.as_ref(), &pose, search)?
                 }
             };
             let shape = LinkShape {
@@ -322,6 +427,93 @@ pub fn arm_from_str(
         link_shapes,
         base_shapes,
     })
+}
+
+/// The hull of a mesh collision shape, scaled and placed by `pose` in its link's frame.
+fn mesh_geometry(
+    file: &str,
+    link: &str,
+    filename: &str,
+    scale: Option<&urdf_rs::Vec3>,
+    pose: &Isometry3,
+    search: &MeshSearch,
+) -> Result<ShapeGeometry, UrdfError> {
+    let scale = scale.map_or([1.0; 3], |s| s.0);
+    if !scale.iter().all(|v| v.is_finite() && *v != 0.0) {
+        return Err(UrdfError::MeshScale {
+            file: file.to_string(),
+            link: link.to_string(),
+            scale,
+        });
+    }
+    let extension = std::path::Path::new(filename)
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase())
+        .unwrap_or_default();
+    let read: fn(&std::path::Path) -> Result<Vec<Point3>, String> = match extension.as_str() {
+        "stl" => stl_vertices,
+        "obj" => obj_vertices,
+        other => {
+            let advice = if other == "dae" {
+                " (convert it, for instance with Blender or meshlabserver, and point the URDF at the STL)"
+            } else {
+                ""
+            };
+            return Err(UrdfError::MeshFormat {
+                file: file.to_string(),
+                link: link.to_string(),
+                mesh: filename.to_string(),
+                format: if other.is_empty() {
+                    "without an extension".to_string()
+                } else {
+                    format!("a .{other} file")
+                },
+                advice: advice.to_string(),
+            });
+        }
+    };
+    let path = search
+        .resolve(filename)
+        .map_err(|missing| UrdfError::MeshNotFound {
+            file: file.to_string(),
+            link: link.to_string(),
+            mesh: filename.to_string(),
+            tried: if missing.tried.is_empty() {
+                "nothing".to_string()
+            } else {
+                missing
+                    .tried
+                    .iter()
+                    .map(|p| p.display().to_string())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            },
+            hint: missing.hint,
+        })?;
+    let unusable = |reason: String| UrdfError::MeshUnusable {
+        file: file.to_string(),
+        link: link.to_string(),
+        mesh: path.display().to_string(),
+        reason,
+    };
+    let vertices = read(&path).map_err(unusable)?;
+    if let Some(bad) = vertices
+        .iter()
+        .find(|v| !v.coords.iter().all(|c| c.is_finite()))
+    {
+        return Err(unusable(format!("a vertex is not finite ({bad:?})")));
+    }
+    let placed: Vec<Point3> = vertices
+        .iter()
+        .map(|v| pose * Point3::new(v.x * scale[0], v.y * scale[1], v.z * scale[2]))
+        .collect();
+    let points = convex_hull(&placed).ok_or_else(|| {
+        unusable(format!(
+            "its {} vertices enclose no volume (a flat or empty mesh)",
+            vertices.len()
+        ))
+    })?;
+    Ok(ShapeGeometry::Hull { points })
 }
 
 /// URDF origin (xyz, fixed-axis rpy) as an isometry: R = Rz(yaw) Ry(pitch) Rx(roll).

@@ -1,6 +1,8 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
+pub mod mesh_fixtures;
+
 use std::process::{Command, Output};
 
 use sgim::math::Real;

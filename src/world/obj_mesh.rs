@@ -1,0 +1,26 @@
+//! The only user of tobj: the vertices of a Wavefront OBJ file (materials are not read).
+
+use std::path::Path;
+
+use crate::math::{Point3, Real};
+
+/// Every vertex of every model in the OBJ file at `path`, in the file's units.
+pub fn obj_vertices(path: &Path) -> Result<Vec<Point3>, String> {
+    let file = std::fs::File::open(path).map_err(|error| error.to_string())?;
+    let mut reader = std::io::BufReader::new(file);
+    let options = tobj::LoadOptions {
+        triangulate: false,
+        single_index: false,
+        ..Default::default()
+    };
+    // Collision needs positions only: a material library is neither read nor required.
+    let (models, _) = tobj::load_obj_buf(&mut reader, &options, |_| {
+        Err(tobj::LoadError::GenericFailure)
+    })
+    .map_err(|error| format!("not a readable OBJ: {error}"))?;
+    Ok(models
+        .iter()
+        .flat_map(|model| model.mesh.positions.chunks_exact(3))
+        .map(|p| Point3::new(Real::from(p[0]), Real::from(p[1]), Real::from(p[2])))
+        .collect())
+}
