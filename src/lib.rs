@@ -7,6 +7,7 @@
 pub mod bench;
 pub mod eval;
 pub mod headless;
+pub mod input_file;
 pub mod learner;
 pub mod math;
 pub mod range;

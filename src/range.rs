@@ -77,3 +77,104 @@ pub fn finite_vector<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Vecto
         )))
     }
 }
+
+/// Values made of numbers, so that one helper can refuse any non-finite one among them.
+pub trait Numbers {
+    /// Whether every number in the value is finite.
+    fn all_finite(&self) -> bool;
+}
+
+impl Numbers for Real {
+    fn all_finite(&self) -> bool {
+        self.is_finite()
+    }
+}
+
+impl<T: Numbers, const N: usize> Numbers for [T; N] {
+    fn all_finite(&self) -> bool {
+        self.iter().all(Numbers::all_finite)
+    }
+}
+
+impl<T: Numbers> Numbers for Vec<T> {
+    fn all_finite(&self) -> bool {
+        self.iter().all(Numbers::all_finite)
+    }
+}
+
+/// Numbers (one, an array, a list, nested) that are all finite.
+pub fn all_finite<'de, D, T>(deserializer: D) -> Result<T, D::Error>
+where
+    D: Deserializer<'de>,
+    T: Deserialize<'de> + Numbers + std::fmt::Debug,
+{
+    let value = T::deserialize(deserializer)?;
+    if value.all_finite() {
+        Ok(value)
+    } else {
+        Err(D::Error::custom(format!(
+            "{value:?} is out of range: expected finite numbers"
+        )))
+    }
+}
+
+/// Most primitives a random policy may have: beyond this, an episode's cost explodes for
+/// no use (the paper's random policies have 1 to 4).
+pub const MAX_RANDOM_PRIMITIVES: usize = 64;
+
+/// A random policy's largest size, between 1 and [`MAX_RANDOM_PRIMITIVES`].
+pub fn random_policy_size<'de, D: Deserializer<'de>>(deserializer: D) -> Result<usize, D::Error> {
+    let value = usize::deserialize(deserializer)?;
+    if (1..=MAX_RANDOM_PRIMITIVES).contains(&value) {
+        Ok(value)
+    } else {
+        Err(D::Error::custom(format!(
+            "{value} is out of range: a random policy has 1 to {MAX_RANDOM_PRIMITIVES} primitives"
+        )))
+    }
+}
+
+/// Benchmark points re-executed per space, between 1 and 1,000,000.
+pub fn sample_size<'de, D: Deserializer<'de>>(deserializer: D) -> Result<usize, D::Error> {
+    let value = usize::deserialize(deserializer)?;
+    if (1..=1_000_000).contains(&value) {
+        Ok(value)
+    } else {
+        Err(D::Error::custom(format!(
+            "{value} is out of range: expected 1 to 1000000 points"
+        )))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[derive(Debug, serde::Deserialize)]
+    struct Settings {
+        #[serde(deserialize_with = "all_finite")]
+        centre: [Real; 2],
+        #[serde(deserialize_with = "all_finite")]
+        starts: [[Real; 2]; 2],
+        #[serde(deserialize_with = "all_finite")]
+        posture: Vec<Real>,
+    }
+
+    fn parse(text: &str) -> Result<Settings, String> {
+        ron::from_str::<Settings>(text).map_err(|e| e.to_string())
+    }
+
+    #[test]
+    fn any_non_finite_number_in_an_array_or_list_is_refused() {
+        let good = "(centre: (0.1, 0.2), starts: ((0.0, 0.0), (1.0, 1.0)), posture: [0.0, 1.0])";
+        assert!(parse(good).is_ok());
+        for bad in [
+            "(centre: (NaN, 0.2), starts: ((0.0, 0.0), (1.0, 1.0)), posture: [0.0])",
+            "(centre: (0.1, 0.2), starts: ((0.0, inf), (1.0, 1.0)), posture: [0.0])",
+            "(centre: (0.1, 0.2), starts: ((0.0, 0.0), (1.0, 1.0)), posture: [0.0, -inf])",
+        ] {
+            let error = parse(bad).unwrap_err();
+            assert!(error.contains("expected finite numbers"), "{error}");
+        }
+    }
+}

@@ -10,6 +10,7 @@ use std::path::Path;
 
 use crate::eval::benchmark::{Benchmark, BenchmarkPoint};
 use crate::eval::benchmark_error::BenchmarkError;
+use crate::input_file::{MAX_TEXT_BYTES, open_regular};
 use crate::math::Real;
 use crate::space::OutcomeSpace;
 
@@ -22,12 +23,15 @@ impl Benchmark {
     ) -> Result<Self, BenchmarkError> {
         let path = path.as_ref();
         let file = path.display().to_string();
+        let opened = open_regular(path, MAX_TEXT_BYTES).map_err(|source| BenchmarkError::Read {
+            file: file.clone(),
+            source,
+        })?;
         let mut reader = csv::ReaderBuilder::new()
             .has_headers(false)
             .flexible(true)
             .trim(csv::Trim::All)
-            .from_path(path)
-            .map_err(|error| read_error(&file, error))?;
+            .from_reader(std::io::BufReader::new(opened));
         let mut records = reader.records();
         let header = match records.next() {
             None => return Err(BenchmarkError::Empty { file }),

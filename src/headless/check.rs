@@ -3,6 +3,7 @@
 
 use std::fmt;
 
+use crate::eval::benchmark::Benchmark;
 use crate::math::Real;
 use crate::session::{Scenario, ScenarioError, WorldSettings};
 use crate::world::kinematics::pose_at;
@@ -40,8 +41,25 @@ pub fn check(scenario: &Scenario) -> Result<CheckReport, ScenarioError> {
         scenario.episodes,
         scenario.seed
     );
-    match scenario.build_world()? {
-        AnyWorld::Yumi(world) => Ok(check_yumi(header, scenario, &world)),
+    let world = scenario.build_world()?;
+    // The benchmark is read as a run reads it, so that `check` finds what a run would.
+    let benchmark = match &scenario.evaluation.benchmark {
+        None => None,
+        Some(path) => {
+            let points = Benchmark::from_csv(path, world.spaces())
+                .map_err(|source| ScenarioError::Benchmark {
+                    file: scenario.source.clone(),
+                    source: Box::new(source),
+                })?
+                .len();
+            Some(format!(
+                "benchmark: {points} points from {}",
+                path.display()
+            ))
+        }
+    };
+    let mut report = match world {
+        AnyWorld::Yumi(world) => check_yumi(header, scenario, &world),
         AnyWorld::PlanarArm(world) => {
             let settings = world.settings();
             let lines = vec![
@@ -52,12 +70,14 @@ pub fn check(scenario: &Scenario) -> Result<CheckReport, ScenarioError> {
                 ),
                 spaces_line(&world),
             ];
-            Ok(CheckReport {
+            CheckReport {
                 lines,
                 reachability: None,
-            })
+            }
         }
-    }
+    };
+    report.lines.extend(benchmark);
+    Ok(report)
 }
 
 /// How many pairs the collision model tests, by kind (docs/world.md: MoveIt's rules).

@@ -29,7 +29,9 @@ pub const UNREACHED_DISTANCE: Real = 1.0;
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct LearnerSettings {
-    /// Largest size of a random policy (the YuMi: 4; the planar arm: 1).
+    /// Largest size of a random policy (the YuMi: 4; the planar arm: 1), at most
+    /// [`crate::range::MAX_RANDOM_PRIMITIVES`].
+    #[serde(deserialize_with = "crate::range::random_policy_size")]
     pub max_random_primitives: usize,
     /// Whether the operator strategies are offered.
     pub operator: bool,

@@ -71,6 +71,7 @@ pub struct EvaluationSettings {
     /// Nearest-neighbour or execution.
     pub mode: EvaluationMode,
     /// Benchmark points per space re-executed in `exec` mode.
+    #[serde(deserialize_with = "crate::range::sample_size")]
     pub exec_sample: usize,
     /// A CSV benchmark (relative to the scenario's folder) instead of the built-in grids.
     pub benchmark: Option<PathBuf>,
@@ -207,16 +208,16 @@ impl Scenario {
                 ),
             });
         }
+        if let Some(message) = name_problem(&self.name) {
+            return Some(SettingsProblem {
+                field: "name".to_string(),
+                message,
+            });
+        }
         if self.evaluation.every == 0 {
             return Some(SettingsProblem {
                 field: "evaluation.every".to_string(),
                 message: "0 is out of range: evaluate every 1 episode or more".to_string(),
-            });
-        }
-        if self.learner.max_random_primitives == 0 {
-            return Some(SettingsProblem {
-                field: "learner.max_random_primitives".to_string(),
-                message: "0 is out of range: a random policy has at least 1 primitive".to_string(),
             });
         }
         if let Some(message) = self.learner.inverse.problem() {
@@ -249,6 +250,34 @@ impl Scenario {
                 message: "this needs the YuMi world, not the planar arm".to_string(),
             }),
         }
+    }
+}
+
+/// Longest scenario name: it names run folders and saves.
+pub const MAX_NAME_LENGTH: usize = 100;
+
+/// What is wrong with a scenario name, if anything: it names folders under `runs/` and files
+/// under `saves/`, so it is a plain file name (letters, digits, `-`, `_`, `.`), never a
+/// path and never `.` or `..`.
+fn name_problem(name: &str) -> Option<String> {
+    let plain = name
+        .chars()
+        .all(|c| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.'));
+    if name.is_empty() || name == "." || name == ".." {
+        Some(format!(
+            "{name:?} cannot name a run folder: give a name of letters and digits"
+        ))
+    } else if name.len() > MAX_NAME_LENGTH {
+        Some(format!(
+            "{} characters: a name has at most {MAX_NAME_LENGTH}",
+            name.len()
+        ))
+    } else if !plain {
+        Some(format!(
+            "{name:?} may hold letters, digits, `-`, `_` and `.` only (it names a run folder)"
+        ))
+    } else {
+        None
     }
 }
 

@@ -10,7 +10,7 @@ impl ScenarioError {
     /// Reads a RON file's text, naming it if it cannot: `(file name, text)`.
     pub fn read(path: &std::path::Path) -> Result<(String, String), Self> {
         let file = path.display().to_string();
-        match std::fs::read_to_string(path) {
+        match crate::input_file::read_text(path, crate::input_file::MAX_TEXT_BYTES) {
             Ok(text) => Ok((file, text)),
             Err(source) => Err(Self::Read { file, source }),
         }
@@ -77,5 +77,13 @@ pub enum ScenarioError {
         file: String,
         /// What is wrong.
         source: WorldError,
+    },
+    /// The scenario's benchmark file cannot be used (its error names the file and line).
+    #[error("{file}: evaluation.benchmark: {source}")]
+    Benchmark {
+        /// The scenario file.
+        file: String,
+        /// What is wrong with the benchmark.
+        source: Box<crate::eval::benchmark_error::BenchmarkError>,
     },
 }

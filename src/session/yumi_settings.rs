@@ -28,12 +28,15 @@ pub struct YumiSettings {
     /// the scenario's folder), searched after the environment's `ROS_PACKAGE_PATH`.
     pub package_paths: Vec<PathBuf>,
     /// The range, degrees, given to the URDF's `continuous` joints (they have no limits).
+    #[serde(deserialize_with = "crate::range::all_finite")]
     pub continuous_range_deg: [Real; 2],
     /// The link carrying the tool.
     pub tip_link: String,
     /// The tool tip in the tip link's frame, metres.
+    #[serde(deserialize_with = "crate::range::all_finite")]
     pub tip_offset: [Real; 3],
     /// The start posture, degrees, chain order (for the YuMi: j1 j2 j7 j3 j4 j5 j6).
+    #[serde(deserialize_with = "crate::range::all_finite")]
     pub start_posture_deg: Vec<Real>,
     /// Table placement, size and objects.
     pub table: Table,
@@ -93,12 +96,6 @@ impl YumiSettings {
                     "{:?} must be two finite numbers, the lower first",
                     self.continuous_range_deg
                 ),
-            });
-        }
-        if !self.tip_offset.iter().all(|v| v.is_finite()) {
-            return Some(SettingsProblem {
-                field: "world.tip_offset".to_string(),
-                message: format!("{:?} must be three finite numbers", self.tip_offset),
             });
         }
         None

@@ -6,7 +6,8 @@ use crate::math::{Point3, Real};
 
 /// Every vertex of every model in the OBJ file at `path`, in the file's units.
 pub fn obj_vertices(path: &Path) -> Result<Vec<Point3>, String> {
-    let file = std::fs::File::open(path).map_err(|error| error.to_string())?;
+    let file = crate::input_file::open_regular(path, crate::input_file::MAX_MESH_BYTES)
+        .map_err(|error| error.to_string())?;
     let mut reader = std::io::BufReader::new(file);
     let options = tobj::LoadOptions {
         triangulate: false,

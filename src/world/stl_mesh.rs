@@ -6,7 +6,8 @@ use crate::math::{Point3, Real};
 
 /// Every vertex of the STL file at `path`, in the file's units.
 pub fn stl_vertices(path: &Path) -> Result<Vec<Point3>, String> {
-    let mut file = std::fs::File::open(path).map_err(|error| error.to_string())?;
+    let mut file = crate::input_file::open_regular(path, crate::input_file::MAX_MESH_BYTES)
+        .map_err(|error| error.to_string())?;
     let mesh =
         stl_io::read_stl(&mut file).map_err(|error| format!("not a readable STL: {error}"))?;
     Ok(mesh

@@ -15,6 +15,7 @@ pub type TablePoint = [Real; 2];
 #[serde(deny_unknown_fields, default)]
 pub struct Table {
     /// The table centre in the robot's base frame (x, y), metres.
+    #[serde(deserialize_with = "range::all_finite")]
     pub centre: [Real; 2],
     /// Extent along the robot's y (table x), metres.
     #[serde(deserialize_with = "range::positive")]
@@ -26,6 +27,7 @@ pub struct Table {
     #[serde(deserialize_with = "range::positive")]
     pub object_radius: Real,
     /// Start positions of object 1 (blue) and object 2 (green), table coordinates.
+    #[serde(deserialize_with = "range::all_finite")]
     pub object_starts: [TablePoint; 2],
 }
 

@@ -12,6 +12,7 @@ use nalgebra::{Translation3, Unit};
 use thiserror::Error;
 use urdf_rs::{Geometry, JointType};
 
+use crate::input_file::{MAX_TEXT_BYTES, read_text};
 use crate::math::{Isometry3, Point3, Real, UnitQuaternion, Vector3};
 use crate::world::arm::{ArmJoint, ArmModel, LinkShape, ShapeGeometry};
 use crate::world::collision::convex_hull;
@@ -151,6 +152,25 @@ pub enum UrdfError {
         /// The scale as read.
         scale: [Real; 3],
     },
+    /// A number that must be finite is not, or a size that must be positive is not.
+    #[error("{file}: {element}: {problem}")]
+    BadNumber {
+        /// The file.
+        file: String,
+        /// The joint or link and the attribute, e.g. `joint `j1` origin`.
+        element: String,
+        /// What is wrong, quoting the value.
+        problem: String,
+    },
+    /// Elements nested deeper than any robot description needs (the reader would exhaust
+    /// its stack).
+    #[error("{file}: elements nested {depth} deep; a URDF needs at most {MAX_XML_DEPTH}")]
+    TooDeep {
+        /// The file.
+        file: String,
+        /// The depth found (counting stops just past the limit).
+        depth: usize,
+    },
     /// The chain to the tip has no moving joint.
     #[error("{file}: the chain to `{tip_link}` has no revolute joint")]
     NoJoints {
@@ -207,7 +227,7 @@ pub fn arm_from_file_with(
     options: &UrdfOptions,
 ) -> Result<ArmModel, UrdfError> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|source| UrdfError::Read {
+    let text = read_text(path, MAX_TEXT_BYTES).map_err(|source| UrdfError::Read {
         file: file.clone(),
         source,
     })?;
@@ -234,11 +254,24 @@ fn arm_from_text(
 ) -> Result<ArmModel, UrdfError> {
     let tip_link = options.tip_link.as_str();
     let tip_offset = options.tip_offset;
+    if let Some(depth) = nesting_beyond(text, MAX_XML_DEPTH) {
+        return Err(UrdfError::TooDeep {
+            file: file.to_string(),
+            depth,
+        });
+    }
     let robot = urdf_rs::read_from_string(text).map_err(|error| UrdfError::Malformed {
         file: file.to_string(),
         message: error.to_string(),
     })?;
     let file = file.to_string();
+    if let Some((element, problem)) = number_problem(&robot) {
+        return Err(UrdfError::BadNumber {
+            file,
+            element,
+            problem,
+        });
+    }
     if !robot.links.iter().any(|link| link.name == tip_link) {
         return Err(UrdfError::MissingTipLink {
             file,
@@ -427,6 +460,105 @@ fn arm_from_text(
         link_shapes,
         base_shapes,
     })
+}
+
+/// Deepest element nesting read: a robot description nests four or five deep.
+pub const MAX_XML_DEPTH: usize = 64;
+
+/// The nesting depth of `text`'s elements if it goes beyond `limit` (counted on the raw
+/// text before any parsing: opening tags deepen, closing and self-closing ones do not).
+fn nesting_beyond(text: &str, limit: usize) -> Option<usize> {
+    let bytes = text.as_bytes();
+    let mut depth: usize = 0;
+    for (i, &byte) in bytes.iter().enumerate() {
+        if byte != b'<' {
+            continue;
+        }
+        match bytes.get(i + 1) {
+            Some(b'/') => depth = depth.saturating_sub(1),
+            Some(b'?' | b'!') => {}
+            _ => {
+                let end = bytes[i..].iter().position(|&b| b == b'>').map(|p| i + p);
+                let closes_itself = end.is_some_and(|e| e > 0 && bytes[e - 1] == b'/');
+                if !closes_itself {
+                    depth += 1;
+                    if depth > limit {
+                        return Some(depth);
+                    }
+                }
+            }
+        }
+    }
+    None
+}
+
+/// The first number of the description that cannot be used: non-finite origins, axes and
+/// limits, a zero axis, and shape sizes that are not positive.
+fn number_problem(robot: &urdf_rs::Robot) -> Option<(String, String)> {
+    let finite = |values: &[Real]| values.iter().all(|v| v.is_finite());
+    let origin = |pose: &urdf_rs::Pose| finite(&pose.xyz.0) && finite(&pose.rpy.0);
+    for joint in &robot.joints {
+        let name = |what: &str| format!("joint `{}` {what}", joint.name);
+        if !origin(&joint.origin) {
+            return Some((
+                name("origin"),
+                format!(
+                    "xyz {:?} rpy {:?} must be finite numbers",
+                    joint.origin.xyz.0, joint.origin.rpy.0
+                ),
+            ));
+        }
+        let axis = joint.axis.xyz.0;
+        if !finite(&axis) || Vector3::from(axis).norm() < 1e-9 {
+            return Some((
+                name("axis"),
+                format!("{axis:?} must be a finite, non-zero direction"),
+            ));
+        }
+        let limit = &joint.limit;
+        if limit.velocity.is_nan() || limit.velocity < 0.0 {
+            return Some((
+                name("limit velocity"),
+                format!("{} must be a number of at least 0", limit.velocity),
+            ));
+        }
+    }
+    for link in &robot.links {
+        for collision in &link.collision {
+            let name = |what: &str| format!("link `{}` collision {what}", link.name);
+            if !origin(&collision.origin) {
+                return Some((
+                    name("origin"),
+                    format!(
+                        "xyz {:?} rpy {:?} must be finite numbers",
+                        collision.origin.xyz.0, collision.origin.rpy.0
+                    ),
+                ));
+            }
+            let positive = |v: Real| v.is_finite() && v > 0.0;
+            let problem = match &collision.geometry {
+                Geometry::Box { size } if !size.0.iter().all(|&v| positive(v)) => Some(format!(
+                    "box size {:?} must be three numbers greater than 0",
+                    size.0
+                )),
+                Geometry::Cylinder { radius, length } | Geometry::Capsule { radius, length }
+                    if !(positive(*radius) && length.is_finite() && *length >= 0.0) =>
+                {
+                    Some(format!(
+                        "radius {radius} and length {length} must be a number greater than 0 and one of at least 0"
+                    ))
+                }
+                Geometry::Sphere { radius } if !positive(*radius) => {
+                    Some(format!("sphere radius {radius} must be greater than 0"))
+                }
+                _ => None,
+            };
+            if let Some(problem) = problem {
+                return Some((name("geometry"), problem));
+            }
+        }
+    }
+    None
 }
 
 /// The hull of a mesh collision shape, scaled and placed by `pose` in its link's frame.

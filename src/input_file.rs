@@ -1,0 +1,87 @@
+//! Reading the files a user hands us (scenarios, URDFs, meshes, benchmarks, operator
+//! scripts): regular files only, and no larger than a cap, so that a FIFO never hangs a
+//! command and `/dev/zero` never fills the memory.
+
+use std::fs::File;
+use std::io::{Error, ErrorKind, Read};
+use std::path::Path;
+
+/// The largest text file read (scenarios, URDFs, benchmarks, scripts): 64 MiB, far above
+/// any real one.
+pub const MAX_TEXT_BYTES: u64 = 64 << 20;
+/// The largest mesh file read: 256 MiB.
+pub const MAX_MESH_BYTES: u64 = 256 << 20;
+
+/// Opens `path` for reading if it is a regular file of at most `cap` bytes; the error
+/// says what it is instead.
+pub fn open_regular(path: &Path, cap: u64) -> std::io::Result<File> {
+    // Looked at before opening: opening a FIFO for reading waits for a writer.
+    check_regular(&std::fs::metadata(path)?, cap)?;
+    let file = File::open(path)?;
+    check_regular(&file.metadata()?, cap)?;
+    Ok(file)
+}
+
+fn check_regular(metadata: &std::fs::Metadata, cap: u64) -> std::io::Result<()> {
+    if metadata.is_dir() {
+        return Err(Error::new(
+            ErrorKind::InvalidInput,
+            "it is a folder, not a file",
+        ));
+    }
+    if !metadata.is_file() {
+        return Err(Error::new(
+            ErrorKind::InvalidInput,
+            "it is not a regular file (a FIFO, a socket or a device)",
+        ));
+    }
+    if metadata.len() > cap {
+        return Err(too_large(cap));
+    }
+    Ok(())
+}
+
+/// The text of `path` if it is a regular UTF-8 file of at most `cap` bytes.
+pub fn read_text(path: &Path, cap: u64) -> std::io::Result<String> {
+    let file = open_regular(path, cap)?;
+    let mut text = String::new();
+    // A file that grows while it is read stops at the cap too.
+    file.take(cap + 1).read_to_string(&mut text)?;
+    if text.len() as u64 > cap {
+        return Err(too_large(cap));
+    }
+    Ok(text)
+}
+
+fn too_large(cap: u64) -> Error {
+    Error::new(
+        ErrorKind::InvalidInput,
+        format!("it is larger than {} MiB, the most read", cap >> 20),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn folders_special_files_and_large_files_are_refused() {
+        let dir = tempfile::tempdir().unwrap();
+        let error = read_text(dir.path(), MAX_TEXT_BYTES).unwrap_err();
+        assert_eq!(error.to_string(), "it is a folder, not a file");
+        let error = read_text(Path::new("/dev/zero"), MAX_TEXT_BYTES).unwrap_err();
+        assert!(error.to_string().contains("not a regular file"), "{error}");
+        let big = dir.path().join("big.ron");
+        std::fs::write(&big, vec![b' '; 2048]).unwrap();
+        let error = read_text(&big, 1024).unwrap_err();
+        assert!(error.to_string().contains("larger than"), "{error}");
+        assert_eq!(read_text(&big, 4096).unwrap().len(), 2048);
+        // A FIFO is refused without waiting for a writer.
+        let fifo = dir.path().join("fifo");
+        let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+        if made.is_ok_and(|s| s.success()) {
+            let error = read_text(&fifo, MAX_TEXT_BYTES).unwrap_err();
+            assert!(error.to_string().contains("not a regular file"), "{error}");
+        }
+    }
+}
