@@ -103,7 +103,8 @@ pub struct RunArgs {
     /// the end).
     #[arg(long)]
     pub save_every: Option<usize>,
-    /// The save file (default `saves/<scenario>-<seed>.ron`).
+    /// The save file (default `saves/<scenario>-<seed>.save`); its folder must exist,
+    /// and it must not be the scenario, the benchmark, the script or an output.
     #[arg(long)]
     pub save: Option<PathBuf>,
 }
@@ -120,7 +121,8 @@ pub enum EvalModeArg {
 /// What `sgim bench` measures.
 #[derive(Debug, Subcommand)]
 pub enum BenchTarget {
-    /// Load a save and write it again, as RON and as a compact binary body: sizes and times.
+    /// Load a save and write it again in a scratch folder, in the format in use (a RON
+    /// header and a postcard body) and as all-RON format 2: sizes and times.
     Save {
         /// The save file.
         save: PathBuf,

@@ -6,9 +6,13 @@ use std::path::{Path, PathBuf};
 use anyhow::Result;
 
 use crate::cli::{EvalModeArg, RunArgs};
+use sgim::headless::PathCollision;
 use sgim::headless::run::{self as headless_run, RunSettings};
+use sgim::headless::run_outputs::{OutputStart, RunOutputs};
+use sgim::session::save::SAVE_FORMAT_VERSION;
 use sgim::session::{
-    self as session_api, EvaluationMode, OperatorScript, Restored, Scenario, Session, inspect,
+    self as session_api, EvaluationMode, OperatorScript, Restored, SaveWriter, Scenario, Session,
+    inspect,
 };
 use sgim::teacher::demo_generation::{
     MIMICRY_MARGIN, generate_demo_sets_reported, write_demo_sets,
@@ -47,19 +51,39 @@ pub(crate) fn run_headless(args: RunArgs) -> Result<()> {
         .out
         .unwrap_or_else(|| PathBuf::from(format!("runs/{}-{}", scenario.name, scenario.seed)));
     let save_every = args.save_every.unwrap_or(scenario.autosave_every);
-    let save_path = args
-        .save
-        .unwrap_or_else(|| PathBuf::from(format!("saves/{}-{}.ron", scenario.name, scenario.seed)));
-    check_save_folder(&save_path)?;
+    let save_path = match args.save {
+        Some(path) => path,
+        None => {
+            // The default folder is made; a folder the user names must exist.
+            let folder = Path::new("saves");
+            std::fs::create_dir_all(folder).map_err(|e| {
+                anyhow::anyhow!("{}: cannot make the save folder: {e}", folder.display())
+            })?;
+            folder.join(format!("{}-{}.save", scenario.name, scenario.seed))
+        }
+    };
+    let mut inputs: Vec<(&'static str, &Path)> = Vec::new();
+    if let Some(path) = &args.scenario {
+        inputs.push(("the scenario", path));
+    }
+    if let Some(path) = &scenario.evaluation.benchmark {
+        inputs.push(("the benchmark", path));
+    }
+    if let Some(path) = &args.operator {
+        inputs.push(("the operator script", path));
+    }
+    PathCollision::check(&save_path, &inputs, &out)?;
+    let mut writer = SaveWriter::open(&save_path)?;
     let mut session = Session::new(scenario)?;
     let settings = RunSettings {
         out: out.clone(),
-        append: false,
+        start: OutputStart::Fresh,
         progress: true,
         operator,
-        save: Some((save_path, save_every)),
+        save_every,
+        save_at_start: true,
     };
-    let summary = headless_run::run(&mut session, &settings)?;
+    let summary = headless_run::run(&mut session, &settings, Some(&mut writer))?;
     say!(
         "{} episodes of {} ({}) in {:.1} s ({:.0} episodes/s learning, {:.1} s saving); outputs in {}",
         summary.episodes,
@@ -76,26 +100,10 @@ pub(crate) fn run_headless(args: RunArgs) -> Result<()> {
     Ok(())
 }
 
-/// Refuses a save path whose folder cannot take it, before any work.
-pub(crate) fn check_save_folder(path: &Path) -> Result<()> {
-    let folder = match path.parent() {
-        Some(parent) if !parent.as_os_str().is_empty() => parent.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    std::fs::create_dir_all(&folder)
-        .map_err(|e| anyhow::anyhow!("{}: cannot make the save folder: {e}", folder.display()))?;
-    if path.is_dir() {
-        anyhow::bail!("{}: is a folder; name a save file", path.display());
-    }
-    let probe = folder.join(format!(".sgim-write-test-{}", std::process::id()));
-    std::fs::write(&probe, b"").map_err(|e| {
-        anyhow::anyhow!("{}: the save folder is not writable: {e}", folder.display())
-    })?;
-    let _ = std::fs::remove_file(&probe);
-    Ok(())
-}
-
-/// `sgim resume`: continues a save into its run folder (or another).
+/// `sgim resume`: continues a save into its run folder (or another). In its own folder the
+/// CSVs are cut back to where the save recorded them and continued; elsewhere, or when
+/// they are gone or shorter, they are written anew from the save's history. A format-2
+/// save is converted at once.
 pub(crate) fn resume(
     save_path: &Path,
     episodes: Option<usize>,
@@ -105,33 +113,60 @@ pub(crate) fn resume(
     let Restored {
         mut session,
         run_folder,
+        outputs,
+        format_version,
     } = session_api::load(save_path)?;
-    check_save_folder(save_path)?;
+    let mut writer = SaveWriter::open(save_path)?;
     let done = session.learner().memory().len();
     if let Some(more) = episodes {
-        session.set_budget(done + more);
+        let budget = done.checked_add(more).ok_or_else(|| {
+            anyhow::anyhow!("--episodes {more}: with the {done} episodes saved, that is more than can be counted")
+        })?;
+        session.set_budget(budget);
     }
     let scenario = session.scenario();
     let own = run_folder
         .unwrap_or_else(|| PathBuf::from(format!("runs/{}-{}", scenario.name, scenario.seed)));
     let out = out.unwrap_or_else(|| own.clone());
-    let append = out == own && out.join("episodes.csv").exists();
-    let every = save_every.unwrap_or(scenario.autosave_every);
+    let start = match outputs {
+        Some(marks) if out == own && RunOutputs::can_continue(&out, &marks) => {
+            OutputStart::Continue(marks)
+        }
+        _ => OutputStart::Fresh,
+    };
+    let mut inputs: Vec<(&'static str, &Path)> = Vec::new();
+    if let Some(path) = &scenario.evaluation.benchmark {
+        inputs.push(("the benchmark", path));
+    }
+    PathCollision::check(save_path, &inputs, &out)?;
+    let converted = format_version < SAVE_FORMAT_VERSION;
+    if converted {
+        say!(
+            "{}: converted from format {format_version} to format {SAVE_FORMAT_VERSION}",
+            save_path.display()
+        );
+    }
+    let continued = matches!(start, OutputStart::Continue(_));
     let settings = RunSettings {
         out: out.clone(),
-        append,
+        start,
         progress: true,
         operator: None,
-        save: Some((save_path.to_path_buf(), every)),
+        save_every: save_every.unwrap_or(scenario.autosave_every),
+        save_at_start: converted,
     };
-    let summary = headless_run::run(&mut session, &settings)?;
+    let summary = headless_run::run(&mut session, &settings, Some(&mut writer))?;
     say!(
         "resumed {} at episode {done}: now {} episodes in {:.1} s; outputs in {}{}",
         save_path.display(),
         summary.episodes,
         summary.seconds,
         out.display(),
-        if append { " (appended)" } else { "" }
+        if continued {
+            " (appended)"
+        } else {
+            " (written anew from the save)"
+        }
     );
     Ok(())
 }
@@ -204,8 +239,9 @@ pub(crate) fn compose(scenario: &Scenario, json: bool) -> Result<()> {
 pub(crate) fn print_inspection(path: &Path) -> Result<()> {
     let summary = inspect(path)?;
     say!(
-        "save {}: scenario {} ({}), seed {}",
+        "save {} (format {}): scenario {} ({}), seed {}",
         path.display(),
+        summary.format_version,
         summary.scenario,
         summary.algorithm,
         summary.seed

@@ -72,23 +72,7 @@ fn run(cli: Cli) -> Result<()> {
                 if json {
                     say!("{}", serde_json::to_string(&report)?);
                 } else {
-                    say!(
-                        "sgim bench save: {} ({} episodes)",
-                        save.display(),
-                        report.episodes
-                    );
-                    say!(
-                        "RON      {:>6.1} MB, load {:.2} s, save {:.2} s",
-                        report.ron_bytes as f64 / 1e6,
-                        report.ron_load_seconds,
-                        report.ron_save_seconds
-                    );
-                    say!(
-                        "postcard {:>6.1} MB, load {:.2} s, save {:.2} s",
-                        report.binary_bytes as f64 / 1e6,
-                        report.binary_load_seconds,
-                        report.binary_save_seconds
-                    );
+                    say_raw!("{report}");
                 }
             }
             BenchTarget::Learner {

@@ -2,8 +2,10 @@
 
 pub mod check;
 pub mod figures;
+pub mod path_collision;
 pub mod run;
 pub mod run_outputs;
 pub mod strategy_choices;
 
 pub use check::{CheckReport, check};
+pub use path_collision::PathCollision;

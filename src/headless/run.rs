@@ -1,5 +1,8 @@
 //! `sgim run`: steps a session to its budget, writing the outputs of SPEC 5 as it goes,
-//! with a progress bar on standard error (hidden when it is not a terminal).
+//! with a progress bar on standard error (hidden when it is not a terminal), and saving
+//! through one [`SaveWriter`] that holds the save's lock for the whole run. Each save
+//! records where the growing CSVs stood, so a crash between two saves leaves CSVs that a
+//! resume cuts back to the save.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -12,12 +15,16 @@ use crate::eval::policy_sizes::policy_size_shares;
 use crate::headless::figures::{
     EvaluationRow, evaluation_figure, policy_size_figure, strategy_figure,
 };
-use crate::headless::run_outputs::{OutputError, RunOutputs, write_policy_sizes, write_summary};
+use crate::headless::run_outputs::{
+    OutputError, OutputStart, RunOutputs, write_policy_sizes, write_summary,
+};
 use crate::headless::strategy_choices::StrategyChoices;
 use crate::learner::OperatorAnswer;
 use crate::math::Real;
 use crate::session::operator_script::to_answer;
-use crate::session::{OperatorScript, ScriptAction, Session, SessionEvent, save};
+use crate::session::{
+    OperatorScript, SaveWriter, ScriptAction, Session, SessionEvent, save_bytes,
+};
 use crate::world::{AnyWorld, World};
 
 /// Where and how a run writes.
@@ -25,14 +32,18 @@ use crate::world::{AnyWorld, World};
 pub struct RunSettings {
     /// The run's folder.
     pub out: PathBuf,
-    /// Add to existing CSV files instead of starting them anew (a resumed run).
-    pub append: bool,
+    /// Start the CSV files anew (with the session's history) or continue them from a
+    /// save's marks (a resumed run in its own folder).
+    pub start: OutputStart,
     /// Show a progress bar (when standard error is a terminal).
     pub progress: bool,
     /// The operator's script; without one, requests are declined.
     pub operator: Option<OperatorScript>,
-    /// Where to save, and every how many episodes (0: only at the end).
-    pub save: Option<(PathBuf, usize)>,
+    /// Save every how many episodes (0: only at the end), when the run has a save.
+    pub save_every: usize,
+    /// Save before the first episode, so the save matches this run's outputs from the
+    /// start (a new run over an older save of the same name).
+    pub save_at_start: bool,
 }
 
 /// The table's geometry, for `summary.json`.
@@ -78,15 +89,20 @@ pub struct RunSummary {
 /// Runs `session` to its budget. The operator's part is the script's: its actions at their
 /// episodes, its rule for requests; without a script every request is declined. A scripted
 /// answer the learner refuses is reported on standard error and declined, so the run goes on.
-pub fn run(session: &mut Session, settings: &RunSettings) -> Result<RunSummary, OutputError> {
+/// With a `save` writer, the run saves every `save_every` episodes and at the end.
+pub fn run(
+    session: &mut Session,
+    settings: &RunSettings,
+    mut save: Option<&mut SaveWriter>,
+) -> Result<RunSummary, OutputError> {
     let mut script = settings.operator.clone().unwrap_or_default();
     let mut acted_at = None;
     let mut refused = 0usize;
     let mut save_seconds = 0.0;
     let spaces = session.world().spaces().to_vec();
-    let mut outputs = RunOutputs::open(&settings.out, &spaces, settings.append)?;
+    let mut outputs = RunOutputs::open(&settings.out, &spaces, &settings.start)?;
     let start_episodes = session.learner().memory().len();
-    if !settings.append {
+    if settings.start == OutputStart::Fresh {
         // A fresh folder gets the whole history (a replayed reference, a resumed run).
         for number in 0..start_episodes {
             let episode = &session.learner().memory().episodes()[number];
@@ -96,8 +112,13 @@ pub fn run(session: &mut Session, settings: &RunSettings) -> Result<RunSummary, 
             outputs.evaluation(evaluation)?;
         }
     }
-    let bar = progress_bar(settings.progress, session.budget(), start_episodes);
     let started = Instant::now();
+    if settings.save_at_start
+        && let Some(writer) = save.as_deref_mut()
+    {
+        save_seconds += write_save(writer, session, &mut outputs, &settings.out)?;
+    }
+    let bar = progress_bar(settings.progress, session.budget(), start_episodes);
     'run: loop {
         let done = session.learner().memory().len();
         if acted_at != Some(done) {
@@ -127,14 +148,12 @@ pub fn run(session: &mut Session, settings: &RunSettings) -> Result<RunSummary, 
                 let episode = &session.learner().memory().episodes()[number];
                 outputs.episode(session.learner(), number, episode)?;
                 bar.inc(1);
-                if let Some((path, every)) = &settings.save
-                    && *every > 0
+                let every = settings.save_every;
+                if every > 0
                     && (number + 1) % every == 0
+                    && let Some(writer) = save.as_deref_mut()
                 {
-                    outputs.flush()?;
-                    let saving = Instant::now();
-                    save(session, path, Some(&settings.out))?;
-                    save_seconds += saving.elapsed().as_secs_f64();
+                    save_seconds += write_save(writer, session, &mut outputs, &settings.out)?;
                 }
             }
             SessionEvent::Evaluation(evaluation) => {
@@ -158,9 +177,9 @@ pub fn run(session: &mut Session, settings: &RunSettings) -> Result<RunSummary, 
                             eprintln!("sgim: operator script: answer refused ({error}); declining");
                         }
                         refused += 1;
-                        session
-                            .answer(OperatorAnswer::Decline)
-                            .expect("a request is open");
+                        // Declining an open request cannot be refused; if it were, the
+                        // next step would ask again and the script decline again.
+                        let _ = session.answer(OperatorAnswer::Decline);
                     }
                 }
             }
@@ -178,10 +197,8 @@ pub fn run(session: &mut Session, settings: &RunSettings) -> Result<RunSummary, 
         session.push_evaluation(evaluation);
     }
     outputs.flush()?;
-    if let Some((path, _)) = &settings.save {
-        let saving = Instant::now();
-        save(session, path, Some(&settings.out))?;
-        save_seconds += saving.elapsed().as_secs_f64();
+    if let Some(writer) = save.as_deref_mut() {
+        save_seconds += write_save(writer, session, &mut outputs, &settings.out)?;
     }
     let seconds = started.elapsed().as_secs_f64();
     bar.finish_and_clear();
@@ -193,18 +210,31 @@ pub fn run(session: &mut Session, settings: &RunSettings) -> Result<RunSummary, 
     )
 }
 
+/// Writes a save of `session` recording where the outputs stand; returns the seconds.
+fn write_save(
+    writer: &mut SaveWriter,
+    session: &Session,
+    outputs: &mut RunOutputs,
+    out: &Path,
+) -> Result<Real, OutputError> {
+    let saving = Instant::now();
+    let marks = outputs.marks()?;
+    let file = writer.path().display().to_string();
+    let bytes = save_bytes(session, Some(out), &marks, &file)?;
+    writer.write(&bytes).map_err(OutputError::from)?;
+    Ok(saving.elapsed().as_secs_f64())
+}
+
 fn progress_bar(show: bool, budget: usize, done: usize) -> ProgressBar {
     if !show {
         return ProgressBar::hidden();
     }
     let bar = ProgressBar::new(budget as u64);
-    bar.set_style(
-        ProgressStyle::with_template(
-            "{elapsed_precise} [{bar:40}] {pos}/{len} episodes, {per_sec}, eta {eta} {msg}",
-        )
-        .expect("a valid template")
-        .progress_chars("=> "),
-    );
+    if let Ok(style) = ProgressStyle::with_template(
+        "{elapsed_precise} [{bar:40}] {pos}/{len} episodes, {per_sec}, eta {eta} {msg}",
+    ) {
+        bar.set_style(style.progress_chars("=> "));
+    }
     bar.set_position(done as u64);
     bar
 }

@@ -1,6 +1,8 @@
 //! The files a headless run writes into its folder (SPEC 5): `eval.csv` and
 //! `episodes.csv` as the run goes, then `policy_sizes.csv`, `strategy_choices.csv`,
-//! `summary.json` and the SVG figures at the end.
+//! `summary.json` and the SVG figures at the end. A save records how far the two growing
+//! CSVs had got ([`OutputMarks`]); a resumed run cuts them back to that point, so they are
+//! never ahead of the save they continue.
 
 use std::fs::{File, OpenOptions};
 use std::path::{Path, PathBuf};
@@ -12,13 +14,41 @@ use crate::eval::evaluation::Evaluation;
 use crate::eval::policy_sizes::PolicySizeShare;
 use crate::learner::{Episode, Learner};
 use crate::math::Real;
+use crate::session::OutputMarks;
 use crate::space::{OutcomeSpace, format_point};
+
+/// The CSV of the evaluations.
+pub const EVAL_CSV: &str = "eval.csv";
+/// The CSV of the episodes.
+pub const EPISODES_CSV: &str = "episodes.csv";
+/// Every file a run writes into its folder (a save must not take one of these names).
+pub const OUTPUT_FILES: [&str; 8] = [
+    EVAL_CSV,
+    EPISODES_CSV,
+    "policy_sizes.csv",
+    "strategy_choices.csv",
+    "summary.json",
+    "evaluation.svg",
+    "strategies.svg",
+    "policy_sizes.svg",
+];
+/// The files that grow as a run goes, whose lengths a save records.
+const GROWING: [&str; 2] = [EVAL_CSV, EPISODES_CSV];
+
+/// How a run starts its CSV files.
+#[derive(Clone, Debug, PartialEq)]
+pub enum OutputStart {
+    /// Anew, with their headers (the caller then writes the session's history).
+    Fresh,
+    /// Continuing files cut back to where a save recorded them.
+    Continue(OutputMarks),
+}
 
 /// A run's outputs cannot be written.
 #[derive(Debug, Error)]
 pub enum OutputError {
-    /// A file or folder.
-    #[error("{path}: {source}")]
+    /// A file or folder (the I/O error, its source, says why).
+    #[error("{path}")]
     Io {
         /// The path.
         path: String,
@@ -26,7 +56,7 @@ pub enum OutputError {
         source: std::io::Error,
     },
     /// A CSV record.
-    #[error("{path}: {source}")]
+    #[error("{path}")]
     Csv {
         /// The path.
         path: String,
@@ -36,6 +66,18 @@ pub enum OutputError {
     /// A figure.
     #[error("{0}")]
     Figure(String),
+    /// A growing output is shorter than the save recorded: it was cut or replaced.
+    #[error(
+        "{path}: {length} bytes, fewer than the {mark} the save recorded; resume into another folder with --out"
+    )]
+    Behind {
+        /// The file.
+        path: String,
+        /// Its length now.
+        length: u64,
+        /// The length recorded.
+        mark: u64,
+    },
     /// An autosave.
     #[error(transparent)]
     Save(#[from] crate::session::SaveError),
@@ -49,9 +91,24 @@ pub struct RunOutputs {
 }
 
 impl RunOutputs {
-    /// Creates the folder and the two CSV files with their headers; with `append`, keeps
-    /// existing files and adds to them (a resumed run writing into its own folder).
-    pub fn open(folder: &Path, spaces: &[OutcomeSpace], append: bool) -> Result<Self, OutputError> {
+    /// Whether a run can continue the CSVs in `folder` from `marks`: each exists and is at
+    /// least as long as recorded.
+    pub fn can_continue(folder: &Path, marks: &OutputMarks) -> bool {
+        GROWING.iter().all(|name| match marks.get(name) {
+            Some(mark) => std::fs::metadata(folder.join(name))
+                .map(|meta| meta.is_file() && meta.len() >= mark)
+                .unwrap_or(false),
+            None => false,
+        })
+    }
+
+    /// Creates the folder and the two CSV files: anew with their headers, or continuing
+    /// files cut back to their marks (a resumed run writing into its own folder).
+    pub fn open(
+        folder: &Path,
+        spaces: &[OutcomeSpace],
+        start: &OutputStart,
+    ) -> Result<Self, OutputError> {
         std::fs::create_dir_all(folder).map_err(|source| io_error(folder, source))?;
         let names: Vec<String> = spaces.iter().map(|s| s.name.clone()).collect();
         let mut eval_header = vec!["episode".to_string(), "global".to_string()];
@@ -71,11 +128,41 @@ impl RunOutputs {
         .map(|s| s.to_string())
         .collect();
         episode_header.extend(names);
+        let open = |name: &str, header: &[String]| {
+            let path = folder.join(name);
+            match start {
+                OutputStart::Fresh => csv_file(&path, header, false),
+                OutputStart::Continue(marks) => {
+                    cut_back(&path, marks.get(name).unwrap_or(0))?;
+                    csv_file(&path, header, true)
+                }
+            }
+        };
         Ok(Self {
             folder: folder.to_path_buf(),
-            evaluations: csv_file(&folder.join("eval.csv"), &eval_header, append)?,
-            episodes: csv_file(&folder.join("episodes.csv"), &episode_header, append)?,
+            evaluations: open(EVAL_CSV, &eval_header)?,
+            episodes: open(EPISODES_CSV, &episode_header)?,
         })
+    }
+
+    /// Flushes the CSVs and returns their lengths, for a save.
+    pub fn marks(&mut self) -> Result<OutputMarks, OutputError> {
+        self.flush()?;
+        let eval_path = self.folder.join(EVAL_CSV);
+        self.evaluations
+            .flush()
+            .map_err(|source| io_error(&eval_path, source))?;
+        let mut marks = OutputMarks::default();
+        for (name, writer) in [(EVAL_CSV, &self.evaluations), (EPISODES_CSV, &self.episodes)] {
+            let path = self.folder.join(name);
+            let length = writer
+                .get_ref()
+                .metadata()
+                .map_err(|source| io_error(&path, source))?
+                .len();
+            marks.set(name, length);
+        }
+        Ok(marks)
     }
 
     /// The run's folder.
@@ -94,7 +181,7 @@ impl RunOutputs {
         self.evaluations
             .write_record(&row)
             .and_then(|()| self.evaluations.flush().map_err(csv::Error::from))
-            .map_err(|source| self.csv_error("eval.csv", source))
+            .map_err(|source| self.csv_error(EVAL_CSV, source))
     }
 
     /// One `episodes.csv` row.
@@ -141,12 +228,12 @@ impl RunOutputs {
         );
         self.episodes
             .write_record(&row)
-            .map_err(|source| self.csv_error("episodes.csv", source))
+            .map_err(|source| self.csv_error(EPISODES_CSV, source))
     }
 
     /// Flushes `episodes.csv` (done at each evaluation and at the end).
     pub fn flush(&mut self) -> Result<(), OutputError> {
-        let path = self.folder.join("episodes.csv");
+        let path = self.folder.join(EPISODES_CSV);
         self.episodes
             .flush()
             .map_err(|source| io_error(&path, source))
@@ -190,8 +277,33 @@ pub fn write_policy_sizes(
 /// Writes `summary.json`.
 pub fn write_summary<S: Serialize>(folder: &Path, summary: &S) -> Result<(), OutputError> {
     let path = folder.join("summary.json");
-    let text = serde_json::to_string_pretty(summary).expect("a summary serialises");
+    let text = serde_json::to_string_pretty(summary).map_err(|source| OutputError::Io {
+        path: path.display().to_string(),
+        source: source.into(),
+    })?;
     std::fs::write(&path, text + "\n").map_err(|source| io_error(&path, source))
+}
+
+/// Cuts `path` back to `mark` bytes; a file shorter than that is refused.
+fn cut_back(path: &Path, mark: u64) -> Result<(), OutputError> {
+    let file = OpenOptions::new()
+        .write(true)
+        .open(path)
+        .map_err(|source| io_error(path, source))?;
+    let length = file
+        .metadata()
+        .map_err(|source| io_error(path, source))?
+        .len();
+    if length < mark {
+        return Err(OutputError::Behind {
+            path: path.display().to_string(),
+            length,
+            mark,
+        });
+    }
+    file.set_len(mark)
+        .and_then(|()| file.sync_all())
+        .map_err(|source| io_error(path, source))
 }
 
 /// A CSV writer on `path`, its header written unless `append` finds the file started.

@@ -1,20 +1,33 @@
 //! Sessions and what they are made from and kept in: scenarios (RON), the session the
-//! callers step, saves (RON, written atomically) and operator scripts.
+//! callers step, saves (a RON header and a postcard body, written atomically under a
+//! lock) and operator scripts.
 
 pub mod atomic_write;
+pub mod checksum;
+pub mod legacy_save;
 pub mod operator_script;
+pub mod output_marks;
+pub mod postcard_body;
 pub mod save;
 pub mod save_error;
+pub mod save_frame;
+pub mod save_header;
+pub mod save_writer;
 pub mod scenario;
 pub mod scenario_error;
 #[allow(clippy::module_inception)]
 pub mod session;
+pub mod write_error;
 pub mod yumi_settings;
 
 pub use operator_script::{AnswerRule, OperatorScript, ScriptAction, ScriptAnswer};
-pub use save::{Restored, SaveSummary, inspect, load, save};
+pub use output_marks::OutputMarks;
+pub use save::{Restored, SaveSummary, inspect, load, read_header, save, save_bytes};
 pub use save_error::SaveError;
+pub use save_header::SaveHeader;
+pub use save_writer::SaveWriter;
 pub use scenario::{EvaluationMode, EvaluationSettings, Scenario, WorldSettings};
 pub use scenario_error::ScenarioError;
 pub use session::{Session, SessionError, SessionEvent};
+pub use write_error::WriteError;
 pub use yumi_settings::YumiSettings;

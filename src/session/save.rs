@@ -1,55 +1,53 @@
-//! Saves (SPEC 4): everything needed to continue a session exactly, as RON behind a format
-//! version, written atomically. The indices are rebuilt from the episodes on load.
+//! Saves (SPEC 4): everything needed to continue a session exactly. Format 3: a RON header
+//! a person can read, then a postcard body, checked by length and checksums
+//! ([`crate::session::save_frame`]); written atomically, under a lock, by a
+//! [`SaveWriter`]. Format 2 (all RON) is still read. The indices are rebuilt from the
+//! episodes on load.
 
 use std::collections::BTreeMap;
+use std::os::unix::fs::FileTypeExt;
 use std::path::{Path, PathBuf};
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use crate::eval::evaluation::Evaluation;
 use crate::learner::LearnerState;
-use crate::session::atomic_write::write_atomically;
+use crate::session::checksum::crc32;
+use crate::session::legacy_save::{LEGACY_FORMAT_VERSION, parse_legacy};
+use crate::session::output_marks::OutputMarks;
+use crate::session::postcard_body::{SaveBodyRef, decode, encode};
 use crate::session::save_error::SaveError;
-use crate::session::scenario::Scenario;
+use crate::session::save_frame::{frame, unframe};
+use crate::session::save_header::SaveHeader;
+use crate::session::save_writer::SaveWriter;
+use crate::session::scenario::{Scenario, WorldSettings};
 use crate::session::session::Session;
 
-/// The format this build writes and the only one it reads. Version 2: episodes record how
-/// their goal was chosen, operator requests too.
-pub const SAVE_FORMAT_VERSION: u32 = 2;
+/// The format this build writes. Version 3: a RON header and a postcard body.
+pub const SAVE_FORMAT_VERSION: u32 = 3;
 /// How far into the file the format version must appear.
 const HEADER_WINDOW: usize = 256;
+/// The largest file read as a save: far above any real one (about 60 MB per 25,000
+/// episodes), far below what would exhaust memory.
+const MAX_SAVE_BYTES: u64 = 8 << 30;
 
-#[derive(Serialize)]
-struct SaveRef<'a> {
-    format_version: u32,
-    scenario: &'a Scenario,
-    budget: usize,
-    run_folder: Option<&'a Path>,
-    evaluations: &'a [Evaluation],
-    state: &'a LearnerState,
-}
-
-#[derive(Deserialize)]
-struct SaveOwned {
-    format_version: u32,
-    scenario: Scenario,
-    budget: usize,
-    run_folder: Option<PathBuf>,
-    evaluations: Vec<Evaluation>,
-    state: LearnerState,
-}
-
-/// A loaded save: the restored session and where its run wrote its outputs.
+/// A loaded save: the restored session and what the run that wrote it recorded.
 pub struct Restored {
     /// The session, ready to step.
     pub session: Session,
     /// The run folder recorded in the save, if it came from a headless run.
     pub run_folder: Option<PathBuf>,
+    /// Where the run's outputs stood at the save (format 3 only).
+    pub outputs: Option<OutputMarks>,
+    /// The format version read.
+    pub format_version: u32,
 }
 
 /// What `sgim inspect` shows.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct SaveSummary {
+    /// The format version of the file.
+    pub format_version: u32,
     /// Scenario name.
     pub scenario: String,
     /// Algorithm name.
@@ -72,72 +70,91 @@ pub struct SaveSummary {
     pub run_folder: Option<PathBuf>,
 }
 
-impl<'a> SaveRef<'a> {
-    fn of(session: &'a Session, run_folder: Option<&'a Path>) -> Self {
-        Self {
-            format_version: SAVE_FORMAT_VERSION,
-            scenario: session.scenario(),
-            budget: session.budget(),
-            run_folder,
-            evaluations: session.evaluations(),
-            state: &session.learner().state,
-        }
-    }
+/// What either format holds.
+struct SaveContents {
+    format_version: u32,
+    scenario: Scenario,
+    budget: usize,
+    run_folder: Option<PathBuf>,
+    outputs: Option<OutputMarks>,
+    evaluations: Vec<Evaluation>,
+    state: LearnerState,
 }
 
-/// The save text of a session.
-pub fn save_text(session: &Session, run_folder: Option<&Path>) -> String {
-    let mut text = ron::to_string(&SaveRef::of(session, run_folder)).expect("a session serialises");
-    text.push('\n');
-    text
-}
-
-/// Saves a session to `path` atomically; on failure the previous file is untouched.
-pub fn save(session: &Session, path: &Path, run_folder: Option<&Path>) -> Result<(), SaveError> {
-    write_atomically(path, save_text(session, run_folder).as_bytes()).map_err(|source| {
-        SaveError::Write {
-            file: path.display().to_string(),
-            source,
-        }
+/// The bytes of a format-3 save of `session`. Paths in it are made absolute, so the save
+/// resumes from any working folder.
+pub fn save_bytes(
+    session: &Session,
+    run_folder: Option<&Path>,
+    outputs: &OutputMarks,
+    file: &str,
+) -> Result<Vec<u8>, SaveError> {
+    let body = encode(&SaveBodyRef {
+        evaluations: session.evaluations(),
+        state: &session.learner().state,
     })
-}
-
-/// The same save as a compact binary body (postcard), for the save benchmark's
-/// comparison with RON.
-pub fn save_bytes_binary(session: &Session, run_folder: Option<&Path>) -> Vec<u8> {
-    postcard::to_allocvec(&SaveRef::of(session, run_folder)).expect("a session serialises")
-}
-
-/// Parses a binary body made by [`save_bytes_binary`] and restores its learner state and
-/// history into a session (the benchmark's counterpart of [`load`]).
-pub fn restore_binary(bytes: &[u8], file: &str) -> Result<Restored, SaveError> {
-    let save: SaveOwned = postcard::from_bytes(bytes).map_err(|error| SaveError::NotASave {
+    .map_err(|reason| SaveError::Encode {
         file: file.to_string(),
-        reason: error.to_string(),
+        reason,
     })?;
-    restore(save, file)
+    let header = SaveHeader {
+        format_version: SAVE_FORMAT_VERSION,
+        scenario: map_paths(session.scenario(), absolute),
+        episodes: session.learner().memory().len(),
+        budget: session.budget(),
+        last_errors: last_errors(session.learner().memory().spaces(), session.evaluations()),
+        run_folder: run_folder.map(absolute),
+        outputs: outputs.clone(),
+        body_bytes: body.len() as u64,
+        body_crc32: crc32(&body),
+    };
+    frame(&header, &body, file)
 }
 
-/// Loads a save and restores its session.
+/// Saves a session to `path` once (checked, locked, atomic); on failure the previous file
+/// is untouched. A headless run keeps one [`SaveWriter`] instead.
+pub fn save(session: &Session, path: &Path, run_folder: Option<&Path>) -> Result<(), SaveError> {
+    let mut writer = SaveWriter::open(path)?;
+    let bytes = save_bytes(
+        session,
+        run_folder,
+        &OutputMarks::default(),
+        &path.display().to_string(),
+    )?;
+    writer.write(&bytes)
+}
+
+/// Loads a save of either format and restores its session.
 pub fn load(path: &Path) -> Result<Restored, SaveError> {
     let file = path.display().to_string();
     let save = read(path)?;
-    restore(save, &file)
-}
-
-fn restore(save: SaveOwned, file: &str) -> Result<Restored, SaveError> {
     let mut scenario = save.scenario;
-    scenario.source = file.to_string();
+    scenario.source = file.clone();
     let session = Session::restore(scenario, save.state, save.evaluations, save.budget).map_err(
         |source| SaveError::Scenario {
-            file: file.to_string(),
+            file,
             source: Box::new(source),
         },
     )?;
     Ok(Restored {
         session,
         run_folder: save.run_folder,
+        outputs: save.outputs,
+        format_version: save.format_version,
     })
+}
+
+/// The header of a format-3 save, checked (the body's checksum too).
+pub fn read_header(path: &Path) -> Result<SaveHeader, SaveError> {
+    let file = path.display().to_string();
+    let bytes = read_bytes(path)?;
+    match format_version(&bytes, &file)? {
+        SAVE_FORMAT_VERSION => Ok(unframe(&bytes, &file)?.0),
+        found => Err(SaveError::NotASave {
+            file,
+            reason: format!("format {found} has no header; it is all RON"),
+        }),
+    }
 }
 
 /// Summarises a save without restoring it.
@@ -152,14 +169,8 @@ pub fn inspect(path: &Path) -> Result<SaveSummary, SaveError> {
             .entry(episode.strategy.label(algorithm))
             .or_insert(0) += 1;
     }
-    let mut last_errors = BTreeMap::new();
-    if let Some(last) = save.evaluations.last() {
-        last_errors.insert("global".to_string(), last.global);
-        for (space, error) in spaces.iter().zip(&last.per_space) {
-            last_errors.insert(space.name.clone(), *error);
-        }
-    }
     Ok(SaveSummary {
+        format_version: save.format_version,
         scenario: save.scenario.name.clone(),
         algorithm: algorithm.name().to_string(),
         seed: save.scenario.seed,
@@ -169,17 +180,116 @@ pub fn inspect(path: &Path) -> Result<SaveSummary, SaveError> {
             .filter(|&s| memory.reached(s))
             .map(|s| spaces[s].name.clone())
             .collect(),
-        last_errors,
+        last_errors: last_errors(spaces, &save.evaluations),
         strategy_counts,
         pending_request: save.state.pending.is_some(),
         run_folder: save.run_folder,
     })
 }
 
-/// Reads and checks a save: readable, not empty, a sgim save, the version this build
-/// reads, and a body that parses.
-fn read(path: &Path) -> Result<SaveOwned, SaveError> {
+/// The last evaluation's errors by name: `global` and one per space.
+fn last_errors(
+    spaces: &[crate::space::OutcomeSpace],
+    evaluations: &[Evaluation],
+) -> BTreeMap<String, f64> {
+    let mut errors = BTreeMap::new();
+    if let Some(last) = evaluations.last() {
+        errors.insert("global".to_string(), last.global);
+        for (space, error) in spaces.iter().zip(&last.per_space) {
+            errors.insert(space.name.clone(), *error);
+        }
+    }
+    errors
+}
+
+/// Reads and checks a save of either format; relative paths in it are taken from the
+/// save's own folder.
+fn read(path: &Path) -> Result<SaveContents, SaveError> {
     let file = path.display().to_string();
+    let bytes = read_bytes(path)?;
+    let mut save = match format_version(&bytes, &file)? {
+        SAVE_FORMAT_VERSION => {
+            let (header, body) = unframe(&bytes, &file)?;
+            let body = decode(body).map_err(|reason| SaveError::Damaged {
+                file: file.clone(),
+                reason: format!("the body does not decode: {reason}"),
+            })?;
+            if body.state.memory.len() != header.episodes {
+                return Err(SaveError::Damaged {
+                    file,
+                    reason: format!(
+                        "the header says {} episodes, the body holds {}",
+                        header.episodes,
+                        body.state.memory.len()
+                    ),
+                });
+            }
+            SaveContents {
+                format_version: SAVE_FORMAT_VERSION,
+                scenario: header.scenario,
+                budget: header.budget,
+                run_folder: header.run_folder,
+                outputs: Some(header.outputs),
+                evaluations: body.evaluations,
+                state: body.state,
+            }
+        }
+        _ => {
+            let legacy = parse_legacy(&bytes, &file)?;
+            SaveContents {
+                format_version: LEGACY_FORMAT_VERSION,
+                scenario: legacy.scenario,
+                budget: legacy.budget,
+                run_folder: legacy.run_folder,
+                outputs: None,
+                evaluations: legacy.evaluations,
+                state: legacy.state,
+            }
+        }
+    };
+    let folder = match path.parent() {
+        Some(parent) if !parent.as_os_str().is_empty() => parent.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let from_folder = |p: &Path| {
+        if p.is_relative() {
+            folder.join(p)
+        } else {
+            p.to_path_buf()
+        }
+    };
+    save.scenario = map_paths(&save.scenario, from_folder);
+    save.run_folder = save.run_folder.as_deref().map(from_folder);
+    Ok(save)
+}
+
+/// The bytes of a regular file of at most [`MAX_SAVE_BYTES`], not empty.
+fn read_bytes(path: &Path) -> Result<Vec<u8>, SaveError> {
+    let file = path.display().to_string();
+    let meta = std::fs::metadata(path).map_err(|source| SaveError::Read {
+        file: file.clone(),
+        source,
+    })?;
+    let kind = meta.file_type();
+    if !kind.is_file() {
+        let kind = if kind.is_dir() {
+            "a folder"
+        } else if kind.is_fifo() {
+            "a FIFO"
+        } else if kind.is_char_device() || kind.is_block_device() {
+            "a device"
+        } else {
+            "not a regular file"
+        };
+        return Err(SaveError::NotAFile { file, kind });
+    }
+    if meta.len() > MAX_SAVE_BYTES {
+        return Err(SaveError::TooLarge {
+            file,
+            bytes: meta.len(),
+            limit: MAX_SAVE_BYTES,
+        });
+    }
     let bytes = std::fs::read(path).map_err(|source| SaveError::Read {
         file: file.clone(),
         source,
@@ -187,50 +297,59 @@ fn read(path: &Path) -> Result<SaveOwned, SaveError> {
     if bytes.iter().all(u8::is_ascii_whitespace) {
         return Err(SaveError::Empty { file });
     }
-    let text = String::from_utf8(bytes).map_err(|_| SaveError::NotASave {
-        file: file.clone(),
-        reason: "it is not text".to_string(),
-    })?;
-    let version = header_version(&text).ok_or_else(|| SaveError::NotASave {
-        file: file.clone(),
+    Ok(bytes)
+}
+
+/// The format version of a save's first bytes: one this build reads, or why not.
+fn format_version(bytes: &[u8], file: &str) -> Result<u32, SaveError> {
+    let start = String::from_utf8_lossy(&bytes[..bytes.len().min(HEADER_WINDOW)]);
+    let version = header_version(&start).ok_or_else(|| SaveError::NotASave {
+        file: file.to_string(),
         reason: "it does not start with `(format_version: N`".to_string(),
     })?;
     if version > SAVE_FORMAT_VERSION {
         return Err(SaveError::NewerVersion {
-            file,
+            file: file.to_string(),
             found: version,
             supported: SAVE_FORMAT_VERSION,
         });
     }
-    if version < SAVE_FORMAT_VERSION {
+    if version < LEGACY_FORMAT_VERSION {
         return Err(SaveError::OlderVersion {
-            file,
+            file: file.to_string(),
             found: version,
+            oldest: LEGACY_FORMAT_VERSION,
             supported: SAVE_FORMAT_VERSION,
         });
     }
-    // Saves are written as plain RON (newtype variants wrapped), unlike hand-written
-    // scenarios, so they are read without the scenario reader's extension.
-    let save: SaveOwned = ron::from_str(&text).map_err(|error| SaveError::Corrupt {
-        file: file.clone(),
-        line: error.span.start.line,
-        column: error.span.start.col,
-        message: error.code.to_string(),
-    })?;
-    debug_assert_eq!(save.format_version, version);
-    Ok(save)
+    Ok(version)
 }
 
 /// The format version written at the very start of a save, if the text starts like one.
 fn header_version(text: &str) -> Option<u32> {
-    let start: String = text
-        .chars()
-        .take(HEADER_WINDOW)
-        .filter(|c| !c.is_whitespace())
-        .collect();
+    let start: String = text.chars().filter(|c| !c.is_whitespace()).collect();
     let rest = start.strip_prefix("(format_version:")?;
     let digits: String = rest.chars().take_while(char::is_ascii_digit).collect();
     digits.parse().ok()
+}
+
+/// The scenario with `change` applied to its file paths (URDF, benchmark).
+fn map_paths(scenario: &Scenario, change: impl Fn(&Path) -> PathBuf) -> Scenario {
+    let mut scenario = scenario.clone();
+    if let WorldSettings::Yumi(settings) = &mut scenario.world
+        && let Some(urdf) = settings.urdf.as_mut()
+    {
+        *urdf = change(urdf);
+    }
+    if let Some(benchmark) = scenario.evaluation.benchmark.as_mut() {
+        *benchmark = change(benchmark);
+    }
+    scenario
+}
+
+/// `path` made absolute from the working folder (kept as it is if that fails).
+fn absolute(path: &Path) -> PathBuf {
+    std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf())
 }
 
 #[cfg(test)]

@@ -1,19 +1,39 @@
-//! Why a save cannot be read or written; every message names the file.
+//! Why a save cannot be read or written; every message names the file and says the cause
+//! once (an I/O or write error is the source, shown after the message, not inside it).
 
 use thiserror::Error;
 
 use crate::session::session::SessionError;
+use crate::session::write_error::WriteError;
 
 /// A save that cannot be used, or written.
 #[derive(Debug, Error)]
 pub enum SaveError {
-    /// The file cannot be read (missing, a folder, no permission).
-    #[error("{file}: cannot read the save: {source}")]
+    /// The file cannot be read (missing, no permission).
+    #[error("{file}: cannot read the save")]
     Read {
         /// The file.
         file: String,
         /// Why.
         source: std::io::Error,
+    },
+    /// The path is a folder, a FIFO, a device: only regular files are read.
+    #[error("{file}: cannot read the save: it is {kind}, not a save file")]
+    NotAFile {
+        /// The file.
+        file: String,
+        /// "a folder", "a FIFO", ...
+        kind: &'static str,
+    },
+    /// The file is larger than any save sgim writes.
+    #[error("{file}: cannot read the save: {bytes} bytes is more than a save can be ({limit})")]
+    TooLarge {
+        /// The file.
+        file: String,
+        /// Its size.
+        bytes: u64,
+        /// The largest save read.
+        limit: u64,
     },
     /// The file is empty.
     #[error("{file}: the save is empty (a save starts with its format_version)")]
@@ -43,17 +63,19 @@ pub enum SaveError {
     },
     /// An older sgim wrote it, in a format this build no longer reads.
     #[error(
-        "{file}: the save has format version {found}, older than this sgim reads ({supported}); run its scenario again"
+        "{file}: the save has format version {found}, older than this sgim reads ({oldest} to {supported}); run its scenario again"
     )]
     OlderVersion {
         /// The file.
         file: String,
         /// The version in the file.
         found: u32,
-        /// The version this build reads.
+        /// The oldest version this build reads.
+        oldest: u32,
+        /// The version this build writes.
         supported: u32,
     },
-    /// The body does not parse: truncated or corrupt.
+    /// RON text (a format-2 save, or a format-3 header) does not parse.
     #[error("{file}:{line}:{column}: the save is truncated or corrupt: {message}")]
     Corrupt {
         /// The file.
@@ -65,20 +87,36 @@ pub enum SaveError {
         /// The reader's message.
         message: String,
     },
+    /// A format-3 save whose checksums, lengths or body do not hold.
+    #[error("{file}: the save is damaged: {reason}")]
+    Damaged {
+        /// The file.
+        file: String,
+        /// What does not hold.
+        reason: String,
+    },
     /// The save's scenario no longer makes a world (its URDF is missing, say).
-    #[error("{file}: the saved scenario cannot be set up: {source}")]
+    #[error("{file}: the saved scenario cannot be set up")]
     Scenario {
         /// The file.
         file: String,
         /// Why.
         source: Box<SessionError>,
     },
-    /// Writing the save failed; the previous save, if any, is untouched.
-    #[error("{file}: cannot write the save: {source}")]
-    Write {
+    /// The session does not serialise (a defect, reported instead of a panic).
+    #[error("{file}: cannot encode the save: {reason}")]
+    Encode {
         /// The file.
         file: String,
+        /// The encoder's message.
+        reason: String,
+    },
+    /// Writing the save was refused or failed; the previous save, if any, is untouched.
+    #[error("{file}: cannot write the save")]
+    Write {
+        /// The file as given.
+        file: String,
         /// Why.
-        source: std::io::Error,
+        source: WriteError,
     },
 }
