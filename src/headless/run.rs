@@ -116,7 +116,7 @@ pub fn run(
     if settings.save_at_start
         && let Some(writer) = save.as_deref_mut()
     {
-        save_seconds += write_save(writer, session, &mut outputs, &settings.out)?;
+        save_seconds += write_save(writer, session, &mut outputs, &settings.out, false)?;
     }
     let bar = progress_bar(settings.progress, session.budget(), start_episodes);
     'run: loop {
@@ -153,7 +153,8 @@ pub fn run(
                     && (number + 1) % every == 0
                     && let Some(writer) = save.as_deref_mut()
                 {
-                    save_seconds += write_save(writer, session, &mut outputs, &settings.out)?;
+                    save_seconds +=
+                        write_save(writer, session, &mut outputs, &settings.out, true)?;
                 }
             }
             SessionEvent::Evaluation(evaluation) => {
@@ -198,7 +199,7 @@ pub fn run(
     }
     outputs.flush()?;
     if let Some(writer) = save.as_deref_mut() {
-        save_seconds += write_save(writer, session, &mut outputs, &settings.out)?;
+        save_seconds += write_save(writer, session, &mut outputs, &settings.out, false)?;
     }
     let seconds = started.elapsed().as_secs_f64();
     bar.finish_and_clear();
@@ -210,18 +211,25 @@ pub fn run(
     )
 }
 
-/// Writes a save of `session` recording where the outputs stand; returns the seconds.
+/// Writes a save of `session` recording where the outputs stand, `behind` (an autosave:
+/// encoded here, written on the writer's thread) or at once; returns the seconds the run
+/// waited for it.
 fn write_save(
     writer: &mut SaveWriter,
     session: &Session,
     outputs: &mut RunOutputs,
     out: &Path,
+    behind: bool,
 ) -> Result<Real, OutputError> {
     let saving = Instant::now();
     let marks = outputs.marks()?;
     let file = writer.path().display().to_string();
     let bytes = save_bytes(session, Some(out), &marks, &file)?;
-    writer.write(&bytes).map_err(OutputError::from)?;
+    if behind {
+        writer.write_behind(bytes)?;
+    } else {
+        writer.write(&bytes)?;
+    }
     Ok(saving.elapsed().as_secs_f64())
 }
 

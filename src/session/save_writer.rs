@@ -7,10 +7,16 @@
 //! is locked before it is renamed into place and the old lock is dropped after: the name
 //! never points at an unlocked save while a writer lives. A process that locked an inode
 //! just replaced checks that it still is the one under the name.
+//!
+//! Autosaves are written behind ([`SaveWriter::write_behind`]): the caller encodes the
+//! snapshot, a thread writes, syncs and renames it while learning goes on, and the next
+//! save (or [`SaveWriter::finish`]) waits for it and reports its error. Syncing 25 MB
+//! costs tens of milliseconds that the learner need not wait for (docs/performance.md).
 
 use std::fs::{File, TryLockError};
 use std::os::unix::fs::MetadataExt;
 use std::path::{Path, PathBuf};
+use std::thread::JoinHandle;
 
 use crate::session::atomic_write::{
     WriteTarget, remove_stale_temporaries, write_atomically,
@@ -26,7 +32,11 @@ const LOCK_TRIES: usize = 3;
 pub struct SaveWriter {
     path: PathBuf,
     lock: Option<File>,
+    behind: Option<JoinHandle<WriteOutcome>>,
 }
+
+/// What a write behind gives back: the lock it ends with, and how it went.
+type WriteOutcome = (Option<File>, Result<(), SaveError>);
 
 impl SaveWriter {
     /// Checks `path` (a writable regular file, or nothing yet, in a folder that exists;
@@ -51,6 +61,7 @@ impl SaveWriter {
         Ok(Self {
             path: path.to_path_buf(),
             lock,
+            behind: None,
         })
     }
 
@@ -59,8 +70,49 @@ impl SaveWriter {
         &self.path
     }
 
-    /// Replaces the save with `bytes`, atomically; on failure the previous save is kept.
+    /// Replaces the save with `bytes` on a thread of its own, after the write behind
+    /// before it has ended (whose error, if any, is returned instead).
+    pub fn write_behind(&mut self, bytes: Vec<u8>) -> Result<(), SaveError> {
+        self.finish()?;
+        let path = self.path.clone();
+        let lock = self.lock.take();
+        self.behind = Some(std::thread::spawn(move || {
+            let mut writer = SaveWriter {
+                path,
+                lock,
+                behind: None,
+            };
+            let result = writer.write_now(&bytes);
+            (writer.lock.take(), result)
+        }));
+        Ok(())
+    }
+
+    /// Waits for the write behind, if any, and returns how it went.
+    pub fn finish(&mut self) -> Result<(), SaveError> {
+        let Some(handle) = self.behind.take() else {
+            return Ok(());
+        };
+        match handle.join() {
+            Ok((lock, result)) => {
+                self.lock = lock;
+                result
+            }
+            Err(_) => Err(SaveError::Encode {
+                file: self.path.display().to_string(),
+                reason: "the thread writing it stopped".to_string(),
+            }),
+        }
+    }
+
+    /// Replaces the save with `bytes`, atomically, once any write behind has ended; on
+    /// failure the previous save is kept.
     pub fn write(&mut self, bytes: &[u8]) -> Result<(), SaveError> {
+        self.finish()?;
+        self.write_now(bytes)
+    }
+
+    fn write_now(&mut self, bytes: &[u8]) -> Result<(), SaveError> {
         let path = self.path.clone();
         let error = |source| write_error(&path, source);
         // Checked again: the path may have been replaced since the last write.
@@ -72,6 +124,13 @@ impl SaveWriter {
         let file = write_atomically(&target, bytes, true).map_err(error)?;
         self.lock = Some(file);
         Ok(())
+    }
+}
+
+impl Drop for SaveWriter {
+    /// A write behind is completed, never abandoned half-way by the process ending.
+    fn drop(&mut self) {
+        let _ = self.finish();
     }
 }
 
@@ -125,6 +184,11 @@ mod tests {
         );
         first.write(b"two").unwrap();
         assert!(SaveWriter::open(&path).is_err(), "the new file is locked too");
+        first.write_behind(b"four".to_vec()).unwrap();
+        assert!(SaveWriter::open(&path).is_err(), "locked while written behind");
+        first.finish().unwrap();
+        assert_eq!(std::fs::read(&path).unwrap(), b"four");
+        assert!(SaveWriter::open(&path).is_err(), "still locked after");
         drop(first);
         let mut second = SaveWriter::open(&path).unwrap();
         second.write(b"three").unwrap();
