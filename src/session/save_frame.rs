@@ -59,6 +59,9 @@ pub fn unframe<'a>(bytes: &'a [u8], file: &str) -> Result<(SaveHeader, &'a [u8])
         .get(..CRC_DIGITS + 1)
         .filter(|line| line[CRC_DIGITS] == b'\n')
         .and_then(|line| std::str::from_utf8(&line[..CRC_DIGITS]).ok())
+        // Lower case only, as written: `A` and `a` would read the same, and a flipped
+        // case bit must not pass.
+        .filter(|digits| digits.bytes().all(|b| matches!(b, b'0'..=b'9' | b'a'..=b'f')))
         .and_then(|digits| u32::from_str_radix(digits, 16).ok())
         .ok_or_else(|| damaged("the separator line is damaged".to_string()))?;
     let body = &after[CRC_DIGITS + 1..];

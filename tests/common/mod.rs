@@ -22,3 +22,32 @@ pub fn distance(a: &[Real], b: &[Real]) -> Real {
         .sum::<Real>()
         .sqrt()
 }
+
+/// The separator line of a format-3 save, up to its checksum.
+pub const SEPARATOR: &str = "\n// sgim save body follows: postcard, header crc32 0x";
+
+/// A format-3 save split into its header text (with its last newline) and its body.
+pub fn save_parts(bytes: &[u8]) -> (String, Vec<u8>) {
+    let at = bytes
+        .windows(SEPARATOR.len())
+        .position(|w| w == SEPARATOR.as_bytes())
+        .expect("a format-3 save");
+    let header = String::from_utf8(bytes[..at + 1].to_vec()).expect("a text header");
+    let body = bytes[at + SEPARATOR.len() + 9..].to_vec();
+    (header, body)
+}
+
+/// A format-3 save made of `header` and `body`, its header checksum computed anew (what a
+/// careful hand edit of the header would do).
+pub fn reframe(header: &str, body: &[u8]) -> Vec<u8> {
+    let crc = sgim::session::checksum::crc32(header.as_bytes());
+    let mut bytes = header.as_bytes().to_vec();
+    bytes.extend_from_slice(format!("{}{crc:08x}\n", &SEPARATOR[1..]).as_bytes());
+    bytes.extend_from_slice(body);
+    bytes
+}
+
+/// The working folder of the tests, the package root, as a string.
+pub fn root() -> &'static str {
+    env!("CARGO_MANIFEST_DIR")
+}
