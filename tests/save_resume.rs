@@ -1,16 +1,17 @@
 //! Save and resume, driven as a user drives them: exact resumption in a fresh process,
-//! crash safety under SIGKILL, and the refusals of broken saves.
+//! crash safety under SIGKILL (the CSVs never ahead of the save), conversion of format 2.
+//! Every run writes into a temporary folder. Broken saves: `tests/broken_saves.rs`.
 
 mod common;
 
-use common::sgim;
+use common::{save_parts, sgim};
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use sgim::learner::{InverseRule, OperatorAnswer};
-use sgim::session::{Scenario, Session, SessionEvent, load, save};
+use sgim::session::{Scenario, Session, SessionEvent, load, read_header, save};
 
 fn ok(output: Output) -> Output {
     assert!(
@@ -31,10 +32,10 @@ fn fixture(name: &str) -> PathBuf {
         .join(name)
 }
 
-/// The learner state and evaluations of a save: everything after the scenario and the run
-/// folder, which legitimately differ between a straight and a resumed run.
-fn state_part(save: &str) -> &str {
-    &save[save.find(",evaluations:").expect("a save")..]
+/// The body of a save (learner state and evaluations): the header's run folder and output
+/// marks legitimately differ between a straight and a resumed run.
+fn body(path: &Path) -> Vec<u8> {
+    save_parts(&std::fs::read(path).unwrap()).1
 }
 
 #[test]
@@ -42,8 +43,8 @@ fn a_resumed_run_continues_exactly_like_the_uninterrupted_one() {
     let dir = tempfile::tempdir().unwrap();
     let (straight, split) = (dir.path().join("straight"), dir.path().join("split"));
     let (straight_save, split_save) = (
-        dir.path().join("straight.ron"),
-        dir.path().join("split.ron"),
+        dir.path().join("straight.save"),
+        dir.path().join("split.save"),
     );
     let path = |p: &Path| p.to_str().unwrap().to_string();
     ok(sgim(&[
@@ -81,10 +82,7 @@ fn a_resumed_run_continues_exactly_like_the_uninterrupted_one() {
         );
     }
     assert_eq!(read(&straight.join("episodes.csv")).lines().count(), 301);
-    assert_eq!(
-        state_part(&read(&straight_save)),
-        state_part(&read(&split_save))
-    );
+    assert_eq!(body(&straight_save), body(&split_save));
 }
 
 #[test]
@@ -104,7 +102,7 @@ fn a_pending_operator_request_is_saved_and_answered_after_loading() {
             _ => {}
         }
     };
-    let path = dir.path().join("pending.ron");
+    let path = dir.path().join("pending.save");
     save(&straight, &path, None).unwrap();
     let mut restored = load(&path).unwrap().session;
     assert_eq!(
@@ -150,9 +148,11 @@ fn the_inverse_rule_goes_from_the_scenario_file_into_the_save_and_back() {
     while straight.learner().memory().len() < 150 {
         straight.step();
     }
-    let path = dir.path().join("whole-save.ron");
+    let path = dir.path().join("whole.save");
     save(&straight, &path, None).unwrap();
-    assert!(read(&path).contains("inverse:Nearest"));
+    let header = read_header(&path).unwrap();
+    assert_eq!(header.scenario.learner.inverse, InverseRule::Nearest { k: 7 });
+    assert_eq!(header.episodes, 150);
     let mut restored = load(&path).unwrap().session;
     assert_eq!(
         restored.scenario().learner.inverse,
@@ -180,7 +180,7 @@ fn the_inverse_rule_goes_from_the_scenario_file_into_the_save_and_back() {
 #[test]
 fn killing_the_process_while_it_autosaves_always_leaves_a_loadable_save() {
     let dir = tempfile::tempdir().unwrap();
-    let save_path = dir.path().join("crash.ron");
+    let save_path = dir.path().join("crash.save");
     let out = dir.path().join("run");
     let mut kills = 0;
     for round in 0..8u64 {
@@ -220,8 +220,200 @@ fn killing_the_process_while_it_autosaves_always_leaves_a_loadable_save() {
             .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
             .filter(|n| n.ends_with(".tmp"))
             .collect();
-        // A temporary may be left by a kill mid-write, never the save itself broken.
+        // A kill mid-write may leave its temporary, never the save itself broken; the next
+        // writer, holding the lock, removes it.
         assert!(leftovers.len() <= 1, "{leftovers:?}");
     }
     assert!(save_path.exists(), "some autosave happened in {kills} runs");
+}
+
+/// The run killed and resumed: 400 episodes of `quick`, evaluated every 50, saved every 20.
+fn crash_run_args(dir: &Path) -> Vec<String> {
+    [
+        "run",
+        "scenarios/quick.ron",
+        "--episodes",
+        "400",
+        "--eval-every",
+        "50",
+        "--save-every",
+        "20",
+        "--out",
+        dir.join("run").to_str().unwrap(),
+        "--save",
+        dir.join("run.save").to_str().unwrap(),
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect()
+}
+
+/// The first field of each data row of a CSV.
+fn first_fields(text: &str) -> Vec<usize> {
+    text.lines()
+        .skip(1)
+        .map(|line| line.split(',').next().unwrap().parse().unwrap())
+        .collect()
+}
+
+/// SIGKILL at 30 seeded random moments of a run, then `sgim resume`: every time, the CSVs
+/// number their episodes and evaluations once each, in order, and equal the uninterrupted
+/// run's byte for byte (every output but `summary.json`, which holds timings, and the
+/// figures, which draw the same numbers).
+#[test]
+fn a_run_killed_at_random_moments_resumes_into_the_uninterrupted_runs_files() {
+    let reference = tempfile::tempdir().unwrap();
+    let args = crash_run_args(reference.path());
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let started = Instant::now();
+    ok(sgim(&args));
+    let span_ms = started.elapsed().as_millis() as u64 + 20;
+    let deterministic = [
+        "episodes.csv",
+        "eval.csv",
+        "strategy_choices.csv",
+        "policy_sizes.csv",
+    ];
+    let expected: Vec<String> = deterministic
+        .iter()
+        .map(|f| read(&reference.path().join("run").join(f)))
+        .collect();
+    assert_eq!(first_fields(&expected[0]), (0..400).collect::<Vec<_>>());
+
+    let mut state = 7u64;
+    let (mut resumed, mut before_any_save) = (0, 0);
+    for trial in 0..30 {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        let wait_ms = (state >> 33) % span_ms;
+        let dir = tempfile::tempdir().unwrap();
+        let args = crash_run_args(dir.path());
+        let mut child = Command::new(env!("CARGO_BIN_EXE_sgim"))
+            .args(&args[..])
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap();
+        std::thread::sleep(Duration::from_millis(wait_ms));
+        child.kill().unwrap(); // SIGKILL on Unix
+        child.wait().unwrap();
+        let save = dir.path().join("run.save");
+        if !save.exists() {
+            before_any_save += 1;
+            continue;
+        }
+        let output = sgim(&["resume", save.to_str().unwrap()]);
+        assert!(
+            output.status.success(),
+            "trial {trial}, killed after {wait_ms} ms: {}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+        resumed += 1;
+        let run = dir.path().join("run");
+        let episodes = read(&run.join("episodes.csv"));
+        assert_eq!(
+            first_fields(&episodes),
+            (0..400).collect::<Vec<_>>(),
+            "trial {trial}, killed after {wait_ms} ms"
+        );
+        let evaluated = first_fields(&read(&run.join("eval.csv")));
+        assert_eq!(
+            evaluated,
+            (0..=8).map(|k| k * 50).collect::<Vec<_>>(),
+            "trial {trial}, killed after {wait_ms} ms"
+        );
+        for (file, expected) in deterministic.iter().zip(&expected) {
+            assert_eq!(
+                &read(&run.join(file)),
+                expected,
+                "trial {trial}, killed after {wait_ms} ms: {file}"
+            );
+        }
+        let leftovers: Vec<_> = std::fs::read_dir(dir.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .filter(|n| n.ends_with(".tmp"))
+            .collect();
+        assert!(leftovers.is_empty(), "trial {trial}: {leftovers:?}");
+    }
+    println!("{resumed} of 30 kills resumed, {before_any_save} came before the first save");
+    assert!(resumed >= 20, "{resumed} resumed, {before_any_save} before any save");
+}
+
+#[test]
+fn a_format_2_save_is_converted_by_resume_and_its_outputs_written_anew() {
+    let dir = tempfile::tempdir().unwrap();
+    let save_path = dir.path().join("old.ron");
+    std::fs::copy(fixture("valid.ron"), &save_path).unwrap();
+    let out = dir.path().join("run");
+    let output = ok(sgim(&[
+        "resume",
+        save_path.to_str().unwrap(),
+        "--episodes",
+        "10",
+        "--out",
+        out.to_str().unwrap(),
+    ]));
+    let text = String::from_utf8_lossy(&output.stdout);
+    assert!(
+        text.contains(&format!(
+            "{}: converted from format 2 to format 3",
+            save_path.display()
+        )),
+        "{text}"
+    );
+    assert!(text.contains("now 30 episodes"), "{text}");
+    let header = read_header(&save_path).unwrap();
+    assert_eq!((header.format_version, header.episodes), (3, 30));
+    assert_eq!(
+        first_fields(&read(&out.join("episodes.csv"))),
+        (0..30).collect::<Vec<_>>()
+    );
+}
+
+#[test]
+fn outputs_gone_from_the_run_folder_are_written_anew_from_the_save() {
+    let dir = tempfile::tempdir().unwrap();
+    let args = crash_run_args(dir.path());
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    ok(sgim(&args));
+    let run = dir.path().join("run");
+    let before = read(&run.join("episodes.csv"));
+    std::fs::remove_file(run.join("episodes.csv")).unwrap();
+    let save = dir.path().join("run.save");
+    let output = ok(sgim(&["resume", save.to_str().unwrap()]));
+    assert!(
+        String::from_utf8_lossy(&output.stdout).contains("(written anew from the save)"),
+        "{}",
+        String::from_utf8_lossy(&output.stdout)
+    );
+    assert_eq!(read(&run.join("episodes.csv")), before);
+}
+
+#[test]
+fn an_episode_count_that_overflows_is_refused_before_any_work() {
+    let dir = tempfile::tempdir().unwrap();
+    let save_path = dir.path().join("old.ron");
+    std::fs::copy(fixture("valid.ron"), &save_path).unwrap();
+    let output = sgim(&[
+        "resume",
+        save_path.to_str().unwrap(),
+        "--episodes",
+        "18446744073709551615",
+        "--out",
+        dir.path().join("run").to_str().unwrap(),
+    ]);
+    assert!(!output.status.success());
+    let message = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        message.contains("--episodes 18446744073709551615: with the 20 episodes saved"),
+        "{message}"
+    );
+    assert!(!dir.path().join("run").exists());
+    assert_eq!(
+        std::fs::read(&save_path).unwrap(),
+        std::fs::read(fixture("valid.ron")).unwrap()
+    );
 }
