@@ -211,7 +211,10 @@ fn a_body_longer_than_the_header_says_is_refused() {
 fn an_unknown_key_in_the_header_is_refused_with_its_position() {
     assert_refused(
         &fixture("unknown_key.save"),
-        &["unknown_key.save:3:", "truncated or corrupt", "`colour`"],
+        &[
+            "unknown_key.save:3:5: the save's header is not valid",
+            "Unexpected field named `colour`",
+        ],
     );
 }
 

@@ -14,7 +14,7 @@ fn read(path: &Path) -> String {
 /// Runs into `dir`, saving there too: tests running at once on one scenario and seed would
 /// otherwise share the default save `saves/<scenario>-<seed>.ron` and its lock.
 fn run_into(dir: &Path, args: &[&str]) -> Output {
-    let save = dir.join("save.ron");
+    let save = dir.join("run.save");
     let mut all = vec!["run"];
     all.extend_from_slice(args);
     all.extend_from_slice(&["--out", dir.to_str().unwrap()]);
@@ -303,7 +303,9 @@ fn bad_arguments_stop_the_run_before_any_work() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("never");
     let out = out.to_str().unwrap();
-    for args in [
+    let save = dir.path().join("never.save");
+    let save = save.to_str().unwrap();
+    for mut args in [
         vec!["run", "--eval-every", "0", "--out", out],
         vec!["run", "--eval-mode", "fast", "--out", out],
         vec!["run", "scenarios/missing.ron", "--out", out],
@@ -322,10 +324,12 @@ fn bad_arguments_stop_the_run_before_any_work() {
             out,
         ],
     ] {
+        args.extend(["--save", save]);
         let output = sgim(&args);
         assert!(!output.status.success(), "{args:?}");
         assert!(!output.stderr.is_empty(), "{args:?}");
         assert!(!Path::new(out).exists(), "{args:?} wrote before refusing");
+        assert!(!Path::new(save).exists(), "{args:?} saved before refusing");
     }
 }
 
@@ -334,18 +338,30 @@ fn an_output_folder_that_cannot_be_made_is_refused_naming_it() {
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("a_file");
     std::fs::write(&file, "").unwrap();
-    let out = file.join("run");
-    let output = sgim(&[
-        "run",
-        "scenarios/yumi_sagg_riac.ron",
-        "--episodes",
-        "5",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let save = dir.path().join("run.save");
+    let run = |out: &Path| {
+        sgim(&[
+            "run",
+            "scenarios/yumi_sagg_riac.ron",
+            "--episodes",
+            "5",
+            "--out",
+            out.to_str().unwrap(),
+            "--save",
+            save.to_str().unwrap(),
+        ])
+    };
+    let output = run(&file.join("run"));
     assert!(!output.status.success());
     let message = String::from_utf8_lossy(&output.stderr);
     assert!(message.contains(file.to_str().unwrap()), "{message}");
+    let output = run(&file);
+    assert!(!output.status.success());
+    assert_eq!(
+        String::from_utf8_lossy(&output.stderr).trim_end(),
+        format!("sgim: {}: is a file; --out names the run's folder", file.display())
+    );
+    assert!(!save.exists(), "nothing saved");
 }
 
 #[test]

@@ -14,7 +14,7 @@ use crate::math::Real;
 use crate::session::atomic_write::{WriteTarget, write_atomically};
 use crate::session::legacy_save::legacy_text;
 use crate::session::save::{load, save_bytes};
-use crate::session::{OutputMarks, SaveError, SaveWriter, WriteError};
+use crate::session::{SaveError, SaveWriter, WriteError};
 
 /// The figures of one save benchmark (the `--json` keys).
 #[derive(Clone, Debug, Serialize)]
@@ -52,7 +52,8 @@ pub fn bench_save(path: &Path) -> Result<SaveBenchReport, SaveError> {
     let copy_name = copy.display().to_string();
 
     let started = Instant::now();
-    let bytes = save_bytes(session, run_folder, &OutputMarks::default(), &copy_name)?;
+    let marks = input.outputs.clone().unwrap_or_default();
+    let bytes = save_bytes(session, run_folder, &marks, &copy_name)?;
     SaveWriter::open(&copy)?.write(&bytes)?;
     let save_seconds = started.elapsed().as_secs_f64();
     let started = Instant::now();

@@ -66,6 +66,12 @@ pub enum OutputError {
     /// A figure.
     #[error("{0}")]
     Figure(String),
+    /// The output folder given is a file.
+    #[error("{path}: is a file; --out names the run's folder")]
+    NotAFolder {
+        /// The path.
+        path: String,
+    },
     /// A growing output is shorter than the save recorded: it was cut or replaced.
     #[error(
         "{path}: {length} bytes, fewer than the {mark} the save recorded; resume into another folder with --out"
@@ -109,6 +115,11 @@ impl RunOutputs {
         spaces: &[OutcomeSpace],
         start: &OutputStart,
     ) -> Result<Self, OutputError> {
+        if folder.exists() && !folder.is_dir() {
+            return Err(OutputError::NotAFolder {
+                path: folder.display().to_string(),
+            });
+        }
         std::fs::create_dir_all(folder).map_err(|source| io_error(folder, source))?;
         let names: Vec<String> = spaces.iter().map(|s| s.name.clone()).collect();
         let mut eval_header = vec!["episode".to_string(), "global".to_string()];

@@ -87,6 +87,19 @@ pub enum SaveError {
         /// The reader's message.
         message: String,
     },
+    /// A format-3 header that parses as RON but is not a save header (an unknown or a
+    /// missing key, a value of the wrong kind).
+    #[error("{file}:{line}:{column}: the save's header is not valid: {message}")]
+    BadHeader {
+        /// The file.
+        file: String,
+        /// 1-based line.
+        line: usize,
+        /// 1-based column.
+        column: usize,
+        /// The reader's message.
+        message: String,
+    },
     /// A format-3 save whose checksums, lengths or body do not hold.
     #[error("{file}: the save is damaged: {reason}")]
     Damaged {

@@ -67,7 +67,7 @@ pub fn unframe<'a>(bytes: &'a [u8], file: &str) -> Result<(SaveHeader, &'a [u8])
     let body = &after[CRC_DIGITS + 1..];
     let text = std::str::from_utf8(header_bytes)
         .map_err(|_| damaged("the header is not text".to_string()))?;
-    let header: SaveHeader = ron::from_str(text).map_err(|error| SaveError::Corrupt {
+    let header: SaveHeader = ron::from_str(text).map_err(|error| SaveError::BadHeader {
         file: file.to_string(),
         line: error.span.start.line,
         column: error.span.start.col,
