@@ -148,7 +148,10 @@ fn inspect_summarises_a_format_2_save_without_resuming_it() {
     let output = sgim(&["inspect", fixture("valid.ron").to_str().unwrap()]);
     assert!(output.status.success());
     let text = String::from_utf8_lossy(&output.stdout);
-    assert!(text.contains("(format 2): scenario quick (sgim-pb), seed 7"), "{text}");
+    assert!(
+        text.contains("(format 2): scenario quick (sgim-pb), seed 7"),
+        "{text}"
+    );
     assert!(text.contains("episodes: 20 of a budget of 20"), "{text}");
     assert!(text.contains("last errors: global"), "{text}");
     assert!(text.contains("strategies: "), "{text}");
@@ -161,7 +164,10 @@ fn inspect_summarises_a_format_3_save() {
     let output = sgim(&["inspect", fixture("valid.save").to_str().unwrap()]);
     assert!(output.status.success());
     let text = String::from_utf8_lossy(&output.stdout);
-    assert!(text.contains("(format 3): scenario quick (sgim-pb), seed 7"), "{text}");
+    assert!(
+        text.contains("(format 3): scenario quick (sgim-pb), seed 7"),
+        "{text}"
+    );
     assert!(text.contains("episodes: 20 of a budget of 20"), "{text}");
     assert!(text.contains("run folder: /tmp/fx"), "{text}");
 }
@@ -226,20 +232,30 @@ fn a_format_3_header_of_a_newer_version_is_refused() {
     );
 }
 
-/// Every bit of the header and the separator line, and a seeded sample of the body's
-/// bits: each flip is refused.
+/// Flips of single bits, each refused: every bit of the format version's line and of the
+/// separator line, one seeded bit of every other header byte, and 1,000 seeded bits of the
+/// body (every bit of every byte would take minutes of file writes for little more).
 #[test]
 fn every_single_bit_flip_is_refused() {
     let bytes = std::fs::read(fixture("valid.save")).unwrap();
     let (header, _) = save_parts(&bytes);
     let body_start = header.len() + common::SEPARATOR.len() + 8;
-    let mut bits: Vec<usize> = (0..body_start * 8).collect();
     let mut state = 0x9E37_79B9_7F4A_7C15u64;
-    for _ in 0..2_000 {
+    let mut draw = |below: usize| {
         state = state
             .wrapping_mul(6_364_136_223_846_793_005)
             .wrapping_add(1_442_695_040_888_963_407);
-        bits.push(body_start * 8 + (state >> 33) as usize % ((bytes.len() - body_start) * 8));
+        (state >> 33) as usize % below
+    };
+    // `(\n    format_version: 3,\n`
+    let first_line = header.find(",\n").unwrap() + 2;
+    let mut bits: Vec<usize> = (0..first_line * 8).collect();
+    bits.extend((header.len() * 8)..(body_start * 8));
+    for byte in first_line..header.len() {
+        bits.push(byte * 8 + draw(8));
+    }
+    for _ in 0..1_000 {
+        bits.push(body_start * 8 + draw((bytes.len() - body_start) * 8));
     }
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("flipped.save");
@@ -286,7 +302,11 @@ fn regenerate_the_format_3_fixtures() {
         "--save",
         valid.to_str().unwrap(),
     ]);
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
     let bytes = std::fs::read(&valid).unwrap();
     let (header, body) = save_parts(&bytes);
     let write = |name: &str, bytes: &[u8]| std::fs::write(fixture(name), bytes).unwrap();

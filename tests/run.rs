@@ -359,7 +359,10 @@ fn an_output_folder_that_cannot_be_made_is_refused_naming_it() {
     assert!(!output.status.success());
     assert_eq!(
         String::from_utf8_lossy(&output.stderr).trim_end(),
-        format!("sgim: {}: is a file; --out names the run's folder", file.display())
+        format!(
+            "sgim: {}: is a file; --out names the run's folder",
+            file.display()
+        )
     );
     assert!(!save.exists(), "nothing saved");
 }

@@ -151,7 +151,10 @@ fn the_inverse_rule_goes_from_the_scenario_file_into_the_save_and_back() {
     let path = dir.path().join("whole.save");
     save(&straight, &path, None).unwrap();
     let header = read_header(&path).unwrap();
-    assert_eq!(header.scenario.learner.inverse, InverseRule::Nearest { k: 7 });
+    assert_eq!(
+        header.scenario.learner.inverse,
+        InverseRule::Nearest { k: 7 }
+    );
     assert_eq!(header.episodes, 150);
     let mut restored = load(&path).unwrap().session;
     assert_eq!(
@@ -339,7 +342,10 @@ fn a_run_killed_at_random_moments_resumes_into_the_uninterrupted_runs_files() {
         assert!(leftovers.is_empty(), "trial {trial}: {leftovers:?}");
     }
     println!("{resumed} of 30 kills resumed, {before_any_save} came before the first save");
-    assert!(resumed >= 20, "{resumed} resumed, {before_any_save} before any save");
+    assert!(
+        resumed >= 20,
+        "{resumed} resumed, {before_any_save} before any save"
+    );
 }
 
 #[test]
@@ -415,5 +421,46 @@ fn an_episode_count_that_overflows_is_refused_before_any_work() {
     assert_eq!(
         std::fs::read(&save_path).unwrap(),
         std::fs::read(fixture("valid.ron")).unwrap()
+    );
+}
+
+/// Autosaves encode only the episodes new since the previous one: the file is the same as
+/// a save encoded from nothing, and the writer keeps the lock while it writes behind.
+#[test]
+fn an_autosave_encoding_only_the_new_episodes_writes_the_same_file_as_a_whole_save() {
+    use sgim::session::{EncodedSave, OutputMarks, SaveWriter, save_bytes};
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = Scenario::from_file(Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenarios/quick.ron"
+    )))
+    .unwrap();
+    let mut session = Session::new(scenario).unwrap();
+    let path = dir.path().join("behind.save");
+    let mut writer = SaveWriter::open(&path).unwrap();
+    let marks = OutputMarks::default();
+    for until in [0, 40, 41, 120] {
+        while session.learner().memory().len() < until {
+            session.step();
+        }
+        let episodes = writer.take_episodes().unwrap();
+        let encoded = EncodedSave::of(&session, None, &marks, "behind.save", episodes).unwrap();
+        writer.write_behind(encoded).unwrap();
+        if until > 0 {
+            // The first write may not have made the file yet; later ones replace it.
+            assert!(
+                SaveWriter::open(&path).is_err(),
+                "locked while written behind"
+            );
+        }
+        writer.finish().unwrap();
+        let whole = save_bytes(&session, None, &marks, "behind.save").unwrap();
+        assert_eq!(std::fs::read(&path).unwrap(), whole, "at {until} episodes");
+    }
+    drop(writer);
+    let restored = load(&path).unwrap().session;
+    assert_eq!(
+        restored.learner().memory().episodes(),
+        session.learner().memory().episodes()
     );
 }

@@ -42,7 +42,11 @@ fn assert_refused_before_any_work(output: &Output, save: &Path, cause: &str, out
     assert!(message.contains(&save.display().to_string()), "{message}");
     assert!(message.contains(cause), "expected `{cause}` in: {message}");
     assert_eq!(message.lines().count(), 1, "{message}");
-    assert!(!out.exists(), "{} was made before the refusal", out.display());
+    assert!(
+        !out.exists(),
+        "{} was made before the refusal",
+        out.display()
+    );
 }
 
 fn c_path(path: &Path) -> CString {
@@ -85,7 +89,12 @@ fn a_fifo_is_neither_written_nor_read_as_a_save() {
         message.contains("cannot read the save: it is a FIFO, not a save file"),
         "{message}"
     );
-    assert!(std::fs::symlink_metadata(&fifo).unwrap().file_type().is_fifo());
+    assert!(
+        std::fs::symlink_metadata(&fifo)
+            .unwrap()
+            .file_type()
+            .is_fifo()
+    );
 }
 
 #[test]
@@ -189,17 +198,39 @@ fn a_symbolic_link_is_followed_its_target_written_and_the_link_kept() {
     std::os::unix::fs::symlink("real/target.save", &link).unwrap();
     let out = dir.path().join("run");
     let output = quick_run(&link, &out, &["--save-every", "5"]);
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
-    assert!(std::fs::symlink_metadata(&link).unwrap().file_type().is_symlink());
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    assert!(
+        std::fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink()
+    );
     assert_eq!(read_header(&real.join("target.save")).unwrap().episodes, 20);
     let names: Vec<_> = std::fs::read_dir(&real)
         .unwrap()
         .map(|e| e.unwrap().file_name())
         .collect();
-    assert_eq!(names, ["target.save"], "the temporaries went in the target's folder");
+    assert_eq!(
+        names,
+        ["target.save"],
+        "the temporaries went in the target's folder"
+    );
     let resumed = sgim(&["resume", link.to_str().unwrap(), "--episodes", "5"]);
-    assert!(resumed.status.success(), "{}", String::from_utf8_lossy(&resumed.stderr));
-    assert!(std::fs::symlink_metadata(&link).unwrap().file_type().is_symlink());
+    assert!(
+        resumed.status.success(),
+        "{}",
+        String::from_utf8_lossy(&resumed.stderr)
+    );
+    assert!(
+        std::fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink()
+    );
     assert_eq!(read_header(&link).unwrap().episodes, 25);
 }
 
@@ -211,7 +242,11 @@ fn a_save_onto_the_runs_own_inputs_or_outputs_is_refused_before_any_work() {
     let benchmark = dir.path().join("good.csv");
     std::fs::copy("tests/fixtures/benchmarks/good.csv", &benchmark).unwrap();
     let operator = dir.path().join("script.ron");
-    std::fs::copy("tests/fixtures/operator/teacher_and_injection.ron", &operator).unwrap();
+    std::fs::copy(
+        "tests/fixtures/operator/teacher_and_injection.ron",
+        &operator,
+    )
+    .unwrap();
     let out = dir.path().join("run");
     let before: Vec<Vec<u8>> = [&scenario, &benchmark, &operator]
         .iter()
@@ -236,8 +271,14 @@ fn a_save_onto_the_runs_own_inputs_or_outputs_is_refused_before_any_work() {
     for (save, what) in [
         (scenario.clone(), "the save would replace the scenario"),
         (benchmark.clone(), "the save would replace the benchmark"),
-        (operator.clone(), "the save would replace the operator script"),
-        (out.join("episodes.csv"), "the save would replace the run's output"),
+        (
+            operator.clone(),
+            "the save would replace the operator script",
+        ),
+        (
+            out.join("episodes.csv"),
+            "the save would replace the run's output",
+        ),
         (
             dir.path().join("run/../quick.ron"),
             "the save would replace the scenario",
@@ -280,7 +321,12 @@ fn a_second_process_writing_the_same_save_is_refused_at_once() {
     let refused_at = Instant::now();
     let output = quick_run(&save, &second_out, &[]);
     let waited = refused_at.elapsed();
-    let resume = sgim(&["resume", save.to_str().unwrap(), "--out", second_out.to_str().unwrap()]);
+    let resume = sgim(&[
+        "resume",
+        save.to_str().unwrap(),
+        "--out",
+        second_out.to_str().unwrap(),
+    ]);
     first.kill().unwrap();
     first.wait().unwrap();
     assert_refused_before_any_work(
@@ -289,10 +335,14 @@ fn a_second_process_writing_the_same_save_is_refused_at_once() {
         "cannot write the save: another sgim process is writing this save",
         &second_out,
     );
-    assert!(waited < Duration::from_secs(5), "refused at once, not after {waited:?}");
+    assert!(
+        waited < Duration::from_secs(5),
+        "refused at once, not after {waited:?}"
+    );
     assert!(!resume.status.success());
     assert!(
-        String::from_utf8_lossy(&resume.stderr).contains("another sgim process is writing this save"),
+        String::from_utf8_lossy(&resume.stderr)
+            .contains("another sgim process is writing this save"),
         "{}",
         String::from_utf8_lossy(&resume.stderr)
     );
@@ -313,7 +363,11 @@ fn relative_paths_in_a_save_are_taken_from_the_saves_own_folder() {
         &out,
         &["--benchmark", "tests/fixtures/benchmarks/good.csv"],
     );
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
     let header = read_header(&save).unwrap();
     let written = header.scenario.evaluation.benchmark.clone().unwrap();
     assert!(written.is_absolute(), "{}", written.display());
@@ -329,14 +383,21 @@ fn relative_paths_in_a_save_are_taken_from_the_saves_own_folder() {
             &format!("run_folder: Some(\"{}\")", out.display()),
             "run_folder: Some(\"run\")",
         );
-    assert!(text.contains("Some(\"bench.csv\")") && text.contains("Some(\"run\")"), "{text}");
+    assert!(
+        text.contains("Some(\"bench.csv\")") && text.contains("Some(\"run\")"),
+        "{text}"
+    );
     std::fs::write(&save, reframe(&text, &body)).unwrap();
     let resumed = Command::new(env!("CARGO_BIN_EXE_sgim"))
         .args(["resume", save.to_str().unwrap(), "--episodes", "10"])
         .current_dir("/")
         .output()
         .unwrap();
-    assert!(resumed.status.success(), "{}", String::from_utf8_lossy(&resumed.stderr));
+    assert!(
+        resumed.status.success(),
+        "{}",
+        String::from_utf8_lossy(&resumed.stderr)
+    );
     assert!(
         String::from_utf8_lossy(&resumed.stdout).contains("(appended)"),
         "{}",
@@ -354,7 +415,11 @@ fn the_save_benchmark_writes_only_in_a_scratch_folder_and_reports_the_format_in_
     let save = dir.path().join("s.save");
     let out = dir.path().join("run");
     let output = quick_run(&save, &out, &[]);
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
     // The names the old benchmark wrote and then deleted beside the save.
     for name in ["s.bench.ron", "s.bench.bin"] {
         std::fs::write(dir.path().join(name), b"the user's").unwrap();
@@ -370,13 +435,22 @@ fn the_save_benchmark_writes_only_in_a_scratch_folder_and_reports_the_format_in_
     let before = listing(dir.path());
     let saved = std::fs::read(&save).unwrap();
     let output = sgim(&["bench", "save", save.to_str().unwrap(), "--json"]);
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
     let report: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
     assert_eq!(report["episodes"], 20);
     assert_eq!(report["input_format"], 3);
     // The copy is the same save, so of the same size.
     assert_eq!(report["bytes"].as_u64().unwrap(), saved.len() as u64);
-    for key in ["load_seconds", "save_seconds", "ron_load_seconds", "ron_save_seconds"] {
+    for key in [
+        "load_seconds",
+        "save_seconds",
+        "ron_load_seconds",
+        "ron_save_seconds",
+    ] {
         assert!(report[key].as_f64().unwrap() > 0.0, "{key}: {report}");
     }
     assert!(report["ron_bytes"].as_u64().unwrap() > report["bytes"].as_u64().unwrap());

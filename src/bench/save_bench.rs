@@ -66,7 +66,7 @@ pub fn bench_save(path: &Path) -> Result<SaveBenchReport, SaveError> {
     let started = Instant::now();
     let text = legacy_text(session, run_folder, &ron_name)?;
     WriteTarget::check(&ron_copy)
-        .and_then(|target| write_atomically(&target, text.as_bytes(), false))
+        .and_then(|target| write_atomically(&target, &[text.as_bytes()], false))
         .map_err(|source| SaveError::Write {
             file: ron_name.clone(),
             source,

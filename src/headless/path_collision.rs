@@ -109,6 +109,9 @@ mod tests {
         assert!(PathCollision::check(&link, &[("the scenario", &scenario)], &out).is_err());
         let error = PathCollision::check(&out.join("eval.csv"), &[], &out).unwrap_err();
         assert_eq!(error.what, "the run's output");
-        assert!(PathCollision::check(&out.join("run.save"), &[("the scenario", &scenario)], &out).is_ok());
+        assert!(
+            PathCollision::check(&out.join("run.save"), &[("the scenario", &scenario)], &out)
+                .is_ok()
+        );
     }
 }

@@ -23,7 +23,7 @@ use crate::learner::OperatorAnswer;
 use crate::math::Real;
 use crate::session::operator_script::to_answer;
 use crate::session::{
-    OperatorScript, SaveWriter, ScriptAction, Session, SessionEvent, save_bytes,
+    EncodedSave, OperatorScript, SaveWriter, ScriptAction, Session, SessionEvent,
 };
 use crate::world::{AnyWorld, World};
 
@@ -153,8 +153,7 @@ pub fn run(
                     && (number + 1) % every == 0
                     && let Some(writer) = save.as_deref_mut()
                 {
-                    save_seconds +=
-                        write_save(writer, session, &mut outputs, &settings.out, true)?;
+                    save_seconds += write_save(writer, session, &mut outputs, &settings.out, true)?;
                 }
             }
             SessionEvent::Evaluation(evaluation) => {
@@ -224,11 +223,12 @@ fn write_save(
     let saving = Instant::now();
     let marks = outputs.marks()?;
     let file = writer.path().display().to_string();
-    let bytes = save_bytes(session, Some(out), &marks, &file)?;
+    let episodes = writer.take_episodes()?;
+    let save = EncodedSave::of(session, Some(out), &marks, &file, episodes)?;
     if behind {
-        writer.write_behind(bytes)?;
+        writer.write_behind(save)?;
     } else {
-        writer.write(&bytes)?;
+        writer.write_encoded(save)?;
     }
     Ok(saving.elapsed().as_secs_f64())
 }

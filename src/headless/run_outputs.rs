@@ -164,7 +164,10 @@ impl RunOutputs {
             .flush()
             .map_err(|source| io_error(&eval_path, source))?;
         let mut marks = OutputMarks::default();
-        for (name, writer) in [(EVAL_CSV, &self.evaluations), (EPISODES_CSV, &self.episodes)] {
+        for (name, writer) in [
+            (EVAL_CSV, &self.evaluations),
+            (EPISODES_CSV, &self.episodes),
+        ] {
             let path = self.folder.join(name);
             let length = writer
                 .get_ref()

@@ -97,12 +97,13 @@ impl WriteTarget {
     }
 }
 
-/// Writes `bytes` to the checked target atomically and returns the new file, still open:
+/// Writes `parts`, one after the other, to the checked target atomically and returns the
+/// new file, still open:
 /// with `lock`, it holds the file's advisory lock, taken before the file appears under
 /// its name, so another process never finds the name unlocked.
 pub fn write_atomically(
     target: &WriteTarget,
-    bytes: &[u8],
+    parts: &[&[u8]],
     lock: bool,
 ) -> Result<File, WriteError> {
     let (prefix, suffix) = target.temporary_affixes();
@@ -112,8 +113,9 @@ pub fn write_atomically(
         .tempfile_in(&target.folder)
         .map_err(WriteError::io("create a temporary file in", &target.folder))?;
     let path = temporary.path().to_path_buf();
-    temporary
-        .write_all(bytes)
+    parts
+        .iter()
+        .try_for_each(|part| temporary.write_all(part))
         .and_then(|()| temporary.flush())
         .and_then(|()| temporary.as_file().sync_all())
         .map_err(WriteError::io("write", &path))?;
@@ -129,9 +131,9 @@ pub fn write_atomically(
             .map_err(|error| WriteError::io("lock", &path)(error.into()))?;
     }
     // On failure the temporary comes back inside the error and is removed as it drops.
-    let file = temporary
-        .persist(&target.resolved)
-        .map_err(|error| WriteError::io("rename a temporary file onto", &target.resolved)(error.error))?;
+    let file = temporary.persist(&target.resolved).map_err(|error| {
+        WriteError::io("rename a temporary file onto", &target.resolved)(error.error)
+    })?;
     // Make the rename itself durable.
     File::open(&target.folder)
         .and_then(|folder| folder.sync_all())
@@ -212,8 +214,8 @@ mod tests {
     fn the_target_gets_the_new_bytes_and_no_temporary_is_left() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("state.save");
-        write_atomically(&WriteTarget::check(&path).unwrap(), b"old", false).unwrap();
-        write_atomically(&WriteTarget::check(&path).unwrap(), b"new", false).unwrap();
+        write_atomically(&WriteTarget::check(&path).unwrap(), &[b"old"], false).unwrap();
+        write_atomically(&WriteTarget::check(&path).unwrap(), &[b"new"], false).unwrap();
         assert_eq!(std::fs::read(&path).unwrap(), b"new");
         assert_eq!(names(dir.path()), ["state.save"]);
         let mode = std::fs::metadata(&path).unwrap().permissions().mode() & 0o777;
@@ -225,7 +227,10 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("missing").join("state.save");
         let error = WriteTarget::check(&path).unwrap_err();
-        assert!(matches!(error, WriteError::FolderMissing { .. }), "{error:?}");
+        assert!(
+            matches!(error, WriteError::FolderMissing { .. }),
+            "{error:?}"
+        );
         assert_eq!(
             error.to_string(),
             format!(
@@ -245,8 +250,13 @@ mod tests {
         std::os::unix::fs::symlink("real/target.save", &link).unwrap();
         let target = WriteTarget::check(&link).unwrap();
         assert_eq!(target.resolved(), real.join("target.save"));
-        write_atomically(&target, b"new", false).unwrap();
-        assert!(std::fs::symlink_metadata(&link).unwrap().file_type().is_symlink());
+        write_atomically(&target, &[b"new"], false).unwrap();
+        assert!(
+            std::fs::symlink_metadata(&link)
+                .unwrap()
+                .file_type()
+                .is_symlink()
+        );
         assert_eq!(std::fs::read(real.join("target.save")).unwrap(), b"new");
         assert_eq!(names(&real), ["target.save"]);
     }
@@ -255,7 +265,10 @@ mod tests {
     fn a_folder_and_a_read_only_file_are_refused() {
         let dir = tempfile::tempdir().unwrap();
         let error = WriteTarget::check(dir.path()).unwrap_err();
-        assert_eq!(error.to_string(), "it is a folder; sgim writes only regular files");
+        assert_eq!(
+            error.to_string(),
+            "it is a folder; sgim writes only regular files"
+        );
         let file = dir.path().join("kept.save");
         std::fs::write(&file, b"kept").unwrap();
         std::fs::set_permissions(&file, Permissions::from_mode(0o444)).unwrap();
@@ -282,10 +295,17 @@ mod tests {
     fn stale_temporaries_of_the_target_only_are_removed() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("state.save");
-        for name in [".state.save.abc123.tmp", ".other.save.abc123.tmp", "state.save.tmp"] {
+        for name in [
+            ".state.save.abc123.tmp",
+            ".other.save.abc123.tmp",
+            "state.save.tmp",
+        ] {
             std::fs::write(dir.path().join(name), b"").unwrap();
         }
         remove_stale_temporaries(&WriteTarget::check(&path).unwrap());
-        assert_eq!(names(dir.path()), [".other.save.abc123.tmp", "state.save.tmp"]);
+        assert_eq!(
+            names(dir.path()),
+            [".other.save.abc123.tmp", "state.save.tmp"]
+        );
     }
 }

@@ -8,6 +8,27 @@ pub fn crc32(bytes: &[u8]) -> u32 {
     crc32fast::hash(bytes)
 }
 
+/// A CRC-32 over bytes given in parts.
+#[derive(Default)]
+pub struct Crc32(crc32fast::Hasher);
+
+impl Crc32 {
+    /// Nothing yet.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Adds `bytes`.
+    pub fn update(&mut self, bytes: &[u8]) {
+        self.0.update(bytes);
+    }
+
+    /// The CRC-32 of everything added.
+    pub fn finalize(self) -> u32 {
+        self.0.finalize()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -16,6 +37,14 @@ mod tests {
     fn the_checksum_is_the_standard_crc32() {
         // The check value of CRC-32/ISO-HDLC.
         assert_eq!(crc32(b"123456789"), 0xCBF4_3926);
+    }
+
+    #[test]
+    fn the_checksum_in_parts_is_the_checksum_of_the_whole() {
+        let mut crc = Crc32::new();
+        crc.update(b"1234");
+        crc.update(b"56789");
+        assert_eq!(crc.finalize(), crc32(b"123456789"));
     }
 
     #[test]

@@ -4,6 +4,7 @@
 
 pub mod atomic_write;
 pub mod checksum;
+pub mod encoded_save;
 pub mod legacy_save;
 pub mod operator_script;
 pub mod output_marks;
@@ -20,6 +21,7 @@ pub mod session;
 pub mod write_error;
 pub mod yumi_settings;
 
+pub use encoded_save::EncodedSave;
 pub use operator_script::{AnswerRule, OperatorScript, ScriptAction, ScriptAnswer};
 pub use output_marks::OutputMarks;
 pub use save::{Restored, SaveSummary, inspect, load, read_header, save, save_bytes};

@@ -1,45 +1,120 @@
-//! The binary body of a save (format 3): the evaluation history and the learner state as
-//! postcard, the only postcard user. Postcard writes numbers as they are (f64 as 8 bytes)
-//! and lengths as varints, so the body is 2.6 times smaller than RON and parses 12 times
-//! faster (docs/performance.md).
+//! The binary body of a save (format 3), the only postcard user. Postcard writes numbers as
+//! they are (f64 as 8 bytes) and lengths as varints, so the body is 2.6 times smaller than
+//! RON and parses 10 times faster (docs/performance.md).
+//!
+//! Layout: the state that changes as the learner learns (evaluations, interest trees,
+//! generator, pending request, the spaces and the number of episodes), then the episodes
+//! one after another. Episodes never change once remembered, so a run keeps them encoded
+//! between saves ([`EncodedEpisodes`]) and each autosave encodes only the new ones: its
+//! cost on the learner no longer grows with the memory.
 
 use serde::{Deserialize, Serialize};
 
 use crate::eval::evaluation::Evaluation;
-use crate::learner::LearnerState;
+use crate::learner::interest::InterestModel;
+use crate::learner::{Episode, LearnerState, Memory, OperatorRequest};
+use crate::space::OutcomeSpace;
+use rand_chacha::ChaCha8Rng;
 
-/// The body as written, borrowing from the session.
+/// Everything of the body but the episodes, as written.
 #[derive(Serialize)]
-pub struct SaveBodyRef<'a> {
-    /// Every evaluation so far.
-    pub evaluations: &'a [Evaluation],
-    /// The learner state.
-    pub state: &'a LearnerState,
+struct BodyStateRef<'a> {
+    evaluations: &'a [Evaluation],
+    spaces: &'a [OutcomeSpace],
+    interest: &'a InterestModel,
+    rng: &'a ChaCha8Rng,
+    pending: &'a Option<OperatorRequest>,
+    episodes: u64,
 }
 
-/// The body as read.
+/// Everything of the body but the episodes, as read.
 #[derive(Deserialize)]
+struct BodyState {
+    evaluations: Vec<Evaluation>,
+    spaces: Vec<OutcomeSpace>,
+    interest: InterestModel,
+    rng: ChaCha8Rng,
+    pending: Option<OperatorRequest>,
+    episodes: u64,
+}
+
+/// A body as read.
 pub struct SaveBody {
     /// Every evaluation so far.
     pub evaluations: Vec<Evaluation>,
-    /// The learner state.
+    /// The learner state, its memory rebuilt episode by episode.
     pub state: LearnerState,
 }
 
-/// Encodes a body; fails only if a value refuses to serialise (a build defect), which the
-/// caller reports as a failed save rather than a panic.
-pub fn encode(body: &SaveBodyRef<'_>) -> Result<Vec<u8>, String> {
-    postcard::to_allocvec(body).map_err(|error| error.to_string())
+/// The episodes of one memory, encoded one after another, kept from save to save.
+#[derive(Debug, Default)]
+pub struct EncodedEpisodes {
+    count: usize,
+    bytes: Vec<u8>,
 }
 
-/// Decodes a body that must fill `bytes` exactly: bytes left over mean the body is not
-/// the one the header describes.
-pub fn decode(bytes: &[u8]) -> Result<SaveBody, String> {
-    let (body, rest) =
-        postcard::take_from_bytes::<SaveBody>(bytes).map_err(|error| error.to_string())?;
-    if rest.is_empty() {
-        Ok(body)
-    } else {
-        Err(format!("{} bytes follow the body", rest.len()))
+impl EncodedEpisodes {
+    /// Encodes the episodes not encoded yet. Meant for one growing memory; one with fewer
+    /// episodes than encoded is another memory, and is encoded anew.
+    pub fn extend(&mut self, episodes: &[Episode]) -> Result<(), String> {
+        if episodes.len() < self.count {
+            self.count = 0;
+            self.bytes.clear();
+        }
+        for episode in &episodes[self.count..] {
+            self.bytes = postcard::to_extend(episode, std::mem::take(&mut self.bytes))
+                .map_err(|error| error.to_string())?;
+        }
+        self.count = episodes.len();
+        Ok(())
     }
+
+    /// The encoded episodes.
+    pub fn bytes(&self) -> &[u8] {
+        &self.bytes
+    }
+}
+
+/// Encodes the body's state part (all but the episodes, which `episodes` holds encoded);
+/// fails only if a value refuses to serialise (a defect), reported instead of a panic.
+pub fn encode_state(
+    evaluations: &[Evaluation],
+    state: &LearnerState,
+    episodes: &EncodedEpisodes,
+) -> Result<Vec<u8>, String> {
+    postcard::to_allocvec(&BodyStateRef {
+        evaluations,
+        spaces: state.memory.spaces(),
+        interest: &state.interest,
+        rng: &state.rng,
+        pending: &state.pending,
+        episodes: episodes.count as u64,
+    })
+    .map_err(|error| error.to_string())
+}
+
+/// Decodes a body that must fill `bytes` exactly, and rebuilds the memory (its indices)
+/// from the episodes in order.
+pub fn decode(bytes: &[u8]) -> Result<SaveBody, String> {
+    let (head, mut rest) =
+        postcard::take_from_bytes::<BodyState>(bytes).map_err(|error| error.to_string())?;
+    let mut memory = Memory::new(head.spaces);
+    for number in 0..head.episodes {
+        let (episode, after) = postcard::take_from_bytes::<Episode>(rest)
+            .map_err(|error| format!("episode {number}: {error}"))?;
+        memory.push(episode);
+        rest = after;
+    }
+    if !rest.is_empty() {
+        return Err(format!("{} bytes follow the last episode", rest.len()));
+    }
+    Ok(SaveBody {
+        evaluations: head.evaluations,
+        state: LearnerState {
+            memory,
+            interest: head.interest,
+            rng: head.rng,
+            pending: head.pending,
+        },
+    })
 }

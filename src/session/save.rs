@@ -12,19 +12,18 @@ use serde::Serialize;
 
 use crate::eval::evaluation::Evaluation;
 use crate::learner::LearnerState;
-use crate::session::checksum::crc32;
+use crate::session::encoded_save::{EncodedSave, map_paths};
 use crate::session::legacy_save::{LEGACY_FORMAT_VERSION, parse_legacy};
 use crate::session::output_marks::OutputMarks;
-use crate::session::postcard_body::{SaveBodyRef, decode, encode};
+use crate::session::postcard_body::{EncodedEpisodes, decode};
 use crate::session::save_error::SaveError;
-use crate::session::save_frame::{frame, unframe};
+use crate::session::save_frame::unframe;
 use crate::session::save_header::SaveHeader;
 use crate::session::save_writer::SaveWriter;
-use crate::session::scenario::{Scenario, WorldSettings};
+use crate::session::scenario::Scenario;
 use crate::session::session::Session;
 
-/// The format this build writes. Version 3: a RON header and a postcard body.
-pub const SAVE_FORMAT_VERSION: u32 = 3;
+pub use crate::session::encoded_save::SAVE_FORMAT_VERSION;
 /// How far into the file the format version must appear.
 const HEADER_WINDOW: usize = 256;
 /// The largest file read as a save: far above any real one (about 60 MB per 25,000
@@ -89,26 +88,14 @@ pub fn save_bytes(
     outputs: &OutputMarks,
     file: &str,
 ) -> Result<Vec<u8>, SaveError> {
-    let body = encode(&SaveBodyRef {
-        evaluations: session.evaluations(),
-        state: &session.learner().state,
-    })
-    .map_err(|reason| SaveError::Encode {
-        file: file.to_string(),
-        reason,
-    })?;
-    let header = SaveHeader {
-        format_version: SAVE_FORMAT_VERSION,
-        scenario: map_paths(session.scenario(), absolute),
-        episodes: session.learner().memory().len(),
-        budget: session.budget(),
-        last_errors: last_errors(session.learner().memory().spaces(), session.evaluations()),
-        run_folder: run_folder.map(absolute),
-        outputs: outputs.clone(),
-        body_bytes: body.len() as u64,
-        body_crc32: crc32(&body),
-    };
-    frame(&header, &body, file)
+    EncodedSave::of(
+        session,
+        run_folder,
+        outputs,
+        file,
+        EncodedEpisodes::default(),
+    )?
+    .into_bytes()
 }
 
 /// Saves a session to `path` once (checked, locked, atomic); on failure the previous file
@@ -188,7 +175,7 @@ pub fn inspect(path: &Path) -> Result<SaveSummary, SaveError> {
 }
 
 /// The last evaluation's errors by name: `global` and one per space.
-fn last_errors(
+pub(crate) fn last_errors(
     spaces: &[crate::space::OutcomeSpace],
     evaluations: &[Evaluation],
 ) -> BTreeMap<String, f64> {
@@ -331,25 +318,6 @@ fn header_version(text: &str) -> Option<u32> {
     let rest = start.strip_prefix("(format_version:")?;
     let digits: String = rest.chars().take_while(char::is_ascii_digit).collect();
     digits.parse().ok()
-}
-
-/// The scenario with `change` applied to its file paths (URDF, benchmark).
-fn map_paths(scenario: &Scenario, change: impl Fn(&Path) -> PathBuf) -> Scenario {
-    let mut scenario = scenario.clone();
-    if let WorldSettings::Yumi(settings) = &mut scenario.world
-        && let Some(urdf) = settings.urdf.as_mut()
-    {
-        *urdf = change(urdf);
-    }
-    if let Some(benchmark) = scenario.evaluation.benchmark.as_mut() {
-        *benchmark = change(benchmark);
-    }
-    scenario
-}
-
-/// `path` made absolute from the working folder (kept as it is if that fails).
-fn absolute(path: &Path) -> PathBuf {
-    std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf())
 }
 
 #[cfg(test)]

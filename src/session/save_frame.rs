@@ -26,20 +26,20 @@ const SEPARATOR: &str = "// sgim save body follows: postcard, header crc32 0x";
 /// Hexadecimal digits of a CRC-32.
 const CRC_DIGITS: usize = 8;
 
-/// Header text, separator and body, as written to the file.
-pub fn frame(header: &SaveHeader, body: &[u8], file: &str) -> Result<Vec<u8>, SaveError> {
-    let mut text = ron::ser::to_string_pretty(header, ron::ser::PrettyConfig::default())
-        .map_err(|error| SaveError::Encode {
-            file: file.to_string(),
-            reason: error.to_string(),
+/// The header text and the separator line, which the body follows (the header holds the
+/// body's length and checksum).
+pub fn frame_head(header: &SaveHeader, file: &str) -> Result<Vec<u8>, SaveError> {
+    let mut text =
+        ron::ser::to_string_pretty(header, ron::ser::PrettyConfig::default()).map_err(|error| {
+            SaveError::Encode {
+                file: file.to_string(),
+                reason: error.to_string(),
+            }
         })?;
     text.push('\n');
     let separator = format!("{SEPARATOR}{:08x}\n", crc32(text.as_bytes()));
-    let mut bytes = Vec::with_capacity(text.len() + separator.len() + body.len());
-    bytes.extend_from_slice(text.as_bytes());
-    bytes.extend_from_slice(separator.as_bytes());
-    bytes.extend_from_slice(body);
-    Ok(bytes)
+    text.push_str(&separator);
+    Ok(text.into_bytes())
 }
 
 /// Splits a format-3 save into its checked header and its body, whose length and checksum
@@ -51,7 +51,10 @@ pub fn unframe<'a>(bytes: &'a [u8], file: &str) -> Result<(SaveHeader, &'a [u8])
     };
     let marker = format!("\n{SEPARATOR}");
     let at = find(bytes, marker.as_bytes()).ok_or_else(|| {
-        damaged("no body separator line (`// sgim save body follows`): truncated in its header".to_string())
+        damaged(
+            "no body separator line (`// sgim save body follows`): truncated in its header"
+                .to_string(),
+        )
     })?;
     let header_bytes = &bytes[..at + 1];
     let after = &bytes[at + marker.len()..];
@@ -61,7 +64,11 @@ pub fn unframe<'a>(bytes: &'a [u8], file: &str) -> Result<(SaveHeader, &'a [u8])
         .and_then(|line| std::str::from_utf8(&line[..CRC_DIGITS]).ok())
         // Lower case only, as written: `A` and `a` would read the same, and a flipped
         // case bit must not pass.
-        .filter(|digits| digits.bytes().all(|b| matches!(b, b'0'..=b'9' | b'a'..=b'f')))
+        .filter(|digits| {
+            digits
+                .bytes()
+                .all(|b| matches!(b, b'0'..=b'9' | b'a'..=b'f'))
+        })
         .and_then(|digits| u32::from_str_radix(digits, 16).ok())
         .ok_or_else(|| damaged("the separator line is damaged".to_string()))?;
     let body = &after[CRC_DIGITS + 1..];

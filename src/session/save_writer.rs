@@ -18,9 +18,9 @@ use std::os::unix::fs::MetadataExt;
 use std::path::{Path, PathBuf};
 use std::thread::JoinHandle;
 
-use crate::session::atomic_write::{
-    WriteTarget, remove_stale_temporaries, write_atomically,
-};
+use crate::session::atomic_write::{WriteTarget, remove_stale_temporaries, write_atomically};
+use crate::session::encoded_save::EncodedSave;
+use crate::session::postcard_body::EncodedEpisodes;
 use crate::session::save_error::SaveError;
 use crate::session::write_error::WriteError;
 
@@ -32,11 +32,13 @@ const LOCK_TRIES: usize = 3;
 pub struct SaveWriter {
     path: PathBuf,
     lock: Option<File>,
+    episodes: EncodedEpisodes,
     behind: Option<JoinHandle<WriteOutcome>>,
 }
 
-/// What a write behind gives back: the lock it ends with, and how it went.
-type WriteOutcome = (Option<File>, Result<(), SaveError>);
+/// What a write behind gives back: the lock it ends with, the encoded episodes for the
+/// next save, and how it went.
+type WriteOutcome = (Option<File>, EncodedEpisodes, Result<(), SaveError>);
 
 impl SaveWriter {
     /// Checks `path` (a writable regular file, or nothing yet, in a folder that exists;
@@ -61,6 +63,7 @@ impl SaveWriter {
         Ok(Self {
             path: path.to_path_buf(),
             lock,
+            episodes: EncodedEpisodes::default(),
             behind: None,
         })
     }
@@ -70,9 +73,17 @@ impl SaveWriter {
         &self.path
     }
 
-    /// Replaces the save with `bytes` on a thread of its own, after the write behind
-    /// before it has ended (whose error, if any, is returned instead).
-    pub fn write_behind(&mut self, bytes: Vec<u8>) -> Result<(), SaveError> {
+    /// The episodes encoded by the previous save of this writer, to encode the next save
+    /// with (once any write behind has ended, whose error is returned instead).
+    pub fn take_episodes(&mut self) -> Result<EncodedEpisodes, SaveError> {
+        self.finish()?;
+        Ok(std::mem::take(&mut self.episodes))
+    }
+
+    /// Replaces the save with `save` on a thread of its own, which checksums and lays it
+    /// out too, after the write behind before it has ended (whose error, if any, is
+    /// returned instead).
+    pub fn write_behind(&mut self, save: EncodedSave) -> Result<(), SaveError> {
         self.finish()?;
         let path = self.path.clone();
         let lock = self.lock.take();
@@ -80,12 +91,23 @@ impl SaveWriter {
             let mut writer = SaveWriter {
                 path,
                 lock,
+                episodes: EncodedEpisodes::default(),
                 behind: None,
             };
-            let result = writer.write_now(&bytes);
-            (writer.lock.take(), result)
+            let result = writer.write_encoded(save);
+            let episodes = std::mem::take(&mut writer.episodes);
+            (writer.lock.take(), episodes, result)
         }));
         Ok(())
+    }
+
+    /// Replaces the save with `save` now, keeping its encoded episodes for the next one.
+    pub fn write_encoded(&mut self, save: EncodedSave) -> Result<(), SaveError> {
+        self.finish()?;
+        let (head, state, episodes) = save.into_parts()?;
+        let result = self.write_now(&[&head, &state, episodes.bytes()]);
+        self.episodes = episodes;
+        result
     }
 
     /// Waits for the write behind, if any, and returns how it went.
@@ -94,8 +116,9 @@ impl SaveWriter {
             return Ok(());
         };
         match handle.join() {
-            Ok((lock, result)) => {
+            Ok((lock, episodes, result)) => {
                 self.lock = lock;
+                self.episodes = episodes;
                 result
             }
             Err(_) => Err(SaveError::Encode {
@@ -109,10 +132,10 @@ impl SaveWriter {
     /// failure the previous save is kept.
     pub fn write(&mut self, bytes: &[u8]) -> Result<(), SaveError> {
         self.finish()?;
-        self.write_now(bytes)
+        self.write_now(&[bytes])
     }
 
-    fn write_now(&mut self, bytes: &[u8]) -> Result<(), SaveError> {
+    fn write_now(&mut self, parts: &[&[u8]]) -> Result<(), SaveError> {
         let path = self.path.clone();
         let error = |source| write_error(&path, source);
         // Checked again: the path may have been replaced since the last write.
@@ -121,7 +144,7 @@ impl SaveWriter {
             // Another process made the save since this one opened it.
             self.lock = Some(lock_existing(&target).map_err(error)?);
         }
-        let file = write_atomically(&target, bytes, true).map_err(error)?;
+        let file = write_atomically(&target, parts, true).map_err(error)?;
         self.lock = Some(file);
         Ok(())
     }
@@ -183,9 +206,17 @@ mod tests {
             "{refused:?}"
         );
         first.write(b"two").unwrap();
-        assert!(SaveWriter::open(&path).is_err(), "the new file is locked too");
-        first.write_behind(b"four".to_vec()).unwrap();
-        assert!(SaveWriter::open(&path).is_err(), "locked while written behind");
+        assert!(
+            SaveWriter::open(&path).is_err(),
+            "the new file is locked too"
+        );
+        first
+            .spawn_write(|| Ok(vec![b"fo".to_vec(), b"ur".to_vec()]))
+            .unwrap();
+        assert!(
+            SaveWriter::open(&path).is_err(),
+            "locked while written behind"
+        );
         first.finish().unwrap();
         assert_eq!(std::fs::read(&path).unwrap(), b"four");
         assert!(SaveWriter::open(&path).is_err(), "still locked after");

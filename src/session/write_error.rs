@@ -30,7 +30,9 @@ pub enum WriteError {
     #[error("it is read-only (no write permission bit); make it writable or save elsewhere")]
     ReadOnly,
     /// Another process holds the file's advisory lock.
-    #[error("another sgim process is writing this save (it holds its lock); wait for it to end or save elsewhere")]
+    #[error(
+        "another sgim process is writing this save (it holds its lock); wait for it to end or save elsewhere"
+    )]
     Locked,
     /// Symbolic links that do not end.
     #[error("too many levels of symbolic links")]
@@ -49,7 +51,10 @@ pub enum WriteError {
 
 impl WriteError {
     /// An I/O failure of `action` on `path`.
-    pub fn io(action: &'static str, path: impl Into<PathBuf>) -> impl FnOnce(std::io::Error) -> Self {
+    pub fn io(
+        action: &'static str,
+        path: impl Into<PathBuf>,
+    ) -> impl FnOnce(std::io::Error) -> Self {
         let path = path.into();
         move |source| Self::Io {
             action,
