@@ -280,6 +280,24 @@ mod tests {
     }
 
     #[test]
+    fn a_write_that_fails_leaves_no_temporary() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("state.save");
+        let target = WriteTarget::check(&path).unwrap();
+        // A folder takes the name between the check and the rename: the rename fails.
+        std::fs::create_dir(&path).unwrap();
+        let error = write_atomically(&target, &[b"new"], false).unwrap_err();
+        assert!(
+            error
+                .to_string()
+                .starts_with("cannot rename a temporary file onto"),
+            "{error}"
+        );
+        assert_eq!(names(dir.path()), ["state.save"]);
+        assert!(path.is_dir());
+    }
+
+    #[test]
     fn a_loop_of_links_is_refused() {
         let dir = tempfile::tempdir().unwrap();
         let (a, b) = (dir.path().join("a"), dir.path().join("b"));

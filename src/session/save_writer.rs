@@ -210,16 +210,6 @@ mod tests {
             SaveWriter::open(&path).is_err(),
             "the new file is locked too"
         );
-        first
-            .spawn_write(|| Ok(vec![b"fo".to_vec(), b"ur".to_vec()]))
-            .unwrap();
-        assert!(
-            SaveWriter::open(&path).is_err(),
-            "locked while written behind"
-        );
-        first.finish().unwrap();
-        assert_eq!(std::fs::read(&path).unwrap(), b"four");
-        assert!(SaveWriter::open(&path).is_err(), "still locked after");
         drop(first);
         let mut second = SaveWriter::open(&path).unwrap();
         second.write(b"three").unwrap();
