@@ -197,7 +197,7 @@ pub fn run(
         session.push_evaluation(evaluation);
     }
     outputs.flush()?;
-    if let Some(writer) = save.as_deref_mut() {
+    if let Some(writer) = save {
         save_seconds += write_save(writer, session, &mut outputs, &settings.out, false)?;
     }
     let seconds = started.elapsed().as_secs_f64();
