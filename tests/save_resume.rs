@@ -259,18 +259,43 @@ fn first_fields(text: &str) -> Vec<usize> {
         .collect()
 }
 
+/// Spawns `sgim` with `args` from the package root, quietly.
+fn spawn(args: &[String]) -> std::process::Child {
+    Command::new(env!("CARGO_BIN_EXE_sgim"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap()
+}
+
+/// Waits until `path` exists (the run's first save, made before its first episode).
+fn wait_for(path: &Path) {
+    let started = Instant::now();
+    while !path.exists() {
+        assert!(
+            started.elapsed() < Duration::from_secs(30),
+            "no {}",
+            path.display()
+        );
+        std::thread::sleep(Duration::from_millis(1));
+    }
+}
+
 /// SIGKILL at 30 seeded random moments of a run, then `sgim resume`: every time, the CSVs
 /// number their episodes and evaluations once each, in order, and equal the uninterrupted
 /// run's byte for byte (every output but `summary.json`, which holds timings, and the
-/// figures, which draw the same numbers).
+/// figures, which draw the same numbers). The moments are drawn over the run's life after
+/// its first save (made before the first episode: before it there is nothing to resume).
 #[test]
 fn a_run_killed_at_random_moments_resumes_into_the_uninterrupted_runs_files() {
     let reference = tempfile::tempdir().unwrap();
-    let args = crash_run_args(reference.path());
-    let args: Vec<&str> = args.iter().map(String::as_str).collect();
-    let started = Instant::now();
-    ok(sgim(&args));
-    let span_ms = started.elapsed().as_millis() as u64 + 20;
+    let mut child = spawn(&crash_run_args(reference.path()));
+    wait_for(&reference.path().join("run.save"));
+    let saved = Instant::now();
+    assert!(child.wait().unwrap().success());
+    let span_ms = saved.elapsed().as_millis() as u64 + 20;
     let deterministic = [
         "episodes.csv",
         "eval.csv",
@@ -284,54 +309,44 @@ fn a_run_killed_at_random_moments_resumes_into_the_uninterrupted_runs_files() {
     assert_eq!(first_fields(&expected[0]), (0..400).collect::<Vec<_>>());
 
     let mut state = 7u64;
-    let (mut resumed, mut before_any_save) = (0, 0);
+    let mut waits = Vec::new();
     for trial in 0..30 {
         state = state
             .wrapping_mul(6_364_136_223_846_793_005)
             .wrapping_add(1_442_695_040_888_963_407);
         let wait_ms = (state >> 33) % span_ms;
+        waits.push(wait_ms);
         let dir = tempfile::tempdir().unwrap();
-        let args = crash_run_args(dir.path());
-        let mut child = Command::new(env!("CARGO_BIN_EXE_sgim"))
-            .args(&args[..])
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .stdout(Stdio::null())
-            .stderr(Stdio::null())
-            .spawn()
-            .unwrap();
+        let mut child = spawn(&crash_run_args(dir.path()));
+        let save = dir.path().join("run.save");
+        wait_for(&save);
         std::thread::sleep(Duration::from_millis(wait_ms));
         child.kill().unwrap(); // SIGKILL on Unix
         child.wait().unwrap();
-        let save = dir.path().join("run.save");
-        if !save.exists() {
-            before_any_save += 1;
-            continue;
-        }
         let output = sgim(&["resume", save.to_str().unwrap()]);
         assert!(
             output.status.success(),
-            "trial {trial}, killed after {wait_ms} ms: {}",
+            "trial {trial}, killed {wait_ms} ms after the first save: {}",
             String::from_utf8_lossy(&output.stderr)
         );
-        resumed += 1;
         let run = dir.path().join("run");
         let episodes = read(&run.join("episodes.csv"));
         assert_eq!(
             first_fields(&episodes),
             (0..400).collect::<Vec<_>>(),
-            "trial {trial}, killed after {wait_ms} ms"
+            "trial {trial}, killed {wait_ms} ms after the first save"
         );
         let evaluated = first_fields(&read(&run.join("eval.csv")));
         assert_eq!(
             evaluated,
             (0..=8).map(|k| k * 50).collect::<Vec<_>>(),
-            "trial {trial}, killed after {wait_ms} ms"
+            "trial {trial}, killed {wait_ms} ms after the first save"
         );
         for (file, expected) in deterministic.iter().zip(&expected) {
             assert_eq!(
                 &read(&run.join(file)),
                 expected,
-                "trial {trial}, killed after {wait_ms} ms: {file}"
+                "trial {trial}, killed {wait_ms} ms after the first save: {file}"
             );
         }
         let leftovers: Vec<_> = std::fs::read_dir(dir.path())
@@ -341,11 +356,7 @@ fn a_run_killed_at_random_moments_resumes_into_the_uninterrupted_runs_files() {
             .collect();
         assert!(leftovers.is_empty(), "trial {trial}: {leftovers:?}");
     }
-    println!("{resumed} of 30 kills resumed, {before_any_save} came before the first save");
-    assert!(
-        resumed >= 20,
-        "{resumed} resumed, {before_any_save} before any save"
-    );
+    println!("killed 0 to {span_ms} ms after the first save: {waits:?}");
 }
 
 #[test]
