@@ -34,9 +34,11 @@ pub enum Command {
     /// episodes.csv, policy_sizes.csv, strategy_choices.csv, summary.json, SVG figures).
     Run(RunArgs),
     /// Continue a saved run exactly where it stopped; its outputs continue the earlier ones
-    /// (appending to the same CSVs when the folder is the run's own).
+    /// (in the run's own folder, its CSVs are cut back to where the save recorded them and
+    /// continued; elsewhere they are written anew from the save). A format-2 save is
+    /// converted to format 3.
     Resume {
-        /// The save file.
+        /// The save file (format 3, or format 2 of earlier builds).
         save: PathBuf,
         /// Run this many more episodes (to the saved budget when omitted).
         #[arg(long)]

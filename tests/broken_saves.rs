@@ -108,6 +108,17 @@ fn a_folder_or_a_missing_file_is_refused_as_unreadable() {
     );
 }
 
+#[test]
+fn a_device_is_refused_without_being_read() {
+    // Reading /dev/zero to its end would exhaust memory.
+    let output = sgim(&["inspect", "/dev/zero"]);
+    assert!(!output.status.success());
+    assert_eq!(
+        String::from_utf8_lossy(&output.stderr).trim_end(),
+        "sgim: /dev/zero: cannot read the save: it is a device, not a save file"
+    );
+}
+
 // ---- Format 2 (all RON) ------------------------------------------------------------------
 
 #[test]

@@ -124,6 +124,12 @@ pub enum SaveError {
         /// The encoder's message.
         reason: String,
     },
+    /// The thread writing the save behind ended without saying how it went (a defect).
+    #[error("{file}: the thread writing the save stopped before it ended")]
+    WriterStopped {
+        /// The file.
+        file: String,
+    },
     /// Writing the save was refused or failed; the previous save, if any, is untouched.
     #[error("{file}: cannot write the save")]
     Write {

@@ -121,9 +121,8 @@ impl SaveWriter {
                 self.episodes = episodes;
                 result
             }
-            Err(_) => Err(SaveError::Encode {
+            Err(_) => Err(SaveError::WriterStopped {
                 file: self.path.display().to_string(),
-                reason: "the thread writing it stopped".to_string(),
             }),
         }
     }
