@@ -307,6 +307,7 @@ fn a_run_killed_at_random_moments_resumes_into_the_uninterrupted_runs_files() {
         .map(|f| read(&reference.path().join("run").join(f)))
         .collect();
     assert_eq!(first_fields(&expected[0]), (0..400).collect::<Vec<_>>());
+    let expected_body = body(&reference.path().join("run.save"));
 
     let mut state = 7u64;
     let mut waits = Vec::new();
@@ -349,6 +350,10 @@ fn a_run_killed_at_random_moments_resumes_into_the_uninterrupted_runs_files() {
                 "trial {trial}, killed {wait_ms} ms after the first save: {file}"
             );
         }
+        assert!(
+            body(&save) == expected_body,
+            "trial {trial}, killed {wait_ms} ms after the first save: the final save differs"
+        );
         let leftovers: Vec<_> = std::fs::read_dir(dir.path())
             .unwrap()
             .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
