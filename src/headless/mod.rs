@@ -2,6 +2,7 @@
 
 pub mod check;
 pub mod figures;
+pub mod output_error;
 pub mod path_collision;
 pub mod run;
 pub mod run_outputs;

@@ -8,7 +8,8 @@ use std::fs::{File, OpenOptions};
 use std::path::{Path, PathBuf};
 
 use serde::Serialize;
-use thiserror::Error;
+
+pub use crate::headless::output_error::OutputError;
 
 use crate::eval::evaluation::Evaluation;
 use crate::eval::policy_sizes::PolicySizeShare;
@@ -42,51 +43,6 @@ pub enum OutputStart {
     Fresh,
     /// Continuing files cut back to where a save recorded them.
     Continue(OutputMarks),
-}
-
-/// A run's outputs cannot be written.
-#[derive(Debug, Error)]
-pub enum OutputError {
-    /// A file or folder (the I/O error, its source, says why).
-    #[error("{path}")]
-    Io {
-        /// The path.
-        path: String,
-        /// Why.
-        source: std::io::Error,
-    },
-    /// A CSV record.
-    #[error("{path}")]
-    Csv {
-        /// The path.
-        path: String,
-        /// Why.
-        source: csv::Error,
-    },
-    /// A figure.
-    #[error("{0}")]
-    Figure(String),
-    /// The output folder given is a file.
-    #[error("{path}: is a file; --out names the run's folder")]
-    NotAFolder {
-        /// The path.
-        path: String,
-    },
-    /// A growing output is shorter than the save recorded: it was cut or replaced.
-    #[error(
-        "{path}: {length} bytes, fewer than the {mark} the save recorded; resume into another folder with --out"
-    )]
-    Behind {
-        /// The file.
-        path: String,
-        /// Its length now.
-        length: u64,
-        /// The length recorded.
-        mark: u64,
-    },
-    /// An autosave.
-    #[error(transparent)]
-    Save(#[from] crate::session::SaveError),
 }
 
 /// The open CSV files of a run.

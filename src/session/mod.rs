@@ -11,6 +11,7 @@ pub mod output_marks;
 pub mod postcard_body;
 pub mod save;
 pub mod save_error;
+pub mod save_file;
 pub mod save_frame;
 pub mod save_header;
 pub mod save_writer;

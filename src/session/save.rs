@@ -5,7 +5,6 @@
 //! episodes on load.
 
 use std::collections::BTreeMap;
-use std::os::unix::fs::FileTypeExt;
 use std::path::{Path, PathBuf};
 
 use serde::Serialize;
@@ -17,6 +16,7 @@ use crate::session::legacy_save::{LEGACY_FORMAT_VERSION, parse_legacy};
 use crate::session::output_marks::OutputMarks;
 use crate::session::postcard_body::{EncodedEpisodes, decode};
 use crate::session::save_error::SaveError;
+use crate::session::save_file::read_save_file;
 use crate::session::save_frame::unframe;
 use crate::session::save_header::SaveHeader;
 use crate::session::save_writer::SaveWriter;
@@ -24,11 +24,6 @@ use crate::session::scenario::Scenario;
 use crate::session::session::Session;
 
 pub use crate::session::encoded_save::SAVE_FORMAT_VERSION;
-/// How far into the file the format version must appear.
-const HEADER_WINDOW: usize = 256;
-/// The largest file read as a save: far above any real one (about 60 MB per 25,000
-/// episodes), far below what would exhaust memory.
-const MAX_SAVE_BYTES: u64 = 8 << 30;
 
 /// A loaded save: the restored session and what the run that wrote it recorded.
 pub struct Restored {
@@ -134,8 +129,8 @@ pub fn load(path: &Path) -> Result<Restored, SaveError> {
 /// The header of a format-3 save, checked (the body's checksum too).
 pub fn read_header(path: &Path) -> Result<SaveHeader, SaveError> {
     let file = path.display().to_string();
-    let bytes = read_bytes(path)?;
-    match format_version(&bytes, &file)? {
+    let (bytes, version) = read_save_file(path)?;
+    match version {
         SAVE_FORMAT_VERSION => Ok(unframe(&bytes, &file)?.0),
         found => Err(SaveError::NotASave {
             file,
@@ -193,8 +188,8 @@ pub(crate) fn last_errors(
 /// save's own folder.
 fn read(path: &Path) -> Result<SaveContents, SaveError> {
     let file = path.display().to_string();
-    let bytes = read_bytes(path)?;
-    let mut save = match format_version(&bytes, &file)? {
+    let (bytes, version) = read_save_file(path)?;
+    let mut save = match version {
         SAVE_FORMAT_VERSION => {
             let (header, body) = unframe(&bytes, &file)?;
             let body = decode(body).map_err(|reason| SaveError::Damaged {
@@ -248,87 +243,4 @@ fn read(path: &Path) -> Result<SaveContents, SaveError> {
     save.scenario = map_paths(&save.scenario, from_folder);
     save.run_folder = save.run_folder.as_deref().map(from_folder);
     Ok(save)
-}
-
-/// The bytes of a regular file of at most [`MAX_SAVE_BYTES`], not empty.
-fn read_bytes(path: &Path) -> Result<Vec<u8>, SaveError> {
-    let file = path.display().to_string();
-    let meta = std::fs::metadata(path).map_err(|source| SaveError::Read {
-        file: file.clone(),
-        source,
-    })?;
-    let kind = meta.file_type();
-    if !kind.is_file() {
-        let kind = if kind.is_dir() {
-            "a folder"
-        } else if kind.is_fifo() {
-            "a FIFO"
-        } else if kind.is_char_device() || kind.is_block_device() {
-            "a device"
-        } else {
-            "not a regular file"
-        };
-        return Err(SaveError::NotAFile { file, kind });
-    }
-    if meta.len() > MAX_SAVE_BYTES {
-        return Err(SaveError::TooLarge {
-            file,
-            bytes: meta.len(),
-            limit: MAX_SAVE_BYTES,
-        });
-    }
-    let bytes = std::fs::read(path).map_err(|source| SaveError::Read {
-        file: file.clone(),
-        source,
-    })?;
-    if bytes.iter().all(u8::is_ascii_whitespace) {
-        return Err(SaveError::Empty { file });
-    }
-    Ok(bytes)
-}
-
-/// The format version of a save's first bytes: one this build reads, or why not.
-fn format_version(bytes: &[u8], file: &str) -> Result<u32, SaveError> {
-    let start = String::from_utf8_lossy(&bytes[..bytes.len().min(HEADER_WINDOW)]);
-    let version = header_version(&start).ok_or_else(|| SaveError::NotASave {
-        file: file.to_string(),
-        reason: "it does not start with `(format_version: N`".to_string(),
-    })?;
-    if version > SAVE_FORMAT_VERSION {
-        return Err(SaveError::NewerVersion {
-            file: file.to_string(),
-            found: version,
-            supported: SAVE_FORMAT_VERSION,
-        });
-    }
-    if version < LEGACY_FORMAT_VERSION {
-        return Err(SaveError::OlderVersion {
-            file: file.to_string(),
-            found: version,
-            oldest: LEGACY_FORMAT_VERSION,
-            supported: SAVE_FORMAT_VERSION,
-        });
-    }
-    Ok(version)
-}
-
-/// The format version written at the very start of a save, if the text starts like one.
-fn header_version(text: &str) -> Option<u32> {
-    let start: String = text.chars().filter(|c| !c.is_whitespace()).collect();
-    let rest = start.strip_prefix("(format_version:")?;
-    let digits: String = rest.chars().take_while(char::is_ascii_digit).collect();
-    digits.parse().ok()
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_header_version_is_read_from_the_first_bytes_only() {
-        assert_eq!(header_version("(format_version:1,scenario:()"), Some(1));
-        assert_eq!(header_version("(\n  format_version: 12,\n"), Some(12));
-        assert_eq!(header_version("(name: \"quick\")"), None);
-        assert_eq!(header_version("garbage"), None);
-    }
 }
