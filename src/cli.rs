@@ -34,9 +34,11 @@ pub enum Command {
     /// episodes.csv, policy_sizes.csv, strategy_choices.csv, summary.json, SVG figures).
     Run(RunArgs),
     /// Continue a saved run exactly where it stopped; its outputs continue the earlier ones
-    /// (appending to the same CSVs when the folder is the run's own).
+    /// (in the run's own folder, its CSVs are cut back to where the save recorded them and
+    /// continued; elsewhere they are written anew from the save). A format-2 save is
+    /// converted to format 3.
     Resume {
-        /// The save file.
+        /// The save file (format 3, or format 2 of earlier builds).
         save: PathBuf,
         /// Run this many more episodes (to the saved budget when omitted).
         #[arg(long)]
@@ -103,7 +105,8 @@ pub struct RunArgs {
     /// the end).
     #[arg(long)]
     pub save_every: Option<usize>,
-    /// The save file (default `saves/<scenario>-<seed>.ron`).
+    /// The save file (default `saves/<scenario>-<seed>.save`); its folder must exist,
+    /// and it must not be the scenario, the benchmark, the script or an output.
     #[arg(long)]
     pub save: Option<PathBuf>,
 }
@@ -120,7 +123,8 @@ pub enum EvalModeArg {
 /// What `sgim bench` measures.
 #[derive(Debug, Subcommand)]
 pub enum BenchTarget {
-    /// Load a save and write it again, as RON and as a compact binary body: sizes and times.
+    /// Load a save and write it again in a scratch folder, in the format in use (a RON
+    /// header and a postcard body) and as all-RON format 2: sizes and times.
     Save {
         /// The save file.
         save: PathBuf,

@@ -1,16 +1,17 @@
 //! Save and resume, driven as a user drives them: exact resumption in a fresh process,
-//! crash safety under SIGKILL, and the refusals of broken saves.
+//! crash safety under SIGKILL (the CSVs never ahead of the save), conversion of format 2.
+//! Every run writes into a temporary folder. Broken saves: `tests/broken_saves.rs`.
 
 mod common;
 
-use common::sgim;
+use common::{save_parts, sgim};
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use sgim::learner::{InverseRule, OperatorAnswer};
-use sgim::session::{Scenario, Session, SessionEvent, load, save};
+use sgim::session::{Scenario, Session, SessionEvent, load, read_header, save};
 
 fn ok(output: Output) -> Output {
     assert!(
@@ -31,10 +32,10 @@ fn fixture(name: &str) -> PathBuf {
         .join(name)
 }
 
-/// The learner state and evaluations of a save: everything after the scenario and the run
-/// folder, which legitimately differ between a straight and a resumed run.
-fn state_part(save: &str) -> &str {
-    &save[save.find(",evaluations:").expect("a save")..]
+/// The body of a save (learner state and evaluations): the header's run folder and output
+/// marks legitimately differ between a straight and a resumed run.
+fn body(path: &Path) -> Vec<u8> {
+    save_parts(&std::fs::read(path).unwrap()).1
 }
 
 #[test]
@@ -42,8 +43,8 @@ fn a_resumed_run_continues_exactly_like_the_uninterrupted_one() {
     let dir = tempfile::tempdir().unwrap();
     let (straight, split) = (dir.path().join("straight"), dir.path().join("split"));
     let (straight_save, split_save) = (
-        dir.path().join("straight.ron"),
-        dir.path().join("split.ron"),
+        dir.path().join("straight.save"),
+        dir.path().join("split.save"),
     );
     let path = |p: &Path| p.to_str().unwrap().to_string();
     ok(sgim(&[
@@ -81,10 +82,7 @@ fn a_resumed_run_continues_exactly_like_the_uninterrupted_one() {
         );
     }
     assert_eq!(read(&straight.join("episodes.csv")).lines().count(), 301);
-    assert_eq!(
-        state_part(&read(&straight_save)),
-        state_part(&read(&split_save))
-    );
+    assert_eq!(body(&straight_save), body(&split_save));
 }
 
 #[test]
@@ -104,7 +102,7 @@ fn a_pending_operator_request_is_saved_and_answered_after_loading() {
             _ => {}
         }
     };
-    let path = dir.path().join("pending.ron");
+    let path = dir.path().join("pending.save");
     save(&straight, &path, None).unwrap();
     let mut restored = load(&path).unwrap().session;
     assert_eq!(
@@ -150,9 +148,14 @@ fn the_inverse_rule_goes_from_the_scenario_file_into_the_save_and_back() {
     while straight.learner().memory().len() < 150 {
         straight.step();
     }
-    let path = dir.path().join("whole-save.ron");
+    let path = dir.path().join("whole.save");
     save(&straight, &path, None).unwrap();
-    assert!(read(&path).contains("inverse:Nearest"));
+    let header = read_header(&path).unwrap();
+    assert_eq!(
+        header.scenario.learner.inverse,
+        InverseRule::Nearest { k: 7 }
+    );
+    assert_eq!(header.episodes, 150);
     let mut restored = load(&path).unwrap().session;
     assert_eq!(
         restored.scenario().learner.inverse,
@@ -180,7 +183,7 @@ fn the_inverse_rule_goes_from_the_scenario_file_into_the_save_and_back() {
 #[test]
 fn killing_the_process_while_it_autosaves_always_leaves_a_loadable_save() {
     let dir = tempfile::tempdir().unwrap();
-    let save_path = dir.path().join("crash.ron");
+    let save_path = dir.path().join("crash.save");
     let out = dir.path().join("run");
     let mut kills = 0;
     for round in 0..8u64 {
@@ -220,149 +223,260 @@ fn killing_the_process_while_it_autosaves_always_leaves_a_loadable_save() {
             .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
             .filter(|n| n.ends_with(".tmp"))
             .collect();
-        // A temporary may be left by a kill mid-write, never the save itself broken.
+        // A kill mid-write may leave its temporary, never the save itself broken; the next
+        // writer, holding the lock, removes it.
         assert!(leftovers.len() <= 1, "{leftovers:?}");
     }
     assert!(save_path.exists(), "some autosave happened in {kills} runs");
 }
 
-/// A refusal: non-zero exit, the file named, the problem stated, the file untouched.
-fn assert_refused(file: &Path, expected: &[&str]) {
-    let before = std::fs::read(file).ok();
-    for command in ["inspect", "resume"] {
-        let output = sgim(&[command, file.to_str().unwrap()]);
-        assert!(
-            !output.status.success(),
-            "{command} accepted {}",
-            file.display()
-        );
-        let message = String::from_utf8_lossy(&output.stderr);
-        assert!(message.contains(&file.display().to_string()), "{message}");
-        for part in expected {
-            assert!(
-                message.contains(part),
-                "{command} {}: {message}",
-                file.display()
-            );
-        }
-        assert!(!message.contains("panicked"), "{message}");
-    }
-    assert_eq!(
-        std::fs::read(file).ok(),
-        before,
-        "{} was changed",
-        file.display()
-    );
-}
-
-#[test]
-fn an_empty_save_is_refused() {
-    assert_refused(&fixture("empty.ron"), &["the save is empty"]);
-}
-
-#[test]
-fn a_truncated_save_is_refused_with_its_position() {
-    assert_refused(
-        &fixture("truncated.ron"),
-        &["truncated or corrupt", "truncated.ron:1:"],
-    );
-}
-
-#[test]
-fn garbage_is_refused_as_not_a_save() {
-    assert_refused(&fixture("garbage.ron"), &["not a sgim save"]);
-}
-
-#[test]
-fn a_ron_file_that_is_not_a_save_is_refused() {
-    assert_refused(
-        &fixture("not_a_save.ron"),
-        &["not a sgim save", "format_version"],
-    );
-}
-
-#[test]
-fn a_save_with_the_header_but_another_body_is_refused_as_corrupt() {
-    assert_refused(&fixture("corrupt_body.ron"), &["truncated or corrupt"]);
-}
-
-#[test]
-fn a_save_of_a_newer_format_is_refused() {
-    assert_refused(
-        &fixture("newer_version.ron"),
-        &["format version 99", "newer"],
-    );
-}
-
-#[test]
-fn a_save_of_an_older_format_is_refused() {
-    assert_refused(
-        &fixture("older_version.ron"),
-        &["format version 1", "older than this sgim reads (2)"],
-    );
-}
-
-#[test]
-fn a_save_whose_urdf_is_missing_is_refused_naming_the_urdf() {
-    let file = fixture("missing_urdf.ron");
-    let before = std::fs::read(&file).unwrap();
-    let output = sgim(&[
-        "resume",
-        file.to_str().unwrap(),
-        "--out",
-        "/nonexistent-never-written",
-    ]);
-    assert!(!output.status.success());
-    let message = String::from_utf8_lossy(&output.stderr);
-    assert!(message.contains("missing_urdf.ron"), "{message}");
-    assert!(
-        message.contains("/nonexistent/sgim/arm.urdf: cannot read the URDF"),
-        "{message}"
-    );
-    assert_eq!(std::fs::read(&file).unwrap(), before);
-}
-
-#[test]
-fn a_folder_or_a_missing_file_is_refused_as_unreadable() {
-    let dir = tempfile::tempdir().unwrap();
-    assert_refused(dir.path(), &["cannot read the save"]);
-    let output = sgim(&["inspect", "tests/fixtures/saves/no_such_save.ron"]);
-    assert!(!output.status.success());
-    assert!(
-        String::from_utf8_lossy(&output.stderr).contains("no_such_save.ron: cannot read the save")
-    );
-}
-
-#[test]
-fn a_save_target_in_a_folder_that_cannot_be_written_is_refused_before_any_work() {
-    let dir = tempfile::tempdir().unwrap();
-    let blocker = dir.path().join("a_file");
-    std::fs::write(&blocker, "").unwrap();
-    let target = blocker.join("save.ron");
-    let out = dir.path().join("run");
-    let output = sgim(&[
+/// The run killed and resumed: 400 episodes of `quick`, evaluated every 50, saved every 20.
+fn crash_run_args(dir: &Path) -> Vec<String> {
+    [
         "run",
         "scenarios/quick.ron",
         "--episodes",
-        "10",
-        "--save",
-        target.to_str().unwrap(),
+        "400",
+        "--eval-every",
+        "50",
+        "--save-every",
+        "20",
         "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(!output.status.success());
-    let message = String::from_utf8_lossy(&output.stderr);
-    assert!(message.contains(blocker.to_str().unwrap()), "{message}");
-    assert!(!out.exists(), "nothing ran");
+        dir.join("run").to_str().unwrap(),
+        "--save",
+        dir.join("run.save").to_str().unwrap(),
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect()
+}
+
+/// The first field of each data row of a CSV.
+fn first_fields(text: &str) -> Vec<usize> {
+    text.lines()
+        .skip(1)
+        .map(|line| line.split(',').next().unwrap().parse().unwrap())
+        .collect()
+}
+
+/// Spawns `sgim` with `args` from the package root, quietly.
+fn spawn(args: &[String]) -> std::process::Child {
+    Command::new(env!("CARGO_BIN_EXE_sgim"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap()
+}
+
+/// Waits until `path` exists (the run's first save, made before its first episode).
+fn wait_for(path: &Path) {
+    let started = Instant::now();
+    while !path.exists() {
+        assert!(
+            started.elapsed() < Duration::from_secs(30),
+            "no {}",
+            path.display()
+        );
+        std::thread::sleep(Duration::from_millis(1));
+    }
+}
+
+/// SIGKILL at 30 seeded random moments of a run, then `sgim resume`: every time, the CSVs
+/// number their episodes and evaluations once each, in order, and equal the uninterrupted
+/// run's byte for byte (every output but `summary.json`, which holds timings, and the
+/// figures, which draw the same numbers). The moments are drawn over the run's life after
+/// its first save (made before the first episode: before it there is nothing to resume).
+#[test]
+fn a_run_killed_at_random_moments_resumes_into_the_uninterrupted_runs_files() {
+    let reference = tempfile::tempdir().unwrap();
+    let mut child = spawn(&crash_run_args(reference.path()));
+    wait_for(&reference.path().join("run.save"));
+    let saved = Instant::now();
+    assert!(child.wait().unwrap().success());
+    let span_ms = saved.elapsed().as_millis() as u64 + 20;
+    let deterministic = [
+        "episodes.csv",
+        "eval.csv",
+        "strategy_choices.csv",
+        "policy_sizes.csv",
+    ];
+    let expected: Vec<String> = deterministic
+        .iter()
+        .map(|f| read(&reference.path().join("run").join(f)))
+        .collect();
+    assert_eq!(first_fields(&expected[0]), (0..400).collect::<Vec<_>>());
+    let expected_body = body(&reference.path().join("run.save"));
+
+    let mut state = 7u64;
+    let mut waits = Vec::new();
+    for trial in 0..30 {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        let wait_ms = (state >> 33) % span_ms;
+        waits.push(wait_ms);
+        let dir = tempfile::tempdir().unwrap();
+        let mut child = spawn(&crash_run_args(dir.path()));
+        let save = dir.path().join("run.save");
+        wait_for(&save);
+        std::thread::sleep(Duration::from_millis(wait_ms));
+        child.kill().unwrap(); // SIGKILL on Unix
+        child.wait().unwrap();
+        let output = sgim(&["resume", save.to_str().unwrap()]);
+        assert!(
+            output.status.success(),
+            "trial {trial}, killed {wait_ms} ms after the first save: {}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+        let run = dir.path().join("run");
+        let episodes = read(&run.join("episodes.csv"));
+        assert_eq!(
+            first_fields(&episodes),
+            (0..400).collect::<Vec<_>>(),
+            "trial {trial}, killed {wait_ms} ms after the first save"
+        );
+        let evaluated = first_fields(&read(&run.join("eval.csv")));
+        assert_eq!(
+            evaluated,
+            (0..=8).map(|k| k * 50).collect::<Vec<_>>(),
+            "trial {trial}, killed {wait_ms} ms after the first save"
+        );
+        for (file, expected) in deterministic.iter().zip(&expected) {
+            assert_eq!(
+                &read(&run.join(file)),
+                expected,
+                "trial {trial}, killed {wait_ms} ms after the first save: {file}"
+            );
+        }
+        assert!(
+            body(&save) == expected_body,
+            "trial {trial}, killed {wait_ms} ms after the first save: the final save differs"
+        );
+        let leftovers: Vec<_> = std::fs::read_dir(dir.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .filter(|n| n.ends_with(".tmp"))
+            .collect();
+        assert!(leftovers.is_empty(), "trial {trial}: {leftovers:?}");
+    }
+    println!("killed 0 to {span_ms} ms after the first save: {waits:?}");
 }
 
 #[test]
-fn inspect_summarises_a_save_without_resuming_it() {
-    let output = ok(sgim(&["inspect", fixture("valid.ron").to_str().unwrap()]));
+fn a_format_2_save_is_converted_by_resume_and_its_outputs_written_anew() {
+    let dir = tempfile::tempdir().unwrap();
+    let save_path = dir.path().join("old.ron");
+    std::fs::copy(fixture("valid.ron"), &save_path).unwrap();
+    let out = dir.path().join("run");
+    let output = ok(sgim(&[
+        "resume",
+        save_path.to_str().unwrap(),
+        "--episodes",
+        "10",
+        "--out",
+        out.to_str().unwrap(),
+    ]));
     let text = String::from_utf8_lossy(&output.stdout);
-    assert!(text.contains("scenario quick (sgim-pb), seed 7"), "{text}");
-    assert!(text.contains("episodes: 20 of a budget of 20"), "{text}");
-    assert!(text.contains("spaces reached:"), "{text}");
-    assert!(text.contains("last errors: global"), "{text}");
-    assert!(text.contains("strategies: "), "{text}");
+    assert!(
+        text.contains(&format!(
+            "{}: converted from format 2 to format 3",
+            save_path.display()
+        )),
+        "{text}"
+    );
+    assert!(text.contains("now 30 episodes"), "{text}");
+    let header = read_header(&save_path).unwrap();
+    assert_eq!((header.format_version, header.episodes), (3, 30));
+    assert_eq!(
+        first_fields(&read(&out.join("episodes.csv"))),
+        (0..30).collect::<Vec<_>>()
+    );
+}
+
+#[test]
+fn outputs_gone_from_the_run_folder_are_written_anew_from_the_save() {
+    let dir = tempfile::tempdir().unwrap();
+    let args = crash_run_args(dir.path());
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    ok(sgim(&args));
+    let run = dir.path().join("run");
+    let before = read(&run.join("episodes.csv"));
+    std::fs::remove_file(run.join("episodes.csv")).unwrap();
+    let save = dir.path().join("run.save");
+    let output = ok(sgim(&["resume", save.to_str().unwrap()]));
+    assert!(
+        String::from_utf8_lossy(&output.stdout).contains("(written anew from the save)"),
+        "{}",
+        String::from_utf8_lossy(&output.stdout)
+    );
+    assert_eq!(read(&run.join("episodes.csv")), before);
+}
+
+#[test]
+fn an_episode_count_that_overflows_is_refused_before_any_work() {
+    let dir = tempfile::tempdir().unwrap();
+    let save_path = dir.path().join("old.ron");
+    std::fs::copy(fixture("valid.ron"), &save_path).unwrap();
+    let output = sgim(&[
+        "resume",
+        save_path.to_str().unwrap(),
+        "--episodes",
+        "18446744073709551615",
+        "--out",
+        dir.path().join("run").to_str().unwrap(),
+    ]);
+    assert!(!output.status.success());
+    let message = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        message.contains("--episodes 18446744073709551615: with the 20 episodes saved"),
+        "{message}"
+    );
+    assert!(!dir.path().join("run").exists());
+    assert_eq!(
+        std::fs::read(&save_path).unwrap(),
+        std::fs::read(fixture("valid.ron")).unwrap()
+    );
+}
+
+/// Autosaves encode only the episodes new since the previous one: the file is the same as
+/// a save encoded from nothing, and the writer keeps the lock while it writes behind.
+#[test]
+fn an_autosave_encoding_only_the_new_episodes_writes_the_same_file_as_a_whole_save() {
+    use sgim::session::{EncodedSave, OutputMarks, SaveWriter, save_bytes};
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = Scenario::from_file(Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenarios/quick.ron"
+    )))
+    .unwrap();
+    let mut session = Session::new(scenario).unwrap();
+    let path = dir.path().join("behind.save");
+    let mut writer = SaveWriter::open(&path).unwrap();
+    let marks = OutputMarks::default();
+    for until in [0, 40, 41, 120] {
+        while session.learner().memory().len() < until {
+            session.step();
+        }
+        let episodes = writer.take_episodes().unwrap();
+        let encoded = EncodedSave::of(&session, None, &marks, "behind.save", episodes).unwrap();
+        writer.write_behind(encoded).unwrap();
+        if until > 0 {
+            // The first write may not have made the file yet; later ones replace it.
+            assert!(
+                SaveWriter::open(&path).is_err(),
+                "locked while written behind"
+            );
+        }
+        writer.finish().unwrap();
+        let whole = save_bytes(&session, None, &marks, "behind.save").unwrap();
+        assert_eq!(std::fs::read(&path).unwrap(), whole, "at {until} episodes");
+    }
+    drop(writer);
+    let restored = load(&path).unwrap().session;
+    assert_eq!(
+        restored.learner().memory().episodes(),
+        session.learner().memory().episodes()
+    );
 }
