@@ -167,7 +167,10 @@ mod tests {
     #[test]
     fn any_non_finite_number_in_an_array_or_list_is_refused() {
         let good = "(centre: (0.1, 0.2), starts: ((0.0, 0.0), (1.0, 1.0)), posture: [0.0, 1.0])";
-        assert!(parse(good).is_ok());
+        let parsed = parse(good).unwrap();
+        assert_eq!(parsed.centre, [0.1, 0.2]);
+        assert_eq!(parsed.starts[1], [1.0, 1.0]);
+        assert_eq!(parsed.posture, vec![0.0, 1.0]);
         for bad in [
             "(centre: (NaN, 0.2), starts: ((0.0, 0.0), (1.0, 1.0)), posture: [0.0])",
             "(centre: (0.1, 0.2), starts: ((0.0, inf), (1.0, 1.0)), posture: [0.0])",

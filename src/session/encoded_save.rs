@@ -91,7 +91,7 @@ impl EncodedSave {
 /// The scenario with `change` applied to its file paths (URDF, benchmark).
 pub(crate) fn map_paths(scenario: &Scenario, change: impl Fn(&Path) -> PathBuf) -> Scenario {
     let mut scenario = scenario.clone();
-    if let WorldSettings::Yumi(settings) = &mut scenario.world
+    if let WorldSettings::Arm(settings) = &mut scenario.world
         && let Some(urdf) = settings.urdf.as_mut()
     {
         *urdf = change(urdf);
