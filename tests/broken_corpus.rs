@@ -1,5 +1,5 @@
 //! The broken-input corpus (`tests/fixtures/broken/`): every scenario and URDF there is
-//! refused by `sgim check` with a non-zero exit and one line on standard error that holds
+//! refused by `sgim check` (an operator script by `sgim run --operator`) with a non-zero exit and one line on standard error that holds
 //! the file's expected message (its first line, `// expect: ...` or
 //! `<!-- expect: ... -->`) exactly once, and names the file.
 
@@ -37,6 +37,10 @@ fn refused(scenario: &Path, named: &Path, expect: &str) {
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
         .unwrap();
+    refused_with(output, named, expect);
+}
+
+fn refused_with(output: std::process::Output, named: &Path, expect: &str) {
     let stderr = String::from_utf8_lossy(&output.stderr);
     let case = named.display();
     assert!(!output.status.success(), "{case} was accepted");
@@ -76,5 +80,31 @@ fn every_broken_urdf_is_refused_with_its_message() {
         )
         .unwrap();
         refused(&scenario, &path, &expected(&path));
+    }
+}
+
+#[test]
+fn every_broken_operator_script_is_refused_before_the_run_starts() {
+    let files = corpus("operator");
+    assert!(files.len() >= 5);
+    let dir = tempfile::tempdir().unwrap();
+    for path in files {
+        let out = dir.path().join("run");
+        let output = Command::new(env!("CARGO_BIN_EXE_sgim"))
+            .args(["run", "--operator"])
+            .arg(&path)
+            .arg("--out")
+            .arg(&out)
+            .arg("--save")
+            .arg(dir.path().join("run.save"))
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .unwrap();
+        refused_with(output, &path, &expected(&path));
+        assert!(
+            !out.join("episodes.csv").exists(),
+            "{}: the run started",
+            path.display()
+        );
     }
 }

@@ -73,7 +73,53 @@ impl OperatorScript {
     /// Reads a script; errors name the file, line and column.
     pub fn from_file(path: &Path) -> Result<Self, ScenarioError> {
         let (file, text) = ScenarioError::read(path)?;
-        ron::from_str(&text).map_err(|error| ScenarioError::parse(&file, error))
+        let script: Self =
+            ron::from_str(&text).map_err(|error| ScenarioError::parse(&file, error))?;
+        if let Some((field, message)) = script.problem() {
+            return Err(ScenarioError::Invalid {
+                file,
+                position: None,
+                field,
+                message,
+            });
+        }
+        Ok(script)
+    }
+
+    /// What the script holds that no world could use, checked when it loads so that a run
+    /// never meets it half-way: an unknown procedural teacher, an empty procedure or
+    /// pointing, a number that is not finite.
+    fn problem(&self) -> Option<(String, String)> {
+        if let AnswerRule::Teacher(name) = &self.answer
+            && !PROCEDURAL_TEACHERS.contains(&name.as_str())
+        {
+            return Some((
+                "answer".to_string(),
+                format!(
+                    "no procedural teacher is named {name:?}; the teachers are {}",
+                    PROCEDURAL_TEACHERS.join(", ")
+                ),
+            ));
+        }
+        let fixed = match &self.answer {
+            AnswerRule::Fixed(answers) => answers.as_slice(),
+            _ => &[],
+        };
+        let answers = fixed
+            .iter()
+            .enumerate()
+            .map(|(i, a)| (format!("answer.Fixed[{i}]"), a));
+        let injected = self
+            .actions
+            .iter()
+            .enumerate()
+            .filter_map(|(i, a)| match &a.action {
+                ScriptAction::Inject(answer) => Some((format!("actions[{i}].Inject"), answer)),
+                ScriptAction::Stop => None,
+            });
+        answers
+            .chain(injected)
+            .find_map(|(field, answer)| answer_problem(answer).map(|message| (field, message)))
     }
 
     /// The actions due when the memory holds `episode` episodes.
@@ -152,6 +198,35 @@ pub fn to_answer(answer: &ScriptAnswer, world: &AnyWorld) -> Result<OperatorAnsw
                 .map(OperatorAnswer::Policy)
                 .ok_or(AnswerError::Unreachable)
         }
+    }
+}
+
+/// The procedural teachers an answer rule may name (SPEC 2.4).
+pub const PROCEDURAL_TEACHERS: [&str; 4] = [
+    "ProceduralTeacher1",
+    "ProceduralTeacher2",
+    "ProceduralTeacher3",
+    "ProceduralTeacher4",
+];
+
+/// What makes a scripted answer unusable in any world, if anything.
+fn answer_problem(answer: &ScriptAnswer) -> Option<String> {
+    match answer {
+        ScriptAnswer::Decline => None,
+        ScriptAnswer::Procedure(steps) if steps.is_empty() => {
+            Some("an empty procedure: give at least one (space, point) step".to_string())
+        }
+        ScriptAnswer::Procedure(steps) => steps.iter().enumerate().find_map(|(i, (_, point))| {
+            (point.is_empty() || !point.iter().all(|v| v.is_finite()))
+                .then(|| format!("step {}: the point {point:?} must be finite numbers", i + 1))
+        }),
+        ScriptAnswer::Pointing(points) if points.is_empty() => {
+            Some("an empty pointing: give at least one table point".to_string())
+        }
+        ScriptAnswer::Pointing(points) => points.iter().enumerate().find_map(|(i, p)| {
+            (!p.iter().all(|v| v.is_finite()))
+                .then(|| format!("point {}: {p:?} must be finite numbers", i + 1))
+        }),
     }
 }
 
