@@ -57,12 +57,23 @@ pub enum Command {
     /// Generate the policy teachers' demonstration sets by IK-seeded optimisation in the
     /// simulator and write them as RON (the committed sets are `assets/demos/`, seed 0).
     Demos {
-        /// Output folder.
-        #[arg(long, default_value = "assets/demos")]
-        out: PathBuf,
+        /// Make the sets for this scenario's arm and table (its `world.urdf`, `tip_link`,
+        /// `table`, `surface_z`...); the embedded YuMi when omitted.
+        #[arg(long)]
+        scenario: Option<PathBuf>,
+        /// Output folder. Default: the scenario's `world.demos` with `--scenario` (one of
+        /// the two is needed then), else `assets/demos`.
+        #[arg(long)]
+        out: Option<PathBuf>,
         /// Seed of the searches.
         #[arg(long, default_value_t = 0)]
         seed: u64,
+        /// A small budget, seconds instead of minutes, for tests and first trials: 3, 2, 2
+        /// and 2 demonstrations (PolicyTeacher0, 1, 2, 34), one search of at most 3,000
+        /// primitives per aim, short refinements against mimicry's noise, 20 noisy
+        /// repetitions per demonstration. Not for experiments.
+        #[arg(long)]
+        quick: bool,
     },
     /// Measure the speed of a part of sgim.
     Bench {

@@ -10,9 +10,11 @@ use sgim::headless::run::{self as headless_run, RunSettings};
 use sgim::session::{
     self as session_api, EvaluationMode, OperatorScript, Restored, Scenario, Session, inspect,
 };
+use sgim::session::WorldSettings;
 use sgim::teacher::demo_generation::{
     MIMICRY_MARGIN, generate_demo_sets_reported, write_demo_sets,
 };
+use sgim::teacher::generation_budget::GenerationBudget;
 
 /// `sgim run`: patches the scenario with the arguments, checks everything (scenario,
 /// benchmark, output folder) before the first episode, then runs.
@@ -136,12 +138,26 @@ pub(crate) fn resume(
     Ok(())
 }
 
-/// `sgim demos`: generates and writes the four demonstration sets, with their accuracy.
-pub(crate) fn demos(out: &Path, seed: u64) -> Result<()> {
-    let world = Scenario::embedded_default().build_yumi_world()?;
+/// `sgim demos`: generates and writes the four demonstration sets for the scenario's arm
+/// (the embedded YuMi without one), with their accuracy.
+pub(crate) fn demos(
+    scenario: Option<&Path>,
+    out: Option<PathBuf>,
+    seed: u64,
+    quick: bool,
+) -> Result<()> {
+    let loaded = load(scenario)?;
+    let world = loaded.build_yumi_world()?;
+    let out = demos_folder(scenario, &loaded, out)?;
+    let budget = if quick {
+        GenerationBudget::quick()
+    } else {
+        GenerationBudget::full()
+    };
     let started = std::time::Instant::now();
-    let (sets, report) = generate_demo_sets_reported(&world, seed);
+    let (sets, report) = generate_demo_sets_reported(&world, seed, &budget);
     let seconds = started.elapsed().as_secs_f64();
+    let out = out.as_path();
     write_demo_sets(&sets, out)
         .map_err(|e| anyhow::anyhow!("{}: cannot write the demonstrations: {e}", out.display()))?;
     for set in &sets {
@@ -172,8 +188,43 @@ pub(crate) fn demos(out: &Path, seed: u64) -> Result<()> {
     for (teacher, short) in &report.missing {
         say!("warning: {teacher} is {short} demonstrations short");
     }
-    say!("seed {seed}, {seconds:.1} s, written to {}", out.display());
+    say!(
+        "scenario {}, seed {seed}{}, {seconds:.1} s, written to {}",
+        loaded.source,
+        if quick { ", quick budget" } else { "" },
+        out.display()
+    );
+    if let Some(empty) = sets.iter().find(|s| s.demos.is_empty()) {
+        anyhow::bail!(
+            "{}: {} has no demonstration: the arm cannot make its touches on this table; try `sgim check --place-table`",
+            out.display(),
+            empty.teacher
+        );
+    }
     Ok(())
+}
+
+/// Where `sgim demos` writes: `--out`, else the scenario's `world.demos`, else (the
+/// embedded YuMi only) `assets/demos`. A scenario's sets never go to `assets/demos`
+/// unasked: those are the embedded YuMi's.
+fn demos_folder(path: Option<&Path>, scenario: &Scenario, out: Option<PathBuf>) -> Result<PathBuf> {
+    if let Some(out) = out {
+        return Ok(out);
+    }
+    let Some(path) = path else {
+        return Ok(PathBuf::from("assets/demos"));
+    };
+    match &scenario.world {
+        WorldSettings::Yumi(settings) => settings.demos.clone().ok_or_else(|| {
+            anyhow::anyhow!(
+                "{}: names no world.demos folder; give --out DIR (and set `demos: Some(\"DIR\")` in the scenario's world to use the sets)",
+                path.display()
+            )
+        }),
+        WorldSettings::PlanarArm(_) => {
+            anyhow::bail!("{}: the planar arm has no policy teachers", path.display())
+        }
+    }
 }
 
 /// `sgim check --compose`: the share of PolicyTeacher1 x PolicyTeacher2 demonstration

@@ -65,7 +65,12 @@ fn run(cli: Cli) -> Result<()> {
             save_every,
         }) => resume(&save, episodes, out, save_every)?,
         Some(Command::Inspect { save }) => print_inspection(&save)?,
-        Some(Command::Demos { out, seed }) => demos(&out, seed)?,
+        Some(Command::Demos {
+            scenario,
+            out,
+            seed,
+            quick,
+        }) => demos(scenario.as_deref(), out, seed, quick)?,
         Some(Command::Bench { target }) => match target {
             BenchTarget::Save { save, json } => {
                 let report = bench_save(&save)?;

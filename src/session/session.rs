@@ -9,9 +9,11 @@ use crate::eval::evaluation::{Evaluation, evaluate_execution, evaluate_nearest};
 use crate::learner::{
     AnswerError, Learner, LearnerState, LearnerStep, OperatorAnswer, OperatorRequest,
 };
-use crate::session::scenario::{EvaluationMode, Scenario};
+use crate::session::scenario::{EvaluationMode, Scenario, WorldSettings};
 use crate::session::scenario_error::ScenarioError;
-use crate::teacher::{PolicyTeacher, ProceduralTeacher, embedded_demo_sets};
+use crate::teacher::{
+    DemoFolder, DemoFolderError, DemoSet, PolicyTeacher, ProceduralTeacher, embedded_demo_sets,
+};
 use crate::world::{AnyWorld, World};
 
 /// What one step of a session did.
@@ -39,6 +41,27 @@ pub enum SessionError {
     /// The embedded demonstrations (a build defect).
     #[error("the embedded demonstrations cannot be read: {0}")]
     Demonstrations(String),
+    /// The scenario's demonstration folder (`world.demos`) cannot be used.
+    #[error("{file}: world.demos: {source}")]
+    DemoFolder {
+        /// The scenario file.
+        file: String,
+        /// What is wrong with the folder or one of its files.
+        source: DemoFolderError,
+    },
+    /// The algorithm needs policy-teacher demonstrations, the scenario names its own arm
+    /// and no demonstration folder: the embedded sets were made for the embedded YuMi.
+    #[error(
+        "{file}: world.demos: {algorithm} needs policy-teacher demonstrations made for this scenario's arm (world.urdf {urdf}); generate them with `sgim demos --scenario {file} --out DIR` and set `demos: Some(\"DIR\")` in the scenario's world"
+    )]
+    DemosNeeded {
+        /// The scenario file.
+        file: String,
+        /// The algorithm's name.
+        algorithm: String,
+        /// The scenario's URDF.
+        urdf: String,
+    },
 }
 
 /// A running session.
@@ -187,8 +210,9 @@ impl Session {
     }
 }
 
-/// The policy teachers the algorithm asks (from the embedded demonstrations) and the
-/// procedural teachers, for the YuMi world; none for the planar arm.
+/// The policy teachers the algorithm asks (from the scenario's demonstration folder, or the
+/// embedded sets) and the procedural teachers, for the YuMi world; none for the planar
+/// arm.
 fn teachers(
     scenario: &Scenario,
     world: &AnyWorld,
@@ -199,7 +223,7 @@ fn teachers(
     let names = scenario.algorithm.policy_teacher_names();
     let mut policy_teachers = Vec::new();
     if !names.is_empty() {
-        let sets = embedded_demo_sets().map_err(SessionError::Demonstrations)?;
+        let sets = demo_sets(scenario, yumi)?;
         for name in names {
             let set = sets
                 .iter()
@@ -214,4 +238,26 @@ fn teachers(
         Vec::new()
     };
     Ok((policy_teachers, procedural_teachers))
+}
+
+/// The sets of `world.demos` when the scenario names a folder; else the embedded ones,
+/// unless the scenario names its own arm (they would replay the YuMi's joints on it).
+fn demo_sets(scenario: &Scenario, world: &crate::world::YumiWorld) -> Result<Vec<DemoSet>, SessionError> {
+    let WorldSettings::Yumi(settings) = &scenario.world else {
+        return embedded_demo_sets().map_err(SessionError::Demonstrations);
+    };
+    match (&settings.demos, &settings.urdf) {
+        (Some(folder), _) => DemoFolder::new(folder)
+            .load(world.primitive_dims(), world.spaces().len())
+            .map_err(|source| SessionError::DemoFolder {
+                file: scenario.source.clone(),
+                source,
+            }),
+        (None, Some(urdf)) => Err(SessionError::DemosNeeded {
+            file: scenario.source.clone(),
+            algorithm: scenario.algorithm.name().to_string(),
+            urdf: urdf.display().to_string(),
+        }),
+        (None, None) => embedded_demo_sets().map_err(SessionError::Demonstrations),
+    }
 }

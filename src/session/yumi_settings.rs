@@ -22,6 +22,10 @@ pub const DEFAULT_SURFACE_Z: Real = -0.10;
 pub struct YumiSettings {
     /// A URDF file (relative to the scenario's folder); `None` uses the embedded YuMi arm.
     pub urdf: Option<PathBuf>,
+    /// The policy teachers' demonstration folder (relative to the scenario's folder), made
+    /// for this arm by `sgim demos --scenario FILE --out DIR`; `None` uses the embedded
+    /// sets, which were made for the embedded YuMi and its default table.
+    pub demos: Option<PathBuf>,
     /// The link carrying the tool.
     pub tip_link: String,
     /// The tool tip in the tip link's frame, metres.
@@ -47,6 +51,7 @@ impl Default for YumiSettings {
     fn default() -> Self {
         Self {
             urdf: None,
+            demos: None,
             tip_link: "yumi_link_7_r".to_string(),
             tip_offset: [0.0, 0.0, 0.143],
             start_posture_deg: vec![0.0, -130.0, -135.0, 30.0, 0.0, 40.0, 0.0],
@@ -85,12 +90,12 @@ impl YumiSettings {
         None
     }
 
-    /// Resolves a relative URDF path against the scenario's folder.
+    /// Resolves the relative URDF and demonstration paths against the scenario's folder.
     pub fn resolve_paths(&mut self, base: &Path) {
-        if let Some(path) = self.urdf.as_mut()
-            && path.is_relative()
-        {
-            *path = base.join(&*path);
+        for path in [self.urdf.as_mut(), self.demos.as_mut()].into_iter().flatten() {
+            if path.is_relative() {
+                *path = base.join(&*path);
+            }
         }
     }
 

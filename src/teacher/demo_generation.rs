@@ -35,8 +35,9 @@ use crate::learner::exploration::MIMICRY_NOISE;
 use crate::math::Real;
 pub use crate::teacher::demo_targets::Aim;
 use crate::teacher::demo_targets::{double_moves, moves, single_touches};
-use crate::teacher::robust_touch::{PICK_BUDGET, TOUCH_BUDGET, TOUCH_WITHIN, refine};
-use crate::teacher::touch_search::{SearchSettings, Touch, distance, search_touch, touch_of};
+use crate::teacher::generation_budget::GenerationBudget;
+use crate::teacher::robust_touch::{TOUCH_WITHIN, refine};
+use crate::teacher::touch_search::{Touch, distance, search_touch, touch_of};
 use crate::teacher::{Demo, DemoSet};
 use crate::world::yumi_world::YUMI_SPACE_NAMES;
 use crate::world::{ComplexPolicy, World, YumiWorld};
@@ -53,8 +54,6 @@ pub const PICK_STARTS: usize = 8;
 pub const ATTEMPTS: usize = 3;
 /// Share of an aim's tolerance at which its search stops early.
 const GOOD_ENOUGH: Real = 0.1;
-/// Candidates PolicyTeacher34 prepares per demonstration it needs.
-const CANDIDATES_PER_DEMO: usize = 3;
 
 /// A policy teacher's name, its file under `assets/demos/`, its spaces and its number of
 /// demonstrations.
@@ -125,15 +124,17 @@ pub fn mimicry_share(
     reached as Real / repetitions.max(1) as Real
 }
 
-/// The four policy teachers' sets, in [`POLICY_TEACHERS`] order, generated from `seed`.
+/// The four policy teachers' sets, in [`POLICY_TEACHERS`] order, generated from `seed`
+/// with the full budget.
 pub fn generate_demo_sets(world: &YumiWorld, seed: u64) -> Vec<DemoSet> {
-    generate_demo_sets_reported(world, seed).0
+    generate_demo_sets_reported(world, seed, &GenerationBudget::full()).0
 }
 
-/// [`generate_demo_sets`], with the report of how it went.
+/// The four sets generated from `seed` under `budget`, with the report of how it went.
 pub fn generate_demo_sets_reported(
     world: &YumiWorld,
     seed: u64,
+    budget: &GenerationBudget,
 ) -> (Vec<DemoSet>, GenerationReport) {
     let table = world.table();
     let mut report = GenerationReport::default();
@@ -141,7 +142,7 @@ pub fn generate_demo_sets_reported(
         single_touches(table),
         moves(table, 0),
         moves(table, 1),
-        double_moves(world, POLICY_TEACHERS[3].3 * CANDIDATES_PER_DEMO),
+        double_moves(world, budget.counts[3] * budget.candidates_per_demo),
     ];
     let mut cache = TouchCache::new();
     let sets = POLICY_TEACHERS
@@ -149,9 +150,10 @@ pub fn generate_demo_sets_reported(
         .zip(candidates)
         .enumerate()
         .map(|(index, (entry, candidates))| {
-            let (name, _, spaces, _) = *entry;
+            let (name, file, spaces, _) = *entry;
+            let entry = (name, file, spaces, budget.counts[index]);
             let tag = seed ^ ((index as u64 + 1) << 48);
-            let demos = fill(world, entry, &candidates, tag, &mut report, &mut cache);
+            let demos = fill(world, &entry, &candidates, tag, budget, &mut report, &mut cache);
             DemoSet {
                 teacher: name.to_string(),
                 spaces: spaces.iter().map(|s| s.to_string()).collect(),
@@ -179,9 +181,9 @@ pub fn write_demo_sets(sets: &[DemoSet], folder: &Path) -> std::io::Result<()> {
     Ok(())
 }
 
-/// Builds the policy making `aims` in order, primitive by primitive; on failure, the
-/// index of the aim not reached and the best distance found for it. The accepted
-/// distances and the evaluations are added to `report`.
+/// Builds the policy making `aims` in order, primitive by primitive, with the full
+/// budget; on failure, the index of the aim not reached and the best distance found for
+/// it. The accepted distances and the evaluations are added to `report`.
 pub fn demo_policy(
     world: &YumiWorld,
     aims: &[Aim],
@@ -189,11 +191,23 @@ pub fn demo_policy(
     report: &mut GenerationReport,
     cache: &mut TouchCache,
 ) -> Result<ComplexPolicy, (usize, Option<Real>)> {
+    demo_policy_within(world, aims, &GenerationBudget::full(), rng, report, cache)
+}
+
+/// [`demo_policy`] under `budget`.
+pub fn demo_policy_within(
+    world: &YumiWorld,
+    aims: &[Aim],
+    budget: &GenerationBudget,
+    rng: &mut ChaCha8Rng,
+    report: &mut GenerationReport,
+    cache: &mut TouchCache,
+) -> Result<ComplexPolicy, (usize, Option<Real>)> {
     let mut policy = ComplexPolicy::default();
     let mut errors = Vec::with_capacity(aims.len());
     for (step, aim) in aims.iter().enumerate() {
-        let touch =
-            aimed_touch(world, &policy, aim, rng, report, cache).map_err(|best| (step, best))?;
+        let touch = aimed_touch(world, &policy, aim, budget, rng, report, cache)
+            .map_err(|best| (step, best))?;
         errors.push((aim.is_pick(), touch.error));
         policy.0.push(touch.primitive);
     }
@@ -219,6 +233,7 @@ fn aimed_touch(
     world: &YumiWorld,
     prefix: &ComplexPolicy,
     aim: &Aim,
+    budget: &GenerationBudget,
     rng: &mut ChaCha8Rng,
     report: &mut GenerationReport,
     cache: &mut TouchCache,
@@ -231,21 +246,22 @@ fn aimed_touch(
     if let Some(touch) = cache.get(&key) {
         return Ok(touch.clone());
     }
-    let settings = SearchSettings {
-        good_enough: aim.tolerance * GOOD_ENOUGH,
-        ..SearchSettings::default()
-    };
+    let settings = budget.search_settings(aim.tolerance * GOOD_ENOUGH);
     // A pick is refined from several searches' solutions and the most robust is kept (it
     // serves every demonstration of its object); a place or a touch from the first.
-    let (starts, budget, within) = if aim.is_pick() {
-        (PICK_STARTS, PICK_BUDGET, world.table().object_radius)
+    let (starts, refine_budget, within) = if aim.is_pick() {
+        (
+            budget.pick_starts,
+            budget.pick_refine,
+            world.table().object_radius,
+        )
     } else {
-        (1, TOUCH_BUDGET, TOUCH_WITHIN)
+        (1, budget.touch_refine, TOUCH_WITHIN)
     };
     let mut best: Option<Real> = None;
     let mut kept: Option<(Real, Touch)> = None;
     let mut refined_starts = 0;
-    for _ in 0..ATTEMPTS * starts {
+    for _ in 0..budget.attempts * starts {
         if refined_starts == starts {
             break;
         }
@@ -259,7 +275,7 @@ fn aimed_touch(
                     aim.target,
                     aim.tolerance,
                     within,
-                    budget,
+                    refine_budget,
                     rng,
                 );
                 let mut policy = prefix.clone();
@@ -299,6 +315,7 @@ fn fill(
     &(teacher, _, spaces, count): &TeacherEntry,
     candidates: &[Vec<Aim>],
     tag: u64,
+    budget: &GenerationBudget,
     report: &mut GenerationReport,
     cache: &mut TouchCache,
 ) -> Vec<Demo> {
@@ -315,7 +332,7 @@ fn fill(
         }
         let mut rng = ChaCha8Rng::seed_from_u64(tag.wrapping_add(index as u64));
         let mut trial = GenerationReport::default();
-        let built = demo_policy(world, aims, &mut rng, &mut trial, cache).and_then(|policy| {
+        let built = demo_policy_within(world, aims, budget, &mut rng, &mut trial, cache).and_then(|policy| {
             let outcome = world.execute(&policy).points;
             if wanted.iter().all(|&s| outcome[s].is_some()) {
                 Ok(Demo { policy, outcome })
@@ -327,7 +344,7 @@ fn fill(
         match built {
             Ok(demo) => {
                 let share =
-                    mimicry_share(world, &demo.policy, &wanted, MARGIN_REPETITIONS, &mut rng);
+                    mimicry_share(world, &demo.policy, &wanted, budget.margin_repetitions, &mut rng);
                 if share >= MIMICRY_MARGIN {
                     demos.push((demo, share, trial));
                 } else {

@@ -2,15 +2,20 @@
 //! paper's rules, and the operator's requests.
 
 pub mod composition;
+pub mod demo_folder;
+pub mod demo_folder_error;
 pub mod demo_generation;
 pub mod demo_set;
 pub mod demo_targets;
 pub mod embedded_demos;
+pub mod generation_budget;
 pub mod policy_teacher;
 pub mod procedural_teacher;
 pub mod robust_touch;
 pub mod touch_search;
 
+pub use demo_folder::DemoFolder;
+pub use demo_folder_error::DemoFolderError;
 pub use demo_set::{Demo, DemoSet};
 pub use embedded_demos::embedded_demo_sets;
 pub use policy_teacher::PolicyTeacher;

@@ -47,7 +47,7 @@ const ABOVE: Real = 0.08;
 const MAX_STEP: Real = 0.5;
 
 /// Budget and steps of the evolution strategy.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SearchSettings {
     /// Most primitives evaluated per search.
     pub evaluations: usize,

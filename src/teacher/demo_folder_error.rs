@@ -1,0 +1,78 @@
+//! Why a scenario's demonstration folder cannot be used, naming the folder or the file.
+
+use thiserror::Error;
+
+/// A demonstration folder that cannot be used.
+#[derive(Debug, Error)]
+pub enum DemoFolderError {
+    /// The folder is not there.
+    #[error(
+        "{folder}: the demonstration folder does not exist; make it with `sgim demos --scenario FILE --out DIR`"
+    )]
+    MissingFolder {
+        /// The folder.
+        folder: String,
+    },
+    /// A file cannot be read (missing, or not readable).
+    #[error("{file}: cannot read the demonstrations: {source}")]
+    Read {
+        /// The file.
+        file: String,
+        /// Why.
+        source: std::io::Error,
+    },
+    /// A file is not a demonstration set.
+    #[error("{file}:{line}:{column}: not a demonstration set: {message}")]
+    Parse {
+        /// The file.
+        file: String,
+        /// 1-based line.
+        line: usize,
+        /// 1-based column.
+        column: usize,
+        /// The reader's message.
+        message: String,
+    },
+    /// A file holds another teacher's set.
+    #[error("{file}: holds the set of {found}; expected {expected}")]
+    WrongTeacher {
+        /// The file.
+        file: String,
+        /// The teacher the file names.
+        found: String,
+        /// The teacher its name stands for.
+        expected: String,
+    },
+    /// A set with no demonstration (a teacher could not answer).
+    #[error("{file}: holds no demonstrations")]
+    Empty {
+        /// The file.
+        file: String,
+    },
+    /// A demonstration made for an arm with another number of joints.
+    #[error(
+        "{file}: demonstration {index} has a primitive of {found} parameters; this arm's primitives have {expected} (2 per joint): the set was made for another arm"
+    )]
+    WrongArm {
+        /// The file.
+        file: String,
+        /// The demonstration, 0-based.
+        index: usize,
+        /// Its primitive's parameters.
+        found: usize,
+        /// The arm's.
+        expected: usize,
+    },
+    /// A demonstration recording another number of outcome spaces.
+    #[error("{file}: demonstration {index} records {found} outcome spaces; the world has {expected}")]
+    WrongSpaces {
+        /// The file.
+        file: String,
+        /// The demonstration, 0-based.
+        index: usize,
+        /// Spaces recorded.
+        found: usize,
+        /// The world's.
+        expected: usize,
+    },
+}
