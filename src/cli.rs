@@ -18,7 +18,9 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Validate a scenario and print the world's facts and its table reachability.
+    /// Validate a scenario and print the world's facts and its table reachability (a
+    /// warning on stderr below 90%).
+    #[command(group(clap::ArgGroup::new("mode").args(["compose", "place_table"])))]
     Check {
         /// Scenario file (RON); the embedded default when omitted.
         scenario: Option<PathBuf>,
@@ -26,8 +28,15 @@ pub enum Command {
         /// orders and report the share that moves both objects (skills compose).
         #[arg(long)]
         compose: bool,
-        /// Print the composition figure as JSON (key `compose_share`); with `--compose`.
-        #[arg(long, requires = "compose")]
+        /// Instead search table placements in front of the arm on its work surface
+        /// (distance from the base, lateral offset; candidates from the arm's reach) and
+        /// print the one with the most reachable grid points as a `table: (...)` fragment
+        /// to paste into the scenario's world (about half a minute on the YuMi).
+        #[arg(long)]
+        place_table: bool,
+        /// Print JSON instead of text; with `--compose` (key `compose_share`) or
+        /// `--place-table` (keys `current`, `best`, `fragment`, ...).
+        #[arg(long, requires = "mode")]
         json: bool,
     },
     /// Run a scenario headless to its episode budget and write its outputs (eval.csv,

@@ -47,14 +47,25 @@ fn run(cli: Cli) -> Result<()> {
         Some(Command::Check {
             scenario,
             compose,
+            place_table,
             json,
         }) => {
             let scenario = load(scenario.as_deref())?;
             if compose {
                 commands::compose(&scenario, json)?;
+            } else if place_table {
+                let report = sgim::headless::place_table(&scenario)?;
+                if json {
+                    say!("{}", serde_json::to_string(&report)?);
+                } else {
+                    say_raw!("{report}");
+                }
             } else {
                 let report = check(&scenario)?;
                 say_raw!("{report}");
+                for warning in &report.warnings {
+                    eprintln!("sgim: {warning}");
+                }
             }
         }
         Some(Command::Run(args)) => run_headless(args)?,

@@ -17,6 +17,8 @@ pub const REACHABILITY_GOAL: Real = 0.90;
 /// What `sgim check` found.
 pub struct CheckReport {
     lines: Vec<String>,
+    /// Warnings for standard error (the table below [`REACHABILITY_GOAL`]).
+    pub warnings: Vec<String>,
     /// The reachability sweep (the YuMi world only).
     pub reachability: Option<Reachability>,
 }
@@ -54,6 +56,7 @@ pub fn check(scenario: &Scenario) -> Result<CheckReport, ScenarioError> {
             ];
             Ok(CheckReport {
                 lines,
+                warnings: Vec::new(),
                 reachability: None,
             })
         }
@@ -145,14 +148,24 @@ fn check_yumi(header: String, scenario: &Scenario, world: &YumiWorld) -> CheckRe
         reachability.share() * 100.0,
         g = REACHABILITY_GRID
     ));
+    let mut warnings = Vec::new();
     if reachability.share() < REACHABILITY_GOAL {
-        lines.push(format!(
-            "warning: less than {:.0}% of the table is reachable; move the table closer",
-            REACHABILITY_GOAL * 100.0
+        warnings.push(format!(
+            "warning: scenario {} ({}): {:.1}% of the table's grid is reachable, below {:.0}%; `sgim check --place-table{}` searches a better placement",
+            scenario.name,
+            scenario.source,
+            reachability.share() * 100.0,
+            REACHABILITY_GOAL * 100.0,
+            if scenario.source.starts_with("embedded:") {
+                String::new()
+            } else {
+                format!(" {}", scenario.source)
+            }
         ));
     }
     CheckReport {
         lines,
+        warnings,
         reachability: Some(reachability),
     }
 }

@@ -5,5 +5,7 @@ pub mod figures;
 pub mod run;
 pub mod run_outputs;
 pub mod strategy_choices;
+pub mod table_placement_report;
 
 pub use check::{CheckReport, check};
+pub use table_placement_report::{TablePlacementReport, place_table};

@@ -10,6 +10,7 @@ pub mod inverse_kinematics;
 pub mod kinematics;
 pub mod noise_key;
 pub mod outcome;
+pub mod placement_search;
 pub mod planar_arm;
 pub mod policy;
 pub mod reachability;

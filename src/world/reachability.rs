@@ -100,7 +100,9 @@ pub struct Placement {
 /// Tries the table's placements on a lattice of `step`-metre offsets of its centre, up to
 /// `reach` metres along each axis of the surface, and returns every one, best first (most
 /// points reached; ties: the nearest to the current placement). The first placement of
-/// SPEC 1.3 is re-chosen this way when the arm or the surface changes.
+/// SPEC 1.3 is re-chosen this way when the arm or the surface changes; `sgim check
+/// --place-table` searches a lattice derived from the arm instead
+/// ([`super::placement_search`]).
 pub fn search_placements(
     world: &YumiWorld,
     grid: usize,
@@ -108,24 +110,38 @@ pub fn search_placements(
     reach: Real,
 ) -> Vec<Placement> {
     let steps = (reach / step).round() as i64;
+    let base = world.table().centre;
+    let centres: Vec<[Real; 2]> = (-steps..=steps)
+        .flat_map(|dx| {
+            (-steps..=steps).map(move |dy| {
+                [
+                    base[0] + dx as Real * step,
+                    base[1] + dy as Real * step,
+                ]
+            })
+        })
+        .collect();
+    rank_placements(world, &centres, grid)
+}
+
+/// Sweeps the table centred at each of `centres` (its size and objects unchanged) on a
+/// `grid x grid` lattice and returns them best first: most points reached, ties the
+/// nearest to the world's current placement, then the earlier in `centres`.
+pub fn rank_placements(world: &YumiWorld, centres: &[[Real; 2]], grid: usize) -> Vec<Placement> {
     let base = world.table().clone();
-    let mut placements = Vec::new();
-    for dx in -steps..=steps {
-        for dy in -steps..=steps {
-            let centre = [
-                base.centre[0] + dx as Real * step,
-                base.centre[1] + dy as Real * step,
-            ];
+    let mut placements: Vec<Placement> = centres
+        .iter()
+        .map(|&centre| {
             let table = Table {
                 centre,
                 ..base.clone()
             };
-            placements.push(Placement {
+            Placement {
                 centre,
                 reachability: sweep_table(world, &table, grid),
-            });
-        }
-    }
+            }
+        })
+        .collect();
     let moved = |p: &Placement| (p.centre[0] - base.centre[0]).hypot(p.centre[1] - base.centre[1]);
     placements.sort_by(|a, b| {
         b.reachability
