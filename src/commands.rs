@@ -7,10 +7,10 @@ use anyhow::Result;
 
 use crate::cli::{EvalModeArg, RunArgs};
 use sgim::headless::run::{self as headless_run, RunSettings};
+use sgim::session::WorldSettings;
 use sgim::session::{
     self as session_api, EvaluationMode, OperatorScript, Restored, Scenario, Session, inspect,
 };
-use sgim::session::WorldSettings;
 use sgim::teacher::demo_generation::{
     MIMICRY_MARGIN, generate_demo_sets_reported, write_demo_sets,
 };

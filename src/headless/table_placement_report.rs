@@ -73,16 +73,10 @@ pub fn place_table(scenario: &Scenario) -> Result<TablePlacementReport, Scenario
     let started = std::time::Instant::now();
     let found = search_table_placement(&world, REACHABILITY_GRID);
     let seconds = started.elapsed().as_secs_f64();
-    let table = Table {
+    let fragment = fragment(&Table {
         centre: found.best.centre,
         ..world.table().clone()
-    };
-    let fragment = format!("table: {},", ron::to_string(&table).map_err(|e| ScenarioError::Invalid {
-        file: scenario.source.clone(),
-        position: None,
-        field: "world.table".to_string(),
-        message: format!("cannot be written as RON: {e}"),
-    })?);
+    });
     Ok(TablePlacementReport {
         scenario: scenario.name.clone(),
         source: scenario.source.clone(),
@@ -99,6 +93,17 @@ pub fn place_table(scenario: &Scenario) -> Result<TablePlacementReport, Scenario
         fragment,
         seconds,
     })
+}
+
+/// The table as a RON field of `world: Yumi(...)`, every field written so that pasting it
+/// keeps the scenario's size and objects (a RON patch resets the fields it omits).
+/// Numbers are written with `{:?}`, the shortest form that reads back exactly.
+fn fragment(table: &Table) -> String {
+    let [[x1, y1], [x2, y2]] = table.object_starts;
+    format!(
+        "table: (centre: ({:?}, {:?}), width: {:?}, depth: {:?}, object_radius: {:?}, object_starts: (({x1:?}, {y1:?}), ({x2:?}, {y2:?}))),",
+        table.centre[0], table.centre[1], table.width, table.depth, table.object_radius
+    )
 }
 
 impl fmt::Display for TablePlacementReport {
@@ -130,7 +135,32 @@ impl fmt::Display for TablePlacementReport {
         )?;
         writeln!(f, "current: {}", figure(&self.current))?;
         writeln!(f, "best:    {}", figure(&self.best))?;
-        writeln!(f, "paste into the scenario's world: Yumi(...):")?;
+        writeln!(f, "to use it, paste into the scenario's world: Yumi(...):")?;
         writeln!(f, "    {}", self.fragment)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_fragment_reads_back_as_the_same_table() {
+        let table = Table {
+            centre: [0.37, -0.125],
+            ..Table::default()
+        };
+        let text = fragment(&table);
+        assert_eq!(
+            text,
+            "table: (centre: (0.37, -0.125), width: 0.6, depth: 0.4, object_radius: 0.04, object_starts: ((-0.12, 0.0), (0.12, 0.0))),"
+        );
+        let scenario = format!("(world: Yumi({text}))");
+        let read = Scenario::from_ron(&scenario, "pasted.ron", std::path::Path::new("."))
+            .expect("the fragment parses");
+        let crate::session::WorldSettings::Yumi(settings) = read.world else {
+            panic!("a YuMi world");
+        };
+        assert_eq!(settings.table, table);
     }
 }

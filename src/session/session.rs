@@ -42,12 +42,13 @@ pub enum SessionError {
     #[error("the embedded demonstrations cannot be read: {0}")]
     Demonstrations(String),
     /// The scenario's demonstration folder (`world.demos`) cannot be used.
-    #[error("{file}: world.demos: {source}")]
+    #[error("{file}: world.demos: {problem}")]
     DemoFolder {
         /// The scenario file.
         file: String,
-        /// What is wrong with the folder or one of its files.
-        source: DemoFolderError,
+        /// What is wrong with the folder or one of its files (not a `source`, so that a
+        /// chain of errors prints it once).
+        problem: DemoFolderError,
     },
     /// The algorithm needs policy-teacher demonstrations, the scenario names its own arm
     /// and no demonstration folder: the embedded sets were made for the embedded YuMi.
@@ -242,16 +243,19 @@ fn teachers(
 
 /// The sets of `world.demos` when the scenario names a folder; else the embedded ones,
 /// unless the scenario names its own arm (they would replay the YuMi's joints on it).
-fn demo_sets(scenario: &Scenario, world: &crate::world::YumiWorld) -> Result<Vec<DemoSet>, SessionError> {
+fn demo_sets(
+    scenario: &Scenario,
+    world: &crate::world::YumiWorld,
+) -> Result<Vec<DemoSet>, SessionError> {
     let WorldSettings::Yumi(settings) = &scenario.world else {
         return embedded_demo_sets().map_err(SessionError::Demonstrations);
     };
     match (&settings.demos, &settings.urdf) {
         (Some(folder), _) => DemoFolder::new(folder)
             .load(world.primitive_dims(), world.spaces().len())
-            .map_err(|source| SessionError::DemoFolder {
+            .map_err(|problem| SessionError::DemoFolder {
                 file: scenario.source.clone(),
-                source,
+                problem,
             }),
         (None, Some(urdf)) => Err(SessionError::DemosNeeded {
             file: scenario.source.clone(),

@@ -92,7 +92,10 @@ impl YumiSettings {
 
     /// Resolves the relative URDF and demonstration paths against the scenario's folder.
     pub fn resolve_paths(&mut self, base: &Path) {
-        for path in [self.urdf.as_mut(), self.demos.as_mut()].into_iter().flatten() {
+        for path in [self.urdf.as_mut(), self.demos.as_mut()]
+            .into_iter()
+            .flatten()
+        {
             if path.is_relative() {
                 *path = base.join(&*path);
             }

@@ -28,7 +28,11 @@ impl DemoFolder {
 
     /// Reads the four sets, in `POLICY_TEACHERS` order, checking each against an arm whose
     /// primitives have `primitive_dims` parameters in a world of `spaces` outcome spaces.
-    pub fn load(&self, primitive_dims: usize, spaces: usize) -> Result<Vec<DemoSet>, DemoFolderError> {
+    pub fn load(
+        &self,
+        primitive_dims: usize,
+        spaces: usize,
+    ) -> Result<Vec<DemoSet>, DemoFolderError> {
         if !self.path.is_dir() {
             return Err(DemoFolderError::MissingFolder {
                 folder: self.path.display().to_string(),
@@ -39,7 +43,13 @@ impl DemoFolder {
             .map(|(teacher, file, _, _)| {
                 let path = self.path.join(file);
                 let set = read_set(&path)?;
-                check_set(&set, teacher, &path.display().to_string(), primitive_dims, spaces)?;
+                check_set(
+                    &set,
+                    teacher,
+                    &path.display().to_string(),
+                    primitive_dims,
+                    spaces,
+                )?;
                 Ok(set)
             })
             .collect()
@@ -48,9 +58,9 @@ impl DemoFolder {
 
 fn read_set(path: &Path) -> Result<DemoSet, DemoFolderError> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|source| DemoFolderError::Read {
+    let text = std::fs::read_to_string(path).map_err(|cause| DemoFolderError::Read {
         file: file.clone(),
-        source,
+        cause,
     })?;
     ron::from_str(&text).map_err(|error| DemoFolderError::Parse {
         file,
@@ -130,7 +140,10 @@ mod tests {
             .load(14, 5)
             .unwrap_err()
             .to_string();
-        assert!(message.starts_with("no/such/demos: the demonstration folder does not exist"), "{message}");
+        assert!(
+            message.starts_with("no/such/demos: the demonstration folder does not exist"),
+            "{message}"
+        );
     }
 
     #[test]

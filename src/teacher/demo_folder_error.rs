@@ -14,12 +14,12 @@ pub enum DemoFolderError {
         folder: String,
     },
     /// A file cannot be read (missing, or not readable).
-    #[error("{file}: cannot read the demonstrations: {source}")]
+    #[error("{file}: cannot read the demonstrations: {cause}")]
     Read {
         /// The file.
         file: String,
-        /// Why.
-        source: std::io::Error,
+        /// Why (not a `source`, so that a chain of errors prints it once).
+        cause: std::io::Error,
     },
     /// A file is not a demonstration set.
     #[error("{file}:{line}:{column}: not a demonstration set: {message}")]
@@ -64,7 +64,9 @@ pub enum DemoFolderError {
         expected: usize,
     },
     /// A demonstration recording another number of outcome spaces.
-    #[error("{file}: demonstration {index} records {found} outcome spaces; the world has {expected}")]
+    #[error(
+        "{file}: demonstration {index} records {found} outcome spaces; the world has {expected}"
+    )]
     WrongSpaces {
         /// The file.
         file: String,

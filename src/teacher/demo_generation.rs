@@ -153,7 +153,15 @@ pub fn generate_demo_sets_reported(
             let (name, file, spaces, _) = *entry;
             let entry = (name, file, spaces, budget.counts[index]);
             let tag = seed ^ ((index as u64 + 1) << 48);
-            let demos = fill(world, &entry, &candidates, tag, budget, &mut report, &mut cache);
+            let demos = fill(
+                world,
+                &entry,
+                &candidates,
+                tag,
+                budget,
+                &mut report,
+                &mut cache,
+            );
             DemoSet {
                 teacher: name.to_string(),
                 spaces: spaces.iter().map(|s| s.to_string()).collect(),
@@ -332,19 +340,26 @@ fn fill(
         }
         let mut rng = ChaCha8Rng::seed_from_u64(tag.wrapping_add(index as u64));
         let mut trial = GenerationReport::default();
-        let built = demo_policy_within(world, aims, budget, &mut rng, &mut trial, cache).and_then(|policy| {
-            let outcome = world.execute(&policy).points;
-            if wanted.iter().all(|&s| outcome[s].is_some()) {
-                Ok(Demo { policy, outcome })
-            } else {
-                Err((aims.len(), None))
-            }
-        });
+        let built = demo_policy_within(world, aims, budget, &mut rng, &mut trial, cache).and_then(
+            |policy| {
+                let outcome = world.execute(&policy).points;
+                if wanted.iter().all(|&s| outcome[s].is_some()) {
+                    Ok(Demo { policy, outcome })
+                } else {
+                    Err((aims.len(), None))
+                }
+            },
+        );
         report.evaluations += trial.evaluations;
         match built {
             Ok(demo) => {
-                let share =
-                    mimicry_share(world, &demo.policy, &wanted, budget.margin_repetitions, &mut rng);
+                let share = mimicry_share(
+                    world,
+                    &demo.policy,
+                    &wanted,
+                    budget.margin_repetitions,
+                    &mut rng,
+                );
                 if share >= MIMICRY_MARGIN {
                     demos.push((demo, share, trial));
                 } else {

@@ -100,7 +100,10 @@ mod tests {
     fn the_full_budget_is_the_one_of_the_committed_sets() {
         let full = GenerationBudget::full();
         assert_eq!(full.counts, [11, 10, 8, 73]);
-        assert_eq!((full.pick_refine, full.touch_refine), (PICK_BUDGET, TOUCH_BUDGET));
+        assert_eq!(
+            (full.pick_refine, full.touch_refine),
+            (PICK_BUDGET, TOUCH_BUDGET)
+        );
         assert_eq!(full.search_settings(0.002), SearchSettings::default());
     }
 

@@ -206,7 +206,10 @@ mod tests {
     fn the_yumi_lattice_lies_in_front_of_the_base_within_its_reach() {
         let world = Scenario::embedded_default().build_yumi_world().unwrap();
         let reach = ArmReach::of(world.arm(), world.surface_z());
-        assert!(reach.on_surface > 0.3 && reach.on_surface < reach.length, "{reach:?}");
+        assert!(
+            reach.on_surface > 0.3 && reach.on_surface < reach.length,
+            "{reach:?}"
+        );
         let step = lattice_step(reach.on_surface);
         let centres = lattice(&world, &reach, step);
         assert!(!centres.is_empty());

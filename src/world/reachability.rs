@@ -113,12 +113,8 @@ pub fn search_placements(
     let base = world.table().centre;
     let centres: Vec<[Real; 2]> = (-steps..=steps)
         .flat_map(|dx| {
-            (-steps..=steps).map(move |dy| {
-                [
-                    base[0] + dx as Real * step,
-                    base[1] + dy as Real * step,
-                ]
-            })
+            (-steps..=steps)
+                .map(move |dy| [base[0] + dx as Real * step, base[1] + dy as Real * step])
         })
         .collect();
     rank_placements(world, &centres, grid)
