@@ -379,6 +379,24 @@ mod tests {
     }
 
     #[test]
+    fn relative_urdf_and_demos_paths_are_taken_from_the_scenarios_folder() {
+        let text = "(world: Yumi(urdf: Some(\"arm.urdf\"), demos: Some(\"demos\")))";
+        let scenario = Scenario::from_ron(text, "s.ron", Path::new("lab/arm")).unwrap();
+        let WorldSettings::Yumi(settings) = scenario.world else {
+            panic!("a YuMi world");
+        };
+        assert_eq!(settings.urdf, Some(PathBuf::from("lab/arm/arm.urdf")));
+        assert_eq!(settings.demos, Some(PathBuf::from("lab/arm/demos")));
+        let absolute = "(world: Yumi(demos: Some(\"/data/demos\")))";
+        let scenario = Scenario::from_ron(absolute, "s.ron", Path::new("lab")).unwrap();
+        let WorldSettings::Yumi(settings) = scenario.world else {
+            panic!("a YuMi world");
+        };
+        assert_eq!(settings.demos, Some(PathBuf::from("/data/demos")));
+        assert_eq!(Scenario::embedded_default().world, WorldSettings::Yumi(Box::default()));
+    }
+
+    #[test]
     fn locate_follows_the_dotted_path() {
         let text = "(centre: 1, world: Yumi(table: (centre: (0.3, 0.1))))";
         assert_eq!(locate(text, "world.table.centre"), Some((1, 33)));
