@@ -393,7 +393,10 @@ mod tests {
             panic!("a YuMi world");
         };
         assert_eq!(settings.demos, Some(PathBuf::from("/data/demos")));
-        assert_eq!(Scenario::embedded_default().world, WorldSettings::Yumi(Box::default()));
+        assert_eq!(
+            Scenario::embedded_default().world,
+            WorldSettings::Yumi(Box::default())
+        );
     }
 
     #[test]
