@@ -31,7 +31,7 @@ pub enum Command {
         /// Instead search table placements in front of the arm on its work surface
         /// (distance from the base, lateral offset; candidates from the arm's reach) and
         /// print the one with the most reachable grid points as a `table: (...)` fragment
-        /// to paste into the scenario's world (about half a minute on the YuMi).
+        /// to paste into the scenario's world (about 40 s on the embedded YuMi).
         #[arg(long)]
         place_table: bool,
         /// Print JSON instead of text; with `--compose` (key `compose_share`) or

@@ -36,6 +36,7 @@ use crate::math::Real;
 pub use crate::teacher::demo_targets::Aim;
 use crate::teacher::demo_targets::{double_moves, moves, single_touches};
 use crate::teacher::generation_budget::GenerationBudget;
+pub use crate::teacher::generation_report::{Failure, GenerationReport};
 use crate::teacher::robust_touch::{TOUCH_WITHIN, refine};
 use crate::teacher::touch_search::{Touch, distance, search_touch, touch_of};
 use crate::teacher::{Demo, DemoSet};
@@ -71,40 +72,6 @@ pub const POLICY_TEACHERS: [TeacherEntry; 4] = [
         73,
     ),
 ];
-
-/// A candidate demonstration that could not be built.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Failure {
-    /// The teacher.
-    pub teacher: String,
-    /// The candidate's aims.
-    pub aims: Vec<Aim>,
-    /// The aim no primitive reached (`aims.len()` if all were reached but the outcome
-    /// missed a space).
-    pub step: usize,
-    /// The best distance the searches reached for that aim, if they touched the table.
-    pub best: Option<Real>,
-}
-
-/// How the generation went: the distance from target to touch of every accepted touch, and
-/// the candidates that could not be built.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct GenerationReport {
-    /// Distances (metres) of the single touches and the places to their targets.
-    pub touch_errors: Vec<Real>,
-    /// Distances (metres) of the picks to the object's centre.
-    pub pick_errors: Vec<Real>,
-    /// Candidates given up.
-    pub failed: Vec<Failure>,
-    /// Demonstrations each teacher is short of its count, if any.
-    pub missing: Vec<(String, usize)>,
-    /// Primitives evaluated by the searches that ended touching the table.
-    pub evaluations: usize,
-    /// Per teacher, the share of noisy repetitions of its kept demonstrations that reach
-    /// all its spaces, and how many demonstrations were kept below [`MIMICRY_MARGIN`]
-    /// (for want of better candidates).
-    pub mimicry: Vec<(String, Real, usize)>,
-}
 
 /// The share of `repetitions` noisy repetitions of `policy` (mimicry's N(0, 0.02^2) in
 /// normalised units, SPEC 2.3) that reach every space of `wanted`.

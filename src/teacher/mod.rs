@@ -9,6 +9,7 @@ pub mod demo_set;
 pub mod demo_targets;
 pub mod embedded_demos;
 pub mod generation_budget;
+pub mod generation_report;
 pub mod policy_teacher;
 pub mod procedural_teacher;
 pub mod robust_touch;
