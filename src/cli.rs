@@ -18,7 +18,9 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Validate a scenario and print the world's facts and its table reachability.
+    /// Validate a scenario and print the world's facts and its table reachability (a
+    /// warning on stderr below 90%).
+    #[command(group(clap::ArgGroup::new("mode").args(["compose", "place_table"])))]
     Check {
         /// Scenario file (RON); the embedded default when omitted.
         scenario: Option<PathBuf>,
@@ -26,8 +28,15 @@ pub enum Command {
         /// orders and report the share that moves both objects (skills compose).
         #[arg(long)]
         compose: bool,
-        /// Print the composition figure as JSON (key `compose_share`); with `--compose`.
-        #[arg(long, requires = "compose")]
+        /// Instead search table placements in front of the arm on its work surface
+        /// (distance from the base, lateral offset; candidates from the arm's reach) and
+        /// print the one with the most reachable grid points as a `table: (...)` fragment
+        /// to paste into the scenario's world (about 40 s on the embedded YuMi).
+        #[arg(long)]
+        place_table: bool,
+        /// Print JSON instead of text; with `--compose` (key `compose_share`) or
+        /// `--place-table` (keys `current`, `best`, `fragment`, ...).
+        #[arg(long, requires = "mode")]
         json: bool,
     },
     /// Run a scenario headless to its episode budget and write its outputs (eval.csv,
@@ -59,12 +68,23 @@ pub enum Command {
     /// Generate the policy teachers' demonstration sets by IK-seeded optimisation in the
     /// simulator and write them as RON (the committed sets are `assets/demos/`, seed 0).
     Demos {
-        /// Output folder.
-        #[arg(long, default_value = "assets/demos")]
-        out: PathBuf,
+        /// Make the sets for this scenario's arm and table (its `world.urdf`, `tip_link`,
+        /// `table`, `surface_z`...); the embedded YuMi when omitted.
+        #[arg(long)]
+        scenario: Option<PathBuf>,
+        /// Output folder. Default: the scenario's `world.demos` with `--scenario` (one of
+        /// the two is needed then), else `assets/demos`.
+        #[arg(long)]
+        out: Option<PathBuf>,
         /// Seed of the searches.
         #[arg(long, default_value_t = 0)]
         seed: u64,
+        /// A small budget, seconds instead of minutes, for tests and first trials: 3, 2, 2
+        /// and 2 demonstrations (PolicyTeacher0, 1, 2, 34), one search of at most 3,000
+        /// primitives per aim, short refinements against mimicry's noise, 20 noisy
+        /// repetitions per demonstration. Not for experiments.
+        #[arg(long)]
+        quick: bool,
     },
     /// Measure the speed of a part of sgim.
     Bench {

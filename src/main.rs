@@ -63,14 +63,25 @@ fn run(cli: Cli) -> Result<()> {
         Some(Command::Check {
             scenario,
             compose,
+            place_table,
             json,
         }) => {
             let scenario = load(scenario.as_deref())?;
             if compose {
                 commands::compose(&scenario, json)?;
+            } else if place_table {
+                let report = sgim::headless::place_table(&scenario)?;
+                if json {
+                    say!("{}", serde_json::to_string(&report)?);
+                } else {
+                    say_raw!("{report}");
+                }
             } else {
                 let report = check(&scenario)?;
                 say_raw!("{report}");
+                for warning in &report.warnings {
+                    eprintln!("sgim: {warning}");
+                }
             }
         }
         Some(Command::Run(args)) => run_headless(args)?,
@@ -81,7 +92,12 @@ fn run(cli: Cli) -> Result<()> {
             save_every,
         }) => resume(&save, episodes, out, save_every)?,
         Some(Command::Inspect { save }) => print_inspection(&save)?,
-        Some(Command::Demos { out, seed }) => demos(&out, seed)?,
+        Some(Command::Demos {
+            scenario,
+            out,
+            seed,
+            quick,
+        }) => demos(scenario.as_deref(), out, seed, quick)?,
         Some(Command::Bench { target }) => match target {
             BenchTarget::Save { save, json } => {
                 let report = bench_save(&save)?;

@@ -7,6 +7,8 @@ pub mod path_collision;
 pub mod run;
 pub mod run_outputs;
 pub mod strategy_choices;
+pub mod table_placement_report;
 
 pub use check::{CheckReport, check};
 pub use path_collision::PathCollision;
+pub use table_placement_report::{TablePlacementReport, place_table};

@@ -30,6 +30,10 @@ pub struct YumiSettings {
     /// The range, degrees, given to the URDF's `continuous` joints (they have no limits).
     #[serde(deserialize_with = "crate::range::all_finite")]
     pub continuous_range_deg: [Real; 2],
+    /// The policy teachers' demonstration folder (relative to the scenario's folder), made
+    /// for this arm by `sgim demos --scenario FILE --out DIR`; `None` uses the embedded
+    /// sets, which were made for the embedded YuMi and its default table.
+    pub demos: Option<PathBuf>,
     /// The link carrying the tool.
     pub tip_link: String,
     /// The tool tip in the tip link's frame, metres.
@@ -59,6 +63,7 @@ impl Default for YumiSettings {
             urdf: None,
             package_paths: Vec::new(),
             continuous_range_deg: [-180.0, 180.0],
+            demos: None,
             tip_link: "yumi_link_7_r".to_string(),
             tip_offset: [0.0, 0.0, 0.143],
             start_posture_deg: vec![0.0, -130.0, -135.0, 30.0, 0.0, 40.0, 0.0],
@@ -101,12 +106,15 @@ impl YumiSettings {
         None
     }
 
-    /// Resolves a relative URDF path against the scenario's folder.
+    /// Resolves the relative URDF and demonstration paths against the scenario's folder.
     pub fn resolve_paths(&mut self, base: &Path) {
-        if let Some(path) = self.urdf.as_mut()
-            && path.is_relative()
+        for path in [self.urdf.as_mut(), self.demos.as_mut()]
+            .into_iter()
+            .flatten()
         {
-            *path = base.join(&*path);
+            if path.is_relative() {
+                *path = base.join(&*path);
+            }
         }
         for path in &mut self.package_paths {
             if path.is_relative() {

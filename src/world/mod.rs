@@ -12,6 +12,7 @@ pub mod mesh_path;
 pub mod noise_key;
 pub mod obj_mesh;
 pub mod outcome;
+pub mod placement_search;
 pub mod planar_arm;
 pub mod policy;
 pub mod reachability;
