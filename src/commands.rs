@@ -9,8 +9,8 @@ use crate::cli::{EvalModeArg, RunArgs};
 use sgim::headless::PathCollision;
 use sgim::headless::run::{self as headless_run, RunSettings};
 use sgim::headless::run_outputs::{OutputStart, RunOutputs};
-use sgim::session::save::SAVE_FORMAT_VERSION;
 use sgim::session::WorldSettings;
+use sgim::session::save::SAVE_FORMAT_VERSION;
 use sgim::session::{
     self as session_api, EvaluationMode, OperatorScript, Restored, SaveWriter, Scenario, Session,
     inspect,

@@ -272,3 +272,66 @@ fn an_unreadable_mesh_is_refused_with_the_readers_reason() {
     );
     assert!(message.contains("collision/broken.obj`: "), "{message}");
 }
+
+/// Runs `scenario` headless for `episodes` episodes into a temporary folder and returns,
+/// per outcome space, how many episodes reached it.
+fn reached_per_space(scenario: &Path, episodes: usize) -> Vec<usize> {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run");
+    let output = std::process::Command::new(env!("CARGO_BIN_EXE_sgim"))
+        .arg("run")
+        .arg(scenario)
+        .args(["--episodes", &episodes.to_string(), "--out"])
+        .arg(&out)
+        .arg("--save")
+        .arg(dir.path().join("run.save"))
+        .env_remove("ROS_PACKAGE_PATH")
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let text = std::fs::read_to_string(out.join("episodes.csv")).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let first = header.iter().position(|c| *c == "omega0").unwrap();
+    let mut reached = vec![0; header.len() - first];
+    for line in lines {
+        // The goal and procedure columns hold no commas (points are space separated).
+        let fields: Vec<&str> = line.split(',').collect();
+        assert_eq!(fields.len(), header.len(), "{line}");
+        for (count, field) in reached.iter_mut().zip(&fields[first..]) {
+            *count += usize::from(!field.is_empty());
+        }
+    }
+    reached
+}
+
+#[test]
+fn a_seven_joint_arm_of_meshes_touches_and_moves_an_object_in_a_short_sgim_pb_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let urdf = mesh_yumi(dir.path());
+    // The same arm as the embedded YuMi, so the committed demonstrations serve it.
+    let demos = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/demos");
+    let scenario = scenario_file(
+        dir.path(),
+        &urdf,
+        &format!(
+            "package_paths: [\"packages\"], demos: Some({:?})",
+            demos.display()
+        ),
+    );
+    let reached = reached_per_space(&scenario, 300);
+    assert!(reached[0] > 0, "omega0 reached: {reached:?}");
+    assert!(reached[1] + reached[2] > 0, "an object moved: {reached:?}");
+}
+
+#[test]
+fn the_six_joint_ur5_example_touches_and_moves_an_object_in_a_short_sgim_pb_run() {
+    let scenario = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/ur5_example.ron");
+    let reached = reached_per_space(&scenario, 300);
+    assert!(reached[0] > 0, "omega0 reached: {reached:?}");
+    assert!(reached[1] + reached[2] > 0, "an object moved: {reached:?}");
+}

@@ -106,6 +106,29 @@ fn spaces_line<W: World>(world: &W) -> String {
     format!("outcome spaces: {}", spaces.join(", "))
 }
 
+/// How many shapes came from meshes and the size of their hulls, which sets the cost of a
+/// step (collision::MAX_HULL_VERTICES bounds it).
+fn hulls_line(arm: &crate::world::arm::ArmModel) -> String {
+    let sizes: Vec<usize> = arm
+        .link_shapes
+        .iter()
+        .chain(&arm.base_shapes)
+        .filter_map(|shape| match &shape.geometry {
+            crate::world::arm::ShapeGeometry::Hull { points } => Some(points.len()),
+            _ => None,
+        })
+        .collect();
+    match sizes.iter().max() {
+        None => "mesh hulls: none (every shape is a box, capsule or ball)".to_string(),
+        Some(largest) => format!(
+            "mesh hulls: {} (convex hulls of the collision meshes), {} to {largest} vertices, at most {} kept",
+            sizes.len(),
+            sizes.iter().min().unwrap_or(largest),
+            crate::world::collision::MAX_HULL_VERTICES
+        ),
+    }
+}
+
 fn check_yumi(header: String, scenario: &Scenario, world: &YumiWorld) -> CheckReport {
     let arm = world.arm();
     let table = world.table();
@@ -130,6 +153,7 @@ fn check_yumi(header: String, scenario: &Scenario, world: &YumiWorld) -> CheckRe
                 WorldSettings::PlanarArm(_) => 0,
             }
         ),
+        hulls_line(arm),
         pairs_line(world),
         format!(
             "table: {:.2} m wide x {:.2} m deep, centre ({cx:.3}, {cy:.3}) in the base frame, x in [{:.3}, {:.3}], y in [{:.3}, {:.3}]",

@@ -61,7 +61,7 @@ pub struct TablePlacementReport {
     pub current: PlacementFigure,
     /// The best placement found.
     pub best: PlacementFigure,
-    /// The scenario's table at the best placement, as RON for `world: Yumi(...)`.
+    /// The scenario's table at the best placement, as RON for `world: Arm(...)`.
     pub fragment: String,
     /// Wall time of the search, seconds.
     pub seconds: Real,
@@ -95,7 +95,7 @@ pub fn place_table(scenario: &Scenario) -> Result<TablePlacementReport, Scenario
     })
 }
 
-/// The table as a RON field of `world: Yumi(...)`, every field written so that pasting it
+/// The table as a RON field of `world: Arm(...)`, every field written so that pasting it
 /// keeps the scenario's size and objects (a RON patch resets the fields it omits).
 /// Numbers are written with `{:?}`, the shortest form that reads back exactly.
 fn fragment(table: &Table) -> String {
@@ -135,7 +135,7 @@ impl fmt::Display for TablePlacementReport {
         )?;
         writeln!(f, "current: {}", figure(&self.current))?;
         writeln!(f, "best:    {}", figure(&self.best))?;
-        writeln!(f, "to use it, paste into the scenario's world: Yumi(...):")?;
+        writeln!(f, "to use it, paste into the scenario's world: Arm(...):")?;
         writeln!(f, "    {}", self.fragment)
     }
 }
@@ -155,7 +155,7 @@ mod tests {
             text,
             "table: (centre: (0.37, -0.125), width: 0.6, depth: 0.4, object_radius: 0.04, object_starts: ((-0.12, 0.0), (0.12, 0.0))),"
         );
-        let scenario = format!("(world: Yumi({text}))");
+        let scenario = format!("(world: Arm({text}))");
         let read = Scenario::from_ron(&scenario, "pasted.ron", std::path::Path::new("."))
             .expect("the fragment parses");
         let crate::session::WorldSettings::Arm(settings) = read.world else {
