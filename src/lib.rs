@@ -14,4 +14,5 @@ pub mod range;
 pub mod session;
 pub mod space;
 pub mod teacher;
+pub mod warning;
 pub mod world;

@@ -35,7 +35,7 @@ fn main() -> ExitCode {
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(error) => {
-            eprintln!("sgim: {}", message(&error));
+            sgim::warning::warn(format_args!("sgim: {}", message(&error)));
             ExitCode::FAILURE
         }
     }
@@ -80,7 +80,7 @@ fn run(cli: Cli) -> Result<()> {
                 let report = check(&scenario)?;
                 say_raw!("{report}");
                 for warning in &report.warnings {
-                    eprintln!("sgim: {warning}");
+                    sgim::warning::warn(format_args!("sgim: {warning}"));
                 }
             }
         }

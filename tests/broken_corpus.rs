@@ -108,3 +108,21 @@ fn every_broken_operator_script_is_refused_before_the_run_starts() {
         );
     }
 }
+
+#[test]
+fn a_closed_standard_error_loses_the_message_but_never_panics() {
+    let scenario = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fixtures/broken/scenarios/escaping_name.ron");
+    let output = Command::new("sh")
+        .arg("-c")
+        .arg(format!(
+            "{:?} check {:?} 2>&-; echo \"exit $?\"",
+            env!("CARGO_BIN_EXE_sgim"),
+            scenario
+        ))
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    // 1 is the refusal; a panic would exit 101.
+    assert_eq!(stdout.trim(), "exit 1", "{stdout}");
+}

@@ -135,9 +135,9 @@ pub fn run(
                                 let episode = &session.learner().memory().episodes()[number];
                                 outputs.episode(session.learner(), number, episode)?;
                             }
-                            Err(error) => eprintln!(
+                            Err(error) => crate::warning::warn(format_args!(
                                 "sgim: operator script, episode {done}: injection refused: {error}"
-                            ),
+                            )),
                         }
                     }
                 }
@@ -174,7 +174,9 @@ pub fn run(
                     Ok(None) => {}
                     Err(error) => {
                         if refused == 0 {
-                            eprintln!("sgim: operator script: answer refused ({error}); declining");
+                            crate::warning::warn(format_args!(
+                                "sgim: operator script: answer refused ({error}); declining"
+                            ));
                         }
                         refused += 1;
                         // Declining an open request cannot be refused; if it were, the
@@ -187,7 +189,9 @@ pub fn run(
         }
     }
     if refused > 1 {
-        eprintln!("sgim: operator script: {refused} answers were refused and declined in all");
+        crate::warning::warn(format_args!(
+            "sgim: operator script: {refused} answers were refused and declined in all"
+        ));
     }
     // A run stopped early (by the script) still ends on an evaluation.
     let done = session.learner().memory().len();
