@@ -1,6 +1,7 @@
 //! The handlers of the commands that do more than call one library function: `run`,
 //! `resume`, `inspect`, `demos`, and the checks they make before any work.
 
+use sgim::eval::evaluation::error_text;
 use std::path::{Path, PathBuf};
 
 use anyhow::Result;
@@ -97,7 +98,7 @@ pub(crate) fn run_headless(args: RunArgs) -> Result<()> {
         out.display()
     );
     for (name, error) in &summary.final_errors {
-        say!("final error {name:<8} {error:.4}");
+        say!("final error {name:<8} {}", error_text(*error));
     }
     Ok(())
 }
@@ -313,7 +314,7 @@ pub(crate) fn print_inspection(path: &Path) -> Result<()> {
     let errors: Vec<String> = summary
         .last_errors
         .iter()
-        .map(|(k, v)| format!("{k} {v:.4}"))
+        .map(|(k, v)| format!("{k} {}", error_text(*v)))
         .collect();
     say!(
         "last errors: {}",

@@ -25,6 +25,28 @@ use crate::world::{World, evaluation_noise_key};
 /// not reached by the executed policy), in both the normalised and the raw means.
 pub const UNREACHED_ERROR: Real = 5.0;
 
+/// The error of a space the benchmark has no point of: not evaluated (NaN, so that no
+/// mean or figure can take it for a perfect 0).
+pub const NOT_EVALUATED: Real = Real::NAN;
+
+/// An error as the CSVs write it: empty when not evaluated.
+pub fn error_field(error: Real) -> String {
+    if error.is_nan() {
+        String::new()
+    } else {
+        error.to_string()
+    }
+}
+
+/// An error as a person reads it: four decimals, or `n/a` when not evaluated.
+pub fn error_text(error: Real) -> String {
+    if error.is_nan() {
+        "n/a".to_string()
+    } else {
+        format!("{error:.4}")
+    }
+}
+
 /// One evaluation of the learner on a benchmark.
 ///
 /// Means are over the benchmark points that belong to the memory's spaces (see
@@ -154,7 +176,15 @@ impl ErrorTotals {
     }
 
     fn finish(self, episode: usize) -> Evaluation {
-        let mean = |sum: Real, count: usize| if count == 0 { 0.0 } else { sum / count as Real };
+        // A space without benchmark points is not evaluated: NaN, written empty in the
+        // CSVs and "n/a" on screen, never an error of 0.
+        let mean = |sum: Real, count: usize| {
+            if count == 0 {
+                NOT_EVALUATED
+            } else {
+                sum / count as Real
+            }
+        };
         let total_count: usize = self.counts.iter().sum();
         let global = mean(self.normalised.iter().sum(), total_count);
         Evaluation {

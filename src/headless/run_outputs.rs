@@ -11,10 +11,9 @@ use serde::Serialize;
 
 pub use crate::headless::output_error::OutputError;
 
-use crate::eval::evaluation::Evaluation;
+use crate::eval::evaluation::{Evaluation, error_field};
 use crate::eval::policy_sizes::PolicySizeShare;
 use crate::learner::{Episode, Learner};
-use crate::math::Real;
 use crate::session::OutputMarks;
 use crate::space::{OutcomeSpace, format_point};
 
@@ -144,10 +143,10 @@ impl RunOutputs {
     pub fn evaluation(&mut self, evaluation: &Evaluation) -> Result<(), OutputError> {
         let mut row = vec![
             evaluation.episode.to_string(),
-            evaluation.global.to_string(),
+            error_field(evaluation.global),
         ];
-        row.extend(evaluation.per_space.iter().map(Real::to_string));
-        row.extend(evaluation.per_space_raw.iter().map(Real::to_string));
+        row.extend(evaluation.per_space.iter().copied().map(error_field));
+        row.extend(evaluation.per_space_raw.iter().copied().map(error_field));
         self.evaluations
             .write_record(&row)
             .and_then(|()| self.evaluations.flush().map_err(csv::Error::from))
