@@ -54,7 +54,7 @@ pub fn error_text(error: Real) -> String {
 /// NaN, and so does `global` for an empty benchmark, so every value can be written and
 /// plotted. Compare a space's mean only with the counts of
 /// [`Benchmark::counts_per_space`] in mind.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Evaluation {
     /// The number of episodes the learner had run when evaluated.
     pub episode: usize,
@@ -64,6 +64,20 @@ pub struct Evaluation {
     pub per_space: Vec<Real>,
     /// The same means as plain Euclidean distances in each space's own units.
     pub per_space_raw: Vec<Real>,
+}
+
+/// Exact equality, number by number to the bit, so that two evaluations of a space that
+/// was not evaluated (NaN) are equal, as determinism checks need.
+impl PartialEq for Evaluation {
+    fn eq(&self, other: &Self) -> bool {
+        let same = |a: &[Real], b: &[Real]| {
+            a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+        };
+        self.episode == other.episode
+            && self.global.to_bits() == other.global.to_bits()
+            && same(&self.per_space, &other.per_space)
+            && same(&self.per_space_raw, &other.per_space_raw)
+    }
 }
 
 /// Evaluates `memory` on `benchmark` by nearest reached outcome (the paper's mode):
@@ -278,10 +292,15 @@ mod tests {
         }
     }
 
+    /// Within 1e-12, or both not evaluated (NaN).
     fn assert_close(found: &[Real], expected: &[Real]) {
         assert_eq!(found.len(), expected.len(), "{found:?} vs {expected:?}");
         for (f, e) in found.iter().zip(expected) {
-            assert!((f - e).abs() < 1e-12, "{found:?} vs {expected:?}");
+            let both_nan = f.is_nan() && e.is_nan();
+            assert!(
+                both_nan || (f - e).abs() < 1e-12,
+                "{found:?} vs {expected:?}"
+            );
         }
     }
 
@@ -313,8 +332,8 @@ mod tests {
         let a = 0.125_f64.sqrt();
         assert_eq!(evaluation.episode, 7);
         assert_close(&[evaluation.global], &[(a + 1.5) / 6.0]);
-        assert_close(&evaluation.per_space, &[a / 2.0, 0.375, 0.0]);
-        assert_close(&evaluation.per_space_raw, &[0.5, 1.5, 0.0]);
+        assert_close(&evaluation.per_space, &[a / 2.0, 0.375, NOT_EVALUATED]);
+        assert_close(&evaluation.per_space_raw, &[0.5, 1.5, NOT_EVALUATED]);
     }
 
     #[test]
@@ -332,10 +351,13 @@ mod tests {
         };
         let evaluation = evaluate_nearest(&memory, &only_a, 1);
         assert_eq!(evaluation.global, 0.0);
-        assert_eq!(evaluation.per_space, vec![0.0, 0.0, 0.0]);
+        assert_close(&evaluation.per_space, &[0.0, NOT_EVALUATED, NOT_EVALUATED]);
         let evaluation = evaluate_nearest(&memory, &benchmark(), 1);
-        assert_close(&evaluation.per_space, &[0.125_f64.sqrt() / 2.0, 5.0, 0.0]);
-        assert_close(&evaluation.per_space_raw, &[0.5, 5.0, 0.0]);
+        assert_close(
+            &evaluation.per_space,
+            &[0.125_f64.sqrt() / 2.0, 5.0, NOT_EVALUATED],
+        );
+        assert_close(&evaluation.per_space_raw, &[0.5, 5.0, NOT_EVALUATED]);
         assert_close(&[evaluation.global], &[(0.125_f64.sqrt() + 20.0) / 6.0]);
     }
 
@@ -358,8 +380,9 @@ mod tests {
         let world = EchoWorld(spaces());
         let empty = Benchmark::default();
         let evaluation = evaluate_execution(&memory, &world, &empty, 10, 0, 0);
-        assert_eq!(evaluation.global, 0.0);
-        assert_eq!(evaluation.per_space, vec![0.0; 3]);
+        // Nothing to evaluate: not evaluated, not perfect.
+        assert!(evaluation.global.is_nan());
+        assert_close(&evaluation.per_space, &[NOT_EVALUATED; 3]);
     }
 
     #[test]
@@ -376,8 +399,8 @@ mod tests {
         let a = 0.125_f64.sqrt();
         // b: |p - 1.5| / 4 = 0.25, 0, 0.25, 0.5; raw 1, 0, 1, 2.
         assert_eq!(evaluation.episode, 2);
-        assert_close(&evaluation.per_space, &[a / 2.0, 0.25, 0.0]);
-        assert_close(&evaluation.per_space_raw, &[0.5, 1.0, 0.0]);
+        assert_close(&evaluation.per_space, &[a / 2.0, 0.25, NOT_EVALUATED]);
+        assert_close(&evaluation.per_space_raw, &[0.5, 1.0, NOT_EVALUATED]);
         assert_close(&[evaluation.global], &[(a + 1.0) / 6.0]);
     }
 
@@ -393,8 +416,8 @@ mod tests {
         memory.push(episode(vec![None, Some(vec![2.5]), None], misses_b));
         let world = EchoWorld(spaces());
         let evaluation = evaluate_execution(&memory, &world, &benchmark(), 100, 0, 0);
-        assert_eq!(evaluation.per_space, vec![5.0, 5.0, 0.0]);
-        assert_eq!(evaluation.per_space_raw, vec![5.0, 5.0, 0.0]);
+        assert_close(&evaluation.per_space, &[5.0, 5.0, NOT_EVALUATED]);
+        assert_close(&evaluation.per_space_raw, &[5.0, 5.0, NOT_EVALUATED]);
         assert_eq!(evaluation.global, 5.0);
     }
 
