@@ -9,6 +9,7 @@ pub mod inverse;
 pub mod inverse_rule;
 #[allow(clippy::module_inception)]
 pub mod learner;
+pub mod learner_record;
 pub mod memory;
 pub mod operator_request;
 pub mod outcome_index;
@@ -20,6 +21,7 @@ pub use algorithm::Algorithm;
 pub use episode::{Episode, EpisodeGoal, Goal};
 pub use inverse_rule::InverseRule;
 pub use learner::{Learner, LearnerSettings, LearnerState, LearnerStep};
+pub use learner_record::{LearnerRecord, MemoryRecord};
 pub use memory::Memory;
 pub use operator_request::{AnswerError, OperatorAnswer, OperatorRequest};
 pub use procedure::{Procedure, ProcedureStep};

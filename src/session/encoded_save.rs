@@ -6,7 +6,10 @@ use std::path::{Path, PathBuf};
 
 use crate::session::checksum::Crc32;
 use crate::session::output_marks::OutputMarks;
-use crate::session::postcard_body::{EncodedEpisodes, encode_state};
+use crate::eval::evaluation::Evaluation;
+use crate::learner::Episode;
+use crate::session::postcard_body::{EncodedEpisodes, StateParts, encode_state};
+use crate::session::save_record::SaveRecord;
 use crate::session::save_error::SaveError;
 use crate::session::save_frame::frame_head;
 use crate::session::save_header::SaveHeader;
@@ -33,27 +36,73 @@ impl EncodedSave {
         run_folder: Option<&Path>,
         outputs: &OutputMarks,
         file: &str,
+        episodes: EncodedEpisodes,
+    ) -> Result<Self, SaveError> {
+        let learner = &session.learner().state;
+        Self::of_parts(
+            Parts {
+                scenario: session.scenario(),
+                budget: session.budget(),
+                evaluations: session.evaluations(),
+                episodes: learner.memory.episodes(),
+                state: StateParts {
+                    spaces: learner.memory.spaces(),
+                    interest: &learner.interest,
+                    rng: &learner.rng,
+                    pending: &learner.pending,
+                },
+            },
+            run_folder,
+            outputs,
+            file,
+            episodes,
+        )
+    }
+
+    /// Encodes a save given as plain data, checked or not: how tools and tests write the
+    /// saves a hand edit or a defect could leave, to prove the loader refuses them.
+    pub fn of_record(record: &SaveRecord, file: &str) -> Result<Self, SaveError> {
+        let state = &record.state;
+        Self::of_parts(
+            Parts {
+                scenario: &record.scenario,
+                budget: record.budget,
+                evaluations: &record.evaluations,
+                episodes: &state.memory.episodes,
+                state: StateParts {
+                    spaces: &state.memory.spaces,
+                    interest: &state.interest,
+                    rng: &state.rng,
+                    pending: &state.pending,
+                },
+            },
+            record.run_folder.as_deref(),
+            &record.outputs.clone().unwrap_or_default(),
+            file,
+            EncodedEpisodes::default(),
+        )
+    }
+
+    fn of_parts(
+        parts: Parts<'_>,
+        run_folder: Option<&Path>,
+        outputs: &OutputMarks,
+        file: &str,
         mut episodes: EncodedEpisodes,
     ) -> Result<Self, SaveError> {
         let encode_error = |reason| SaveError::Encode {
             file: file.to_string(),
             reason,
         };
-        let learner = &session.learner().state;
-        episodes
-            .extend(learner.memory.episodes())
-            .map_err(encode_error)?;
-        let state =
-            encode_state(session.evaluations(), learner, &episodes).map_err(encode_error)?;
+        episodes.extend(parts.episodes).map_err(encode_error)?;
+        let spaces = parts.state.spaces;
+        let state = encode_state(parts.evaluations, parts.state, &episodes).map_err(encode_error)?;
         let header = SaveHeader {
             format_version: SAVE_FORMAT_VERSION,
-            scenario: map_paths(session.scenario(), absolute),
-            episodes: session.learner().memory().len(),
-            budget: session.budget(),
-            last_errors: crate::session::save::last_errors(
-                session.learner().memory().spaces(),
-                session.evaluations(),
-            ),
+            scenario: map_paths(parts.scenario, absolute),
+            episodes: parts.episodes.len(),
+            budget: parts.budget,
+            last_errors: crate::session::save::last_errors(spaces, parts.evaluations),
             run_folder: run_folder.map(absolute),
             outputs: outputs.clone(),
             body_bytes: (state.len() + episodes.bytes().len()) as u64,
@@ -86,6 +135,15 @@ impl EncodedSave {
         head.extend_from_slice(episodes.bytes());
         Ok(head)
     }
+}
+
+/// What a save is encoded from.
+struct Parts<'a> {
+    scenario: &'a Scenario,
+    budget: usize,
+    evaluations: &'a [Evaluation],
+    episodes: &'a [Episode],
+    state: StateParts<'a>,
 }
 
 /// The scenario with `change` applied to its file paths (URDF, benchmark).

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 
 use crate::eval::evaluation::Evaluation;
-use crate::learner::LearnerState;
+use crate::learner::{LearnerRecord, LearnerState};
 use crate::session::save_error::SaveError;
 use crate::session::scenario::Scenario;
 use crate::session::session::Session;
@@ -38,8 +38,8 @@ pub struct LegacySave {
     pub run_folder: Option<PathBuf>,
     /// Every evaluation.
     pub evaluations: Vec<Evaluation>,
-    /// The learner state.
-    pub state: LearnerState,
+    /// The learner state, as plain data (checked before use).
+    pub state: LearnerRecord,
 }
 
 /// The format-2 text of a session.

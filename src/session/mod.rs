@@ -10,10 +10,15 @@ pub mod operator_script;
 pub mod output_marks;
 pub mod postcard_body;
 pub mod save;
+pub mod save_check;
+pub mod save_check_error;
 pub mod save_error;
 pub mod save_file;
 pub mod save_frame;
 pub mod save_header;
+pub mod save_record;
+pub mod save_world;
+pub mod save_worlds;
 pub mod save_writer;
 pub mod scenario;
 pub mod scenario_error;
@@ -25,7 +30,14 @@ pub mod yumi_settings;
 pub use encoded_save::EncodedSave;
 pub use operator_script::{AnswerRule, OperatorScript, ScriptAction, ScriptAnswer};
 pub use output_marks::OutputMarks;
-pub use save::{Restored, SaveSummary, inspect, load, read_header, save, save_bytes};
+pub use save::{
+    Restored, SaveSummary, inspect, inspect_with, load, read_header, read_unchecked, save,
+    save_bytes,
+};
+pub use save_check_error::SaveCheckError;
+pub use save_record::SaveRecord;
+pub use save_world::SaveWorld;
+pub use save_worlds::SaveWorlds;
 pub use save_error::SaveError;
 pub use save_header::SaveHeader;
 pub use save_writer::SaveWriter;

@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::eval::evaluation::Evaluation;
 use crate::learner::interest::InterestModel;
-use crate::learner::{Episode, LearnerState, Memory, OperatorRequest};
+use crate::learner::{Episode, LearnerRecord, MemoryRecord, OperatorRequest};
 use crate::space::OutcomeSpace;
 use rand_chacha::ChaCha8Rng;
 
@@ -38,12 +38,12 @@ struct BodyState {
     episodes: u64,
 }
 
-/// A body as read.
+/// A body as read, not checked yet.
 pub struct SaveBody {
     /// Every evaluation so far.
     pub evaluations: Vec<Evaluation>,
-    /// The learner state, its memory rebuilt episode by episode.
-    pub state: LearnerState,
+    /// The learner state as plain data (its memory not indexed).
+    pub state: LearnerRecord,
 }
 
 /// The episodes of one memory, encoded one after another, kept from save to save.
@@ -75,34 +75,53 @@ impl EncodedEpisodes {
     }
 }
 
+/// What the body's state part holds besides the evaluations.
+pub struct StateParts<'a> {
+    /// The memory's spaces.
+    pub spaces: &'a [OutcomeSpace],
+    /// The region trees.
+    pub interest: &'a InterestModel,
+    /// The generator.
+    pub rng: &'a ChaCha8Rng,
+    /// The open request.
+    pub pending: &'a Option<OperatorRequest>,
+}
+
 /// Encodes the body's state part (all but the episodes, which `episodes` holds encoded);
 /// fails only if a value refuses to serialise (a defect), reported instead of a panic.
 pub fn encode_state(
     evaluations: &[Evaluation],
-    state: &LearnerState,
+    state: StateParts<'_>,
     episodes: &EncodedEpisodes,
 ) -> Result<Vec<u8>, String> {
     postcard::to_allocvec(&BodyStateRef {
         evaluations,
-        spaces: state.memory.spaces(),
-        interest: &state.interest,
-        rng: &state.rng,
-        pending: &state.pending,
+        spaces: state.spaces,
+        interest: state.interest,
+        rng: state.rng,
+        pending: state.pending,
         episodes: episodes.count as u64,
     })
     .map_err(|error| error.to_string())
 }
 
-/// Decodes a body that must fill `bytes` exactly, and rebuilds the memory (its indices)
-/// from the episodes in order.
+/// Decodes a body that must fill `bytes` exactly. The episodes are kept as read: the
+/// memory's indices are built once the save is checked.
 pub fn decode(bytes: &[u8]) -> Result<SaveBody, String> {
     let (head, mut rest) =
         postcard::take_from_bytes::<BodyState>(bytes).map_err(|error| error.to_string())?;
-    let mut memory = Memory::new(head.spaces);
+    // No reservation from the count read: a damaged count must not allocate.
+    let mut episodes = Vec::new();
     for number in 0..head.episodes {
+        if rest.is_empty() {
+            return Err(format!(
+                "the body ends after {number} of its {} episodes",
+                head.episodes
+            ));
+        }
         let (episode, after) = postcard::take_from_bytes::<Episode>(rest)
             .map_err(|error| format!("episode {number}: {error}"))?;
-        memory.push(episode);
+        episodes.push(episode);
         rest = after;
     }
     if !rest.is_empty() {
@@ -110,8 +129,11 @@ pub fn decode(bytes: &[u8]) -> Result<SaveBody, String> {
     }
     Ok(SaveBody {
         evaluations: head.evaluations,
-        state: LearnerState {
-            memory,
+        state: LearnerRecord {
+            memory: MemoryRecord {
+                spaces: head.spaces,
+                episodes,
+            },
             interest: head.interest,
             rng: head.rng,
             pending: head.pending,

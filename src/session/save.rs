@@ -10,17 +10,19 @@ use std::path::{Path, PathBuf};
 use serde::Serialize;
 
 use crate::eval::evaluation::Evaluation;
-use crate::learner::LearnerState;
 use crate::session::encoded_save::{EncodedSave, map_paths};
 use crate::session::legacy_save::{LEGACY_FORMAT_VERSION, parse_legacy};
 use crate::session::output_marks::OutputMarks;
 use crate::session::postcard_body::{EncodedEpisodes, decode};
+use crate::session::save_check::{check_save, check_settings};
 use crate::session::save_error::SaveError;
 use crate::session::save_file::read_save_file;
 use crate::session::save_frame::unframe;
 use crate::session::save_header::SaveHeader;
+use crate::session::save_record::SaveRecord;
+use crate::session::save_world::SaveWorld;
+use crate::session::save_worlds::SaveWorlds;
 use crate::session::save_writer::SaveWriter;
-use crate::session::scenario::Scenario;
 use crate::session::session::Session;
 
 pub use crate::session::encoded_save::SAVE_FORMAT_VERSION;
@@ -64,17 +66,6 @@ pub struct SaveSummary {
     pub run_folder: Option<PathBuf>,
 }
 
-/// What either format holds.
-struct SaveContents {
-    format_version: u32,
-    scenario: Scenario,
-    budget: usize,
-    run_folder: Option<PathBuf>,
-    outputs: Option<OutputMarks>,
-    evaluations: Vec<Evaluation>,
-    state: LearnerState,
-}
-
 /// The bytes of a format-3 save of `session`. Paths in it are made absolute, so the save
 /// resumes from any working folder.
 pub fn save_bytes(
@@ -106,24 +97,31 @@ pub fn save(session: &Session, path: &Path, run_folder: Option<&Path>) -> Result
     writer.write(&bytes)
 }
 
-/// Loads a save of either format and restores its session.
+/// Loads a save of either format, checks it against the world of its scenario and
+/// restores its session.
 pub fn load(path: &Path) -> Result<Restored, SaveError> {
     let file = path.display().to_string();
-    let save = read(path)?;
-    let mut scenario = save.scenario;
-    scenario.source = file.clone();
-    let session = Session::restore(scenario, save.state, save.evaluations, save.budget).map_err(
-        |source| SaveError::Scenario {
-            file,
-            source: Box::new(source),
-        },
-    )?;
+    let mut save = read(path)?;
+    save.scenario.source = file.clone();
+    check_settings(&save.scenario, &file)?;
+    let session = Session::new(save.scenario.clone()).map_err(|source| SaveError::Scenario {
+        file: file.clone(),
+        source: Box::new(source),
+    })?;
+    check_save(&save, &SaveWorld::of(&session), &file)?;
+    let state = save.state.into_state(save.scenario.learner.inverse);
     Ok(Restored {
-        session,
+        session: session.with_restored(state, save.evaluations, save.budget),
         run_folder: save.run_folder,
         outputs: save.outputs,
         format_version: save.format_version,
     })
+}
+
+/// Reads a save of either format without checking its content against a world: for tools
+/// and tests that examine or edit a save as plain data. Use [`load`] to run it.
+pub fn read_unchecked(path: &Path) -> Result<SaveRecord, SaveError> {
+    read(path)
 }
 
 /// The header of a format-3 save, checked (the body's checksum too).
@@ -139,10 +137,27 @@ pub fn read_header(path: &Path) -> Result<SaveHeader, SaveError> {
     }
 }
 
-/// Summarises a save without restoring it.
+/// Summarises a save without restoring it (checked as [`load`] checks it).
 pub fn inspect(path: &Path) -> Result<SaveSummary, SaveError> {
-    let save = read(path)?;
-    let memory = &save.state.memory;
+    inspect_with(path, &mut SaveWorlds::default())
+}
+
+/// [`inspect`], checking against worlds kept in `worlds` from earlier saves of the same
+/// scenario.
+pub fn inspect_with(path: &Path, worlds: &mut SaveWorlds) -> Result<SaveSummary, SaveError> {
+    let file = path.display().to_string();
+    let mut save = read(path)?;
+    save.scenario.source = file.clone();
+    check_settings(&save.scenario, &file)?;
+    let world = worlds
+        .of(&save.scenario)
+        .map_err(|source| SaveError::Scenario {
+            file: file.clone(),
+            source: Box::new(source),
+        })?;
+    check_save(&save, &world, &file)?;
+    let state = save.state.into_state(save.scenario.learner.inverse);
+    let memory = &state.memory;
     let spaces = memory.spaces();
     let algorithm = save.scenario.algorithm;
     let mut strategy_counts = BTreeMap::new();
@@ -164,7 +179,7 @@ pub fn inspect(path: &Path) -> Result<SaveSummary, SaveError> {
             .collect(),
         last_errors: last_errors(spaces, &save.evaluations),
         strategy_counts,
-        pending_request: save.state.pending.is_some(),
+        pending_request: state.pending.is_some(),
         run_folder: save.run_folder,
     })
 }
@@ -186,7 +201,7 @@ pub(crate) fn last_errors(
 
 /// Reads and checks a save of either format; relative paths in it are taken from the
 /// save's own folder.
-fn read(path: &Path) -> Result<SaveContents, SaveError> {
+fn read(path: &Path) -> Result<SaveRecord, SaveError> {
     let file = path.display().to_string();
     let (bytes, version) = read_save_file(path)?;
     let mut save = match version {
@@ -196,17 +211,17 @@ fn read(path: &Path) -> Result<SaveContents, SaveError> {
                 file: file.clone(),
                 reason: format!("the body does not decode: {reason}"),
             })?;
-            if body.state.memory.len() != header.episodes {
+            if body.state.memory.episodes.len() != header.episodes {
                 return Err(SaveError::Damaged {
                     file,
                     reason: format!(
                         "the header says {} episodes, the body holds {}",
                         header.episodes,
-                        body.state.memory.len()
+                        body.state.memory.episodes.len()
                     ),
                 });
             }
-            SaveContents {
+            SaveRecord {
                 format_version: SAVE_FORMAT_VERSION,
                 scenario: header.scenario,
                 budget: header.budget,
@@ -218,7 +233,7 @@ fn read(path: &Path) -> Result<SaveContents, SaveError> {
         }
         _ => {
             let legacy = parse_legacy(&bytes, &file)?;
-            SaveContents {
+            SaveRecord {
                 format_version: LEGACY_FORMAT_VERSION,
                 scenario: legacy.scenario,
                 budget: legacy.budget,

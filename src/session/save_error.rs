@@ -3,6 +3,7 @@
 
 use thiserror::Error;
 
+use crate::session::save_check_error::SaveCheckError;
 use crate::session::session::SessionError;
 use crate::session::write_error::WriteError;
 
@@ -108,6 +109,9 @@ pub enum SaveError {
         /// What does not hold.
         reason: String,
     },
+    /// The save reads, but its content disagrees with its world or with itself.
+    #[error(transparent)]
+    Invalid(#[from] SaveCheckError),
     /// The save's scenario no longer makes a world (its URDF is missing, say).
     #[error("{file}: the saved scenario cannot be set up")]
     Scenario {

@@ -181,7 +181,7 @@ impl Scenario {
     }
 
     /// Checks what serde cannot check field by field.
-    fn problem(&self) -> Option<SettingsProblem> {
+    pub(crate) fn problem(&self) -> Option<SettingsProblem> {
         let world = match &self.world {
             WorldSettings::Arm(settings) => settings.problem(),
             WorldSettings::PlanarArm(settings) => {

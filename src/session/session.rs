@@ -92,11 +92,21 @@ impl Session {
         evaluations: Vec<Evaluation>,
         budget: usize,
     ) -> Result<Self, SessionError> {
-        let mut session = Self::new(scenario)?;
-        session.learner.set_state(state);
-        session.evaluations = evaluations;
-        session.budget = budget;
-        Ok(session)
+        Ok(Self::new(scenario)?.with_restored(state, evaluations, budget))
+    }
+
+    /// This fresh session continued from a save's state (checked against this session's
+    /// world by the caller), evaluation history and budget.
+    pub fn with_restored(
+        mut self,
+        state: LearnerState,
+        evaluations: Vec<Evaluation>,
+        budget: usize,
+    ) -> Self {
+        self.learner.set_state(state);
+        self.evaluations = evaluations;
+        self.budget = budget;
+        self
     }
 
     /// One step: an evaluation when one is due, else an episode (or the operator request

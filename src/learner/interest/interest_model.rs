@@ -76,6 +76,11 @@ impl InterestModel {
         &self.pairs
     }
 
+    /// The trees, in the order of [`InterestModel::pairs`].
+    pub fn trees(&self) -> &[RegionTree] {
+        &self.trees
+    }
+
     /// The tree of a pair, if the model has it.
     pub fn tree(&self, space: usize, strategy: Strategy) -> Option<&RegionTree> {
         self.position(space, strategy).map(|i| &self.trees[i])

@@ -4,4 +4,4 @@ pub mod interest_model;
 pub mod region_tree;
 
 pub use interest_model::{Choice, ChoiceMode, InterestModel};
-pub use region_tree::{InterestPoint, Region, RegionTree};
+pub use region_tree::{InterestPoint, Region, RegionTree, TreeFault};

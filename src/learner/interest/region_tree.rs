@@ -240,6 +240,10 @@ impl Side {
     }
 }
 
+#[path = "region_tree_check.rs"]
+mod check;
+pub use check::TreeFault;
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,0 +1,139 @@
+//! What a region tree read from a save must satisfy before it is used: walking it from the
+//! root must end at a leaf (children come after their parent, each region has one parent),
+//! every index it holds must be in range and every number finite. Each of these, broken by
+//! a one-token edit of a save, once made `add` loop for ever or index out of bounds.
+
+use crate::learner::interest::region_tree::RegionTree;
+use crate::math::Real;
+
+/// Why a tree cannot be used: the region at fault and what does not hold.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TreeFault {
+    /// The region's id (its place in the arena, the root 0).
+    pub region: usize,
+    /// What does not hold, quoting the values.
+    pub reason: String,
+}
+
+impl RegionTree {
+    /// Checks the tree over a `dims`-dimensional space: the invariants `add`, `leaves`
+    /// and the choice of goals rely on.
+    pub fn check(&self, dims: usize) -> Result<(), TreeFault> {
+        let fault = |region: usize, reason: String| Err(TreeFault { region, reason });
+        if self.regions.is_empty() {
+            return fault(0, "the tree has no root region".to_string());
+        }
+        let mut parents = vec![0usize; self.regions.len()];
+        for (id, region) in self.regions.iter().enumerate() {
+            for (name, corner) in [("lower", &region.lower), ("upper", &region.upper)] {
+                if corner.len() != dims {
+                    return fault(
+                        id,
+                        format!("{name} has {} values where the space has {dims}", corner.len()),
+                    );
+                }
+                if let Some(value) = corner.iter().find(|x| !x.is_finite()) {
+                    return fault(id, format!("{name} holds {value}, not a finite number"));
+                }
+            }
+            if let Some(d) = (0..dims).find(|&d| region.lower[d] > region.upper[d]) {
+                return fault(
+                    id,
+                    format!(
+                        "lower {} is above upper {} in dimension {d}",
+                        region.lower[d], region.upper[d]
+                    ),
+                );
+            }
+            if !region.interest.is_finite() {
+                return fault(id, format!("interest {} is not finite", region.interest));
+            }
+            for (number, point) in region.points.iter().enumerate() {
+                if point.unit.len() != dims {
+                    return fault(
+                        id,
+                        format!(
+                            "point {number} has {} values where the space has {dims}",
+                            point.unit.len()
+                        ),
+                    );
+                }
+                let values = point.unit.iter().chain([&point.progress, &point.interest]);
+                if let Some(value) = values.into_iter().find(|x| !x.is_finite()) {
+                    return fault(id, format!("point {number} holds {value}, not a finite number"));
+                }
+            }
+            let Some(split) = region.split else {
+                continue;
+            };
+            if !region.points.is_empty() {
+                return fault(id, "a split region holds points (only leaves do)".to_string());
+            }
+            if split.dim >= dims {
+                return fault(
+                    id,
+                    format!("split dimension {} of a {dims}-dimensional space", split.dim),
+                );
+            }
+            let (lo, hi) = (region.lower[split.dim], region.upper[split.dim]);
+            if !(split.cut.is_finite() && lo <= split.cut && split.cut <= hi) {
+                return fault(id, format!("cut {} lies outside [{lo}, {hi}]", split.cut));
+            }
+            for child in [split.left, split.right] {
+                if child <= id || child >= self.regions.len() {
+                    return fault(
+                        id,
+                        format!(
+                            "child {child} must come after its parent and before the end ({} regions)",
+                            self.regions.len()
+                        ),
+                    );
+                }
+            }
+            if split.left == split.right {
+                return fault(id, format!("both children are region {}", split.left));
+            }
+            let mut expected_left = (region.lower.clone(), region.upper.clone());
+            expected_left.1[split.dim] = split.cut;
+            let mut expected_right = (region.lower.clone(), region.upper.clone());
+            expected_right.0[split.dim] = split.cut;
+            for (side, child, (lower, upper)) in [
+                ("left", split.left, expected_left),
+                ("right", split.right, expected_right),
+            ] {
+                let Some(bounds) = self.regions.get(child) else {
+                    return fault(id, format!("no region {child}"));
+                };
+                if !same(&bounds.lower, &lower) || !same(&bounds.upper, &upper) {
+                    return fault(
+                        child,
+                        format!(
+                            "the {side} child of region {id} spans {:?} to {:?}, not its part {lower:?} to {upper:?}",
+                            bounds.lower, bounds.upper
+                        ),
+                    );
+                }
+                if let Some(count) = parents.get_mut(child) {
+                    *count += 1;
+                }
+            }
+        }
+        if parents.first().is_some_and(|&count| count > 0) {
+            return fault(0, "the root is another region's child".to_string());
+        }
+        if let Some((id, count)) = parents
+            .iter()
+            .enumerate()
+            .skip(1)
+            .find(|(_, count)| **count != 1)
+        {
+            return fault(id, format!("the region has {count} parents, not one"));
+        }
+        Ok(())
+    }
+}
+
+/// Exact equality of two corners: children are cut from copies of their parent's bounds.
+fn same(a: &[Real], b: &[Real]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x == y)
+}
