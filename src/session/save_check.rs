@@ -37,10 +37,12 @@ pub fn check_settings(scenario: &Scenario, file: &str) -> Result<(), SaveCheckEr
 pub fn check_save(record: &SaveRecord, world: &SaveWorld, file: &str) -> Result<(), SaveCheckError> {
     let check = Checker { file, world };
     check.spaces(&record.state.memory.spaces)?;
+    // The trees first: an edited algorithm shows there as itself, in the episodes only as
+    // a strategy out of place.
+    check.interest(record)?;
     for (number, episode) in record.state.memory.episodes.iter().enumerate() {
         check.episode(number, episode)?;
     }
-    check.interest(record)?;
     if let Some(request) = &record.state.pending {
         check.pending(request)?;
     }

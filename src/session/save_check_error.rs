@@ -48,7 +48,7 @@ pub enum SaveCheckError {
         value: f64,
     },
     /// A number no learner could have produced (an outcome a million space widths away).
-    #[error("{file}: {field}: {value} is out of range ({range})")]
+    #[error("{file}: {field}: {value:e} is out of range ({range})")]
     OutOfRange {
         /// The save.
         file: String,
