@@ -8,7 +8,7 @@
 
 mod common;
 
-use common::{reframe, save_parts, sgim};
+use common::{assert_refused, reframe, save_parts, sgim};
 
 use std::path::{Path, PathBuf};
 
@@ -18,41 +18,6 @@ fn fixture(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("tests/fixtures/saves")
         .join(name)
-}
-
-/// A refusal: non-zero exit, the file named, the problem stated, the file untouched.
-fn assert_refused(file: &Path, expected: &[&str]) {
-    let before = std::fs::read(file).ok();
-    let out = tempfile::tempdir().unwrap();
-    for command in ["inspect", "resume"] {
-        let mut args = vec![command, file.to_str().unwrap()];
-        if command == "resume" {
-            args.extend(["--out", out.path().to_str().unwrap()]);
-        }
-        let output = sgim(&args);
-        assert!(
-            !output.status.success(),
-            "{command} accepted {}",
-            file.display()
-        );
-        let message = String::from_utf8_lossy(&output.stderr);
-        assert!(message.contains(&file.display().to_string()), "{message}");
-        for part in expected {
-            assert!(
-                message.contains(part),
-                "{command} {}: expected `{part}` in: {message}",
-                file.display()
-            );
-        }
-        assert!(!message.contains("panicked"), "{message}");
-        assert_eq!(message.lines().count(), 1, "one line: {message}");
-    }
-    assert_eq!(
-        std::fs::read(file).ok(),
-        before,
-        "{} was changed",
-        file.display()
-    );
 }
 
 // ---- Either format -------------------------------------------------------------------------

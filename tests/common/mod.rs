@@ -53,3 +53,39 @@ pub fn reframe(header: &str, body: &[u8]) -> Vec<u8> {
 pub fn root() -> &'static str {
     env!("CARGO_MANIFEST_DIR")
 }
+
+/// A refusal of a save by `sgim inspect` and `sgim resume`: non-zero exit, one line that
+/// names the file and holds every `expected` part, no panic, the file untouched.
+pub fn assert_refused(file: &std::path::Path, expected: &[&str]) {
+    let before = std::fs::read(file).ok();
+    let out = tempfile::tempdir().unwrap();
+    for command in ["inspect", "resume"] {
+        let mut args = vec![command, file.to_str().unwrap()];
+        if command == "resume" {
+            args.extend(["--out", out.path().to_str().unwrap()]);
+        }
+        let output = sgim(&args);
+        assert!(
+            !output.status.success(),
+            "{command} accepted {}",
+            file.display()
+        );
+        let message = String::from_utf8_lossy(&output.stderr);
+        assert!(message.contains(&file.display().to_string()), "{message}");
+        for part in expected {
+            assert!(
+                message.contains(part),
+                "{command} {}: expected `{part}` in: {message}",
+                file.display()
+            );
+        }
+        assert!(!message.contains("panicked"), "{message}");
+        assert_eq!(message.lines().count(), 1, "one line: {message}");
+    }
+    assert_eq!(
+        std::fs::read(file).ok(),
+        before,
+        "{} was changed",
+        file.display()
+    );
+}
