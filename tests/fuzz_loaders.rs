@@ -140,11 +140,7 @@ fn apply(input: &[u8], mutations: &[Mutation]) -> Vec<u8> {
                 let one = bytes[first.0..first.1].to_vec();
                 let two = bytes[second.0..second.1].to_vec();
                 let copy = matches!(m, Mutation::CopyToken(..));
-                let (new_first, new_second) = if copy {
-                    (one.clone(), one)
-                } else {
-                    (two, one)
-                };
+                let (new_first, new_second) = if copy { (one.clone(), one) } else { (two, one) };
                 bytes.splice(second.0..second.1, new_second);
                 bytes.splice(first.0..first.1, new_first);
             }
@@ -253,8 +249,10 @@ fn fuzz(target: &'static str, input: &[u8], load: impl Fn(&[u8])) {
         max_shrink_iters: 2_000,
         ..Config::default()
     };
-    let mut runner =
-        TestRunner::new_with_rng(config, TestRng::from_seed(RngAlgorithm::ChaCha, &seed_bytes));
+    let mut runner = TestRunner::new_with_rng(
+        config,
+        TestRng::from_seed(RngAlgorithm::ChaCha, &seed_bytes),
+    );
     let watchdog = Watchdog::start(target);
     let started = Instant::now();
     let done = std::cell::Cell::new(0u64);
@@ -315,10 +313,14 @@ fn fuzz_format_2_saves() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("fuzz.ron");
     let worlds = RefCell::new(SaveWorlds::default());
-    fuzz("save-format-2", &read("tests/fixtures/saves/valid.ron"), |bytes| {
-        std::fs::write(&path, bytes).unwrap();
-        let _ = inspect_with(&path, &mut worlds.borrow_mut());
-    });
+    fuzz(
+        "save-format-2",
+        &read("tests/fixtures/saves/valid.ron"),
+        |bytes| {
+            std::fs::write(&path, bytes).unwrap();
+            let _ = inspect_with(&path, &mut worlds.borrow_mut());
+        },
+    );
 }
 
 #[test]
@@ -335,9 +337,7 @@ fn fuzz_format_3_saves() {
     fuzz("save-format-3", &bytes, |mutated| {
         let way = mutated.len() % 4;
         let file = match way {
-            0 | 1 => {
-                resealed(&header, &body_of(mutated, head_len, &body))
-            }
+            0 | 1 => resealed(&header, &body_of(mutated, head_len, &body)),
             2 => {
                 let text = String::from_utf8_lossy(&mutated[..head_len.min(mutated.len())]);
                 resealed(&text, &body)

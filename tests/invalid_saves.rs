@@ -11,9 +11,9 @@ use common::assert_refused;
 
 use std::path::{Path, PathBuf};
 
-use sgim::learner::{Algorithm, Episode, OperatorRequest, Strategy};
-use sgim::learner::interest::{ChoiceMode, InterestModel};
 use sgim::learner::Goal;
+use sgim::learner::interest::{ChoiceMode, InterestModel};
+use sgim::learner::{Algorithm, Episode, OperatorRequest, Strategy};
 use sgim::session::{EncodedSave, SaveCheckError, SaveError, SaveRecord, load, read_unchecked};
 
 fn fixture(name: &str) -> PathBuf {

@@ -4,15 +4,15 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::session::checksum::Crc32;
-use crate::session::output_marks::OutputMarks;
 use crate::eval::evaluation::Evaluation;
 use crate::learner::Episode;
+use crate::session::checksum::Crc32;
+use crate::session::output_marks::OutputMarks;
 use crate::session::postcard_body::{EncodedEpisodes, StateParts, encode_state};
-use crate::session::save_record::SaveRecord;
 use crate::session::save_error::SaveError;
 use crate::session::save_frame::frame_head;
 use crate::session::save_header::SaveHeader;
+use crate::session::save_record::SaveRecord;
 use crate::session::scenario::{Scenario, WorldSettings};
 use crate::session::session::Session;
 
@@ -96,7 +96,8 @@ impl EncodedSave {
         };
         episodes.extend(parts.episodes).map_err(encode_error)?;
         let spaces = parts.state.spaces;
-        let state = encode_state(parts.evaluations, parts.state, &episodes).map_err(encode_error)?;
+        let state =
+            encode_state(parts.evaluations, parts.state, &episodes).map_err(encode_error)?;
         let header = SaveHeader {
             format_version: SAVE_FORMAT_VERSION,
             scenario: map_paths(parts.scenario, absolute),

@@ -35,11 +35,11 @@ pub use save::{
     save_bytes,
 };
 pub use save_check_error::SaveCheckError;
+pub use save_error::SaveError;
+pub use save_header::SaveHeader;
 pub use save_record::SaveRecord;
 pub use save_world::SaveWorld;
 pub use save_worlds::SaveWorlds;
-pub use save_error::SaveError;
-pub use save_header::SaveHeader;
 pub use save_writer::SaveWriter;
 pub use scenario::{EvaluationMode, EvaluationSettings, Scenario, WorldSettings};
 pub use scenario_error::ScenarioError;

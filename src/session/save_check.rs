@@ -34,7 +34,11 @@ pub fn check_settings(scenario: &Scenario, file: &str) -> Result<(), SaveCheckEr
 }
 
 /// Checks a save's state and evaluations against the world of its scenario.
-pub fn check_save(record: &SaveRecord, world: &SaveWorld, file: &str) -> Result<(), SaveCheckError> {
+pub fn check_save(
+    record: &SaveRecord,
+    world: &SaveWorld,
+    file: &str,
+) -> Result<(), SaveCheckError> {
     let check = Checker { file, world };
     check.spaces(&record.state.memory.spaces)?;
     // The trees first: an edited algorithm shows there as itself, in the episodes only as
@@ -200,7 +204,11 @@ impl Checker<'_> {
                 ),
             });
         }
-        self.space_point("state.pending.goal", request.goal.space, &request.goal.point)
+        self.space_point(
+            "state.pending.goal",
+            request.goal.space,
+            &request.goal.point,
+        )
     }
 
     fn evaluation(
@@ -231,7 +239,11 @@ impl Checker<'_> {
         }
         let field = format!("evaluations[{index}]");
         let spaces = self.world.spaces.len();
-        self.dimension(&format!("{field}.per_space"), spaces, evaluation.per_space.len())?;
+        self.dimension(
+            &format!("{field}.per_space"),
+            spaces,
+            evaluation.per_space.len(),
+        )?;
         self.dimension(
             &format!("{field}.per_space_raw"),
             spaces,
@@ -259,7 +271,7 @@ impl Checker<'_> {
         if let Some((value, _)) = point
             .iter()
             .zip(&unit)
-            .find(|(_, u)| !(u.abs() <= MAX_UNIT))
+            .find(|(_, u)| u.is_nan() || u.abs() > MAX_UNIT)
         {
             return Err(SaveCheckError::OutOfRange {
                 file: self.file.to_string(),

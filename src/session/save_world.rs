@@ -48,7 +48,9 @@ impl SaveWorld {
         } else {
             &[]
         };
-        InterestModel::new(&self.spaces, strategies).pairs().to_vec()
+        InterestModel::new(&self.spaces, strategies)
+            .pairs()
+            .to_vec()
     }
 
     /// Whether an episode may have been made by `strategy`: one the learner chooses, or

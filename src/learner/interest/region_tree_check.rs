@@ -29,7 +29,10 @@ impl RegionTree {
                 if corner.len() != dims {
                     return fault(
                         id,
-                        format!("{name} has {} values where the space has {dims}", corner.len()),
+                        format!(
+                            "{name} has {} values where the space has {dims}",
+                            corner.len()
+                        ),
                     );
                 }
                 if let Some(value) = corner.iter().find(|x| !x.is_finite()) {
@@ -60,19 +63,28 @@ impl RegionTree {
                 }
                 let values = point.unit.iter().chain([&point.progress, &point.interest]);
                 if let Some(value) = values.into_iter().find(|x| !x.is_finite()) {
-                    return fault(id, format!("point {number} holds {value}, not a finite number"));
+                    return fault(
+                        id,
+                        format!("point {number} holds {value}, not a finite number"),
+                    );
                 }
             }
             let Some(split) = region.split else {
                 continue;
             };
             if !region.points.is_empty() {
-                return fault(id, "a split region holds points (only leaves do)".to_string());
+                return fault(
+                    id,
+                    "a split region holds points (only leaves do)".to_string(),
+                );
             }
             if split.dim >= dims {
                 return fault(
                     id,
-                    format!("split dimension {} of a {dims}-dimensional space", split.dim),
+                    format!(
+                        "split dimension {} of a {dims}-dimensional space",
+                        split.dim
+                    ),
                 );
             }
             let (lo, hi) = (region.lower[split.dim], region.upper[split.dim]);
