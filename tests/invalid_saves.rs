@@ -130,6 +130,11 @@ const FORMAT_2: &[(&str, &str, &str)] = &[
         "omega4's upper bound edited",
         ": state.memory.spaces: space 4 is omega4 [-1.0, -1.0, 0.05] to [1.0, 1.0, 2.0] where the world's omega4 is [-1.0, -1.0, 0.05] to [1.0, 1.0, 1.0]",
     ),
+    (
+        "random_primitives_huge.ron",
+        "max_random_primitives: 2^64 - 1 (a random policy's allocation overflowed its capacity)",
+        ":1:457: the save is truncated or corrupt: 18446744073709551615 is out of range: a random policy has 1 to 64 primitives",
+    ),
 ];
 
 #[test]

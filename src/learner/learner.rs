@@ -50,8 +50,9 @@ impl Default for LearnerSettings {
     }
 }
 
-/// Everything of the learner that changes as it learns (what a save holds).
-#[derive(Serialize, Deserialize)]
+/// Everything of the learner that changes as it learns (what a save holds). Written as
+/// is; read back as a [`crate::learner::LearnerRecord`], checked, then built.
+#[derive(Serialize)]
 pub struct LearnerState {
     /// Every episode and the indices over them.
     pub memory: Memory,

@@ -7,7 +7,7 @@ use rand_chacha::ChaCha8Rng;
 
 use super::*;
 use crate::learner::interest::InterestPoint;
-use crate::learner::{Episode, ProcedureStep};
+use crate::learner::{Episode, LearnerRecord, ProcedureStep};
 use crate::space::OutcomeSpace;
 use crate::world::planar_arm::{PlanarArm, PlanarArmSettings};
 use crate::world::{Outcome, Primitive};
@@ -271,7 +271,8 @@ fn a_restored_state_continues_exactly_like_the_original() {
         original.step(&world);
     }
     let text = ron::to_string(&original.state).unwrap();
-    let state: LearnerState = ron::from_str(&text).unwrap();
+    let record: LearnerRecord = ron::from_str(&text).unwrap();
+    let state = record.into_state(InverseRule::default());
     let mut restored = learner(&world, Algorithm::SaggRiac, false).with_state(state);
     for _ in 0..200 {
         assert_eq!(original.step(&world), restored.step(&world));

@@ -1,11 +1,13 @@
 //! Episodic memory: every episode, and per outcome space a nearest-neighbour index of the
-//! outcomes reached (SPEC 2.1). The indices are rebuilt from the episodes on load; the
+//! outcomes reached (SPEC 2.1). The indices are rebuilt from the episodes on load, once
+//! the save is checked (a memory is read as a [`crate::learner::MemoryRecord`], never
+//! deserialised directly, since indexing trusts every outcome); the
 //! inverse model's rule is a learner setting, installed by the learner (it is saved with
 //! the scenario, not with the memory).
 
 use std::collections::BTreeMap;
 
-use serde::{Deserialize, Deserializer, Serialize, Serializer};
+use serde::{Serialize, Serializer};
 
 use crate::learner::episode::Episode;
 use crate::learner::inverse_rule::InverseRule;
@@ -164,12 +166,6 @@ struct MemoryRecordRef<'a> {
     episodes: &'a [Episode],
 }
 
-#[derive(Deserialize)]
-struct MemoryRecord {
-    spaces: Vec<OutcomeSpace>,
-    episodes: Vec<Episode>,
-}
-
 impl Serialize for Memory {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
         MemoryRecordRef {
@@ -177,16 +173,5 @@ impl Serialize for Memory {
             episodes: &self.episodes,
         }
         .serialize(serializer)
-    }
-}
-
-impl<'de> Deserialize<'de> for Memory {
-    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        let record = MemoryRecord::deserialize(deserializer)?;
-        let mut memory = Memory::new(record.spaces);
-        for episode in record.episodes {
-            memory.push(episode);
-        }
-        Ok(memory)
     }
 }
