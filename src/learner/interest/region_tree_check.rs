@@ -39,15 +39,6 @@ impl RegionTree {
                     return fault(id, format!("{name} holds {value}, not a finite number"));
                 }
             }
-            if let Some(d) = (0..dims).find(|&d| region.lower[d] > region.upper[d]) {
-                return fault(
-                    id,
-                    format!(
-                        "lower {} is above upper {} in dimension {d}",
-                        region.lower[d], region.upper[d]
-                    ),
-                );
-            }
             if !region.interest.is_finite() {
                 return fault(id, format!("interest {} is not finite", region.interest));
             }
@@ -87,9 +78,10 @@ impl RegionTree {
                     ),
                 );
             }
-            let (lo, hi) = (region.lower[split.dim], region.upper[split.dim]);
-            if !(split.cut.is_finite() && lo <= split.cut && split.cut <= hi) {
-                return fault(id, format!("cut {} lies outside [{lo}, {hi}]", split.cut));
+            // A cut may lie outside its region: outcomes outside their space are kept
+            // as they are, and the cut falls between points.
+            if !split.cut.is_finite() {
+                return fault(id, format!("cut {} is not a finite number", split.cut));
             }
             for child in [split.left, split.right] {
                 if child <= id || child >= self.regions.len() {
@@ -148,4 +140,29 @@ impl RegionTree {
 /// Exact equality of two corners: children are cut from copies of their parent's bounds.
 fn same(a: &[Real], b: &[Real]) -> bool {
     a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x == y)
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::learner::interest::region_tree::{InterestPoint, RegionTree};
+    use crate::math::Real;
+
+    #[test]
+    fn a_grown_tree_passes_even_with_points_outside_its_space() {
+        let mut tree = RegionTree::new(2);
+        for i in 0..2_000 {
+            // x from -0.5 to 1.5: outcomes outside their space have units beyond [0, 1].
+            let x = -0.5 + 2.0 * ((i * 37) % 1_000) as Real / 1_000.0;
+            let y = ((i * 91) % 1_000) as Real / 1_000.0;
+            let progress = if x > 1.0 || y < 0.3 { 1.0 } else { 0.1 };
+            tree.add(InterestPoint {
+                unit: vec![x, y],
+                progress,
+                interest: progress,
+            });
+        }
+        assert!(tree.len() > 20, "the tree split: {} regions", tree.len());
+        assert_eq!(tree.check(2), Ok(()));
+        assert_eq!(tree.check(3).map_err(|f| f.region), Err(0));
+    }
 }
