@@ -84,8 +84,9 @@ impl Session {
         })
     }
 
-    /// A session continued from a save: the scenario's world and teachers, the saved
-    /// learner state, evaluation history and budget.
+    /// A session continued from a state: the scenario's world and teachers, the given
+    /// learner state, evaluation history and budget. The state is trusted: a save's is
+    /// checked against the world first ([`crate::session::save::load`]).
     pub fn restore(
         scenario: Scenario,
         state: LearnerState,
