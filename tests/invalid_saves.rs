@@ -294,8 +294,8 @@ fn format_3_cases() -> Vec<(&'static str, Damage, &'static str)> {
         ),
         (
             "evaluation_nan",
-            |r| r.evaluations[1].per_space[2] = f64::NAN,
-            ": evaluations[1].per_space: NaN is not a finite number",
+            |r| r.evaluations[1].per_space[2] = f64::INFINITY,
+            ": evaluations[1].per_space: inf is not a finite number",
         ),
         (
             "settings_every",

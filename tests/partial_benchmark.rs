@@ -62,4 +62,17 @@ fn a_space_without_benchmark_points_is_not_evaluated_rather_than_perfect() {
         .expect("final_errors in summary.json");
     assert!(errors["omega2"].is_null(), "{errors}");
     assert!(errors["omega0"].is_number(), "{errors}");
+    // A save holding spaces not evaluated passes its checks and resumes.
+    let resumed = Command::new(env!("CARGO_BIN_EXE_sgim"))
+        .args(["resume"])
+        .arg(dir.path().join("run.save"))
+        .args(["--episodes", "20"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    assert!(
+        resumed.status.success(),
+        "{}",
+        String::from_utf8_lossy(&resumed.stderr)
+    );
 }

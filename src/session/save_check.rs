@@ -250,8 +250,19 @@ impl Checker<'_> {
             evaluation.per_space_raw.len(),
         )?;
         self.finite(&format!("{field}.global"), &[evaluation.global])?;
-        self.finite(&format!("{field}.per_space"), &evaluation.per_space)?;
-        self.finite(&format!("{field}.per_space_raw"), &evaluation.per_space_raw)
+        // A space's error is NaN when the benchmark has no point of it (not evaluated,
+        // `eval::evaluation::NOT_EVALUATED`); an infinite error is never made.
+        let evaluated = |values: &[Real]| -> Vec<Real> {
+            values.iter().copied().filter(|v| !v.is_nan()).collect()
+        };
+        self.finite(
+            &format!("{field}.per_space"),
+            &evaluated(&evaluation.per_space),
+        )?;
+        self.finite(
+            &format!("{field}.per_space_raw"),
+            &evaluated(&evaluation.per_space_raw),
+        )
     }
 
     /// A point of space `space`: the space exists, the point has its dimensions, finite
