@@ -2,6 +2,7 @@
 //! refused by `sgim check` (an operator script by `sgim run --operator`) with a non-zero exit and one line on standard error that holds
 //! the file's expected message (its first line, `// expect: ...` or
 //! `<!-- expect: ... -->`) exactly once, and names the file.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // tests assert with them
 
 use std::path::{Path, PathBuf};
 use std::process::Command;

@@ -1,6 +1,7 @@
 //! Broken URDFs and scenarios are refused with a message naming the file (as the caller gave
 //! its path) and the problem: the joint or link, the line and column, or the range broken.
 //! One test per fixture under `tests/fixtures/`.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // tests assert with them
 
 use std::path::{Path, PathBuf};
 

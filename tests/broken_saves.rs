@@ -5,6 +5,7 @@
 //!
 //! The format-3 fixtures are made by `regenerate_the_format_3_fixtures` (ignored; run it
 //! with `cargo test --release --test broken_saves -- --ignored` after a format change).
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // tests assert with them
 
 mod common;
 

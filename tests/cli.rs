@@ -1,4 +1,5 @@
 //! The `sgim` binary driven the way a user drives it: help, check, bench, and refusals.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // tests assert with them
 
 mod common;
 

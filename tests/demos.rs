@@ -2,6 +2,7 @@
 //! their sizes, that every demonstration still reaches exactly the outcome it records, and
 //! that its touches pick and place as its teacher means. Also the generation itself on one
 //! demonstration: accurate and deterministic.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // tests assert with them
 
 mod common;
 

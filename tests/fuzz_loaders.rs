@@ -9,6 +9,7 @@
 //! `SGIM_FUZZ_CASES=1000000` (and `SGIM_FUZZ_SEED=N` for another stream) for a long run,
 //! one target at a time: `cargo test --release --test fuzz_loaders -- --test-threads 1`.
 //! Figures of such runs are in `docs/reliability.md`.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // tests assert with them
 
 mod common;
 

@@ -1,5 +1,6 @@
 //! The interest model measured on competence (SPEC 2.5) over a real run: every progress
 //! value and every interest the region trees hold lies in [-1, 1].
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // tests assert with them
 
 use std::path::Path;
 

@@ -4,6 +4,7 @@
 //! with their expected message. Format 3: the same faults made in a [`SaveRecord`] read from
 //! `valid.save` and encoded by the save writer, checksums correct, so only the checks
 //! against the world can refuse them.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // tests assert with them
 
 mod common;
 

@@ -2,6 +2,7 @@
 //! OBJ meshes found through `package://` names, relative paths and `file://` URLs,
 //! `continuous` joints, and every refusal with its message once. The fixtures are written
 //! by the tests into temporary folders.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // tests assert with them
 
 mod common;
 

@@ -1,5 +1,6 @@
 //! A benchmark that lacks a space's rows: that space is not evaluated, written empty in
 //! `eval.csv`, `null` in `summary.json` and `n/a` on screen, never an error of 0.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // tests assert with them
 
 use std::process::Command;
 

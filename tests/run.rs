@@ -1,4 +1,5 @@
 //! `sgim run` driven as a user drives it: outputs, determinism, arguments, refusals.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // tests assert with them
 
 mod common;
 

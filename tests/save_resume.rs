@@ -1,6 +1,7 @@
 //! Save and resume, driven as a user drives them: exact resumption in a fresh process,
 //! crash safety under SIGKILL (the CSVs never ahead of the save), conversion of format 2.
 //! Every run writes into a temporary folder. Broken saves: `tests/broken_saves.rs`.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // tests assert with them
 
 mod common;
 

@@ -2,6 +2,7 @@
 //! place of a run's own input or output, and never races another writer: each refusal
 //! comes before any work, says why once and leaves every file as it was. The special files
 //! are made in a temporary folder (a character device only when running as root).
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // tests assert with them
 
 mod common;
 

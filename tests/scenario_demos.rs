@@ -2,6 +2,7 @@
 //! binary: sets generated for a scenario's arm into a temporary folder, a run that mimics
 //! them, and every refusal (a folder that is not there, a broken file, an arm of its own
 //! with no folder) with its message once.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // tests assert with them
 
 mod common;
 

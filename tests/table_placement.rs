@@ -1,5 +1,6 @@
 //! `sgim check --place-table` and the reachability warning of `sgim check`, driven through
 //! the binary; every file is written into a temporary folder.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // tests assert with them
 
 mod common;
 

@@ -1,5 +1,6 @@
 //! Procedural teachers end to end: their procedures adapted over a memory of known
 //! outcomes and executed in the YuMi world do what the teacher meant.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // tests assert with them
 
 mod common;
 

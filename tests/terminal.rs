@@ -1,5 +1,6 @@
 //! `sgim run` in a real terminal, through tmux: the progress bar is drawn on standard
 //! error there (and nowhere else: `tests/run.rs` reads clean output from pipes).
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // tests assert with them
 
 use std::process::Command;
 use std::time::{Duration, Instant};

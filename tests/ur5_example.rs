@@ -4,6 +4,7 @@
 //! To write the meshes again: `SGIM_WRITE_UR5_MESHES=assets/ur5_example/meshes cargo test
 //! --release --test ur5_example` (the only test that writes outside a temporary folder,
 //! and only when asked).
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // tests assert with them
 
 mod common;
 

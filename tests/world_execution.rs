@@ -1,6 +1,7 @@
 //! The YuMi world executing hand-built policies: touches, pick and place, blocking,
 //! holding at the end, the sound, collisions. Policies are scripted touches
 //! ([`TouchScript`]), built from inverse kinematics postures.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // tests assert with them
 
 mod common;
 

@@ -5,6 +5,7 @@
 //!
 //! Random policies almost never move an object, so the last property is also checked on
 //! pick-and-place policies built by inverse kinematics towards random place points.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // tests assert with them
 
 mod common;
 

@@ -80,9 +80,11 @@ pub fn bench_learner(
                 }
             }
             SessionEvent::AwaitingOperator(_) => {
-                session
-                    .answer(OperatorAnswer::Decline)
-                    .expect("a request is open");
+                // Declining the open request cannot be refused; if it were, the bench
+                // would spin, so it ends.
+                if session.answer(OperatorAnswer::Decline).is_err() {
+                    break;
+                }
             }
             SessionEvent::Finished => break,
         }

@@ -521,7 +521,7 @@ mod tests {
 
     #[test]
     fn execution_on_the_planar_arm_is_deterministic_for_a_seed_and_fresh_per_evaluation() {
-        let arm = PlanarArm::new(PlanarArmSettings::default());
+        let arm = PlanarArm::new(PlanarArmSettings::default()).unwrap();
         let memory = planar_memory(&arm, 500);
         let benchmark = Benchmark::planar(arm.spaces()).unwrap();
         let evaluate = |seed: u64, episode: usize| {
@@ -535,7 +535,8 @@ mod tests {
         let quiet = PlanarArm::new(PlanarArmSettings {
             noise: 0.0,
             ..PlanarArmSettings::default()
-        });
+        })
+        .unwrap();
         let at = |episode: usize| evaluate_execution(&memory, &quiet, &benchmark, 200, 4, episode);
         assert_eq!(bits(&at(500)), bits(&at(600)));
     }

@@ -1,7 +1,7 @@
 //! How each strategy builds the episode's policy (SPEC 2.3).
 
 use rand::Rng;
-use rand_distr::{Distribution, Normal};
+use rand_distr::{Distribution, StandardNormal};
 
 use crate::learner::episode::Goal;
 use crate::learner::learner::Learner;
@@ -191,9 +191,16 @@ impl Learner {
         }
         let kinds = kinds?;
         let fit = locally_weighted(&inputs, &targets, &distances, &unit_goal)?;
-        let noise = Normal::new(0.0, LOCAL_PROCEDURE_NOISE).expect("a positive deviation");
+        // N(0, s^2) drawn as s times a standard normal: the draws of `Normal::new(0, s)`
+        // to the bit, with no error case for a constant deviation.
         let rng = &mut self.state.rng;
-        let noisy: Vec<Real> = fit.iter().map(|x| x + noise.sample(rng)).collect();
+        let noisy: Vec<Real> = fit
+            .iter()
+            .map(|x| {
+                let z: Real = StandardNormal.sample(rng);
+                x + LOCAL_PROCEDURE_NOISE * z
+            })
+            .collect();
         Some(Procedure::from_normalised(spaces, &kinds, &noisy))
     }
 

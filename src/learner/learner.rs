@@ -240,27 +240,21 @@ impl Learner {
     /// The "teachers" reference's episode: the next demonstration, in teacher order,
     /// executed as is (the last one again once all have run).
     fn replay_next_demonstration<W: World>(&mut self, world: &W) -> usize {
-        let mut index = self.state.memory.len();
-        let mut found = None;
-        for (teacher, set) in self.policy_teachers.iter().enumerate() {
-            if index < set.demos.len() {
-                found = Some((teacher, set.demos[index].policy.clone()));
-                break;
-            }
-            index -= set.demos.len();
-        }
-        let (teacher, policy) = found.unwrap_or_else(|| {
-            let last = self.policy_teachers.len() - 1;
-            (
-                last,
-                self.policy_teachers[last]
-                    .demos
-                    .last()
-                    .expect("a demonstration")
-                    .policy
-                    .clone(),
-            )
-        });
+        let index = self.state.memory.len();
+        let demos = self
+            .policy_teachers
+            .iter()
+            .enumerate()
+            .flat_map(|(teacher, set)| set.demos.iter().map(move |demo| (teacher, demo)));
+        // Sessions refuse a teacher without demonstrations, so one is always found; were
+        // none, an empty policy (it reaches nothing) keeps the run going.
+        let (teacher, policy) = demos
+            .clone()
+            .nth(index)
+            .or_else(|| demos.last())
+            .map_or((0, ComplexPolicy::default()), |(teacher, demo)| {
+                (teacher, demo.policy.clone())
+            });
         self.replay(world, Strategy::Mimicry(teacher), policy)
     }
 
@@ -412,10 +406,9 @@ impl Learner {
         let noise_key = episode_noise_key(self.seed, self.state.memory.len());
         let outcome = world.execute_keyed(&policy, noise_key);
         let novelties: Vec<(usize, Vec<Real>, Real)> = outcome
-            .reached_spaces()
+            .reached_points()
             .filter(|_| interested)
-            .map(|space| {
-                let point = outcome.point(space).expect("reached");
+            .map(|(space, point)| {
                 let novelty = competence(memory, space, point);
                 (space, world.spaces()[space].normalise(point), novelty)
             })

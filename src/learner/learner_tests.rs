@@ -13,7 +13,7 @@ use crate::world::planar_arm::{PlanarArm, PlanarArmSettings};
 use crate::world::{Outcome, Primitive};
 
 fn arm() -> PlanarArm {
-    PlanarArm::new(PlanarArmSettings::default())
+    PlanarArm::new(PlanarArmSettings::default()).unwrap()
 }
 
 fn learner(world: &PlanarArm, algorithm: Algorithm, operator: bool) -> Learner {

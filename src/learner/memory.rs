@@ -65,8 +65,7 @@ impl Memory {
     /// Adds an episode and indexes what it reached; returns its number.
     pub fn push(&mut self, episode: Episode) -> usize {
         let number = self.episodes.len();
-        for space in episode.outcome.reached_spaces() {
-            let point = episode.outcome.point(space).expect("reached");
+        for (space, point) in episode.outcome.reached_points() {
             let unit = self.spaces[space].normalise(point);
             let id = self.indices[space].insert(&unit, number);
             let size = episode.policy.len();

@@ -143,7 +143,12 @@ impl Scenario {
             DEFAULT_SCENARIO_SOURCE,
             Path::new("."),
         )
-        .expect("the embedded default scenario is valid")
+        // The embedded file writes out the defaults in code (a test holds them equal), so
+        // were it ever unreadable, the defaults are the same scenario.
+        .unwrap_or_else(|_| Self {
+            source: DEFAULT_SCENARIO_SOURCE.to_string(),
+            ..Self::default()
+        })
     }
 
     /// Reads a scenario file; relative paths in it are taken from the file's folder.
@@ -234,7 +239,14 @@ impl Scenario {
         Ok(match &self.world {
             WorldSettings::Arm(settings) => AnyWorld::Yumi(Box::new(settings.build(&self.source)?)),
             WorldSettings::PlanarArm(settings) => {
-                AnyWorld::PlanarArm(PlanarArm::new(settings.clone()))
+                let arm =
+                    PlanarArm::new(settings.clone()).map_err(|message| ScenarioError::Invalid {
+                        file: self.source.clone(),
+                        position: None,
+                        field: "world".to_string(),
+                        message,
+                    })?;
+                AnyWorld::PlanarArm(arm)
             }
         })
     }

@@ -17,7 +17,7 @@
 //! executed alone.
 
 use rand_chacha::ChaCha8Rng;
-use rand_distr::{Distribution, Normal};
+use rand_distr::{Distribution, StandardNormal};
 
 use crate::learner::exploration::MIMICRY_NOISE;
 use crate::math::Real;
@@ -83,9 +83,13 @@ pub fn refine(
     budget: RefineBudget,
     rng: &mut ChaCha8Rng,
 ) -> Refined {
-    let noise = Normal::new(0.0, MIMICRY_NOISE).expect("a positive deviation");
+    // N(0, s^2) as s times a standard normal: `Normal::new(0, s)`'s draws to the bit.
+    let mut noise = || -> Real {
+        let z: Real = StandardNormal.sample(rng);
+        MIMICRY_NOISE * z
+    };
     let draws: Vec<Vec<Real>> = (0..budget.draws)
-        .map(|_| (0..primitive.0.len()).map(|_| noise.sample(rng)).collect())
+        .map(|_| (0..primitive.0.len()).map(|_| noise()).collect())
         .collect();
     let mut cost = |parameters: &[Real]| -> Real {
         // The distance of a copy's touch, `None` when it does not touch the table or is

@@ -24,8 +24,12 @@ impl ArmPose {
     }
 
     /// The pose of the last moving frame (the flange).
-    pub fn flange(&self) -> &Isometry3 {
-        self.frames.last().expect("an arm has at least one frame")
+    pub fn flange(&self) -> Isometry3 {
+        // `new` makes `dof + 1` frames, so the last is there; the base stands in otherwise.
+        self.frames
+            .last()
+            .copied()
+            .unwrap_or_else(Isometry3::identity)
     }
 }
 

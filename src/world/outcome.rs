@@ -87,6 +87,14 @@ impl Outcome {
         self.points.get(space).and_then(|p| p.as_deref())
     }
 
+    /// The spaces this outcome reached, each with its point.
+    pub fn reached_points(&self) -> impl Iterator<Item = (usize, &[Real])> + '_ {
+        self.points
+            .iter()
+            .enumerate()
+            .filter_map(|(i, p)| p.as_deref().map(|point| (i, point)))
+    }
+
     /// Indices of the spaces this outcome reached.
     pub fn reached_spaces(&self) -> impl Iterator<Item = usize> + '_ {
         self.points

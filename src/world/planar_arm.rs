@@ -144,14 +144,10 @@ pub struct PlanarArm {
 }
 
 impl PlanarArm {
-    /// Builds the arm.
-    ///
-    /// # Panics
-    ///
-    /// If `settings.problem()` reports a problem; check it first for user input.
-    pub fn new(settings: PlanarArmSettings) -> Self {
+    /// Builds the arm, or says what is wrong with `settings` (as `settings.problem()`).
+    pub fn new(settings: PlanarArmSettings) -> Result<Self, String> {
         if let Some(problem) = settings.problem() {
-            panic!("invalid planar arm settings: {problem}");
+            return Err(problem);
         }
         let lengths = link_lengths(settings.joints, settings.length_ratio);
         let spaces = vec![OutcomeSpace::new(
@@ -159,11 +155,11 @@ impl PlanarArm {
             HAND_LOWER.to_vec(),
             HAND_UPPER.to_vec(),
         )];
-        Self {
+        Ok(Self {
             settings,
             lengths,
             spaces,
-        }
+        })
     }
 
     /// The settings it was built from.
@@ -309,7 +305,7 @@ mod tests {
     use rand_chacha::ChaCha8Rng;
 
     fn arm() -> PlanarArm {
-        PlanarArm::new(PlanarArmSettings::default())
+        PlanarArm::new(PlanarArmSettings::default()).unwrap()
     }
 
     fn single(parameters: Vec<Real>) -> ComplexPolicy {
@@ -469,7 +465,8 @@ mod tests {
         let arm = PlanarArm::new(PlanarArmSettings {
             noise: 0.0,
             ..PlanarArmSettings::default()
-        });
+        })
+        .unwrap();
         let mut parameters = vec![0.0; 7];
         parameters[0] = 1.0;
         let outcome = arm.execute(&single(parameters));
@@ -482,7 +479,8 @@ mod tests {
         let arm = PlanarArm::new(PlanarArmSettings {
             noise: 0.0,
             ..PlanarArmSettings::default()
-        });
+        })
+        .unwrap();
         let policy = ComplexPolicy(vec![Primitive(vec![0.7; 7]), Primitive(vec![0.0; 7])]);
         let point = arm.execute(&policy).point(0).unwrap().to_vec();
         assert!((point[0] - 1.0).abs() < 1e-12 && point[1].abs() < 1e-12);
@@ -533,12 +531,13 @@ mod tests {
         // A rebuilt world with the same seed agrees; another seed does not.
         let policy = single(vec![0.1; 7]);
         let first = arm.execute_keyed(&policy, 5);
-        let rebuilt = PlanarArm::new(PlanarArmSettings::default());
+        let rebuilt = PlanarArm::new(PlanarArmSettings::default()).unwrap();
         assert_eq!(bits(&rebuilt.execute_keyed(&policy, 5)), bits(&first));
         let other = PlanarArm::new(PlanarArmSettings {
             noise_seed: 9,
             ..PlanarArmSettings::default()
-        });
+        })
+        .unwrap();
         assert_ne!(other.execute_keyed(&policy, 5), first);
         // Without a key, key 0.
         assert_eq!(
@@ -555,7 +554,7 @@ mod tests {
             arm.execute_keyed(&policy, episode_noise_key(seed, episode))
         };
         // Same seed and episode: bit for bit, also from a rebuilt world.
-        let rebuilt = PlanarArm::new(PlanarArmSettings::default());
+        let rebuilt = PlanarArm::new(PlanarArmSettings::default()).unwrap();
         let key = episode_noise_key(3, 41);
         assert_eq!(bits(&at(3, 41)), bits(&at(3, 41)));
         assert_eq!(bits(&at(3, 41)), bits(&rebuilt.execute_keyed(&policy, key)));
@@ -660,7 +659,8 @@ mod tests {
         let arm = PlanarArm::new(PlanarArmSettings {
             noise: 10.0,
             ..PlanarArmSettings::default()
-        });
+        })
+        .unwrap();
         let space = arm.spaces()[0].clone();
         let mut rng = ChaCha8Rng::seed_from_u64(3);
         for key in 0..200 {
