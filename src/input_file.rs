@@ -22,18 +22,39 @@ pub fn open_regular(path: &Path, cap: u64) -> std::io::Result<File> {
     Ok(file)
 }
 
-fn check_regular(metadata: &std::fs::Metadata, cap: u64) -> std::io::Result<()> {
-    if metadata.is_dir() {
-        return Err(Error::new(
-            ErrorKind::InvalidInput,
-            "it is a folder, not a file",
-        ));
+/// What a path that is not a regular file is instead (`None` for a regular file): the one
+/// description every reader of user files gives, saves included.
+pub fn not_regular(metadata: &std::fs::Metadata) -> Option<&'static str> {
+    use std::os::unix::fs::FileTypeExt;
+    let kind = metadata.file_type();
+    if kind.is_file() {
+        None
+    } else if kind.is_dir() {
+        Some("a folder")
+    } else if kind.is_fifo() {
+        Some("a FIFO")
+    } else if kind.is_char_device() || kind.is_block_device() {
+        Some("a device")
+    } else {
+        Some("not a regular file")
     }
-    if !metadata.is_file() {
-        return Err(Error::new(
-            ErrorKind::InvalidInput,
-            "it is not a regular file (a FIFO, a socket or a device)",
-        ));
+}
+
+fn check_regular(metadata: &std::fs::Metadata, cap: u64) -> std::io::Result<()> {
+    match not_regular(metadata) {
+        None => {}
+        Some("a folder") => {
+            return Err(Error::new(
+                ErrorKind::InvalidInput,
+                "it is a folder, not a file",
+            ));
+        }
+        Some(kind) => {
+            return Err(Error::new(
+                ErrorKind::InvalidInput,
+                format!("it is not a regular file ({kind})"),
+            ));
+        }
     }
     if metadata.len() > cap {
         return Err(too_large(cap));

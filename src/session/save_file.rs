@@ -2,9 +2,9 @@
 //! for ever, `/dev/zero` would exhaust memory), up to a size no save reaches, and its first
 //! bytes must name a format version this build reads.
 
-use std::os::unix::fs::FileTypeExt;
 use std::path::Path;
 
+use crate::input_file::not_regular;
 use crate::session::encoded_save::SAVE_FORMAT_VERSION;
 use crate::session::legacy_save::LEGACY_FORMAT_VERSION;
 use crate::session::save_error::SaveError;
@@ -30,17 +30,7 @@ fn read_bytes(path: &Path) -> Result<Vec<u8>, SaveError> {
         file: file.clone(),
         source,
     })?;
-    let kind = meta.file_type();
-    if !kind.is_file() {
-        let kind = if kind.is_dir() {
-            "a folder"
-        } else if kind.is_fifo() {
-            "a FIFO"
-        } else if kind.is_char_device() || kind.is_block_device() {
-            "a device"
-        } else {
-            "not a regular file"
-        };
+    if let Some(kind) = not_regular(&meta) {
         return Err(SaveError::NotAFile { file, kind });
     }
     if meta.len() > MAX_SAVE_BYTES {
