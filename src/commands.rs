@@ -8,13 +8,13 @@ use anyhow::Result;
 
 use crate::cli::{EvalModeArg, RunArgs};
 use sgim::headless::PathCollision;
-use sgim::headless::run::{self as headless_run, RunSettings};
+use sgim::headless::run as headless_run;
 use sgim::headless::run_outputs::{OutputStart, RunOutputs};
 use sgim::session::WorldSettings;
 use sgim::session::save::SAVE_FORMAT_VERSION;
 use sgim::session::{
-    self as session_api, EvaluationMode, OperatorScript, Restored, SaveWriter, Scenario, Session,
-    inspect,
+    self as session_api, DriverSettings, EvaluationMode, OperatorScript, Restored, SaveWriter,
+    Scenario, Session, inspect,
 };
 use sgim::teacher::demo_generation::{
     MIMICRY_MARGIN, generate_demo_sets_reported, write_demo_sets,
@@ -76,17 +76,17 @@ pub(crate) fn run_headless(args: RunArgs) -> Result<()> {
         inputs.push(("the operator script", path));
     }
     PathCollision::check(&save_path, &inputs, &out)?;
-    let mut writer = SaveWriter::open(&save_path)?;
-    let mut session = Session::new(scenario)?;
-    let settings = RunSettings {
+    let writer = SaveWriter::open(&save_path)?;
+    let session = Session::new(scenario)?;
+    let settings = DriverSettings {
         out: out.clone(),
         start: OutputStart::Fresh,
-        progress: true,
         operator,
+        live: false,
         save_every,
         save_at_start: true,
     };
-    let summary = headless_run::run(&mut session, &settings, Some(&mut writer))?;
+    let (_, summary) = headless_run::run(session, settings, true, Some(writer))?;
     say!(
         "{} episodes of {} ({}) in {:.1} s ({:.0} episodes/s learning, {:.1} s saving); outputs in {}",
         summary.episodes,
@@ -119,7 +119,7 @@ pub(crate) fn resume(
         outputs,
         format_version,
     } = session_api::load(save_path)?;
-    let mut writer = SaveWriter::open(save_path)?;
+    let writer = SaveWriter::open(save_path)?;
     let done = session.learner().memory().len();
     if let Some(more) = episodes {
         let budget = done.checked_add(more).ok_or_else(|| {
@@ -150,15 +150,15 @@ pub(crate) fn resume(
         );
     }
     let continued = matches!(start, OutputStart::Continue(_));
-    let settings = RunSettings {
+    let settings = DriverSettings {
         out: out.clone(),
         start,
-        progress: true,
         operator: None,
+        live: false,
         save_every: save_every.unwrap_or(scenario.autosave_every),
         save_at_start: converted,
     };
-    let summary = headless_run::run(&mut session, &settings, Some(&mut writer))?;
+    let (_, summary) = headless_run::run(session, settings, true, Some(writer))?;
     say!(
         "resumed {} at episode {done}: now {} episodes in {:.1} s; outputs in {}{}",
         save_path.display(),

@@ -122,6 +122,12 @@ where
 /// no use (the paper's random policies have 1 to 4).
 pub const MAX_RANDOM_PRIMITIVES: usize = 64;
 
+/// The largest episode budget a run may be given (by a scenario, `--episodes`, an operator
+/// action or a save): about 300 hours of learning at the default world's pace, far beyond
+/// any experiment, and small enough that a budget edited to 2^64 - 1 is refused instead of
+/// running for ever.
+pub const MAX_EPISODES: usize = 100_000_000;
+
 /// A random policy's largest size, between 1 and [`MAX_RANDOM_PRIMITIVES`].
 pub fn random_policy_size<'de, D: Deserializer<'de>>(deserializer: D) -> Result<usize, D::Error> {
     let value = usize::deserialize(deserializer)?;

@@ -4,7 +4,7 @@
 
 use std::path::Path;
 
-use sgim::session::{Scenario, Session, SessionEvent};
+use sgim::session::{Scenario, Session, SessionStep};
 
 #[test]
 fn every_recorded_progress_and_interest_of_a_quick_run_lies_within_minus_one_and_one() {
@@ -16,7 +16,7 @@ fn every_recorded_progress_and_interest_of_a_quick_run_lies_within_minus_one_and
     scenario.episodes = 400;
     scenario.evaluation.every = 1_000;
     let mut session = Session::new(scenario).unwrap();
-    while session.step() != SessionEvent::Finished {}
+    while session.step() != SessionStep::Finished {}
     let learner = session.learner();
     let interest = &learner.state.interest;
     let mut recorded = 0;

@@ -12,7 +12,7 @@ use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
 use sgim::learner::{InverseRule, OperatorAnswer};
-use sgim::session::{Scenario, Session, SessionEvent, load, read_header, save};
+use sgim::session::{Scenario, Session, SessionStep, load, read_header, save};
 
 fn ok(output: Output) -> Output {
     assert!(
@@ -98,8 +98,8 @@ fn a_pending_operator_request_is_saved_and_answered_after_loading() {
     let mut straight = Session::new(scenario.clone()).unwrap();
     let request = loop {
         match straight.step() {
-            SessionEvent::AwaitingOperator(request) => break request,
-            SessionEvent::Finished => panic!("no request in the whole run"),
+            SessionStep::AwaitingOperator(request) => break request,
+            SessionStep::Finished => panic!("no request in the whole run"),
             _ => {}
         }
     };
@@ -108,14 +108,14 @@ fn a_pending_operator_request_is_saved_and_answered_after_loading() {
     let mut restored = load(&path).unwrap().session;
     assert_eq!(
         restored.step(),
-        SessionEvent::AwaitingOperator(request.clone()),
+        SessionStep::AwaitingOperator(request.clone()),
         "the request is still open"
     );
     let drive = |session: &mut Session| {
         let mut events = Vec::new();
         for _ in 0..150 {
             let event = session.step();
-            if let SessionEvent::AwaitingOperator(_) = event {
+            if let SessionStep::AwaitingOperator(_) = event {
                 session.answer(OperatorAnswer::Decline).unwrap();
             }
             events.push(event);
@@ -169,7 +169,7 @@ fn the_inverse_rule_goes_from_the_scenario_file_into_the_save_and_back() {
     );
     let drive = |session: &mut Session| {
         let mut events = Vec::new();
-        while events.last() != Some(&SessionEvent::Finished) {
+        while events.last() != Some(&SessionStep::Finished) {
             events.push(session.step());
         }
         events

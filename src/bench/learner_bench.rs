@@ -7,7 +7,7 @@ use serde::Serialize;
 
 use crate::learner::OperatorAnswer;
 use crate::math::Real;
-use crate::session::{Scenario, Session, SessionError, SessionEvent};
+use crate::session::{Scenario, Session, SessionError, SessionStep};
 
 /// The cost of the episodes of one segment of the run.
 #[derive(Clone, Debug, Serialize)]
@@ -63,11 +63,11 @@ pub fn bench_learner(
         let event = session.step();
         let seconds = step_started.elapsed().as_secs_f64();
         match event {
-            SessionEvent::Evaluation(_) => {
+            SessionStep::Evaluation(_) => {
                 evaluations += 1;
                 evaluation_seconds += seconds;
             }
-            SessionEvent::Episode(number) => {
+            SessionStep::Episode(number) => {
                 segment_seconds += seconds;
                 if number + 1 - segment_start == segment {
                     segments.push(Segment {
@@ -79,14 +79,14 @@ pub fn bench_learner(
                     segment_seconds = 0.0;
                 }
             }
-            SessionEvent::AwaitingOperator(_) => {
+            SessionStep::AwaitingOperator(_) => {
                 // Declining the open request cannot be refused; if it were, the bench
                 // would spin, so it ends.
                 if session.answer(OperatorAnswer::Decline).is_err() {
                     break;
                 }
             }
-            SessionEvent::Finished => break,
+            SessionStep::Finished => break,
         }
     }
     let seconds = started.elapsed().as_secs_f64();

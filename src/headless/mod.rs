@@ -6,6 +6,7 @@ pub mod output_error;
 pub mod path_collision;
 pub mod run;
 pub mod run_outputs;
+pub mod run_summary;
 pub mod strategy_choices;
 pub mod table_placement_report;
 

@@ -22,6 +22,14 @@ pub enum OutputError {
         /// Why.
         source: csv::Error,
     },
+    /// A file written atomically (the operator journal).
+    #[error("{path}: {source}")]
+    Write {
+        /// The path.
+        path: String,
+        /// Why.
+        source: crate::session::WriteError,
+    },
     /// A figure.
     #[error("{0}")]
     Figure(String),

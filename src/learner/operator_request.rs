@@ -107,6 +107,14 @@ pub enum AnswerError {
     /// The arm cannot reach a pointed point.
     #[error("the arm cannot reach every pointed point")]
     Unreachable,
+    /// The arm cannot reach this pointed point (after the ones before it).
+    #[error("point {point}: the arm cannot reach ({}, {})", at[0], at[1])]
+    UnreachablePoint {
+        /// 1-based point.
+        point: usize,
+        /// The point.
+        at: [f64; 2],
+    },
     /// Pointing and teachers need the YuMi table.
     #[error("pointing and procedural teachers need the YuMi world's table")]
     NeedsTable,

@@ -2,13 +2,20 @@
 //! callers step, saves (a RON header and a postcard body, written atomically under a
 //! lock) and operator scripts.
 
+pub mod answer_preview;
 pub mod atomic_write;
 pub mod checksum;
+pub mod driver;
 pub mod encoded_save;
+pub mod episode_view;
+pub mod interest_view;
+pub mod journal;
 pub mod legacy_save;
+pub mod operator_action;
 pub mod operator_script;
 pub mod output_marks;
 pub mod postcard_body;
+pub mod request_view;
 pub mod save;
 pub mod save_check;
 pub mod save_check_error;
@@ -24,12 +31,16 @@ pub mod scenario;
 pub mod scenario_error;
 #[allow(clippy::module_inception)]
 pub mod session;
+pub mod session_event;
 pub mod write_error;
 pub mod yumi_settings;
 
+pub use driver::{ActionError, Driver, DriverSettings, Progress};
 pub use encoded_save::EncodedSave;
-pub use operator_script::{AnswerRule, OperatorScript, ScriptAction, ScriptAnswer};
+pub use operator_action::{AnswerRule, OperatorAction, ScriptAnswer, TimedAction};
+pub use operator_script::OperatorScript;
 pub use output_marks::OutputMarks;
+pub use request_view::{RegionView, RequestView};
 pub use save::{
     Restored, SaveSummary, inspect, inspect_with, load, read_header, read_unchecked, save,
     save_bytes,
@@ -43,6 +54,7 @@ pub use save_worlds::SaveWorlds;
 pub use save_writer::SaveWriter;
 pub use scenario::{EvaluationMode, EvaluationSettings, Scenario, WorldSettings};
 pub use scenario_error::ScenarioError;
-pub use session::{Session, SessionError, SessionEvent};
+pub use session::{Session, SessionError, SessionStep};
+pub use session_event::{DeclinedBy, EpisodeReport, SaveReport, SessionEvent};
 pub use write_error::WriteError;
 pub use yumi_settings::YumiSettings;

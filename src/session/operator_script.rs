@@ -1,60 +1,20 @@
 //! Operator scripts (SPEC 3): in headless runs a RON file takes the operator's part, with
-//! actions keyed by episode (inject a procedure or a pointing, stop) and a rule for
-//! answering requests (fixed answers in order, a procedural teacher's rule, or decline).
+//! actions keyed by episode ([`OperatorAction`]: inject, answer, decline, save, stop, a new
+//! rule, a new budget) and a rule for answering requests (fixed answers in order, a
+//! procedural teacher's rule, decline, or ask the console's operator). A console session's
+//! journal is a script of the same form.
 
 use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
 use crate::learner::{AnswerError, OperatorAnswer, OperatorRequest, Procedure, ProcedureStep};
-use crate::math::Real;
+use crate::session::operator_action::{AnswerRule, OperatorAction, ScriptAnswer, TimedAction};
 use crate::session::scenario_error::ScenarioError;
 use crate::space::OutcomeSpace;
 use crate::teacher::ProceduralTeacher;
 use crate::world::touch_script::TouchScript;
 use crate::world::{AnyWorld, World};
-
-/// One scripted answer.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub enum ScriptAnswer {
-    /// A procedure: steps as (space name, point in the space's units).
-    Procedure(Vec<(String, Vec<Real>)>),
-    /// A policy by pointing: table points touched in order (YuMi world only).
-    Pointing(Vec<[Real; 2]>),
-    /// No answer.
-    Decline,
-}
-
-/// How requests are answered.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub enum AnswerRule {
-    /// Every request is declined.
-    #[default]
-    Decline,
-    /// The named procedural teacher's rule (`ProceduralTeacher1` ... `4`) answers.
-    Teacher(String),
-    /// These answers in order, then declines.
-    Fixed(Vec<ScriptAnswer>),
-}
-
-/// What the operator does at an episode.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub enum ScriptAction {
-    /// Runs an answer as an injected episode.
-    Inject(ScriptAnswer),
-    /// Ends the run there.
-    Stop,
-}
-
-/// An action and the episode count at which it happens.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct TimedAction {
-    /// When the memory holds this many episodes.
-    pub episode: usize,
-    /// What to do.
-    pub action: ScriptAction,
-}
 
 /// An operator script.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -90,16 +50,8 @@ impl OperatorScript {
     /// never meets it half-way: an unknown procedural teacher, an empty procedure or
     /// pointing, a number that is not finite.
     fn problem(&self) -> Option<(String, String)> {
-        if let AnswerRule::Teacher(name) = &self.answer
-            && !PROCEDURAL_TEACHERS.contains(&name.as_str())
-        {
-            return Some((
-                "answer".to_string(),
-                format!(
-                    "no procedural teacher is named {name:?}; the teachers are {}",
-                    PROCEDURAL_TEACHERS.join(", ")
-                ),
-            ));
+        if let Some(message) = rule_problem(&self.answer) {
+            return Some(("answer".to_string(), message));
         }
         let fixed = match &self.answer {
             AnswerRule::Fixed(answers) => answers.as_slice(),
@@ -114,30 +66,52 @@ impl OperatorScript {
             .iter()
             .enumerate()
             .filter_map(|(i, a)| match &a.action {
-                ScriptAction::Inject(answer) => Some((format!("actions[{i}].Inject"), answer)),
-                ScriptAction::Stop => None,
+                OperatorAction::Inject(answer) => Some((format!("actions[{i}].Inject"), answer)),
+                OperatorAction::Answer(answer) => Some((format!("actions[{i}].Answer"), answer)),
+                _ => None,
             });
-        answers
+        if let Some(found) = answers
             .chain(injected)
             .find_map(|(field, answer)| answer_problem(answer).map(|message| (field, message)))
-    }
-
-    /// The actions due when the memory holds `episode` episodes.
-    pub fn actions_at(&self, episode: usize) -> impl Iterator<Item = &ScriptAction> {
+        {
+            return Some(found);
+        }
         self.actions
             .iter()
-            .filter(move |a| a.episode == episode)
-            .map(|a| &a.action)
+            .enumerate()
+            .find_map(|(i, a)| match &a.action {
+                OperatorAction::Rule(rule) => {
+                    rule_problem(rule).map(|message| (format!("actions[{i}].Rule"), message))
+                }
+                OperatorAction::Budget(0) => Some((
+                    format!("actions[{i}].Budget"),
+                    "a budget of 0 episodes: give the total the run should reach".to_string(),
+                )),
+                OperatorAction::Save(Some(path)) if path.trim().is_empty() => Some((
+                    format!("actions[{i}].Save"),
+                    "an empty path: give a file, or None for the run's own save".to_string(),
+                )),
+                _ => None,
+            })
     }
 
-    /// The answer to a request, by the rule.
+    /// A script of this rule and these actions (a journal).
+    pub fn new(answer: AnswerRule, actions: Vec<TimedAction>) -> Self {
+        Self {
+            answer,
+            actions,
+            used: 0,
+        }
+    }
+
+    /// The answer to a request, by the rule (`Ask`, with no one to ask, declines).
     pub fn answer(
         &mut self,
         request: &OperatorRequest,
         world: &AnyWorld,
     ) -> Result<OperatorAnswer, AnswerError> {
         match &self.answer {
-            AnswerRule::Decline => Ok(OperatorAnswer::Decline),
+            AnswerRule::Decline | AnswerRule::Ask => Ok(OperatorAnswer::Decline),
             AnswerRule::Teacher(name) => {
                 let yumi = world.yumi().ok_or(AnswerError::NeedsTable)?;
                 let teacher = ProceduralTeacher::all(yumi.table())
@@ -209,8 +183,21 @@ pub const PROCEDURAL_TEACHERS: [&str; 4] = [
     "ProceduralTeacher4",
 ];
 
+/// What makes a rule unusable in any world, if anything: a teacher that does not exist.
+pub(crate) fn rule_problem(rule: &AnswerRule) -> Option<String> {
+    match rule {
+        AnswerRule::Teacher(name) if !PROCEDURAL_TEACHERS.contains(&name.as_str()) => {
+            Some(format!(
+                "no procedural teacher is named {name:?}; the teachers are {}",
+                PROCEDURAL_TEACHERS.join(", ")
+            ))
+        }
+        _ => None,
+    }
+}
+
 /// What makes a scripted answer unusable in any world, if anything.
-fn answer_problem(answer: &ScriptAnswer) -> Option<String> {
+pub(crate) fn answer_problem(answer: &ScriptAnswer) -> Option<String> {
     match answer {
         ScriptAnswer::Decline => None,
         ScriptAnswer::Procedure(steps) if steps.is_empty() => {

@@ -16,9 +16,10 @@ use crate::teacher::{
 };
 use crate::world::{AnyWorld, World};
 
-/// What one step of a session did.
+/// What one step of a session did (the driver turns these into
+/// [`crate::session::SessionEvent`]s).
 #[derive(Clone, Debug, PartialEq)]
-pub enum SessionEvent {
+pub enum SessionStep {
     /// An episode ran; its number in the memory.
     Episode(usize),
     /// An evaluation was made.
@@ -136,22 +137,34 @@ impl Session {
 
     /// One step: an evaluation when one is due, else an episode (or the operator request
     /// it waits on), or `Finished` once the budget is spent and evaluated.
-    pub fn step(&mut self) -> SessionEvent {
+    pub fn step(&mut self) -> SessionStep {
+        let done = self.learner.memory().len();
+        if self.evaluation_due() {
+            let evaluation = self.evaluate();
+            self.evaluations.push(evaluation.clone());
+            return SessionStep::Evaluation(evaluation);
+        }
+        if done >= self.budget {
+            return SessionStep::Finished;
+        }
+        match self.learner.step(&self.world) {
+            LearnerStep::Episode(number) => SessionStep::Episode(number),
+            LearnerStep::AwaitingOperator(request) => SessionStep::AwaitingOperator(request),
+        }
+    }
+
+    /// Whether an evaluation is due before anything else happens: at every multiple of the
+    /// scenario's `every` and at the budget, once.
+    pub fn evaluation_due(&self) -> bool {
         let done = self.learner.memory().len();
         let last = self.evaluations.last().map(|e| e.episode);
         let due = done.is_multiple_of(self.scenario.evaluation.every) || done >= self.budget;
-        if due && last != Some(done) {
-            let evaluation = self.evaluate();
-            self.evaluations.push(evaluation.clone());
-            return SessionEvent::Evaluation(evaluation);
-        }
-        if done >= self.budget {
-            return SessionEvent::Finished;
-        }
-        match self.learner.step(&self.world) {
-            LearnerStep::Episode(number) => SessionEvent::Episode(number),
-            LearnerStep::AwaitingOperator(request) => SessionEvent::AwaitingOperator(request),
-        }
+        due && last != Some(done)
+    }
+
+    /// The open operator request, if the learner waits on one.
+    pub fn pending_request(&self) -> Option<&OperatorRequest> {
+        self.learner.state.pending.as_ref()
     }
 
     /// Evaluates the memory now, in the scenario's mode.
@@ -276,3 +289,9 @@ fn demo_sets(
         (None, None) => embedded_demo_sets().map_err(SessionError::Demonstrations),
     }
 }
+
+/// The console's worker thread owns the session: it must be able to move there.
+const _: fn() = || {
+    fn send<T: Send>() {}
+    send::<Session>();
+};

@@ -121,20 +121,26 @@ impl RegionTree {
 
     /// Adds a point to the leaf that contains it, splitting the leaf when it grows past 50.
     pub fn add(&mut self, point: InterestPoint) {
-        let mut id = 0;
-        while let Some(split) = self.regions[id].split {
-            id = if point.unit[split.dim] < split.cut {
-                split.left
-            } else {
-                split.right
-            };
-        }
+        let id = self.leaf_at(&point.unit);
         let region = &mut self.regions[id];
         region.points.push(point);
         region.interest = region.trimmed_interest();
         if region.points.len() >= region.retry_at {
             self.split(id);
         }
+    }
+
+    /// The id of the leaf that contains the normalised point `unit`.
+    pub fn leaf_at(&self, unit: &[Real]) -> usize {
+        let mut id = 0;
+        while let Some(split) = self.regions[id].split {
+            id = if unit.get(split.dim).is_some_and(|v| *v < split.cut) {
+                split.left
+            } else {
+                split.right
+            };
+        }
+        id
     }
 
     /// The leaves with their ids.

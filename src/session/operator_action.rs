@@ -1,0 +1,92 @@
+//! The operator's one vocabulary (SPEC 3): what a script does at an episode, what the
+//! console's keys and command line produce, and what the console journals, so that a
+//! journal is a script and `sgim run --operator JOURNAL` replays a console session.
+
+use serde::{Deserialize, Serialize};
+
+use crate::math::Real;
+
+/// An answer or an injection as the operator gives it: space names and table points, not
+/// yet resolved against a world.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum ScriptAnswer {
+    /// A procedure: steps as (space name, point in the space's own units).
+    Procedure(Vec<(String, Vec<Real>)>),
+    /// A policy by pointing: table points touched in order (YuMi world only).
+    Pointing(Vec<[Real; 2]>),
+    /// No answer.
+    Decline,
+}
+
+/// How requests are answered when no timed answer is given for them.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub enum AnswerRule {
+    /// Every request is declined.
+    #[default]
+    Decline,
+    /// The named procedural teacher's rule (`ProceduralTeacher1` ... `4`) answers.
+    Teacher(String),
+    /// These answers in order, then declines.
+    Fixed(Vec<ScriptAnswer>),
+    /// Requests wait for the person at the console ("ask me"). A headless run has no one to
+    /// ask: there a request without a timed answer is declined.
+    Ask,
+}
+
+/// What the operator does.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum OperatorAction {
+    /// Runs an answer as an injected episode.
+    Inject(ScriptAnswer),
+    /// Answers the request open at this episode (a `Decline` answer declines it).
+    Answer(ScriptAnswer),
+    /// Declines the request open at this episode.
+    Decline,
+    /// Saves now: into the run's save, or into this file, which becomes the run's save.
+    Save(Option<String>),
+    /// Ends the run there.
+    Stop,
+    /// Changes the rule that answers requests.
+    Rule(AnswerRule),
+    /// Sets the episode budget (the total the run goes to).
+    Budget(usize),
+}
+
+impl OperatorAction {
+    /// Whether the action answers a request, and so waits for one to be open at its
+    /// episode.
+    pub fn answers(&self) -> bool {
+        matches!(self, Self::Answer(_) | Self::Decline)
+    }
+}
+
+/// An action and the episode count at which it happens.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TimedAction {
+    /// When the memory holds this many episodes.
+    pub episode: usize,
+    /// What to do.
+    pub action: OperatorAction,
+    /// Whether it was done while the request opened at this episode waited (a journal
+    /// says so, so that its replay opens the request first: opening it draws from the
+    /// learner's generator). Answers always wait for their request.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub while_asking: bool,
+}
+
+impl TimedAction {
+    /// `action` at `episode`, not waiting for a request unless it answers one.
+    pub fn at(episode: usize, action: OperatorAction) -> Self {
+        Self {
+            episode,
+            action,
+            while_asking: false,
+        }
+    }
+
+    /// Whether it waits for a request to be open at its episode.
+    pub fn waits_for_request(&self) -> bool {
+        self.while_asking || self.action.answers()
+    }
+}

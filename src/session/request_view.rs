@@ -1,0 +1,144 @@
+//! An open operator request with why the learner asks: how it chose, the interest region
+//! the goal lies in (its bounds, interest and rank among the regions the draws follow), how
+//! far the goal is from anything reached, and what the procedural teacher would answer.
+
+use crate::learner::interest::ChoiceMode;
+use crate::learner::{Learner, OperatorRequest, Strategy};
+use crate::math::Real;
+use crate::session::operator_action::ScriptAnswer;
+use crate::space::OutcomeSpace;
+use crate::teacher::ProceduralTeacher;
+use crate::world::{AnyWorld, World};
+
+/// An interest region, in the space's own units.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RegionView {
+    /// Lower corner.
+    pub lower: Vec<Real>,
+    /// Upper corner.
+    pub upper: Vec<Real>,
+    /// Its interest (progress over the strategy's cost).
+    pub interest: Real,
+    /// Its rank among the regions of positive interest over all (space, strategy) pairs,
+    /// 1 the most interesting; `None` outside the top 10 the draws follow.
+    pub rank: Option<usize>,
+}
+
+/// An open request, explained.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RequestView {
+    /// The request.
+    pub request: OperatorRequest,
+    /// Episodes in the memory when it opened.
+    pub episode: usize,
+    /// The goal space's name.
+    pub space_name: String,
+    /// The strategy's display name.
+    pub strategy_name: String,
+    /// How the learner chose (space, strategy, goal).
+    pub mode: ChoiceMode,
+    /// The region of the (space, strategy) tree holding the goal, if the learner keeps one.
+    pub region: Option<RegionView>,
+    /// The normalised distance from the goal to the nearest outcome reached in its space
+    /// (`None` while the space holds none).
+    pub nearest_distance: Option<Real>,
+    /// What the procedural teacher of the goal's space would answer (the touch points of
+    /// its procedure, as a pointing, for a pointing request); `None` where none applies.
+    pub suggestion: Option<ScriptAnswer>,
+}
+
+impl RequestView {
+    /// Explains `request`, opened when the learner's memory held `episode` episodes.
+    pub fn of(request: &OperatorRequest, learner: &Learner, world: &AnyWorld) -> Self {
+        let spaces = world.spaces();
+        let space = request.goal.space;
+        let memory = learner.memory();
+        Self {
+            request: request.clone(),
+            episode: memory.len(),
+            space_name: spaces
+                .get(space)
+                .map_or_else(|| space.to_string(), |s| s.name.clone()),
+            strategy_name: learner.strategy_name(request.strategy),
+            mode: request.choice,
+            region: region(
+                learner,
+                spaces,
+                space,
+                request.strategy,
+                &request.goal.point,
+            ),
+            nearest_distance: memory.nearest_distance(space, &request.goal.point),
+            suggestion: suggestion(request, world),
+        }
+    }
+}
+
+fn region(
+    learner: &Learner,
+    spaces: &[OutcomeSpace],
+    space: usize,
+    strategy: Strategy,
+    point: &[Real],
+) -> Option<RegionView> {
+    let interest = &learner.state.interest;
+    let spec = spaces.get(space)?;
+    let tree_index = interest
+        .pairs()
+        .iter()
+        .position(|pair| *pair == (space, strategy))?;
+    let tree = &interest.trees()[tree_index];
+    let id = tree.leaf_at(&spec.normalise(point));
+    let leaf = tree.region(id);
+    let rank = interest
+        .top_regions()
+        .iter()
+        .position(|(t, r, _)| (*t, *r) == (tree_index, id))
+        .map(|i| i + 1);
+    Some(RegionView {
+        lower: spec.denormalise(&leaf.lower),
+        upper: spec.denormalise(&leaf.upper),
+        interest: leaf.interest(),
+        rank,
+    })
+}
+
+/// The procedural teacher's answer for the goal: ProceduralTeacherN serves space N; a
+/// touch goal (space 0) is answered by touching it. A pointing request gets the same touch
+/// points as a pointing.
+fn suggestion(request: &OperatorRequest, world: &AnyWorld) -> Option<ScriptAnswer> {
+    let yumi = world.yumi()?;
+    let spaces = world.spaces();
+    let goal = &request.goal;
+    let steps: Vec<(usize, Vec<Real>)> = if goal.space == 0 {
+        vec![(0, goal.point.clone())]
+    } else {
+        let teacher = ProceduralTeacher::all(yumi.table())
+            .into_iter()
+            .nth(goal.space - 1)?;
+        teacher
+            .procedure(goal)
+            .0
+            .into_iter()
+            .map(|step| (step.space, step.point))
+            .collect()
+    };
+    match request.strategy {
+        Strategy::OperatorPolicy => {
+            let points: Option<Vec<[Real; 2]>> = steps
+                .iter()
+                .map(|(space, point)| match (space, point.as_slice()) {
+                    (0, [x, y]) => Some([*x, *y]),
+                    _ => None,
+                })
+                .collect();
+            points.map(ScriptAnswer::Pointing)
+        }
+        _ => Some(ScriptAnswer::Procedure(
+            steps
+                .into_iter()
+                .filter_map(|(space, point)| Some((spaces.get(space)?.name.clone(), point)))
+                .collect(),
+        )),
+    }
+}
