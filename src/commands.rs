@@ -7,15 +7,11 @@ use std::path::{Path, PathBuf};
 use anyhow::Result;
 
 use crate::cli::{EvalModeArg, RunArgs};
-use sgim::headless::PathCollision;
+use sgim::headless::prepared_run::{NewRun, PreparedRun, prepare_new, prepare_resume};
 use sgim::headless::run as headless_run;
-use sgim::headless::run_outputs::{OutputStart, RunOutputs};
 use sgim::session::WorldSettings;
 use sgim::session::save::SAVE_FORMAT_VERSION;
-use sgim::session::{
-    self as session_api, DriverSettings, EvaluationMode, OperatorScript, Restored, SaveWriter,
-    Scenario, Session, inspect,
-};
+use sgim::session::{EvaluationMode, OperatorScript, Scenario, inspect};
 use sgim::teacher::demo_generation::{
     MIMICRY_MARGIN, generate_demo_sets_reported, write_demo_sets,
 };
@@ -50,43 +46,23 @@ pub(crate) fn run_headless(args: RunArgs) -> Result<()> {
         }
         None => None,
     };
-    let out = args
-        .out
-        .unwrap_or_else(|| PathBuf::from(format!("runs/{}-{}", scenario.name, scenario.seed)));
-    let save_every = args.save_every.unwrap_or(scenario.autosave_every);
-    let save_path = match args.save {
-        Some(path) => path,
-        None => {
-            // The default folder is made; a folder the user names must exist.
-            let folder = Path::new("saves");
-            std::fs::create_dir_all(folder).map_err(|e| {
-                anyhow::anyhow!("{}: cannot make the save folder: {e}", folder.display())
-            })?;
-            folder.join(format!("{}-{}.save", scenario.name, scenario.seed))
-        }
-    };
-    let mut inputs: Vec<(&'static str, &Path)> = Vec::new();
-    if let Some(path) = &args.scenario {
-        inputs.push(("the scenario", path));
-    }
-    if let Some(path) = &scenario.evaluation.benchmark {
-        inputs.push(("the benchmark", path));
-    }
-    if let Some(path) = &args.operator {
-        inputs.push(("the operator script", path));
-    }
-    PathCollision::check(&save_path, &inputs, &out)?;
-    let writer = SaveWriter::open(&save_path)?;
-    let session = Session::new(scenario)?;
-    let settings = DriverSettings {
-        out: out.clone(),
-        start: OutputStart::Fresh,
-        operator,
+    let operator_path = args.operator.clone();
+    let prepared = prepare_new(NewRun {
+        scenario,
+        scenario_path: args.scenario.as_deref(),
+        operator: operator.zip(operator_path.as_deref()),
+        out: args.out,
+        save: args.save,
+        save_every: args.save_every,
         live: false,
-        save_every,
-        save_at_start: true,
-    };
-    let (_, summary) = headless_run::run(session, settings, true, Some(writer))?;
+    })?;
+    let out = prepared.settings.out.clone();
+    let (_, summary) = headless_run::run(
+        prepared.session,
+        prepared.settings,
+        true,
+        Some(prepared.writer),
+    )?;
     say!(
         "{} episodes of {} ({}) in {:.1} s ({:.0} episodes/s learning, {:.1} s saving); outputs in {}",
         summary.episodes,
@@ -113,51 +89,22 @@ pub(crate) fn resume(
     out: Option<PathBuf>,
     save_every: Option<usize>,
 ) -> Result<()> {
-    let Restored {
-        mut session,
-        run_folder,
-        outputs,
-        format_version,
-    } = session_api::load(save_path)?;
-    let writer = SaveWriter::open(save_path)?;
-    let done = session.learner().memory().len();
-    if let Some(more) = episodes {
-        let budget = done.checked_add(more).ok_or_else(|| {
-            anyhow::anyhow!("--episodes {more}: with the {done} episodes saved, that is more than can be counted")
-        })?;
-        session.set_budget(budget);
-    }
-    let scenario = session.scenario();
-    let own = run_folder
-        .unwrap_or_else(|| PathBuf::from(format!("runs/{}-{}", scenario.name, scenario.seed)));
-    let out = out.unwrap_or_else(|| own.clone());
-    let start = match outputs {
-        Some(marks) if out == own && RunOutputs::can_continue(&out, &marks) => {
-            OutputStart::Continue(marks)
-        }
-        _ => OutputStart::Fresh,
-    };
-    let mut inputs: Vec<(&'static str, &Path)> = Vec::new();
-    if let Some(path) = &scenario.evaluation.benchmark {
-        inputs.push(("the benchmark", path));
-    }
-    PathCollision::check(save_path, &inputs, &out)?;
-    let converted = format_version < SAVE_FORMAT_VERSION;
-    if converted {
+    let PreparedRun {
+        session,
+        settings,
+        writer,
+        resumed,
+    } = prepare_resume(save_path, episodes, out, save_every, false)?;
+    let (done, format_version, continued) = resumed
+        .map(|r| (r.episodes, r.format_version, r.continued))
+        .unwrap_or_default();
+    if format_version < SAVE_FORMAT_VERSION {
         say!(
             "{}: converted from format {format_version} to format {SAVE_FORMAT_VERSION}",
             save_path.display()
         );
     }
-    let continued = matches!(start, OutputStart::Continue(_));
-    let settings = DriverSettings {
-        out: out.clone(),
-        start,
-        operator: None,
-        live: false,
-        save_every: save_every.unwrap_or(scenario.autosave_every),
-        save_at_start: converted,
-    };
+    let out = settings.out.clone();
     let (_, summary) = headless_run::run(session, settings, true, Some(writer))?;
     say!(
         "resumed {} at episode {done}: now {} episodes in {:.1} s; outputs in {}{}",

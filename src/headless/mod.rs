@@ -4,6 +4,7 @@ pub mod check;
 pub mod figures;
 pub mod output_error;
 pub mod path_collision;
+pub mod prepared_run;
 pub mod run;
 pub mod run_outputs;
 pub mod run_summary;

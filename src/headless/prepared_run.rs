@@ -1,0 +1,197 @@
+//! A run made ready before its first episode, for `sgim run`, `sgim resume` and the
+//! console alike: the session, where it writes, its save writer (the lock taken), every
+//! path checked against the others. Nothing is learned until all of it holds.
+
+use std::path::{Path, PathBuf};
+
+use thiserror::Error;
+
+use crate::headless::path_collision::PathCollision;
+use crate::headless::run_outputs::{OutputStart, RunOutputs};
+use crate::session::save::SAVE_FORMAT_VERSION;
+use crate::session::{
+    DriverSettings, OperatorScript, Restored, SaveError, SaveWriter, Scenario, Session,
+    SessionError,
+};
+
+/// A run that cannot be made ready.
+#[derive(Debug, Error)]
+pub enum PrepareError {
+    /// The session (scenario, world, benchmark, demonstrations).
+    #[error(transparent)]
+    Session(#[from] SessionError),
+    /// The save (reading it, or taking its lock).
+    #[error(transparent)]
+    Save(#[from] SaveError),
+    /// The save would replace an input or an output.
+    #[error(transparent)]
+    Collision(#[from] PathCollision),
+    /// The default save folder cannot be made.
+    #[error("{folder}: cannot make the save folder: {source}")]
+    SaveFolder {
+        /// The folder.
+        folder: String,
+        /// Why.
+        source: std::io::Error,
+    },
+    /// More episodes than can be counted.
+    #[error("--episodes {more}: with the {done} episodes saved, that is more than can be counted")]
+    TooMany {
+        /// Asked for.
+        more: usize,
+        /// Already run.
+        done: usize,
+    },
+}
+
+/// A run ready to drive.
+pub struct PreparedRun {
+    /// The session.
+    pub session: Session,
+    /// Where and how it writes.
+    pub settings: DriverSettings,
+    /// Its save, locked.
+    pub writer: SaveWriter,
+    /// For a resumed run: the episodes saved, the format read, whether the CSVs continue.
+    pub resumed: Option<Resumed>,
+}
+
+/// What a resumed run started from.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Resumed {
+    /// Episodes in the save.
+    pub episodes: usize,
+    /// The save's format version (older ones are converted by the first save).
+    pub format_version: u32,
+    /// Whether the run folder's CSVs are continued (else written anew).
+    pub continued: bool,
+}
+
+/// What a new run is made from.
+pub struct NewRun<'a> {
+    /// The scenario, its command-line changes made.
+    pub scenario: Scenario,
+    /// The scenario's file, if it came from one.
+    pub scenario_path: Option<&'a Path>,
+    /// The operator's script and its file.
+    pub operator: Option<(OperatorScript, &'a Path)>,
+    /// The run folder (`runs/<scenario>-<seed>` when omitted).
+    pub out: Option<PathBuf>,
+    /// The save (`saves/<scenario>-<seed>.save` when omitted, the folder made).
+    pub save: Option<PathBuf>,
+    /// Autosave every N episodes (the scenario's when omitted).
+    pub save_every: Option<usize>,
+    /// A person at the console answers requests.
+    pub live: bool,
+}
+
+/// The run folder a scenario's runs go to by default.
+pub fn default_out(scenario: &Scenario) -> PathBuf {
+    PathBuf::from(format!("runs/{}-{}", scenario.name, scenario.seed))
+}
+
+/// Prepares a new run; it saves before its first episode.
+pub fn prepare_new(run: NewRun<'_>) -> Result<PreparedRun, PrepareError> {
+    let scenario = run.scenario;
+    let out = run.out.unwrap_or_else(|| default_out(&scenario));
+    let save_every = run.save_every.unwrap_or(scenario.autosave_every);
+    let save_path = match run.save {
+        Some(path) => path,
+        None => {
+            // The default folder is made; a folder the user names must exist.
+            let folder = Path::new("saves");
+            std::fs::create_dir_all(folder).map_err(|source| PrepareError::SaveFolder {
+                folder: folder.display().to_string(),
+                source,
+            })?;
+            folder.join(format!("{}-{}.save", scenario.name, scenario.seed))
+        }
+    };
+    let mut inputs: Vec<(&'static str, &Path)> = Vec::new();
+    if let Some(path) = run.scenario_path {
+        inputs.push(("the scenario", path));
+    }
+    if let Some(path) = &scenario.evaluation.benchmark {
+        inputs.push(("the benchmark", path));
+    }
+    if let Some((_, path)) = &run.operator {
+        inputs.push(("the operator script", path));
+    }
+    PathCollision::check(&save_path, &inputs, &out)?;
+    let writer = SaveWriter::open(&save_path)?;
+    let session = Session::new(scenario)?;
+    Ok(PreparedRun {
+        session,
+        settings: DriverSettings {
+            out,
+            start: OutputStart::Fresh,
+            operator: run.operator.map(|(script, _)| script),
+            live: run.live,
+            save_every,
+            save_at_start: true,
+        },
+        writer,
+        resumed: None,
+    })
+}
+
+/// Prepares the continuation of a save into its run folder (or `out`): in its own folder
+/// the CSVs are cut back to where the save recorded them and continued; elsewhere, or when
+/// they are gone or shorter, written anew. `more` episodes past the save (to the saved
+/// budget when omitted).
+pub fn prepare_resume(
+    save_path: &Path,
+    more: Option<usize>,
+    out: Option<PathBuf>,
+    save_every: Option<usize>,
+    live: bool,
+) -> Result<PreparedRun, PrepareError> {
+    let Restored {
+        mut session,
+        run_folder,
+        outputs,
+        format_version,
+    } = crate::session::load(save_path)?;
+    let writer = SaveWriter::open(save_path)?;
+    let done = session.learner().memory().len();
+    if let Some(more) = more {
+        let budget = done
+            .checked_add(more)
+            .ok_or(PrepareError::TooMany { more, done })?;
+        session.set_budget(budget);
+    }
+    let scenario = session.scenario();
+    let own = run_folder.unwrap_or_else(|| default_out(scenario));
+    let out = out.unwrap_or_else(|| own.clone());
+    let start = match outputs {
+        Some(marks) if out == own && RunOutputs::can_continue(&out, &marks) => {
+            OutputStart::Continue(marks)
+        }
+        _ => OutputStart::Fresh,
+    };
+    let mut inputs: Vec<(&'static str, &Path)> = Vec::new();
+    if let Some(path) = &scenario.evaluation.benchmark {
+        inputs.push(("the benchmark", path));
+    }
+    PathCollision::check(save_path, &inputs, &out)?;
+    let converted = format_version < SAVE_FORMAT_VERSION;
+    let continued = matches!(start, OutputStart::Continue(_));
+    let save_every = save_every.unwrap_or(scenario.autosave_every);
+    Ok(PreparedRun {
+        session,
+        settings: DriverSettings {
+            out,
+            start,
+            operator: None,
+            live,
+            save_every,
+            save_at_start: converted,
+        },
+        writer,
+        resumed: Some(Resumed {
+            episodes: done,
+            format_version,
+            continued,
+        }),
+    })
+}
