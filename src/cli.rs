@@ -9,8 +9,8 @@ use clap::{Parser, Subcommand};
 #[derive(Debug, Parser)]
 #[command(name = "sgim", version, about, long_about = None)]
 pub struct Cli {
-    /// What to do; without a command, sgim runs the embedded default scenario headless
-    /// (the console will take this place).
+    /// What to do; without a command, sgim opens the console on the embedded default
+    /// scenario (the YuMi arm and the table, SGIM-PB).
     #[command(subcommand)]
     pub command: Option<Command>,
 }
@@ -39,6 +39,9 @@ pub enum Command {
         #[arg(long, requires = "mode")]
         json: bool,
     },
+    /// Open the operator's console on a scenario (the embedded default when omitted), or on
+    /// a save with --resume: watch the learner, answer its requests, teach, save, load.
+    Console(ConsoleArgs),
     /// Run a scenario headless to its episode budget and write its outputs (eval.csv,
     /// episodes.csv, policy_sizes.csv, strategy_choices.csv, summary.json, SVG figures).
     Run(RunArgs),
@@ -92,6 +95,30 @@ pub enum Command {
         #[command(subcommand)]
         target: BenchTarget,
     },
+}
+
+/// Arguments of `sgim console`.
+#[derive(Debug, Default, clap::Args)]
+pub struct ConsoleArgs {
+    /// Scenario file (RON); the embedded default when omitted.
+    #[arg(conflicts_with = "resume")]
+    pub scenario: Option<PathBuf>,
+    /// Continue a save instead (its scenario, its run folder).
+    #[arg(long)]
+    pub resume: Option<PathBuf>,
+    /// An operator script whose timed actions and rule apply as in `sgim run` (the person
+    /// at the console can change the rule); implies the operator strategies.
+    #[arg(long)]
+    pub operator: Option<PathBuf>,
+    /// The save file of a new session (default `saves/<scenario>-<seed>.save`).
+    #[arg(long, conflicts_with = "resume")]
+    pub save: Option<PathBuf>,
+    /// Output folder (default `runs/<scenario>-<seed>/`, or the save's).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Draw with ASCII dots instead of braille (terminals without braille fonts).
+    #[arg(long)]
+    pub ascii: bool,
 }
 
 /// Arguments of `sgim run`.

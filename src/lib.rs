@@ -5,6 +5,8 @@
 //! the `tui` feature adds the console on top of it.
 
 pub mod bench;
+#[cfg(feature = "tui")]
+pub mod console;
 pub mod eval;
 pub mod headless;
 pub mod input_file;

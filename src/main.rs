@@ -25,15 +25,15 @@ use std::process::ExitCode;
 use anyhow::Result;
 use clap::Parser;
 
-use cli::{BenchTarget, Cli, Command, RunArgs};
-use commands::{demos, load, print_inspection, resume, run_headless};
+use cli::{BenchTarget, Cli, Command, ConsoleArgs};
+use commands::{console, demos, load, print_inspection, resume, run_headless};
 use sgim::bench::{bench_learner, bench_save, bench_world};
 use sgim::headless::check;
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match run(cli) {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(code) => code,
         Err(error) => {
             sgim::warning::warn(format_args!("sgim: {}", message(&error)));
             ExitCode::FAILURE
@@ -57,9 +57,10 @@ fn message(error: &anyhow::Error) -> String {
     text
 }
 
-fn run(cli: Cli) -> Result<()> {
+fn run(cli: Cli) -> Result<ExitCode> {
     match cli.command {
-        None => run_headless(RunArgs::default())?,
+        None => return console(ConsoleArgs::default()),
+        Some(Command::Console(args)) => return console(args),
         Some(Command::Check {
             scenario,
             compose,
@@ -185,5 +186,5 @@ fn run(cli: Cli) -> Result<()> {
             }
         },
     }
-    Ok(())
+    Ok(ExitCode::SUCCESS)
 }

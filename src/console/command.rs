@@ -4,8 +4,8 @@
 
 use std::path::PathBuf;
 
-use crate::session::{OperatorAction, ScriptAnswer};
 use crate::session::interest_view::StrategyFilter;
+use crate::session::{OperatorAction, ScriptAnswer};
 
 /// How fast the worker runs episodes.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -4,6 +4,7 @@
 use std::path::PathBuf;
 
 use crate::console::command::{Speed, ViewSelection};
+use crate::learner::Strategy;
 use crate::math::Real;
 use crate::session::episode_view::EpisodeView;
 use crate::session::interest_view::InterestView;
@@ -112,6 +113,8 @@ pub struct Snapshot {
     pub recent_goals: Vec<Vec<Real>>,
     /// The learner's strategies' names, in order.
     pub strategies: Vec<String>,
+    /// The learner's strategies, in the same order.
+    pub strategy_ids: Vec<Strategy>,
     /// Per space, per strategy: episodes with a goal.
     pub counts: Vec<Vec<usize>>,
     /// Per strategy: its share of the last 1,000 episodes.
@@ -120,4 +123,15 @@ pub struct Snapshot {
     pub errors: Vec<ErrorPoint>,
     /// A panic of the worker, if it died.
     pub panic: Option<String>,
+}
+
+impl Snapshot {
+    /// A strategy's display name.
+    pub fn strategy_name(&self, strategy: Strategy) -> String {
+        self.strategy_ids
+            .iter()
+            .position(|s| *s == strategy)
+            .and_then(|i| self.strategies.get(i).cloned())
+            .unwrap_or_else(|| format!("{strategy:?}"))
+    }
 }

@@ -7,6 +7,8 @@ use crate::learner::{AnswerError, Learner, OperatorAnswer, ProcedureStep};
 use crate::math::Real;
 use crate::session::operator_action::ScriptAnswer;
 use crate::session::operator_script::to_answer;
+use crate::space::OutcomeSpace;
+use crate::world::table::Table;
 use crate::world::touch_script::TouchScript;
 use crate::world::{AnyWorld, World};
 
@@ -34,8 +36,11 @@ pub struct AnswerPreview {
 
 /// Checks what can be checked without the memory or the arm: a procedure's space names,
 /// number of values and bounds; a pointing's points on the table. The first problem found.
-pub fn validate(answer: &ScriptAnswer, world: &AnyWorld) -> Result<(), AnswerError> {
-    let spaces = world.spaces();
+pub fn validate(
+    answer: &ScriptAnswer,
+    spaces: &[OutcomeSpace],
+    table: Option<&Table>,
+) -> Result<(), AnswerError> {
     match answer {
         ScriptAnswer::Decline => Ok(()),
         ScriptAnswer::Procedure(steps) if steps.is_empty() => Err(AnswerError::Empty),
@@ -68,11 +73,11 @@ pub fn validate(answer: &ScriptAnswer, world: &AnyWorld) -> Result<(), AnswerErr
         }
         ScriptAnswer::Pointing(points) if points.is_empty() => Err(AnswerError::Empty),
         ScriptAnswer::Pointing(points) => {
-            let yumi = world.yumi().ok_or(AnswerError::NeedsTable)?;
+            let table = table.ok_or(AnswerError::NeedsTable)?;
             match points
                 .iter()
                 .enumerate()
-                .find(|(_, p)| !p.iter().all(|v| v.is_finite()) || !yumi.table().contains(**p))
+                .find(|(_, p)| !p.iter().all(|v| v.is_finite()) || !table.contains(**p))
             {
                 Some((i, at)) => Err(AnswerError::OffTable {
                     point: i + 1,
@@ -92,7 +97,7 @@ pub fn preview(
     learner: &Learner,
     world: &AnyWorld,
 ) -> Result<AnswerPreview, AnswerError> {
-    validate(answer, world)?;
+    validate(answer, world.spaces(), world.yumi().map(|y| y.table()))?;
     if let ScriptAnswer::Pointing(points) = answer
         && let Some(yumi) = world.yumi()
         && TouchScript::through(yumi, points).is_none()

@@ -110,6 +110,9 @@ pub struct Scenario {
     pub episodes: usize,
     /// Episodes between autosaves of a headless run (0: only at the end).
     pub autosave_every: usize,
+    /// Seconds the console waits for the operator to answer a request before declining it
+    /// (the countdown pauses while the operator types), SPEC 3.
+    pub operator_timeout_s: f64,
     /// Learner settings.
     pub learner: LearnerSettings,
     /// Evaluation settings.
@@ -128,6 +131,7 @@ impl Default for Scenario {
             seed: 0,
             episodes: 25_000,
             autosave_every: 1_000,
+            operator_timeout_s: 60.0,
             learner: LearnerSettings::default(),
             evaluation: EvaluationSettings::default(),
             source: String::new(),
@@ -223,6 +227,15 @@ impl Scenario {
             return Some(SettingsProblem {
                 field: "evaluation.every".to_string(),
                 message: "0 is out of range: evaluate every 1 episode or more".to_string(),
+            });
+        }
+        if !(self.operator_timeout_s.is_finite() && self.operator_timeout_s > 0.0) {
+            return Some(SettingsProblem {
+                field: "operator_timeout_s".to_string(),
+                message: format!(
+                    "{} is out of range: give the seconds a request waits, more than 0",
+                    self.operator_timeout_s
+                ),
             });
         }
         if let Some(message) = self.learner.inverse.problem() {

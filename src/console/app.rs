@@ -1,0 +1,103 @@
+//! The console's UI loop: it owns the terminal, reads input until the next frame is due,
+//! takes the worker's latest snapshot and events, and draws at most 30 times a second,
+//! only when something changed.
+
+use std::time::{Duration, Instant};
+
+use crate::console::command::Command;
+use crate::console::model::{Message, Model};
+use crate::console::terminal::{TerminalGuard, next_message};
+use crate::console::view;
+use crate::console::worker::{Worker, WorkerHandle, spawn};
+
+/// Frames per second, at most.
+pub const FRAMES_PER_SECOND: u32 = 30;
+/// Worker events taken per frame, at most (the rest wait for the next frame).
+pub const EVENTS_PER_FRAME: usize = 256;
+
+/// How the console ended.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum ConsoleExit {
+    /// The operator quit; the run's files were written.
+    Quit,
+    /// The learner's thread panicked; the last save is kept.
+    WorkerPanicked(String),
+}
+
+/// Runs the console over `worker` until the operator quits.
+pub fn run(worker: Worker, ascii: bool) -> std::io::Result<ConsoleExit> {
+    let frame = Duration::from_secs(1) / FRAMES_PER_SECOND;
+    let handle = spawn(worker, frame);
+    let mut guard = TerminalGuard::enter()?;
+    let mut model = Model::new(ascii);
+    let exit = ui_loop(&mut guard, &handle, &mut model, frame);
+    drop(guard);
+    let WorkerHandle {
+        commands, thread, ..
+    } = handle;
+    drop(commands);
+    let _ = thread.join();
+    exit.map(|()| match model.snapshot.panic {
+        Some(message) => ConsoleExit::WorkerPanicked(message),
+        None => ConsoleExit::Quit,
+    })
+}
+
+fn ui_loop(
+    guard: &mut TerminalGuard,
+    handle: &WorkerHandle,
+    model: &mut Model,
+    frame: Duration,
+) -> std::io::Result<()> {
+    let mut dirty = true;
+    let mut last_draw = Instant::now() - frame;
+    let mut last_tick = Instant::now();
+    loop {
+        for event in handle.events.try_iter().take(EVENTS_PER_FRAME) {
+            send(handle, model.update(Message::Worker(Box::new(event))));
+            dirty = true;
+        }
+        let snapshot = handle.snapshot.lock().ok().and_then(|mut slot| slot.take());
+        if let Some(snapshot) = snapshot {
+            let panic = model.snapshot.panic.clone();
+            send(handle, model.update(Message::Snapshot(Box::new(snapshot))));
+            if model.snapshot.panic.is_none() {
+                model.snapshot.panic = panic;
+            }
+            dirty = true;
+        }
+        let now = Instant::now();
+        let elapsed = now.duration_since(last_tick).as_secs_f64();
+        last_tick = now;
+        let countdown = model.countdown;
+        send(handle, model.update(Message::Tick(elapsed)));
+        if model.countdown.map(|c| c.ceil()) != countdown.map(|c| c.ceil()) {
+            dirty = true;
+        }
+        if model.exit {
+            return Ok(());
+        }
+        if dirty && last_draw.elapsed() >= frame {
+            guard.terminal.draw(|f| view::draw(f, model))?;
+            last_draw = Instant::now();
+            dirty = false;
+        }
+        let wait = frame
+            .saturating_sub(last_draw.elapsed())
+            .max(Duration::from_millis(1));
+        if let Some(message) = next_message(wait)? {
+            send(handle, model.update(message));
+            dirty = true;
+            // Input drawn at once, so a key shows within a frame.
+            while let Some(message) = next_message(Duration::ZERO)? {
+                send(handle, model.update(message));
+            }
+        }
+    }
+}
+
+fn send(handle: &WorkerHandle, commands: Vec<Command>) {
+    for command in commands {
+        let _ = handle.commands.send(command);
+    }
+}

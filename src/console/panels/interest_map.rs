@@ -1,0 +1,139 @@
+//! The interest map: the region leaves of one space (one strategy's trees, or the best
+//! over strategies) on two chosen dimensions, painted by interest in half blocks (two
+//! pixels per cell), the top 10 outlined, recent goals marked.
+
+use ratatui::Frame;
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::style::{Color, Style};
+use ratatui::text::Line;
+use ratatui::widgets::{Paragraph, Widget};
+
+use crate::console::model::Model;
+use crate::console::panels::palette::{GOAL, heat};
+use crate::math::Real;
+use crate::session::interest_view::{InterestView, StrategyFilter};
+
+/// Draws the interest map into `area`.
+pub fn draw(frame: &mut Frame, area: Rect, model: &Model, focused: bool) {
+    let s = &model.snapshot;
+    let space = s
+        .spaces
+        .get(model.view.space)
+        .map_or("?", |s| s.name.as_str());
+    let strategy = match model.view.filter {
+        StrategyFilter::Best => "best".to_string(),
+        StrategyFilter::Only(strategy) => s.strategy_name(strategy),
+    };
+    let dims = s.interest.as_ref().map_or(model.view.dims, |v| v.dims);
+    let title = format!(
+        "Interest {space} · {strategy} · dims {},{}",
+        dims[0], dims[1]
+    );
+    let block = super::titled(&title, focused).title_bottom(
+        Line::from(format!(
+            " max {:.4} · 1-5 space [ ] strategy < > dims ",
+            s.interest.as_ref().map_or(0.0, |v| v.max_interest)
+        ))
+        .right_aligned(),
+    );
+    let inner = block.inner(area);
+    frame.render_widget(block, area);
+    match &s.interest {
+        Some(view)
+            if view.leaves.iter().any(|l| l.interest > 0.0) || !s.recent_goals.is_empty() =>
+        {
+            frame.render_widget(
+                HeatMap {
+                    view,
+                    goals: &s.recent_goals,
+                },
+                inner,
+            );
+        }
+        _ => frame.render_widget(
+            Paragraph::new("no interest measured yet in this space"),
+            inner,
+        ),
+    }
+}
+
+/// The half-block heat map itself.
+pub struct HeatMap<'a> {
+    /// The leaves.
+    pub view: &'a InterestView,
+    /// Recent goals (own units, full dimension).
+    pub goals: &'a [Vec<Real>],
+}
+
+impl Widget for HeatMap<'_> {
+    fn render(self, area: Rect, buf: &mut Buffer) {
+        if area.width == 0 || area.height == 0 {
+            return;
+        }
+        let (lower, upper) = self.view.bounds;
+        let width = usize::from(area.width);
+        let height = usize::from(area.height) * 2;
+        let span = [
+            (upper[0] - lower[0]).max(1e-12),
+            (upper[1] - lower[1]).max(1e-12),
+        ];
+        // Each pixel's colour: the highest interest among the leaves covering it; white on
+        // the edge of a top-10 leaf; a goal mark over everything.
+        let to_pixel = |x: Real, y: Real| -> (usize, usize) {
+            let px = ((x - lower[0]) / span[0] * width as Real).floor();
+            let py = ((upper[1] - y) / span[1] * height as Real).floor();
+            (
+                (px.max(0.0) as usize).min(width - 1),
+                (py.max(0.0) as usize).min(height - 1),
+            )
+        };
+        let max = self.view.max_interest.max(1e-12);
+        let mut pixels = vec![heat(0.0); width * height];
+        let mut levels = vec![Real::NEG_INFINITY; width * height];
+        for leaf in &self.view.leaves {
+            let (x0, y1) = to_pixel(leaf.lower[0], leaf.lower[1]);
+            let (x1, y0) = to_pixel(leaf.upper[0], leaf.upper[1]);
+            let colour = heat(leaf.interest / max);
+            for y in y0..=y1 {
+                for x in x0..=x1 {
+                    let i = y * width + x;
+                    if leaf.interest > levels[i] {
+                        levels[i] = leaf.interest;
+                        pixels[i] = colour;
+                    }
+                }
+            }
+        }
+        for leaf in self.view.leaves.iter().filter(|l| l.rank.is_some()) {
+            let (x0, y1) = to_pixel(leaf.lower[0], leaf.lower[1]);
+            let (x1, y0) = to_pixel(leaf.upper[0], leaf.upper[1]);
+            for x in x0..=x1 {
+                pixels[y0 * width + x] = Color::White;
+                pixels[y1 * width + x] = Color::White;
+            }
+            for y in y0..=y1 {
+                pixels[y * width + x0] = Color::White;
+                pixels[y * width + x1] = Color::White;
+            }
+        }
+        let [a, b] = self.view.dims;
+        for goal in self.goals {
+            if let (Some(x), Some(y)) = (goal.get(a), goal.get(b)) {
+                let (px, py) = to_pixel(*x, *y);
+                pixels[py * width + px] = GOAL;
+            }
+        }
+        for row in 0..usize::from(area.height) {
+            for column in 0..width {
+                let top = pixels[2 * row * width + column];
+                let bottom = pixels[(2 * row + 1) * width + column];
+                let position = (area.x + column as u16, area.y + row as u16);
+                if let Some(cell) = buf.cell_mut(position) {
+                    cell.set_symbol("▀")
+                        .set_style(Style::default().fg(top).bg(bottom));
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,71 @@
+//! The bottom rows: the message or the line being typed, then the keys.
+
+use ratatui::Frame;
+use ratatui::layout::Rect;
+use ratatui::style::{Color, Style};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::Paragraph;
+
+use crate::console::model::{Confirm, Mode, Model, PathPurpose};
+use crate::console::panels::palette::ERROR;
+
+/// The keys of the normal mode, as the bottom row shows them.
+pub const KEYS: &str = "space pause  . step  +/- speed  a answer  d decline  t teacher  i/p inject  r requests  s save  S save as  o load  q quit  ? help  : command";
+
+/// Draws the message row into `message` and the key row into `keys`.
+pub fn draw(frame: &mut Frame, message: Rect, keys: Rect, model: &Model) {
+    let line = match &model.mode {
+        Mode::CommandLine(text, error) => typed(":", text, error.as_deref()),
+        Mode::Path(purpose, text, error) => {
+            let prompt = match purpose {
+                PathPurpose::SaveAs => "save as: ",
+                PathPurpose::Load => "load: ",
+            };
+            typed(prompt, text, error.as_deref())
+        }
+        Mode::Confirm(Confirm::Quit) => Line::from(format!(
+            "{} episodes are not saved yet; quit (the run is saved on the way out)? y / n",
+            model.snapshot.unsaved
+        )),
+        Mode::Confirm(Confirm::Load(path)) => Line::from(format!(
+            "load {} and leave this run ({} episodes since its last save; it is saved first)? y / n",
+            path.display(),
+            model.snapshot.unsaved
+        )),
+        _ => match &model.message {
+            Some((text, true)) => {
+                Line::from(Span::styled(text.clone(), Style::default().fg(ERROR)))
+            }
+            Some((text, false)) => Line::from(text.clone()),
+            None => Line::from(""),
+        },
+    };
+    frame.render_widget(Paragraph::new(line), message);
+    let keys_text = match &model.mode {
+        Mode::Form(_) => {
+            "click or space: add a point  0-3 tag  arrows crosshair  Backspace remove  Enter preview, Enter again send  p procedure/pointing  t teacher  Esc close"
+        }
+        Mode::CommandLine(..) | Mode::Path(..) => "Enter run  Backspace erase  Esc cancel",
+        Mode::Confirm(_) => "y yes  n no",
+        Mode::Help => "Esc or ? closes the help",
+        Mode::Normal => KEYS,
+    };
+    frame.render_widget(
+        Paragraph::new(Line::styled(keys_text, Style::default().fg(Color::Gray))),
+        keys,
+    );
+}
+
+fn typed(prompt: &str, text: &str, error: Option<&str>) -> Line<'static> {
+    let mut spans = vec![
+        Span::raw(format!("{prompt}{text}")),
+        Span::styled("_", Style::default().fg(Color::Gray)),
+    ];
+    if let Some(error) = error {
+        spans.push(Span::styled(
+            format!("   {error}"),
+            Style::default().fg(ERROR),
+        ));
+    }
+    Line::from(spans)
+}

@@ -1,0 +1,175 @@
+//! The request prompt, docked over the errors chart (never over the map): the goal, why
+//! the learner asks, the teacher's suggestion, the countdown; with the form open, the
+//! steps entered, the tag of the next point, the check's message and the preview. It also
+//! shows the injection form when no request is open.
+
+use ratatui::Frame;
+use ratatui::layout::Rect;
+use ratatui::style::{Color, Modifier, Style};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Paragraph, Wrap};
+
+use crate::console::form::{FormKind, FormPurpose};
+use crate::console::model::{Mode, Model};
+use crate::console::panels::palette::{ERROR, WAITING};
+use crate::console::panels::point_text as format_point;
+use crate::session::ScriptAnswer;
+
+/// Whether the prompt has something to show.
+pub fn shown(model: &Model) -> bool {
+    model.snapshot.request.is_some() || matches!(model.mode, Mode::Form(_))
+}
+
+/// Draws the prompt into `area`; `compact` keeps it to the essentials (the 80 x 24 strip).
+pub fn draw(frame: &mut Frame, area: Rect, model: &Model, compact: bool) {
+    let s = &model.snapshot;
+    let mut lines: Vec<Line> = Vec::new();
+    let title = match (&s.request, &model.mode) {
+        (_, Mode::Form(form)) if form.purpose == FormPurpose::Inject => " Inject ".to_string(),
+        (Some(request), _) => format!(" Request · {} ", request.strategy_name),
+        _ => " Request ".to_string(),
+    };
+    if let Some(request) = &s.request {
+        let goal = &request.request.goal;
+        let sound = if request.space_name == "omega4" {
+            let names = ["f", "l", "b"];
+            let parts: Vec<String> = goal
+                .point
+                .iter()
+                .zip(names)
+                .map(|(v, n)| format!("{n} {v:+.2}"))
+                .collect();
+            format!(" (sound {})", parts.join(", "))
+        } else {
+            String::new()
+        };
+        let countdown = model
+            .countdown
+            .map(|c| {
+                format!(
+                    "   {:.0} s left{}",
+                    c.max(0.0),
+                    if model.typing() {
+                        ", paused while you type"
+                    } else {
+                        ""
+                    }
+                )
+            })
+            .unwrap_or_default();
+        lines.push(Line::from(vec![
+            Span::styled(
+                format!(
+                    "goal {} in {}{sound}",
+                    format_point(&goal.point),
+                    request.space_name
+                ),
+                Style::default().fg(WAITING).add_modifier(Modifier::BOLD),
+            ),
+            Span::raw(countdown),
+        ]));
+        let region = request
+            .region
+            .as_ref()
+            .map(|r| {
+                let rank = r
+                    .rank
+                    .map_or("outside the top 10".to_string(), |k| format!("rank {k}"));
+                format!(
+                    "region {}..{} interest {:.4} {rank}",
+                    format_point(&r.lower),
+                    format_point(&r.upper),
+                    r.interest
+                )
+            })
+            .unwrap_or_else(|| "no region".to_string());
+        let nearest = request
+            .nearest_distance
+            .map_or("nothing reached there yet".to_string(), |d| {
+                format!("nearest reached {d:.3} away")
+            });
+        lines.push(Line::from(format!(
+            "why: {:?} draw; {region}; {nearest}",
+            request.mode
+        )));
+        if !compact {
+            let suggestion = match &request.suggestion {
+                Some(ScriptAnswer::Procedure(steps)) => steps
+                    .iter()
+                    .map(|(n, p)| format!("{n} {}", format_point(p)))
+                    .collect::<Vec<_>>()
+                    .join(" | "),
+                Some(ScriptAnswer::Pointing(points)) => points
+                    .iter()
+                    .map(|p| format_point(p))
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                _ => "none".to_string(),
+            };
+            lines.push(Line::from(format!(
+                "teacher's suggestion (t): {suggestion}"
+            )));
+        }
+    }
+    match &model.mode {
+        Mode::Form(form) => {
+            let kind = match form.kind {
+                FormKind::Procedure => {
+                    let tag = s.spaces.get(form.tag).map_or("?", |sp| sp.name.as_str());
+                    format!("procedure · next point tagged {tag} (0-3)")
+                }
+                FormKind::Pointing => "pointing · touch points in order".to_string(),
+            };
+            let steps: Vec<String> = form
+                .steps
+                .iter()
+                .enumerate()
+                .map(|(i, (space, point))| {
+                    let name = s.spaces.get(*space).map_or("?", |sp| sp.name.as_str());
+                    match form.kind {
+                        FormKind::Procedure => format!("{}. {name} {}", i + 1, format_point(point)),
+                        FormKind::Pointing => format!("{}. {}", i + 1, format_point(point)),
+                    }
+                })
+                .collect();
+            let half = form
+                .half
+                .map(|h| format!(" + first disk {}, click the second", format_point(&h)))
+                .unwrap_or_default();
+            lines.push(Line::from(vec![
+                Span::styled(
+                    format!("{kind}: "),
+                    Style::default().add_modifier(Modifier::BOLD),
+                ),
+                Span::raw(if steps.is_empty() {
+                    "no point yet".to_string()
+                } else {
+                    steps.join("  ")
+                }),
+                Span::raw(half),
+            ]));
+            if let Some(error) = &form.error {
+                lines.push(Line::styled(error.clone(), Style::default().fg(ERROR)));
+            } else if let Some(preview) = &form.preview {
+                lines.push(Line::styled(
+                    preview.clone(),
+                    Style::default().fg(Color::LightGreen),
+                ));
+            }
+        }
+        _ if s.request.is_some() => {
+            lines.push(Line::styled(
+                "a answer · t fill with the teacher's suggestion · d decline",
+                Style::default().fg(Color::Gray),
+            ));
+        }
+        _ => {}
+    }
+    let block = Block::bordered()
+        .border_style(Style::default().fg(WAITING))
+        .title(title);
+    frame.render_widget(
+        Paragraph::new(lines).block(block).wrap(Wrap { trim: true }),
+        area,
+    );
+}

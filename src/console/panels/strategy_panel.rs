@@ -1,0 +1,68 @@
+//! Strategy choices: episodes per space and strategy, each strategy's share of the last
+//! 1,000 episodes as a bar, and which teacher a strategy asks (its name says it).
+
+use ratatui::Frame;
+use ratatui::layout::{Constraint, Rect};
+use ratatui::style::{Color, Modifier, Style};
+use ratatui::widgets::{Cell, Row, Table};
+
+use crate::console::model::Model;
+
+/// Draws the strategy table into `area`.
+pub fn draw(frame: &mut Frame, area: Rect, model: &Model, focused: bool) {
+    let s = &model.snapshot;
+    let block = super::titled("Strategies · last 1,000", focused);
+    let bar_width = 5usize;
+    let mut header = vec![Cell::from("strategy"), Cell::from("recent")];
+    header.extend(
+        s.spaces
+            .iter()
+            .map(|sp| Cell::from(sp.name.replace("omega", "Ω"))),
+    );
+    let rows = s.strategies.iter().enumerate().map(|(i, name)| {
+        let share = s.recent_shares.get(i).copied().unwrap_or(0.0);
+        let filled = ((share * bar_width as f64).round() as usize).min(bar_width);
+        let mut cells = vec![
+            Cell::from(short(name)),
+            Cell::from(format!(
+                "{}{}{:>4.0}%",
+                "█".repeat(filled),
+                "·".repeat(bar_width - filled),
+                share * 100.0
+            )),
+        ];
+        cells.extend(
+            (0..s.spaces.len())
+                .map(|space| {
+                    s.counts
+                        .get(space)
+                        .and_then(|row| row.get(i))
+                        .copied()
+                        .unwrap_or(0)
+                })
+                .map(|n| Cell::from(format!("{n}"))),
+        );
+        Row::new(cells)
+    });
+    let mut widths = vec![Constraint::Length(13), Constraint::Length(10)];
+    widths.extend(s.spaces.iter().map(|_| Constraint::Length(5)));
+    let table = Table::new(rows, widths)
+        .header(
+            Row::new(header).style(
+                Style::default()
+                    .fg(Color::Gray)
+                    .add_modifier(Modifier::BOLD),
+            ),
+        )
+        .block(block);
+    frame.render_widget(table, area);
+}
+
+/// A strategy's name made short enough for the table (`mimic:PolicyTeacher1` as
+/// `mimic:PT1`, `imitate:ProceduralTeacher3` as `imitate:ProcT3`).
+fn short(name: &str) -> String {
+    name.replace("mimic:PolicyTeacher", "mimic PT")
+        .replace("imitate:ProceduralTeacher", "imitate T")
+        .replace("operator-procedure", "op procedure")
+        .replace("operator-policy", "op pointing")
+}

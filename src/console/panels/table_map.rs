@@ -1,0 +1,152 @@
+//! The table map, seen from above (braille canvas): the table, both disks where the last
+//! episode left them, its touches, the tip's path, the arm's links, the goal, the form's
+//! points and crosshair, and the pointer's table coordinates. The map's inner area is kept
+//! in the model so that a mouse cell can be turned into table metres.
+
+use ratatui::Frame;
+use ratatui::layout::Rect;
+use ratatui::style::{Color, Style};
+use ratatui::symbols::Marker;
+use ratatui::text::Line as TextLine;
+use ratatui::widgets::Paragraph;
+use ratatui::widgets::canvas::{Canvas, Circle, Line, Rectangle};
+
+use crate::console::model::{Mode, Model};
+use crate::console::panels::palette::{ARM, DISK_ONE, DISK_TWO, GOAL, TIP_PATH, TOUCH};
+use crate::console::snapshot::MapGeometry;
+use crate::math::Real;
+
+/// The map's bounds in table coordinates: the table and the robot's base, with a margin.
+pub fn bounds(map: &MapGeometry) -> ([Real; 2], [Real; 2]) {
+    let [hx, hy] = map.table.half_extents();
+    let margin = 0.05;
+    let lower = [
+        (-hx).min(map.base[0]) - margin,
+        (-hy).min(map.base[1]) - margin,
+    ];
+    let upper = [hx.max(map.base[0]) + margin, hy.max(map.base[1]) + margin];
+    (lower, upper)
+}
+
+/// Draws the map into `area`; records its inner area in the model.
+pub fn draw(frame: &mut Frame, area: Rect, model: &mut Model, focused: bool) {
+    let pointer = model
+        .pointer
+        .map(|[x, y]| format!(" pointer ({x:+.3}, {y:+.3}) m "))
+        .unwrap_or_default();
+    let block =
+        super::titled("Table", focused).title_bottom(TextLine::from(pointer).right_aligned());
+    let Some(map) = model.snapshot.map.clone() else {
+        model.map_area = None;
+        frame.render_widget(Paragraph::new("this world has no table").block(block), area);
+        return;
+    };
+    let inner = block.inner(area);
+    model.map_area = (inner.width > 0 && inner.height > 0).then_some(inner);
+    let (lower, upper) = bounds(&map);
+    let marker = if model.ascii {
+        Marker::Dot
+    } else {
+        Marker::Braille
+    };
+    let model = &*model;
+    let canvas = Canvas::default()
+        .block(block)
+        .marker(marker)
+        .x_bounds([lower[0], upper[0]])
+        .y_bounds([lower[1], upper[1]])
+        .paint(move |ctx| {
+            let [hx, hy] = map.table.half_extents();
+            ctx.draw(&Rectangle {
+                x: -hx,
+                y: -hy,
+                width: 2.0 * hx,
+                height: 2.0 * hy,
+                color: Color::DarkGray,
+            });
+            ctx.print(
+                map.base[0],
+                map.base[1],
+                TextLine::styled("◼ base", Style::default().fg(ARM)),
+            );
+            let radius = map.table.object_radius;
+            let disks = model
+                .snapshot
+                .episode
+                .as_ref()
+                .map_or(map.table.object_starts, |e| e.disks);
+            if let Some(episode) = &model.snapshot.episode {
+                for pair in episode.tip_path.windows(2) {
+                    ctx.draw(&Line {
+                        x1: pair[0][0],
+                        y1: pair[0][1],
+                        x2: pair[1][0],
+                        y2: pair[1][1],
+                        color: TIP_PATH,
+                    });
+                }
+                ctx.layer();
+                for pair in episode.arm.windows(2) {
+                    ctx.draw(&Line {
+                        x1: pair[0][0],
+                        y1: pair[0][1],
+                        x2: pair[1][0],
+                        y2: pair[1][1],
+                        color: ARM,
+                    });
+                }
+                for touch in &episode.touches {
+                    ctx.print(
+                        touch[0],
+                        touch[1],
+                        TextLine::styled("x", Style::default().fg(TOUCH)),
+                    );
+                }
+            }
+            ctx.layer();
+            for (disk, color) in disks.iter().zip([DISK_ONE, DISK_TWO]) {
+                ctx.draw(&Circle {
+                    x: disk[0],
+                    y: disk[1],
+                    radius,
+                    color,
+                });
+            }
+            if let Some(request) = &model.snapshot.request {
+                let goal = &request.request.goal;
+                for (i, pair) in goal.point.chunks(2).enumerate() {
+                    if let ([x, y], true) = (pair, goal.space < 4) {
+                        let label = if goal.point.len() > 2 {
+                            format!("◎{}", i + 1)
+                        } else {
+                            "◎ goal".to_string()
+                        };
+                        ctx.print(*x, *y, TextLine::styled(label, Style::default().fg(GOAL)));
+                    }
+                }
+            }
+            if let Mode::Form(form) = &model.mode {
+                for (i, (_, point)) in form.steps.iter().enumerate() {
+                    for pair in point.chunks(2) {
+                        if let [x, y] = pair {
+                            ctx.print(
+                                *x,
+                                *y,
+                                TextLine::styled(format!("{}", i + 1), Style::default().fg(GOAL)),
+                            );
+                        }
+                    }
+                }
+                if let Some([x, y]) = form.half {
+                    ctx.print(x, y, TextLine::styled("½", Style::default().fg(GOAL)));
+                }
+                let [cx, cy] = form.crosshair;
+                ctx.print(
+                    cx,
+                    cy,
+                    TextLine::styled("+", Style::default().fg(Color::White)),
+                );
+            }
+        });
+    frame.render_widget(canvas, area);
+}

@@ -1,0 +1,113 @@
+//! The console's one adapter to crossterm: entering and leaving the terminal's raw,
+//! alternate-screen, mouse-capturing mode (also from a panic, in either thread), and
+//! turning crossterm's events into the model's messages.
+
+use std::io::{Stdout, Write};
+use std::time::Duration;
+
+use crossterm::event::{
+    self, DisableMouseCapture, EnableMouseCapture, Event, KeyCode, KeyEvent, KeyEventKind,
+    KeyModifiers, MouseButton, MouseEventKind,
+};
+use crossterm::execute;
+use crossterm::terminal::{
+    EnterAlternateScreen, LeaveAlternateScreen, disable_raw_mode, enable_raw_mode,
+};
+use ratatui::Terminal;
+use ratatui::backend::CrosstermBackend;
+
+use crate::console::model::{Key, Message, MouseKind};
+
+/// The terminal the console draws on.
+pub type ConsoleTerminal = Terminal<CrosstermBackend<Stdout>>;
+
+/// Puts the terminal back in cooked mode: main screen, no mouse capture, cursor shown.
+/// Safe to call more than once, and from a panic hook.
+pub fn restore() {
+    let _ = disable_raw_mode();
+    let mut out = std::io::stdout();
+    let _ = execute!(
+        out,
+        DisableMouseCapture,
+        LeaveAlternateScreen,
+        crossterm::cursor::Show
+    );
+    let _ = out.flush();
+}
+
+/// While alive, the terminal is the console's; dropped, it is restored.
+pub struct TerminalGuard {
+    /// The terminal to draw on.
+    pub terminal: ConsoleTerminal,
+}
+
+impl TerminalGuard {
+    /// Takes the terminal, and makes any panic restore it before its message is printed.
+    pub fn enter() -> std::io::Result<Self> {
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            restore();
+            previous(info);
+        }));
+        enable_raw_mode()?;
+        let mut out = std::io::stdout();
+        if let Err(error) = execute!(out, EnterAlternateScreen, EnableMouseCapture) {
+            restore();
+            return Err(error);
+        }
+        let terminal = Terminal::new(CrosstermBackend::new(out)).inspect_err(|_| restore())?;
+        Ok(Self { terminal })
+    }
+}
+
+impl Drop for TerminalGuard {
+    fn drop(&mut self) {
+        restore();
+        let _ = self.terminal.show_cursor();
+    }
+}
+
+/// The next input within `timeout`, as a message (`None`: nothing, or nothing the console
+/// uses; a resize needs no message, the next draw takes the new size).
+pub fn next_message(timeout: Duration) -> std::io::Result<Option<Message>> {
+    if !event::poll(timeout)? {
+        return Ok(None);
+    }
+    Ok(match event::read()? {
+        Event::Key(key) => key_message(key),
+        Event::Mouse(mouse) => match mouse.kind {
+            MouseEventKind::Moved | MouseEventKind::Drag(_) => {
+                Some(Message::Mouse(MouseKind::Moved, mouse.column, mouse.row))
+            }
+            MouseEventKind::Down(MouseButton::Left) => {
+                Some(Message::Mouse(MouseKind::Click, mouse.column, mouse.row))
+            }
+            _ => None,
+        },
+        Event::Resize(..) => Some(Message::Tick(0.0)),
+        _ => None,
+    })
+}
+
+fn key_message(key: KeyEvent) -> Option<Message> {
+    if key.kind == KeyEventKind::Release {
+        return None;
+    }
+    let control = key.modifiers.contains(KeyModifiers::CONTROL);
+    let key = match key.code {
+        KeyCode::Char('c') if control => Key::CtrlC,
+        KeyCode::Char('d') if control => Key::CtrlD,
+        KeyCode::Char(c) if !control => Key::Char(c),
+        KeyCode::Enter => Key::Enter,
+        KeyCode::Esc => Key::Esc,
+        KeyCode::Backspace => Key::Backspace,
+        KeyCode::Tab => Key::Tab,
+        KeyCode::BackTab => Key::BackTab,
+        KeyCode::Up => Key::Up,
+        KeyCode::Down => Key::Down,
+        KeyCode::Left => Key::Left,
+        KeyCode::Right => Key::Right,
+        _ => return None,
+    };
+    Some(Message::Key(key))
+}

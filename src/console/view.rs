@@ -1,0 +1,135 @@
+//! The console's screen: the full layout from 140 x 40 (made for 160 x 50), a reduced one
+//! from 80 x 24 (the map and one switchable panel), and below that a message with the size
+//! needed. Drawing reads the model and records only where the map went.
+
+use ratatui::Frame;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::style::{Color, Style};
+use ratatui::widgets::{Block, Paragraph, Wrap};
+
+use crate::console::model::{Mode, Model, Panel};
+use crate::console::panels::palette::ERROR;
+use crate::console::panels::{
+    error_chart, event_log, help_screen, interest_map, key_line, request_prompt, status_line,
+    strategy_panel, table_map,
+};
+
+/// The smallest terminal the console draws in.
+pub const MIN_SIZE: (u16, u16) = (80, 24);
+/// The smallest terminal of the full layout.
+pub const FULL_SIZE: (u16, u16) = (140, 40);
+
+/// Draws the whole screen.
+pub fn draw(frame: &mut Frame, model: &mut Model) {
+    let area = frame.area();
+    if area.width < MIN_SIZE.0 || area.height < MIN_SIZE.1 {
+        model.map_area = None;
+        too_small(frame, area);
+        return;
+    }
+    let [status, body, message, keys] = Layout::vertical([
+        Constraint::Length(1),
+        Constraint::Min(1),
+        Constraint::Length(1),
+        Constraint::Length(1),
+    ])
+    .areas(area);
+    status_line::draw(frame, status, model);
+    if area.width >= FULL_SIZE.0 && area.height >= FULL_SIZE.1 {
+        full(frame, body, model);
+    } else {
+        reduced(frame, body, model);
+    }
+    key_line::draw(frame, message, keys, model);
+    if let Some(panic) = model.snapshot.panic.clone() {
+        let text = format!("the learner stopped: {panic}\nthe last save is kept; q quits");
+        let popup = centred(body, 70, 5);
+        frame.render_widget(ratatui::widgets::Clear, popup);
+        frame.render_widget(
+            Paragraph::new(text)
+                .wrap(Wrap { trim: true })
+                .style(Style::default().fg(ERROR))
+                .block(Block::bordered().title(" Error ")),
+            popup,
+        );
+    }
+    if model.mode == Mode::Help {
+        help_screen::draw(frame, body);
+    }
+}
+
+fn full(frame: &mut Frame, body: Rect, model: &mut Model) {
+    let [top, bottom] =
+        Layout::vertical([Constraint::Percentage(64), Constraint::Percentage(36)]).areas(body);
+    let [map, interest, strategies] = Layout::horizontal([
+        Constraint::Percentage(38),
+        Constraint::Percentage(34),
+        Constraint::Percentage(28),
+    ])
+    .areas(top);
+    let [errors, log] =
+        Layout::horizontal([Constraint::Percentage(60), Constraint::Percentage(40)]).areas(bottom);
+    let panel = model.panel;
+    table_map::draw(frame, map, model, false);
+    interest_map::draw(frame, interest, model, panel == Panel::Interest);
+    strategy_panel::draw(frame, strategies, model, panel == Panel::Strategies);
+    if request_prompt::shown(model) {
+        request_prompt::draw(frame, errors, model, false);
+    } else {
+        error_chart::draw(frame, errors, model, panel == Panel::Errors);
+    }
+    event_log::draw(frame, log, model, panel == Panel::Log);
+}
+
+fn reduced(frame: &mut Frame, body: Rect, model: &mut Model) {
+    let prompt = request_prompt::shown(model);
+    let [main, strip] = Layout::vertical([
+        Constraint::Min(1),
+        Constraint::Length(if prompt { 5 } else { 0 }),
+    ])
+    .areas(body);
+    let [map, side] =
+        Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)]).areas(main);
+    table_map::draw(frame, map, model, false);
+    match model.panel {
+        Panel::Interest => interest_map::draw(frame, side, model, true),
+        Panel::Strategies => strategy_panel::draw(frame, side, model, true),
+        Panel::Errors => error_chart::draw(frame, side, model, true),
+        Panel::Log => event_log::draw(frame, side, model, true),
+    }
+    if prompt {
+        request_prompt::draw(frame, strip, model, true);
+    }
+}
+
+fn too_small(frame: &mut Frame, area: Rect) {
+    let text = format!(
+        "sgim needs a terminal of at least {} x {} (this one is {} x {})",
+        MIN_SIZE.0, MIN_SIZE.1, area.width, area.height
+    );
+    let height = 3.min(area.height);
+    let popup = Rect {
+        x: area.x,
+        y: area.y + (area.height - height) / 2,
+        width: area.width,
+        height,
+    };
+    frame.render_widget(
+        Paragraph::new(text)
+            .wrap(Wrap { trim: true })
+            .style(Style::default().fg(Color::Yellow))
+            .centered(),
+        popup,
+    );
+}
+
+fn centred(area: Rect, width: u16, height: u16) -> Rect {
+    let width = width.min(area.width);
+    let height = height.min(area.height);
+    Rect {
+        x: area.x + (area.width - width) / 2,
+        y: area.y + (area.height - height) / 2,
+        width,
+        height,
+    }
+}

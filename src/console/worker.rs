@@ -1,0 +1,577 @@
+//! The console's worker: it owns the session's driver, applies the UI's commands between
+//! episodes, runs episodes in slices of a few milliseconds (or at the operator's speed),
+//! and makes the snapshots the UI draws from. It can be stepped synchronously (tests, the
+//! console benchmark) or on its own thread ([`spawn`]), where a panic is caught and
+//! reported, the last save kept.
+
+use std::collections::VecDeque;
+use std::panic::AssertUnwindSafe;
+use std::path::{Path, PathBuf};
+use std::sync::mpsc::{Receiver, RecvTimeoutError, Sender, TryRecvError};
+use std::sync::{Arc, Mutex};
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
+
+use crate::console::command::{Command, Speed, ViewSelection};
+use crate::console::snapshot::{ErrorPoint, MapGeometry, RunState, Snapshot};
+use crate::headless::run_summary::RunSummary;
+use crate::math::Real;
+use crate::session::answer_preview::AnswerPreview;
+use crate::session::driver::{Driver, Progress};
+use crate::session::interest_view::InterestView;
+use crate::session::{OperatorAction, SessionEvent};
+use crate::world::World;
+
+/// Episodes the strategy shares are measured over.
+pub const RECENT_EPISODES: usize = 1_000;
+/// Recent goals the interest panel marks.
+pub const RECENT_GOALS: usize = 30;
+/// The longest the worker runs before looking at its commands again.
+pub const SLICE: Duration = Duration::from_millis(5);
+
+/// What the worker tells the UI besides snapshots.
+#[derive(Clone, Debug, PartialEq)]
+pub enum WorkerEvent {
+    /// A session event worth the log (episodes only when the operator made them).
+    Session(SessionEvent),
+    /// The preview of an answer, or why it cannot be used.
+    Preview(Result<AnswerPreview, String>),
+    /// An operator action was refused; nothing changed.
+    Refused {
+        /// The action.
+        action: OperatorAction,
+        /// Why.
+        message: String,
+    },
+    /// A save was loaded and replaces the session.
+    Loaded(PathBuf),
+    /// The run ended and its files were written (or could not be).
+    Ended(Result<String, String>),
+    /// The worker panicked; the last save is kept.
+    Panicked(String),
+}
+
+/// Builds the driver of a save the operator loads.
+pub type Loader = Box<dyn Fn(&Path) -> Result<Driver, String> + Send>;
+
+/// The worker's state.
+pub struct Worker {
+    driver: Option<Driver>,
+    loader: Loader,
+    paused: bool,
+    step_once: bool,
+    speed: Speed,
+    credit: Real,
+    credited_at: Instant,
+    view: ViewSelection,
+    state: RunState,
+    counts: Vec<Vec<usize>>,
+    recent: VecDeque<usize>,
+    recent_goals: VecDeque<(usize, Vec<Real>)>,
+    last_episode: Option<usize>,
+    rate: VecDeque<(Instant, usize)>,
+    saved_at: Option<Instant>,
+    saved_episodes: usize,
+    quit: bool,
+    summary: Option<RunSummary>,
+}
+
+impl Worker {
+    /// A worker over `driver`, running at full speed.
+    pub fn new(driver: Driver, loader: Loader) -> Self {
+        let mut worker = Self {
+            driver: None,
+            loader,
+            paused: false,
+            step_once: false,
+            speed: Speed::Max,
+            credit: 0.0,
+            credited_at: Instant::now(),
+            view: ViewSelection::default(),
+            state: RunState::Running,
+            counts: Vec::new(),
+            recent: VecDeque::new(),
+            recent_goals: VecDeque::new(),
+            last_episode: None,
+            rate: VecDeque::new(),
+            saved_at: None,
+            saved_episodes: 0,
+            quit: false,
+            summary: None,
+        };
+        worker.take(driver);
+        worker
+    }
+
+    /// Starts counting over a (new) driver's memory.
+    fn take(&mut self, driver: Driver) {
+        let learner = driver.session().learner();
+        let spaces = driver.session().world().spaces().len();
+        self.counts = vec![vec![0; learner.strategies().len()]; spaces];
+        self.recent.clear();
+        self.recent_goals.clear();
+        let episodes = learner.memory().episodes();
+        for episode in episodes {
+            self.count(
+                learner.strategies(),
+                episode.strategy,
+                episode.goal.as_ref().map(|g| (g.goal.space, &g.goal.point)),
+            );
+        }
+        self.last_episode = episodes.len().checked_sub(1);
+        self.saved_episodes = episodes.len();
+        self.state = RunState::Running;
+        self.driver = Some(driver);
+    }
+
+    fn count(
+        &mut self,
+        strategies: &[crate::learner::Strategy],
+        strategy: crate::learner::Strategy,
+        goal: Option<(usize, &Vec<Real>)>,
+    ) {
+        let Some(column) = strategies.iter().position(|s| *s == strategy) else {
+            return;
+        };
+        if let Some((space, point)) = goal {
+            if let Some(cell) = self
+                .counts
+                .get_mut(space)
+                .and_then(|row| row.get_mut(column))
+            {
+                *cell += 1;
+            }
+            self.recent_goals.push_back((space, point.clone()));
+            if self.recent_goals.len() > RECENT_GOALS * 8 {
+                self.recent_goals.pop_front();
+            }
+        }
+        self.recent.push_back(column);
+        if self.recent.len() > RECENT_EPISODES {
+            self.recent.pop_front();
+        }
+    }
+
+    /// The driver, while the run goes on.
+    pub fn driver(&self) -> Option<&Driver> {
+        self.driver.as_ref()
+    }
+
+    /// Whether the worker has nothing to do until a command comes.
+    pub fn idle(&self) -> bool {
+        self.driver.is_none()
+            || (self.paused && !self.step_once)
+            || matches!(self.state, RunState::Waiting | RunState::Finished)
+    }
+
+    /// Whether the run has ended and its files are written.
+    pub fn ended(&self) -> bool {
+        self.quit
+    }
+
+    /// The end-of-run summary, once ended.
+    pub fn summary(&self) -> Option<&RunSummary> {
+        self.summary.as_ref()
+    }
+
+    /// Applies one command.
+    pub fn handle(&mut self, command: Command, events: &mut Vec<WorkerEvent>) {
+        match command {
+            Command::Act(action) => self.act(action, events),
+            Command::Preview(answer) => {
+                if let Some(driver) = &self.driver {
+                    events.push(WorkerEvent::Preview(
+                        driver.preview(&answer).map_err(|e| e.to_string()),
+                    ));
+                }
+            }
+            Command::Pause(paused) => {
+                self.paused = paused;
+                self.step_once = false;
+                self.credited_at = Instant::now();
+            }
+            Command::StepOnce => {
+                self.paused = true;
+                self.step_once = true;
+            }
+            Command::Speed(speed) => {
+                self.speed = speed;
+                self.credit = 0.0;
+                self.credited_at = Instant::now();
+            }
+            Command::View(view) => self.view = view,
+            Command::Load(path) => self.load(&path, events),
+            Command::Quit => self.end(events),
+        }
+    }
+
+    fn act(&mut self, action: OperatorAction, events: &mut Vec<WorkerEvent>) {
+        let Some(driver) = self.driver.as_mut() else {
+            events.push(WorkerEvent::Refused {
+                action,
+                message: "the run has ended".to_string(),
+            });
+            return;
+        };
+        let saving = matches!(action, OperatorAction::Save(_));
+        let stop = action == OperatorAction::Stop;
+        let mut session_events = Vec::new();
+        if let Err(error) = driver.apply(action.clone(), &mut session_events) {
+            events.push(WorkerEvent::Refused {
+                action,
+                message: error.to_string(),
+            });
+        }
+        self.absorb(session_events, events);
+        // A waiting worker looks again: the action may have answered the request (a step
+        // finds out at once if it still waits).
+        if self.state == RunState::Waiting {
+            self.state = RunState::Running;
+        }
+        if saving {
+            self.saved_at = Some(Instant::now());
+        }
+        if stop {
+            self.end(events);
+        }
+    }
+
+    fn load(&mut self, path: &Path, events: &mut Vec<WorkerEvent>) {
+        let same = self.driver.as_ref().and_then(|d| d.save_path()) == Some(path);
+        // The save being written by this session is finished first (its lock released);
+        // another one is loaded first, so a refused load leaves this session running.
+        if same {
+            self.end(events);
+        }
+        match (self.loader)(path) {
+            Ok(driver) => {
+                if !same {
+                    self.end(events);
+                }
+                self.quit = false;
+                self.summary = None;
+                self.take(driver);
+                events.push(WorkerEvent::Loaded(path.to_path_buf()));
+            }
+            Err(message) => events.push(WorkerEvent::Refused {
+                action: OperatorAction::Save(Some(path.display().to_string())),
+                message: format!("cannot load {}: {message}", path.display()),
+            }),
+        }
+    }
+
+    /// Finishes the run: last evaluation, save, end-of-run files.
+    fn end(&mut self, events: &mut Vec<WorkerEvent>) {
+        if let Some(driver) = self.driver.take() {
+            self.state = RunState::Finished;
+            let out = driver.out().display().to_string();
+            match driver.finish() {
+                Ok((_, summary)) => {
+                    self.summary = Some(summary);
+                    events.push(WorkerEvent::Ended(Ok(out)));
+                }
+                Err(error) => events.push(WorkerEvent::Ended(Err(error.to_string()))),
+            }
+        }
+        self.quit = true;
+    }
+
+    /// Runs for at most `slice` of wall time: as many episodes as the speed allows, one
+    /// when stepping once, none when idle.
+    pub fn work(&mut self, slice: Duration, events: &mut Vec<WorkerEvent>) {
+        let started = Instant::now();
+        let mut session_events = Vec::new();
+        while !self.idle() {
+            if let Speed::PerSecond(rate) = self.speed
+                && !self.step_once
+            {
+                let now = Instant::now();
+                let gained = now.duration_since(self.credited_at).as_secs_f64() * rate as Real;
+                self.credited_at = now;
+                self.credit = (self.credit + gained).min(rate as Real * 0.25 + 1.0);
+                if self.credit < 1.0 {
+                    break;
+                }
+            }
+            let Some(driver) = self.driver.as_mut() else {
+                break;
+            };
+            let before = driver.episodes();
+            let progress = match driver.step(&mut session_events) {
+                Ok(progress) => progress,
+                Err(error) => {
+                    session_events.push(SessionEvent::Error(format!(
+                        "the run's outputs cannot be written ({error}); paused"
+                    )));
+                    self.paused = true;
+                    break;
+                }
+            };
+            let ran = driver.episodes() > before;
+            self.state = match progress {
+                Progress::Ran => RunState::Running,
+                Progress::Waiting => RunState::Waiting,
+                Progress::Finished => RunState::Finished,
+            };
+            self.absorb(std::mem::take(&mut session_events), events);
+            if ran {
+                self.credit -= 1.0;
+                if self.step_once {
+                    self.step_once = false;
+                }
+            }
+            if started.elapsed() >= slice {
+                break;
+            }
+        }
+        self.absorb(session_events, events);
+    }
+
+    /// Keeps the counters current and passes on what the log shows.
+    fn absorb(&mut self, session_events: Vec<SessionEvent>, events: &mut Vec<WorkerEvent>) {
+        for event in session_events {
+            match &event {
+                SessionEvent::Episode(report) => {
+                    let strategies = self
+                        .driver
+                        .as_ref()
+                        .map(|d| d.session().learner().strategies().to_vec())
+                        .unwrap_or_default();
+                    let goal = report.goal.as_ref().map(|g| (g.space, &g.point));
+                    self.count(&strategies, report.strategy, goal);
+                    self.last_episode = Some(report.number);
+                    let now = Instant::now();
+                    self.rate.push_back((now, report.number + 1));
+                    while self
+                        .rate
+                        .front()
+                        .is_some_and(|(t, _)| now.duration_since(*t) > Duration::from_secs(3))
+                    {
+                        self.rate.pop_front();
+                    }
+                    if report.operator_made {
+                        events.push(WorkerEvent::Session(event));
+                    }
+                }
+                SessionEvent::Saved(report) => {
+                    self.saved_at = Some(Instant::now());
+                    self.saved_episodes = report.episodes;
+                    events.push(WorkerEvent::Session(event));
+                }
+                SessionEvent::RequestOpened(_) => {
+                    self.state = RunState::Waiting;
+                    events.push(WorkerEvent::Session(event));
+                }
+                _ => events.push(WorkerEvent::Session(event)),
+            }
+        }
+    }
+
+    /// A copy of the state for drawing.
+    pub fn snapshot(&self) -> Snapshot {
+        let Some(driver) = &self.driver else {
+            return Snapshot {
+                state: RunState::Finished,
+                ..Snapshot::default()
+            };
+        };
+        let session = driver.session();
+        let scenario = session.scenario();
+        let learner = session.learner();
+        let spaces = session.world().spaces().to_vec();
+        let strategies: Vec<String> = learner
+            .strategies()
+            .iter()
+            .map(|s| learner.strategy_name(*s))
+            .collect();
+        let mut shares = vec![0.0; strategies.len()];
+        for column in &self.recent {
+            if let Some(share) = shares.get_mut(*column) {
+                *share += 1.0;
+            }
+        }
+        let total = self.recent.len().max(1) as Real;
+        shares.iter_mut().for_each(|s| *s /= total);
+        let episodes_per_second = match (self.rate.front(), self.rate.back()) {
+            (Some((t0, n0)), Some((t1, n1))) if t1 > t0 => {
+                (n1 - n0) as Real / t1.duration_since(*t0).as_secs_f64()
+            }
+            _ => 0.0,
+        };
+        let state = match self.state {
+            RunState::Running if self.paused => RunState::Paused,
+            RunState::Running if session.evaluation_due() => RunState::Evaluating,
+            other => other,
+        };
+        Snapshot {
+            scenario: scenario.name.clone(),
+            algorithm: scenario.algorithm.name().to_string(),
+            seed: scenario.seed,
+            state,
+            paused: self.paused,
+            speed: Some(self.speed),
+            episodes: learner.memory().len(),
+            budget: session.budget(),
+            episodes_per_second,
+            save_path: driver.save_path().map(Path::to_path_buf),
+            saved_ago_s: self.saved_at.map(|t| t.elapsed().as_secs_f64()),
+            unsaved: learner.memory().len().saturating_sub(self.saved_episodes),
+            out: driver.out().to_path_buf(),
+            rule: driver.rule().clone(),
+            timeout_s: scenario.operator_timeout_s,
+            request: driver.pending_request(),
+            episode: self.last_episode.and_then(|n| driver.episode_view(n)),
+            map: session.world().yumi().map(|yumi| MapGeometry {
+                table: yumi.table().clone(),
+                base: yumi.table().to_table(0.0, 0.0),
+            }),
+            interest: InterestView::of(
+                learner,
+                &spaces,
+                self.view.space,
+                self.view.filter,
+                self.view.dims,
+            ),
+            recent_goals: self
+                .recent_goals
+                .iter()
+                .filter(|(space, _)| *space == self.view.space)
+                .rev()
+                .take(RECENT_GOALS)
+                .map(|(_, point)| point.clone())
+                .collect(),
+            spaces,
+            view: self.view,
+            strategies,
+            strategy_ids: learner.strategies().to_vec(),
+            counts: self.counts.clone(),
+            recent_shares: shares,
+            errors: session
+                .evaluations()
+                .iter()
+                .map(|e| ErrorPoint {
+                    episode: e.episode,
+                    global: e.global,
+                    per_space: e.per_space.clone(),
+                })
+                .collect(),
+            panic: None,
+        }
+    }
+}
+
+/// The UI's end of a worker thread.
+pub struct WorkerHandle {
+    /// Commands to the worker.
+    pub commands: Sender<Command>,
+    /// Events from the worker.
+    pub events: Receiver<WorkerEvent>,
+    /// The latest snapshot (taken by the UI; the worker replaces it).
+    pub snapshot: Arc<Mutex<Option<Snapshot>>>,
+    /// The thread.
+    pub thread: JoinHandle<()>,
+}
+
+/// Runs `worker` on its own thread; snapshots at most every `frame` (every 100 ms at full
+/// speed, where heavy panels need not follow each episode), and at once after a request,
+/// an evaluation or a command.
+pub fn spawn(worker: Worker, frame: Duration) -> WorkerHandle {
+    let (commands, command_rx) = std::sync::mpsc::channel();
+    let (event_tx, events) = std::sync::mpsc::channel();
+    let snapshot = Arc::new(Mutex::new(None));
+    let slot = Arc::clone(&snapshot);
+    let thread = std::thread::spawn(move || {
+        let panic_tx = event_tx.clone();
+        let result = std::panic::catch_unwind(AssertUnwindSafe(move || {
+            worker_loop(worker, &command_rx, &event_tx, &slot, frame);
+        }));
+        if let Err(payload) = result {
+            let message = payload
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| payload.downcast_ref::<String>().cloned())
+                .unwrap_or_else(|| "the worker panicked".to_string());
+            let _ = panic_tx.send(WorkerEvent::Panicked(message));
+        }
+    });
+    WorkerHandle {
+        commands,
+        events,
+        snapshot,
+        thread,
+    }
+}
+
+fn worker_loop(
+    mut worker: Worker,
+    commands: &Receiver<Command>,
+    events: &Sender<WorkerEvent>,
+    slot: &Mutex<Option<Snapshot>>,
+    frame: Duration,
+) {
+    let mut out = Vec::new();
+    let mut published = Instant::now() - frame * 4;
+    loop {
+        let mut urgent = false;
+        let first = if worker.idle() {
+            match commands.recv_timeout(frame) {
+                Ok(command) => Some(command),
+                Err(RecvTimeoutError::Timeout) => None,
+                Err(RecvTimeoutError::Disconnected) => return,
+            }
+        } else {
+            match commands.try_recv() {
+                Ok(command) => Some(command),
+                Err(TryRecvError::Empty) => None,
+                Err(TryRecvError::Disconnected) => return,
+            }
+        };
+        if let Some(command) = first {
+            urgent = true;
+            worker.handle(command, &mut out);
+            while let Ok(command) = commands.try_recv() {
+                worker.handle(command, &mut out);
+            }
+        }
+        if worker.ended() {
+            publish(&worker, slot);
+            for event in out.drain(..) {
+                let _ = events.send(event);
+            }
+            // Wait for a load or the UI to go away.
+            match commands.recv() {
+                Ok(command) => {
+                    worker.handle(command, &mut out);
+                    continue;
+                }
+                Err(_) => return,
+            }
+        }
+        worker.work(SLICE, &mut out);
+        urgent |= out.iter().any(|e| {
+            matches!(
+                e,
+                WorkerEvent::Session(SessionEvent::RequestOpened(_) | SessionEvent::Evaluated(_))
+            )
+        });
+        for event in out.drain(..) {
+            let _ = events.send(event);
+        }
+        let interval = if worker.speed == Speed::Max && !worker.idle() {
+            frame.max(Duration::from_millis(100))
+        } else {
+            frame
+        };
+        if urgent || published.elapsed() >= interval {
+            publish(&worker, slot);
+            published = Instant::now();
+        }
+    }
+}
+
+fn publish(worker: &Worker, slot: &Mutex<Option<Snapshot>>) {
+    let snapshot = worker.snapshot();
+    if let Ok(mut slot) = slot.lock() {
+        *slot = Some(snapshot);
+    }
+}
