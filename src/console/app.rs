@@ -15,6 +15,9 @@ pub const FRAMES_PER_SECOND: u32 = 30;
 /// Worker events taken per frame, at most (the rest wait for the next frame).
 pub const EVENTS_PER_FRAME: usize = 256;
 
+/// Makes the UI thread panic after this many milliseconds (the terminal-hygiene test).
+pub const PANIC_AFTER_VARIABLE: &str = "SGIM_CONSOLE_PANIC_AFTER_MS";
+
 /// How the console ended.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum ConsoleExit {
@@ -27,7 +30,7 @@ pub enum ConsoleExit {
 /// Runs the console over `worker` until the operator quits.
 pub fn run(worker: Worker, ascii: bool) -> std::io::Result<ConsoleExit> {
     let frame = Duration::from_secs(1) / FRAMES_PER_SECOND;
-    let handle = spawn(worker, frame);
+    let handle = spawn(worker, frame)?;
     let mut guard = TerminalGuard::enter()?;
     let mut model = Model::new(ascii);
     let exit = ui_loop(&mut guard, &handle, &mut model, frame);
@@ -51,6 +54,12 @@ fn ui_loop(
 ) -> std::io::Result<()> {
     let mut dirty = true;
     let mut last_draw = Instant::now() - frame;
+    // For the terminal-hygiene test (tests/console_terminal.rs): the UI thread panics
+    // after this many milliseconds, and the terminal must come back in cooked mode.
+    let panic_at = std::env::var(PANIC_AFTER_VARIABLE)
+        .ok()
+        .and_then(|v| v.parse::<u64>().ok())
+        .map(|ms| Instant::now() + Duration::from_millis(ms));
     let mut last_tick = Instant::now();
     loop {
         for event in handle.events.try_iter().take(EVENTS_PER_FRAME) {
@@ -76,6 +85,10 @@ fn ui_loop(
         }
         if model.exit {
             return Ok(());
+        }
+        #[allow(clippy::panic)] // the test's forced panic, asked for by name
+        if panic_at.is_some_and(|at| Instant::now() >= at) {
+            panic!("{PANIC_AFTER_VARIABLE} asked the console to panic");
         }
         if dirty && last_draw.elapsed() >= frame {
             guard.terminal.draw(|f| view::draw(f, model))?;

@@ -20,3 +20,6 @@ pub use command::{Command, Speed, ViewSelection};
 pub use model::{Key, Message, Model, MouseKind};
 pub use snapshot::{RunState, Snapshot};
 pub use worker::{Loader, Worker, WorkerEvent};
+
+#[cfg(test)]
+mod console_tests;

@@ -624,7 +624,7 @@ impl Model {
 
     fn worker_event(&mut self, event: WorkerEvent) {
         match event {
-            WorkerEvent::Session(event) => self.session_event(event),
+            WorkerEvent::Session(event) => self.session_event(*event),
             WorkerEvent::Preview(result) => {
                 if let Mode::Form(form) = &mut self.mode {
                     match result {

@@ -18,6 +18,9 @@ use ratatui::backend::CrosstermBackend;
 
 use crate::console::model::{Key, Message, MouseKind};
 
+/// The name of the worker's thread, by which the panic hook tells it from the UI's.
+pub const WORKER_THREAD: &str = "sgim-worker";
+
 /// The terminal the console draws on.
 pub type ConsoleTerminal = Terminal<CrosstermBackend<Stdout>>;
 
@@ -42,10 +45,16 @@ pub struct TerminalGuard {
 }
 
 impl TerminalGuard {
-    /// Takes the terminal, and makes any panic restore it before its message is printed.
+    /// Takes the terminal, and makes a panic of the UI thread restore it before its message
+    /// is printed; a panic of the worker (caught there, and shown by the UI) goes to the
+    /// console's log, since the screen is still the UI's.
     pub fn enter() -> std::io::Result<Self> {
         let previous = std::panic::take_hook();
         std::panic::set_hook(Box::new(move |info| {
+            if std::thread::current().name() == Some(WORKER_THREAD) {
+                crate::warning::warn(format_args!("sgim: the learner's thread panicked: {info}"));
+                return;
+            }
             restore();
             previous(info);
         }));

@@ -33,7 +33,7 @@ pub const SLICE: Duration = Duration::from_millis(5);
 #[derive(Clone, Debug, PartialEq)]
 pub enum WorkerEvent {
     /// A session event worth the log (episodes only when the operator made them).
-    Session(SessionEvent),
+    Session(Box<SessionEvent>),
     /// The preview of an answer, or why it cannot be used.
     Preview(Result<AnswerPreview, String>),
     /// An operator action was refused; nothing changed.
@@ -350,19 +350,19 @@ impl Worker {
                         self.rate.pop_front();
                     }
                     if report.operator_made {
-                        events.push(WorkerEvent::Session(event));
+                        events.push(WorkerEvent::Session(Box::new(event)));
                     }
                 }
                 SessionEvent::Saved(report) => {
                     self.saved_at = Some(Instant::now());
                     self.saved_episodes = report.episodes;
-                    events.push(WorkerEvent::Session(event));
+                    events.push(WorkerEvent::Session(Box::new(event)));
                 }
                 SessionEvent::RequestOpened(_) => {
                     self.state = RunState::Waiting;
-                    events.push(WorkerEvent::Session(event));
+                    events.push(WorkerEvent::Session(Box::new(event)));
                 }
-                _ => events.push(WorkerEvent::Session(event)),
+                _ => events.push(WorkerEvent::Session(Box::new(event))),
             }
         }
     }
@@ -475,12 +475,12 @@ pub struct WorkerHandle {
 /// Runs `worker` on its own thread; snapshots at most every `frame` (every 100 ms at full
 /// speed, where heavy panels need not follow each episode), and at once after a request,
 /// an evaluation or a command.
-pub fn spawn(worker: Worker, frame: Duration) -> WorkerHandle {
+pub fn spawn(worker: Worker, frame: Duration) -> std::io::Result<WorkerHandle> {
     let (commands, command_rx) = std::sync::mpsc::channel();
     let (event_tx, events) = std::sync::mpsc::channel();
     let snapshot = Arc::new(Mutex::new(None));
     let slot = Arc::clone(&snapshot);
-    let thread = std::thread::spawn(move || {
+    let body = move || {
         let panic_tx = event_tx.clone();
         let result = std::panic::catch_unwind(AssertUnwindSafe(move || {
             worker_loop(worker, &command_rx, &event_tx, &slot, frame);
@@ -493,13 +493,16 @@ pub fn spawn(worker: Worker, frame: Duration) -> WorkerHandle {
                 .unwrap_or_else(|| "the worker panicked".to_string());
             let _ = panic_tx.send(WorkerEvent::Panicked(message));
         }
-    });
-    WorkerHandle {
+    };
+    let thread = std::thread::Builder::new()
+        .name(crate::console::terminal::WORKER_THREAD.to_string())
+        .spawn(body)?;
+    Ok(WorkerHandle {
         commands,
         events,
         snapshot,
         thread,
-    }
+    })
 }
 
 fn worker_loop(
@@ -551,7 +554,8 @@ fn worker_loop(
         urgent |= out.iter().any(|e| {
             matches!(
                 e,
-                WorkerEvent::Session(SessionEvent::RequestOpened(_) | SessionEvent::Evaluated(_))
+                WorkerEvent::Session(event)
+                    if matches!(**event, SessionEvent::RequestOpened(_) | SessionEvent::Evaluated(_))
             )
         });
         for event in out.drain(..) {

@@ -8,6 +8,7 @@ use crate::math::Real;
 use crate::session::operator_action::ScriptAnswer;
 use crate::space::OutcomeSpace;
 use crate::teacher::ProceduralTeacher;
+use crate::world::table::TablePoint;
 use crate::world::{AnyWorld, World};
 
 /// An interest region, in the space's own units.
@@ -45,6 +46,9 @@ pub struct RequestView {
     /// What the procedural teacher of the goal's space would answer (the touch points of
     /// its procedure, as a pointing, for a pointing request); `None` where none applies.
     pub suggestion: Option<ScriptAnswer>,
+    /// For a sound goal, where ProceduralTeacher4's rule would put the two disks (table
+    /// coordinates), so the map can show it.
+    pub sound_placement: Option<[TablePoint; 2]>,
 }
 
 impl RequestView {
@@ -70,6 +74,7 @@ impl RequestView {
             ),
             nearest_distance: memory.nearest_distance(space, &request.goal.point),
             suggestion: suggestion(request, world),
+            sound_placement: sound_placement(request, world),
         }
     }
 }
@@ -125,14 +130,19 @@ fn suggestion(request: &OperatorRequest, world: &AnyWorld) -> Option<ScriptAnswe
     };
     match request.strategy {
         Strategy::OperatorPolicy => {
-            let points: Option<Vec<[Real; 2]>> = steps
-                .iter()
-                .map(|(space, point)| match (space, point.as_slice()) {
-                    (0, [x, y]) => Some([*x, *y]),
-                    _ => None,
-                })
-                .collect();
-            points.map(ScriptAnswer::Pointing)
+            // A placement is a touch on the disk's start, then on its target.
+            let [one, two] = yumi.table().object_starts;
+            let mut points: Vec<[Real; 2]> = Vec::new();
+            for (space, point) in &steps {
+                match (space, point.as_slice()) {
+                    (0, [x, y]) => points.push([*x, *y]),
+                    (1, [x, y]) => points.extend([one, [*x, *y]]),
+                    (2, [x, y]) => points.extend([two, [*x, *y]]),
+                    (3, [x1, y1, x2, y2]) => points.extend([one, [*x1, *y1], two, [*x2, *y2]]),
+                    _ => return None,
+                }
+            }
+            Some(ScriptAnswer::Pointing(points))
         }
         _ => Some(ScriptAnswer::Procedure(
             steps
@@ -141,4 +151,17 @@ fn suggestion(request: &OperatorRequest, world: &AnyWorld) -> Option<ScriptAnswe
                 .collect(),
         )),
     }
+}
+
+fn sound_placement(request: &OperatorRequest, world: &AnyWorld) -> Option<[TablePoint; 2]> {
+    let yumi = world.yumi()?;
+    let [f, l, b] = request.goal.point.as_slice() else {
+        return None;
+    };
+    if request.goal.space != 4 {
+        return None;
+    }
+    let teacher = ProceduralTeacher::all(yumi.table()).into_iter().nth(3)?;
+    let (one, two) = teacher.placement_for_sound([*f, *l, *b]);
+    Some([one, two])
 }

@@ -88,10 +88,13 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model, compact: bool) {
             .map_or("nothing reached there yet".to_string(), |d| {
                 format!("nearest reached {d:.3} away")
             });
-        lines.push(Line::from(format!(
-            "why: {:?} draw; {region}; {nearest}",
-            request.mode
-        )));
+        // In the 80 x 24 strip an open form needs the room for its steps and message.
+        if !(compact && matches!(model.mode, Mode::Form(_))) {
+            lines.push(Line::from(format!(
+                "why: {:?} draw; {region}; {nearest}",
+                request.mode
+            )));
+        }
         if !compact {
             let suggestion = match &request.suggestion {
                 Some(ScriptAnswer::Procedure(steps)) => steps

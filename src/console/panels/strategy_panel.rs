@@ -14,6 +14,7 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model, focused: bool) {
     let block = super::titled("Strategies · last 1,000", focused);
     let bar_width = 5usize;
     let mut header = vec![Cell::from("strategy"), Cell::from("recent")];
+    // Columns: the strategy, its recent share, then episodes per goal space.
     header.extend(
         s.spaces
             .iter()
@@ -44,8 +45,8 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model, focused: bool) {
         );
         Row::new(cells)
     });
-    let mut widths = vec![Constraint::Length(13), Constraint::Length(10)];
-    widths.extend(s.spaces.iter().map(|_| Constraint::Length(5)));
+    let mut widths = vec![Constraint::Length(12), Constraint::Length(11)];
+    widths.extend(s.spaces.iter().map(|_| Constraint::Length(4)));
     let table = Table::new(rows, widths)
         .header(
             Row::new(header).style(
@@ -54,6 +55,7 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model, focused: bool) {
                     .add_modifier(Modifier::BOLD),
             ),
         )
+        .column_spacing(0)
         .block(block);
     frame.render_widget(table, area);
 }
@@ -63,6 +65,8 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model, focused: bool) {
 fn short(name: &str) -> String {
     name.replace("mimic:PolicyTeacher", "mimic PT")
         .replace("imitate:ProceduralTeacher", "imitate T")
-        .replace("operator-procedure", "op procedure")
-        .replace("operator-policy", "op pointing")
+        .replace("operator-procedure", "op proc.")
+        .replace("operator-policy", "op point.")
+        .replace("procedure", "procedures")
+        .replace("policy", "policies")
 }

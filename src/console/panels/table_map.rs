@@ -113,6 +113,15 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &mut Model, focused: bool) {
                 });
             }
             if let Some(request) = &model.snapshot.request {
+                if let Some(placement) = &request.sound_placement {
+                    for (i, [x, y]) in placement.iter().enumerate() {
+                        ctx.print(
+                            *x,
+                            *y,
+                            TextLine::styled(format!("♪{}", i + 1), Style::default().fg(GOAL)),
+                        );
+                    }
+                }
                 let goal = &request.request.goal;
                 for (i, pair) in goal.point.chunks(2).enumerate() {
                     if let ([x, y], true) = (pair, goal.space < 4) {

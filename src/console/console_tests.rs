@@ -1,0 +1,318 @@
+//! The console drawn with ratatui's TestBackend from a real session stepped synchronously
+//! (fixed seed; the clock-dependent fields of the snapshot fixed), as insta snapshots of
+//! whole screens, style checks, every size from 1 x 1 to 200 x 60, and the update rules.
+
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use ratatui::buffer::Buffer;
+
+use crate::console::command::Command;
+use crate::console::form::FormPurpose;
+use crate::console::model::{Confirm, Key, Message, Mode, Model, PathPurpose};
+use crate::console::panels::palette::{HEAT_TOP, WAITING};
+use crate::console::snapshot::{RunState, Snapshot};
+use crate::console::view;
+use crate::console::worker::{Worker, WorkerEvent};
+use crate::headless::run_outputs::OutputStart;
+use crate::session::{Driver, DriverSettings, OperatorAction, Scenario, Session};
+
+fn operator_scenario(episodes: usize) -> Scenario {
+    let mut scenario = Scenario::embedded_default();
+    scenario.name = "yumi_operator".to_string();
+    scenario.learner.operator = true;
+    scenario.episodes = episodes;
+    scenario.evaluation.every = 50;
+    scenario
+}
+
+fn worker(scenario: Scenario, folder: &std::path::Path) -> Worker {
+    let session = Session::new(scenario).unwrap();
+    let settings = DriverSettings {
+        out: folder.join("run"),
+        start: OutputStart::Fresh,
+        operator: None,
+        live: true,
+        save_every: 0,
+        save_at_start: false,
+    };
+    let save = crate::session::SaveWriter::open(&folder.join("run.save")).unwrap();
+    let driver = Driver::new(session, settings, Some(save)).unwrap();
+    Worker::new(
+        driver,
+        Box::new(|_| Err("no loading in this test".to_string())),
+    )
+}
+
+/// Runs the worker until `stop` holds, declining requests that `accept` refuses.
+fn run_until(
+    worker: &mut Worker,
+    stop: impl Fn(&Worker) -> bool,
+    accept: impl Fn(&crate::session::RequestView) -> bool,
+) {
+    let mut events = Vec::new();
+    for _ in 0..100_000 {
+        if stop(worker) {
+            return;
+        }
+        if let Some(request) = worker.driver().and_then(|d| d.pending_request())
+            && !accept(&request)
+        {
+            worker.handle(Command::Act(OperatorAction::Decline), &mut events);
+            continue;
+        }
+        // One episode at a time, so the count stops exactly where asked.
+        worker.handle(Command::StepOnce, &mut events);
+        worker.work(std::time::Duration::from_secs(1), &mut events);
+    }
+    panic!("the worker never reached the state asked for");
+}
+
+/// The snapshot with what depends on the clock fixed.
+fn fixed(mut snapshot: Snapshot) -> Snapshot {
+    snapshot.episodes_per_second = 2_500.0;
+    snapshot.saved_ago_s = Some(41.0);
+    snapshot.out = "runs/yumi_operator-0".into();
+    snapshot.save_path = Some("saves/yumi_operator-0.save".into());
+    snapshot
+}
+
+fn model_of(snapshot: Snapshot) -> Model {
+    let mut model = Model::new(false);
+    let _ = model.update(Message::Snapshot(Box::new(fixed(snapshot))));
+    model
+}
+
+fn render(model: &mut Model, width: u16, height: u16) -> Buffer {
+    let mut terminal = Terminal::new(TestBackend::new(width, height)).unwrap();
+    terminal.draw(|f| view::draw(f, model)).unwrap();
+    terminal.backend().buffer().clone()
+}
+
+fn text(buffer: &Buffer) -> String {
+    let area = buffer.area;
+    (0..area.height)
+        .map(|y| {
+            (0..area.width)
+                .map(|x| buffer[(x, y)].symbol().to_string())
+                .collect::<String>()
+                .trim_end()
+                .to_string()
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+fn screens(name: &str, model: &mut Model) {
+    for (width, height) in [(160, 50), (80, 24)] {
+        let screen = text(&render(model, width, height));
+        insta::assert_snapshot!(format!("{name}_{width}x{height}"), screen);
+    }
+}
+
+/// One session for every screen: 120 episodes of SGIM-PB with the operator, requests
+/// declined, then paused before the next request.
+fn running_snapshot() -> (Snapshot, tempfile::TempDir) {
+    let dir = tempfile::tempdir().unwrap();
+    let mut worker = worker(operator_scenario(400), dir.path());
+    run_until(
+        &mut worker,
+        |w| w.driver().unwrap().episodes() >= 120,
+        |_| false,
+    );
+    // Stepped one episode at a time, the worker is paused; shown running.
+    let mut snapshot = worker.snapshot();
+    snapshot.state = RunState::Running;
+    snapshot.paused = false;
+    (snapshot, dir)
+}
+
+#[test]
+fn whole_screens_running_paused_help_save_as_load_and_too_small() {
+    let (snapshot, _dir) = running_snapshot();
+    assert_eq!(snapshot.episodes, 120);
+    let mut model = model_of(snapshot.clone());
+    model.log_line("evaluated at 100: global error 3.2100");
+    screens("running", &mut model);
+
+    let mut paused = snapshot.clone();
+    paused.state = RunState::Paused;
+    paused.paused = true;
+    let mut model = model_of(paused);
+    screens("paused", &mut model);
+
+    let mut model = model_of(snapshot.clone());
+    let _ = model.update(Message::Key(Key::Char('?')));
+    screens("help", &mut model);
+
+    let mut model = model_of(snapshot.clone());
+    let _ = model.update(Message::Key(Key::Char('S')));
+    assert!(matches!(model.mode, Mode::Path(PathPurpose::SaveAs, _, _)));
+    for c in "-as".chars() {
+        let _ = model.update(Message::Key(Key::Char(c)));
+    }
+    screens("save_as", &mut model);
+
+    let mut unsaved = snapshot.clone();
+    unsaved.unsaved = 20;
+    let mut model = model_of(unsaved);
+    let _ = model.update(Message::Key(Key::Char(':')));
+    for c in "load saves/other.save".chars() {
+        let _ = model.update(Message::Key(Key::Char(c)));
+    }
+    let commands = model.update(Message::Key(Key::Enter));
+    assert!(
+        commands.is_empty(),
+        "a load with unsaved episodes asks first"
+    );
+    assert_eq!(
+        model.mode,
+        Mode::Confirm(Confirm::Load("saves/other.save".into()))
+    );
+    screens("load_confirmation", &mut model);
+
+    let mut finished = snapshot.clone();
+    finished.state = RunState::Finished;
+    let mut model = model_of(finished);
+    model.log_line("run finished; outputs in runs/yumi_operator-0");
+    screens("finished", &mut model);
+
+    let mut model = model_of(snapshot);
+    let screen = text(&render(&mut model, 60, 20));
+    insta::assert_snapshot!("too_small_60x20", screen);
+}
+
+#[test]
+fn a_request_with_an_input_error_and_an_omega4_request() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut worker = worker(operator_scenario(400), dir.path());
+    run_until(
+        &mut worker,
+        |w| w.driver().unwrap().pending_request().is_some(),
+        |_| true,
+    );
+    let mut model = model_of(worker.snapshot());
+    let _ = model.update(Message::Key(Key::Char('a')));
+    let commands = model.update(Message::Key(Key::Enter));
+    assert!(
+        commands.is_empty(),
+        "an empty answer is refused before any preview"
+    );
+    match &model.mode {
+        Mode::Form(form) => {
+            assert_eq!(form.purpose, FormPurpose::Answer);
+            assert_eq!(form.error.as_deref(), Some("the answer is empty"));
+        }
+        other => panic!("the form closed: {other:?}"),
+    }
+    screens("request_input_error", &mut model);
+    let buffer = render(&mut model, 160, 50);
+    let waiting = (0..160).any(|x| buffer[(x, 0)].bg == WAITING);
+    assert!(waiting, "the status line shows the waiting state in amber");
+
+    run_until(
+        &mut worker,
+        |w| {
+            w.driver()
+                .unwrap()
+                .pending_request()
+                .is_some_and(|r| r.request.goal.space == 4)
+        },
+        |r| r.request.goal.space == 4,
+    );
+    let mut model = model_of(worker.snapshot());
+    screens("request_omega4", &mut model);
+}
+
+#[test]
+fn the_heat_map_paints_the_most_interesting_leaf_in_the_palette_top() {
+    let (snapshot, _dir) = running_snapshot();
+    let view = snapshot.interest.clone().unwrap();
+    assert!(
+        view.max_interest > 0.0,
+        "120 episodes measure some interest"
+    );
+    let mut model = model_of(snapshot);
+    let buffer = render(&mut model, 160, 50);
+    let top = buffer
+        .content()
+        .iter()
+        .filter(|c| c.fg == HEAT_TOP || c.bg == HEAT_TOP)
+        .count();
+    assert!(top > 0, "no cell painted with the palette's top colour");
+}
+
+#[test]
+fn every_size_from_1x1_to_200x60_draws_without_panic() {
+    let (snapshot, _dir) = running_snapshot();
+    let mut model = model_of(snapshot);
+    let _ = model.update(Message::Key(Key::Char('i')));
+    let mut terminal = Terminal::new(TestBackend::new(1, 1)).unwrap();
+    for width in 1..=200 {
+        for height in 1..=60 {
+            terminal.backend_mut().resize(width, height);
+            terminal
+                .resize(ratatui::layout::Rect::new(0, 0, width, height))
+                .unwrap();
+            terminal.draw(|f| view::draw(f, &mut model)).unwrap();
+        }
+    }
+}
+
+#[test]
+fn a_q_typed_in_a_form_or_a_line_is_a_letter_and_esc_keeps_the_request_open() {
+    let (snapshot, _dir) = running_snapshot();
+    let mut model = model_of(snapshot);
+    let _ = model.update(Message::Key(Key::Char('p')));
+    let commands = model.update(Message::Key(Key::Char('q')));
+    assert!(commands.is_empty() && !model.quitting);
+    assert!(
+        matches!(model.mode, Mode::Form(_)),
+        "q does not close the form"
+    );
+    let _ = model.update(Message::Key(Key::Esc));
+    assert_eq!(model.mode, Mode::Normal);
+
+    let _ = model.update(Message::Key(Key::Char(':')));
+    let _ = model.update(Message::Key(Key::Char('q')));
+    assert_eq!(model.mode, Mode::CommandLine("q".to_string(), None));
+    let _ = model.update(Message::Key(Key::Esc));
+
+    let _ = model.update(Message::Key(Key::Char('S')));
+    let _ = model.update(Message::Key(Key::Char('q')));
+    assert!(matches!(&model.mode, Mode::Path(_, text, _) if text.ends_with('q')));
+    let _ = model.update(Message::Key(Key::Esc));
+    assert!(!model.quitting);
+}
+
+#[test]
+fn esc_closes_the_answer_form_and_the_request_stays_open() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut worker = worker(operator_scenario(400), dir.path());
+    run_until(
+        &mut worker,
+        |w| w.driver().unwrap().pending_request().is_some(),
+        |_| true,
+    );
+    let mut model = model_of(worker.snapshot());
+    let _ = model.update(Message::Key(Key::Char('a')));
+    let commands = model.update(Message::Key(Key::Esc));
+    assert!(commands.is_empty(), "Esc sends nothing: {commands:?}");
+    assert_eq!(model.mode, Mode::Normal);
+    assert!(model.snapshot.request.is_some());
+    // The countdown pauses while typing and runs out otherwise, declining once.
+    let timeout = model.snapshot.timeout_s;
+    let _ = model.update(Message::Key(Key::Char('a')));
+    assert!(model.update(Message::Tick(timeout + 1.0)).is_empty());
+    let _ = model.update(Message::Key(Key::Esc));
+    let commands = model.update(Message::Tick(timeout + 1.0));
+    assert_eq!(commands, vec![Command::Act(OperatorAction::Decline)]);
+    assert!(model.update(Message::Tick(1.0)).is_empty());
+    let mut events = Vec::new();
+    worker.handle(commands[0].clone(), &mut events);
+    assert!(
+        events
+            .iter()
+            .any(|e| matches!(e, WorkerEvent::Session(s) if matches!(**s, crate::session::SessionEvent::Declined(_)))),
+        "{events:?}"
+    );
+}
