@@ -355,13 +355,9 @@ fn open_console(args: crate::cli::ConsoleArgs) -> Result<std::process::ExitCode>
     let exit = sgim::console::run(Worker::new(driver, loader), args.ascii);
     sgim::warning::log_to_stderr();
     match exit? {
-        ConsoleExit::Quit => {
-            say!(
-                "console closed; outputs in {}, save {}, journal {}",
-                out.display(),
-                save_path.display(),
-                out.join(sgim::session::journal::JOURNAL_FILE).display()
-            );
+        ConsoleExit::Quit(closing) => {
+            let closing = closing.unwrap_or_else(|| format!("outputs in {}", out.display()));
+            say!("console closed; {closing}");
             Ok(std::process::ExitCode::SUCCESS)
         }
         ConsoleExit::WorkerPanicked(message) => Err(anyhow::anyhow!(

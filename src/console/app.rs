@@ -21,8 +21,8 @@ pub const PANIC_AFTER_VARIABLE: &str = "SGIM_CONSOLE_PANIC_AFTER_MS";
 /// How the console ended.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum ConsoleExit {
-    /// The operator quit; the run's files were written.
-    Quit,
+    /// The operator quit; the run's files were written (where, if the worker said).
+    Quit(Option<String>),
     /// The learner's thread panicked; the last save is kept.
     WorkerPanicked(String),
 }
@@ -42,7 +42,7 @@ pub fn run(worker: Worker, ascii: bool) -> std::io::Result<ConsoleExit> {
     let _ = thread.join();
     exit.map(|()| match model.snapshot.panic {
         Some(message) => ConsoleExit::WorkerPanicked(message),
-        None => ConsoleExit::Quit,
+        None => ConsoleExit::Quit(model.closing.clone()),
     })
 }
 

@@ -181,6 +181,8 @@ pub struct Model {
     pub exit: bool,
     /// ASCII markers instead of braille.
     pub ascii: bool,
+    /// Where the ended run's files are (said once the terminal is restored).
+    pub closing: Option<String>,
 }
 
 impl Model {
@@ -672,7 +674,10 @@ impl Model {
             }
             WorkerEvent::Ended(result) => {
                 match result {
-                    Ok(out) => self.log_line(format!("run finished; outputs in {out}")),
+                    Ok(closing) => {
+                        self.log_line(format!("run finished; {closing}"));
+                        self.closing = Some(closing);
+                    }
                     Err(message) => {
                         self.log_line(format!("the run's files could not be written: {message}"))
                     }

@@ -45,7 +45,7 @@ pub enum WorkerEvent {
     },
     /// A save was loaded and replaces the session.
     Loaded(PathBuf),
-    /// The run ended and its files were written (or could not be).
+    /// The run ended and its files were written (where they are), or could not be.
     Ended(Result<String, String>),
     /// The worker panicked; the last save is kept.
     Panicked(String),
@@ -264,11 +264,20 @@ impl Worker {
     fn end(&mut self, events: &mut Vec<WorkerEvent>) {
         if let Some(driver) = self.driver.take() {
             self.state = RunState::Finished;
-            let out = driver.out().display().to_string();
+            let closing = format!(
+                "outputs in {}, save {}, journal {}",
+                driver.out().display(),
+                driver
+                    .save_path()
+                    .map_or_else(|| "none".to_string(), |p| p.display().to_string()),
+                driver
+                    .journal()
+                    .map_or_else(|| "none".to_string(), |j| j.path().display().to_string()),
+            );
             match driver.finish() {
                 Ok((_, summary)) => {
                     self.summary = Some(summary);
-                    events.push(WorkerEvent::Ended(Ok(out)));
+                    events.push(WorkerEvent::Ended(Ok(closing)));
                 }
                 Err(error) => events.push(WorkerEvent::Ended(Err(error.to_string()))),
             }
@@ -358,10 +367,6 @@ impl Worker {
                     self.saved_episodes = report.episodes;
                     events.push(WorkerEvent::Session(Box::new(event)));
                 }
-                SessionEvent::RequestOpened(_) => {
-                    self.state = RunState::Waiting;
-                    events.push(WorkerEvent::Session(Box::new(event)));
-                }
                 _ => events.push(WorkerEvent::Session(Box::new(event))),
             }
         }
@@ -393,6 +398,8 @@ impl Worker {
         let total = self.recent.len().max(1) as Real;
         shares.iter_mut().for_each(|s| *s /= total);
         let episodes_per_second = match (self.rate.front(), self.rate.back()) {
+            // Nothing for a second (paused, waiting): no pace to show.
+            (_, Some((t1, _))) if t1.elapsed() > Duration::from_secs(1) => 0.0,
             (Some((t0, n0)), Some((t1, n1))) if t1 > t0 => {
                 (n1 - n0) as Real / t1.duration_since(*t0).as_secs_f64()
             }

@@ -236,10 +236,16 @@ impl Driver {
             return Err(ActionError::Stopped);
         }
         self.evaluate_if_due(events)?;
+        // A save is journaled as a save into the run's own file: a replay must not write
+        // over the file the console saved to.
+        let journaled = match &action {
+            OperatorAction::Save(_) => OperatorAction::Save(None),
+            other => other.clone(),
+        };
         let timed = TimedAction {
             episode: self.episodes(),
             while_asking: self.session.learner().state.pending.is_some() && !action.answers(),
-            action: action.clone(),
+            action: journaled,
         };
         self.perform(action, DeclinedBy::Operator, events)?;
         if let Some(journal) = &mut self.journal {

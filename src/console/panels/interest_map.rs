@@ -30,13 +30,13 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model, focused: bool) {
         "Interest {space} · {strategy} · dims {},{}",
         dims[0], dims[1]
     );
-    let block = super::titled(&title, focused).title_bottom(
-        Line::from(format!(
-            " max {:.4} · 1-5 space [ ] strategy < > dims ",
-            s.interest.as_ref().map_or(0.0, |v| v.max_interest)
-        ))
-        .right_aligned(),
-    );
+    let max = s.interest.as_ref().map_or(0.0, |v| v.max_interest);
+    let hint = if area.width >= 60 {
+        format!(" max {max:.4} · 1-5 space [ ] strategy < > dims ")
+    } else {
+        format!(" max {max:.4} ")
+    };
+    let block = super::titled(&title, focused).title_bottom(Line::from(hint).right_aligned());
     let inner = block.inner(area);
     frame.render_widget(block, area);
     match &s.interest {

@@ -12,6 +12,10 @@ use crate::console::panels::palette::ERROR;
 /// The keys of the normal mode, as the bottom row shows them.
 pub const KEYS: &str = "space pause  . step  +/- speed  a answer  d decline  t teacher  i/p inject  r requests  s save  S save as  o load  q quit  ? help  : command";
 
+/// The same keys for the reduced layout.
+pub const KEYS_SHORT: &str =
+    "spc pause . step +- speed a answer d decline i/p inject s save o load q quit ? help";
+
 /// Draws the message row into `message` and the key row into `keys`.
 pub fn draw(frame: &mut Frame, message: Rect, keys: Rect, model: &Model) {
     let line = match &model.mode {
@@ -48,6 +52,7 @@ pub fn draw(frame: &mut Frame, message: Rect, keys: Rect, model: &Model) {
         Mode::CommandLine(..) | Mode::Path(..) => "Enter run  Backspace erase  Esc cancel",
         Mode::Confirm(_) => "y yes  n no",
         Mode::Help => "Esc or ? closes the help",
+        Mode::Normal if keys.width < 140 => KEYS_SHORT,
         Mode::Normal => KEYS,
     };
     frame.render_widget(
