@@ -5,7 +5,11 @@
 pub mod atomic_write;
 pub mod checksum;
 pub mod encoded_save;
+mod field_check;
+mod history_check;
+mod interest_check;
 pub mod legacy_save;
+mod memory_check;
 pub mod operator_script;
 pub mod output_marks;
 pub mod postcard_body;
