@@ -134,6 +134,25 @@ pub fn random_policy_size<'de, D: Deserializer<'de>>(deserializer: D) -> Result<
     }
 }
 
+/// Most episodes a run may be asked for. A run never gets near it (the paper's runs have
+/// 25,000; at the 0.4 to 1.3 ms an episode costs, 100 million take days and their save
+/// about 100 GB), so a count above it is a typing error or an edit. It bounds the episodes
+/// of a scenario and the budget of a save, which a resume without `--episodes` runs to:
+/// a save edited to a budget of 2^64 - 1 ran for ever.
+pub const MAX_EPISODES: usize = 100_000_000;
+
+/// An episode count between 0 and [`MAX_EPISODES`].
+pub fn episode_count<'de, D: Deserializer<'de>>(deserializer: D) -> Result<usize, D::Error> {
+    let value = usize::deserialize(deserializer)?;
+    if value <= MAX_EPISODES {
+        Ok(value)
+    } else {
+        Err(D::Error::custom(format!(
+            "{value} is out of range: expected at most {MAX_EPISODES} episodes"
+        )))
+    }
+}
+
 /// Benchmark points re-executed per space, between 1 and 1,000,000.
 pub fn sample_size<'de, D: Deserializer<'de>>(deserializer: D) -> Result<usize, D::Error> {
     let value = usize::deserialize(deserializer)?;

@@ -15,7 +15,10 @@ use std::path::{Path, PathBuf};
 use sgim::learner::Goal;
 use sgim::learner::interest::{ChoiceMode, InterestModel};
 use sgim::learner::{Algorithm, Episode, OperatorRequest, Strategy};
-use sgim::session::{EncodedSave, SaveCheckError, SaveError, SaveRecord, load, read_unchecked};
+use sgim::range::MAX_EPISODES;
+use sgim::session::{
+    EncodedSave, SaveCheckError, SaveError, SaveRecord, SessionEvent, load, read_unchecked,
+};
 
 fn fixture(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -135,6 +138,11 @@ const FORMAT_2: &[(&str, &str, &str)] = &[
         "random_primitives_huge.ron",
         "max_random_primitives: 2^64 - 1 (a random policy's allocation overflowed its capacity)",
         ":1:457: the save is truncated or corrupt: 18446744073709551615 is out of range: a random policy has 1 to 64 primitives",
+    ),
+    (
+        "budget_huge.ron",
+        "budget: 2^64 - 1 (a resume without --episodes ran for ever)",
+        ": budget: 18446744073709551615 is out of range: a save's budget is at most 100000000 episodes",
     ),
 ];
 
@@ -322,6 +330,16 @@ fn format_3_cases() -> Vec<(&'static str, Damage, &'static str)> {
             |r| r.state.memory.spaces[0].upper[0] = 0.4,
             ": state.memory.spaces: space 0 is omega0 [-0.3, -0.2] to [0.4, 0.2] where the world's omega0 is [-0.3, -0.2] to [0.3, 0.2]",
         ),
+        (
+            "budget_huge",
+            |r| r.budget = usize::MAX,
+            ": budget: 18446744073709551615 is out of range: a save's budget is at most 100000000 episodes",
+        ),
+        (
+            "budget_above_the_bound",
+            |r| r.budget = MAX_EPISODES + 1,
+            ": budget: 100000001 is out of range: a save's budget is at most 100000000 episodes",
+        ),
     ]
 }
 
@@ -352,5 +370,50 @@ fn the_valid_record_written_again_loads() {
         .unwrap();
     std::fs::write(&path, bytes).unwrap();
     let restored = load(&path).unwrap();
+    assert_eq!(restored.session.learner().memory().len(), 20);
+}
+
+/// Writes `record` as a format-3 save in `dir` and loads it.
+fn written_and_loaded(record: &SaveRecord, dir: &Path, name: &str) -> sgim::session::Restored {
+    let path = dir.join(name);
+    let bytes = EncodedSave::of_record(record, &path.display().to_string())
+        .unwrap()
+        .into_bytes()
+        .unwrap();
+    std::fs::write(&path, bytes).unwrap();
+    load(&path).unwrap()
+}
+
+#[test]
+fn a_budget_at_the_bound_loads() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut record = valid_record();
+    record.budget = MAX_EPISODES;
+    let restored = written_and_loaded(&record, dir.path(), "most.save");
+    assert_eq!(restored.session.budget(), MAX_EPISODES);
+}
+
+/// A run whose operator script injects at its last episode saves more episodes than its
+/// budget (`sgim run` of budget 10 injecting twice at episode 10 saves "12 of a budget of
+/// 10"): the budget check must not refuse the program's own save, which resumes finished.
+#[test]
+fn a_save_with_more_episodes_than_its_budget_loads_finished() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut record = valid_record();
+    record.budget = 5;
+    let mut restored = written_and_loaded(&record, dir.path(), "past_budget.save");
+    assert_eq!(restored.session.learner().memory().len(), 20);
+    let mut finished = false;
+    for _ in 0..3 {
+        match restored.session.step() {
+            SessionEvent::Finished => {
+                finished = true;
+                break;
+            }
+            SessionEvent::Evaluation(_) => {}
+            other => panic!("stepped on past the budget: {other:?}"),
+        }
+    }
+    assert!(finished);
     assert_eq!(restored.session.learner().memory().len(), 20);
 }

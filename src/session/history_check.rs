@@ -1,10 +1,11 @@
 //! Checks of what a save holds beside the learner's memory: the open operator request is
-//! one this learner could have made, and the evaluations are of this memory, in order,
-//! with a finite error per evaluated space.
+//! one this learner could have made, the evaluations are of this memory, in order, with a
+//! finite error per evaluated space, and the budget is one a run may be asked for.
 
 use crate::eval::evaluation::Evaluation;
 use crate::learner::{OperatorRequest, Strategy};
 use crate::math::Real;
+use crate::range::MAX_EPISODES;
 use crate::session::field_check::FieldCheck;
 use crate::session::save_check_error::SaveCheckError;
 
@@ -94,4 +95,20 @@ pub(crate) fn check_evaluation(
         &format!("{field}.per_space_raw"),
         &evaluated(&evaluation.per_space_raw),
     )
+}
+
+/// The budget is at most [`MAX_EPISODES`]: a resume without `--episodes` runs to it, and
+/// a save edited to 2^64 - 1 ran for ever. A budget below the episodes saved is not a
+/// fault: a run whose operator script injects at its last episode writes more episodes
+/// than its budget (a run of budget 10 injecting twice at episode 10 saves 12), and such a
+/// save resumes finished, as the run that wrote it ended.
+pub(crate) fn check_budget(check: &FieldCheck<'_>, budget: usize) -> Result<(), SaveCheckError> {
+    if budget <= MAX_EPISODES {
+        return Ok(());
+    }
+    Err(SaveCheckError::Budget {
+        file: check.file.to_string(),
+        budget,
+        most: MAX_EPISODES,
+    })
 }

@@ -3,14 +3,14 @@
 //! written; these checks say that what was written can be used: every outcome, goal,
 //! procedure step and primitive has the world's dimensions and finite values, every space
 //! and teacher index is in range, the region trees are the algorithm's and walk to a leaf,
-//! the evaluations and the open request fit the memory. The memory's indices, the region
-//! trees and the strategies index with these values unchecked, so each check closes a
-//! panic or a hang that a one-token edit of a save once caused. The checks live by part,
-//! in `memory_check.rs`, `interest_check.rs` and `history_check.rs`, made of the field
-//! checks of `field_check.rs`.
+//! the evaluations and the open request fit the memory, the budget is one a run may have.
+//! The memory's indices, the region trees and the strategies index with these values
+//! unchecked, so each check closes a panic or a hang that a one-token edit of a save once
+//! caused. The checks live by part, in `memory_check.rs`, `interest_check.rs` and
+//! `history_check.rs`, made of the field checks of `field_check.rs`.
 
 use crate::session::field_check::FieldCheck;
-use crate::session::history_check::{check_evaluation, check_pending};
+use crate::session::history_check::{check_budget, check_evaluation, check_pending};
 use crate::session::interest_check::check_interest;
 use crate::session::memory_check::{check_episode, check_spaces};
 use crate::session::save_check_error::SaveCheckError;
@@ -32,7 +32,7 @@ pub fn check_settings(scenario: &Scenario, file: &str) -> Result<(), SaveCheckEr
     }
 }
 
-/// Checks a save's state and evaluations against the world of its scenario.
+/// Checks a save's state, evaluations and budget against the world of its scenario.
 pub fn check_save(
     record: &SaveRecord,
     world: &SaveWorld,
@@ -55,5 +55,5 @@ pub fn check_save(
         check_evaluation(&check, index, evaluation, episodes, previous)?;
         previous = evaluation.episode;
     }
-    Ok(())
+    check_budget(&check, record.budget)
 }

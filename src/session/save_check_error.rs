@@ -107,6 +107,17 @@ pub enum SaveCheckError {
         /// What does not hold.
         reason: String,
     },
+    /// The episode budget is more than a run may be asked for: resumed without
+    /// `--episodes`, the session would run to it.
+    #[error("{file}: budget: {budget} is out of range: a save's budget is at most {most} episodes")]
+    Budget {
+        /// The save.
+        file: String,
+        /// The budget saved.
+        budget: usize,
+        /// The largest budget allowed ([`crate::range::MAX_EPISODES`]).
+        most: usize,
+    },
     /// The open operator request is not one this learner could have made.
     #[error("{file}: state.pending: {reason}")]
     Pending {

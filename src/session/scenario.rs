@@ -106,7 +106,8 @@ pub struct Scenario {
     pub algorithm: Algorithm,
     /// The seed of the learner's random generator.
     pub seed: u64,
-    /// The episode budget of a run.
+    /// The episode budget of a run, at most [`crate::range::MAX_EPISODES`].
+    #[serde(deserialize_with = "crate::range::episode_count")]
     pub episodes: usize,
     /// Episodes between autosaves of a headless run (0: only at the end).
     pub autosave_every: usize,
@@ -437,6 +438,23 @@ mod tests {
         assert_eq!(
             Scenario::embedded_default().world,
             WorldSettings::Arm(Box::default())
+        );
+    }
+
+    #[test]
+    fn an_episode_count_above_the_bound_is_refused_with_its_position() {
+        use crate::range::MAX_EPISODES;
+        let read = |text: &str| Scenario::from_ron(text, "runs.ron", Path::new("."));
+        assert_eq!(read("(episodes: 0)").unwrap().episodes, 0);
+        let most = format!("(episodes: {MAX_EPISODES})");
+        assert_eq!(read(&most).unwrap().episodes, MAX_EPISODES);
+        let message = read(&format!("(episodes: {})", MAX_EPISODES + 1))
+            .unwrap_err()
+            .to_string();
+        assert!(message.starts_with("runs.ron:1:"), "{message}");
+        assert!(
+            message.contains("100000001 is out of range: expected at most 100000000 episodes"),
+            "{message}"
         );
     }
 
