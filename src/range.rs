@@ -140,6 +140,18 @@ pub fn random_policy_size<'de, D: Deserializer<'de>>(deserializer: D) -> Result<
     }
 }
 
+/// An episode count between 0 and [`MAX_EPISODES`].
+pub fn episode_count<'de, D: Deserializer<'de>>(deserializer: D) -> Result<usize, D::Error> {
+    let value = usize::deserialize(deserializer)?;
+    if value <= MAX_EPISODES {
+        Ok(value)
+    } else {
+        Err(D::Error::custom(format!(
+            "{value} is out of range: expected at most {MAX_EPISODES} episodes"
+        )))
+    }
+}
+
 /// Benchmark points re-executed per space, between 1 and 1,000,000.
 pub fn sample_size<'de, D: Deserializer<'de>>(deserializer: D) -> Result<usize, D::Error> {
     let value = usize::deserialize(deserializer)?;

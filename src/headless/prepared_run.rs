@@ -35,7 +35,10 @@ pub enum PrepareError {
         source: std::io::Error,
     },
     /// More episodes than can be counted.
-    #[error("--episodes {more}: with the {done} episodes saved, that is more than can be counted")]
+    #[error(
+        "--episodes {more}: with the {done} episodes saved, that is more than the {} a run may have",
+        crate::range::MAX_EPISODES
+    )]
     TooMany {
         /// Asked for.
         more: usize,
@@ -93,6 +96,12 @@ pub fn default_out(scenario: &Scenario) -> PathBuf {
 /// Prepares a new run; it saves before its first episode.
 pub fn prepare_new(run: NewRun<'_>) -> Result<PreparedRun, PrepareError> {
     let scenario = run.scenario;
+    if scenario.episodes > crate::range::MAX_EPISODES {
+        return Err(PrepareError::TooMany {
+            more: scenario.episodes,
+            done: 0,
+        });
+    }
     let out = run.out.unwrap_or_else(|| default_out(&scenario));
     let save_every = run.save_every.unwrap_or(scenario.autosave_every);
     let save_path = match run.save {
@@ -157,6 +166,7 @@ pub fn prepare_resume(
     if let Some(more) = more {
         let budget = done
             .checked_add(more)
+            .filter(|b| *b <= crate::range::MAX_EPISODES)
             .ok_or(PrepareError::TooMany { more, done })?;
         session.set_budget(budget);
     }
