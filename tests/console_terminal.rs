@@ -1,5 +1,5 @@
-//! The console end to end in a real terminal, through tmux: answering and injecting by
-//! keys and the command line, saving, quitting, and what the run leaves behind; resizing
+//! The console end to end in a real terminal, through tmux: answering by keys, injecting
+//! by the command line, saving, quitting, and what the run leaves behind; resizing
 //! mid-run; the terminal given back in cooked mode after a panic; and the refusal to open
 //! without a terminal. Every session runs on a tmux server of its own (`-L`, no user
 //! configuration), writes only into a temporary folder, and is killed when its test ends,
@@ -251,6 +251,12 @@ fn an_operator_answers_injects_saves_and_quits_and_the_journal_replays_the_run()
 
     console.command_line("inject pointing -0.12 0 0.1 0.1");
     console.wait_for_text("injected: episode");
+    // A procedure's steps must be in spaces already reached: the pointing just reached
+    // omega1 (omega2 would be refused, "omega2 was never reached").
+    console.command_line("inject procedure omega1 0.1 0.1 | omega0 -0.1 -0.05");
+    console.wait_for("a second injection", |s| {
+        s.matches("injected: episode").count() == 2
+    });
 
     console.command_line(&format!("save {}", saved.display()));
     let screen = console.wait_for_text(&format!("saved {}", saved.display()));
@@ -286,8 +292,8 @@ fn an_operator_answers_injects_saves_and_quits_and_the_journal_replays_the_run()
         .map(|(_, count)| count)
         .sum();
     assert!(
-        operator >= 2,
-        "the answer and the injection are not both counted:\n{inspection}"
+        operator >= 3,
+        "the answer and the two injections are not all counted:\n{inspection}"
     );
     assert!(
         counts.iter().any(|(name, _)| name == "operator-policy"),
@@ -310,6 +316,7 @@ fn an_operator_answers_injects_saves_and_quits_and_the_journal_replays_the_run()
     let journal = std::fs::read_to_string(run.join("operator_journal.ron")).unwrap();
     assert!(journal.contains("Answer(Pointing("), "{journal}");
     assert!(journal.contains("Inject(Pointing("), "{journal}");
+    assert!(journal.contains("Inject(Procedure("), "{journal}");
 
     // Headless, the journal replays the console's episodes exactly.
     let episodes = std::fs::read(run.join("episodes.csv")).unwrap();
