@@ -409,16 +409,14 @@ fn resizing_mid_run_redraws_the_reduced_layout_then_the_too_small_message() {
     console.assert_terminal_given_back();
 }
 
-/// Needs the console's panic hook: `SGIM_CONSOLE_PANIC_AFTER_MS=N` makes its UI thread
-/// panic after N ms. Until the binary has it the console never panics and this test would
-/// wait out its deadline, so it is ignored; run it with `--ignored`.
+/// `SGIM_CONSOLE_PANIC_AFTER_MS=N` makes the console's UI thread panic after N ms; the
+/// panic hook must give the terminal back in cooked mode before the message is printed.
 #[test]
-#[ignore = "needs SGIM_CONSOLE_PANIC_AFTER_MS in the console (a forced UI-thread panic)"]
 fn a_panic_in_the_console_leaves_the_terminal_in_cooked_mode() {
     let dir = tempfile::tempdir().unwrap();
     let modes = dir.path().join("stty.txt");
     let command = format!(
-        "SGIM_CONSOLE_PANIC_AFTER_MS=2000 {SGIM} console {SCENARIO} --out '{}' --save '{}'; stty -a > '{}'; echo \"{AFTER_CONSOLE} $?\"; sleep 600",
+        "SGIM_CONSOLE_PANIC_AFTER_MS=2000 {SGIM} console {SCENARIO} --out '{}' --save '{}'; rc=$?; stty -a > '{}'; echo \"{AFTER_CONSOLE} $rc\"; sleep 600",
         dir.path().join("run").display(),
         dir.path().join("console.save").display(),
         modes.display()
