@@ -194,6 +194,19 @@ pub enum BenchTarget {
         #[arg(long)]
         json: bool,
     },
+    /// Run the same session headless, then under the console (worker thread, 160 x 50
+    /// frames at 30 a second on a test backend, a key every 100 ms): the ratio of their
+    /// paces, frame times, key-to-frame latency.
+    Console {
+        /// Scenario file (RON); the embedded default when omitted.
+        scenario: Option<PathBuf>,
+        /// Episodes of each run.
+        #[arg(long, default_value_t = 5_000)]
+        episodes: usize,
+        /// Print one JSON object instead of text.
+        #[arg(long)]
+        json: bool,
+    },
     /// Execute seeded random primitives from the start posture: primitives per second, the
     /// cost of a simulation step against bare forward kinematics, and what they did.
     World {

@@ -373,3 +373,47 @@ fn open_console(_: crate::cli::ConsoleArgs) -> Result<std::process::ExitCode> {
         "this sgim was built without the console (the `tui` feature); run headless with `sgim run`"
     ))
 }
+
+/// `sgim bench console`.
+#[cfg(feature = "tui")]
+pub(crate) fn bench_console(scenario: Option<&Path>, episodes: usize, json: bool) -> Result<()> {
+    let report = sgim::bench::console_bench::bench_console(load(scenario)?, episodes)?;
+    if json {
+        say!("{}", serde_json::to_string(&report)?);
+    } else {
+        say!(
+            "sgim bench console: {}, {} episodes each way, 160 x 50 frames at 30/s",
+            report.scenario,
+            report.episodes
+        );
+        say!(
+            "headless episodes/s      {:.0}",
+            report.headless_episodes_per_second
+        );
+        say!(
+            "console episodes/s       {:.0}",
+            report.console_episodes_per_second
+        );
+        say!("ratio                    {:.3}", report.ratio);
+        say!(
+            "frame ms p50 / p99       {:.2} / {:.2} ({} frames)",
+            report.frame_ms_p50,
+            report.frame_ms_p99,
+            report.frames
+        );
+        say!(
+            "key to frame ms p99      {:.1} ({} keys)",
+            report.key_to_frame_ms_p99,
+            report.keys
+        );
+    }
+    Ok(())
+}
+
+/// `sgim bench console` without the console.
+#[cfg(not(feature = "tui"))]
+pub(crate) fn bench_console(_: Option<&Path>, _: usize, _: bool) -> Result<()> {
+    Err(anyhow::anyhow!(
+        "this sgim was built without the console (the `tui` feature)"
+    ))
+}

@@ -150,6 +150,11 @@ fn run(cli: Cli) -> Result<ExitCode> {
                     }
                 }
             }
+            BenchTarget::Console {
+                scenario,
+                episodes,
+                json,
+            } => commands::bench_console(scenario.as_deref(), episodes, json)?,
             BenchTarget::World {
                 scenario,
                 primitives,

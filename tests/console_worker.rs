@@ -211,3 +211,32 @@ fn a_console_save_resumed_in_the_console_continues_exactly() {
     );
     assert_eq!(read(&whole.join("eval.csv")), read(&parts.join("eval.csv")));
 }
+
+#[test]
+fn the_console_benchmark_reports_its_keys() {
+    let output = Process::new(env!("CARGO_BIN_EXE_sgim"))
+        .args(["bench", "console", "--episodes", "300", "--json"])
+        .current_dir(tempfile::tempdir().unwrap().path())
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let report: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    for key in [
+        "headless_episodes_per_second",
+        "console_episodes_per_second",
+        "ratio",
+        "frame_ms_p50",
+        "frame_ms_p99",
+        "key_to_frame_ms_p99",
+    ] {
+        assert!(
+            report[key].as_f64().is_some_and(|v| v > 0.0),
+            "{key}: {report}"
+        );
+    }
+    assert_eq!(report["episodes"], 300);
+}

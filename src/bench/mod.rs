@@ -1,6 +1,8 @@
 //! Benchmarks run by `sgim bench ...`: fixed seeded workloads whose figures go into
 //! `docs/performance.md`.
 
+#[cfg(feature = "tui")]
+pub mod console_bench;
 pub mod learner_bench;
 pub mod save_bench;
 pub mod world_bench;

@@ -74,6 +74,8 @@ pub struct Worker {
     saved_episodes: usize,
     quit: bool,
     summary: Option<RunSummary>,
+    /// The learner's strategies (counted per episode without asking the driver).
+    strategies: Vec<crate::learner::Strategy>,
 }
 
 impl Worker {
@@ -98,6 +100,7 @@ impl Worker {
             saved_episodes: 0,
             quit: false,
             summary: None,
+            strategies: Vec::new(),
         };
         worker.take(driver);
         worker
@@ -111,12 +114,10 @@ impl Worker {
         self.recent.clear();
         self.recent_goals.clear();
         let episodes = learner.memory().episodes();
+        self.strategies = learner.strategies().to_vec();
         for episode in episodes {
-            self.count(
-                learner.strategies(),
-                episode.strategy,
-                episode.goal.as_ref().map(|g| (g.goal.space, &g.goal.point)),
-            );
+            let goal = episode.goal.as_ref().map(|g| (g.goal.space, &g.goal.point));
+            self.count(episode.strategy, goal);
         }
         self.last_episode = episodes.len().checked_sub(1);
         self.saved_episodes = episodes.len();
@@ -124,13 +125,8 @@ impl Worker {
         self.driver = Some(driver);
     }
 
-    fn count(
-        &mut self,
-        strategies: &[crate::learner::Strategy],
-        strategy: crate::learner::Strategy,
-        goal: Option<(usize, &Vec<Real>)>,
-    ) {
-        let Some(column) = strategies.iter().position(|s| *s == strategy) else {
+    fn count(&mut self, strategy: crate::learner::Strategy, goal: Option<(usize, &Vec<Real>)>) {
+        let Some(column) = self.strategies.iter().position(|s| *s == strategy) else {
             return;
         };
         if let Some((space, point)) = goal {
@@ -341,13 +337,8 @@ impl Worker {
         for event in session_events {
             match &event {
                 SessionEvent::Episode(report) => {
-                    let strategies = self
-                        .driver
-                        .as_ref()
-                        .map(|d| d.session().learner().strategies().to_vec())
-                        .unwrap_or_default();
                     let goal = report.goal.as_ref().map(|g| (g.space, &g.point));
-                    self.count(&strategies, report.strategy, goal);
+                    self.count(report.strategy, goal);
                     self.last_episode = Some(report.number);
                     let now = Instant::now();
                     self.rate.push_back((now, report.number + 1));
