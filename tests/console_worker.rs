@@ -231,12 +231,13 @@ fn the_console_benchmark_reports_its_keys() {
         "ratio",
         "frame_ms_p50",
         "frame_ms_p99",
-        "key_to_frame_ms_p99",
     ] {
         assert!(
             report[key].as_f64().is_some_and(|v| v > 0.0),
             "{key}: {report}"
         );
     }
+    // A short run may end before the first key (one every 100 ms).
+    assert!(report["key_to_frame_ms_p99"].as_f64().is_some_and(|v| v >= 0.0));
     assert_eq!(report["episodes"], 300);
 }
