@@ -238,6 +238,10 @@ fn the_console_benchmark_reports_its_keys() {
         );
     }
     // A short run may end before the first key (one every 100 ms).
-    assert!(report["key_to_frame_ms_p99"].as_f64().is_some_and(|v| v >= 0.0));
+    assert!(
+        report["key_to_frame_ms_p99"]
+            .as_f64()
+            .is_some_and(|v| v >= 0.0)
+    );
     assert_eq!(report["episodes"], 300);
 }

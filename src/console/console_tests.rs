@@ -67,6 +67,18 @@ fn run_until(
     panic!("the worker never reached the state asked for");
 }
 
+/// A worker whose learner waits on its first request.
+fn worker_at_first_request() -> (Worker, tempfile::TempDir) {
+    let dir = tempfile::tempdir().unwrap();
+    let mut worker = worker(operator_scenario(400), dir.path());
+    run_until(
+        &mut worker,
+        |w| w.driver().unwrap().pending_request().is_some(),
+        |_| true,
+    );
+    (worker, dir)
+}
+
 /// The snapshot with what depends on the clock fixed.
 fn fixed(mut snapshot: Snapshot) -> Snapshot {
     snapshot.episodes_per_second = 2_500.0;
@@ -183,13 +195,7 @@ fn whole_screens_running_paused_help_save_as_load_and_too_small() {
 
 #[test]
 fn a_request_with_an_input_error_and_an_omega4_request() {
-    let dir = tempfile::tempdir().unwrap();
-    let mut worker = worker(operator_scenario(400), dir.path());
-    run_until(
-        &mut worker,
-        |w| w.driver().unwrap().pending_request().is_some(),
-        |_| true,
-    );
+    let (mut worker, _dir) = worker_at_first_request();
     let mut model = model_of(worker.snapshot());
     let _ = model.update(Message::Key(Key::Char('a')));
     let commands = model.update(Message::Key(Key::Enter));
@@ -286,13 +292,7 @@ fn a_q_typed_in_a_form_or_a_line_is_a_letter_and_esc_keeps_the_request_open() {
 
 #[test]
 fn esc_closes_the_answer_form_and_the_request_stays_open() {
-    let dir = tempfile::tempdir().unwrap();
-    let mut worker = worker(operator_scenario(400), dir.path());
-    run_until(
-        &mut worker,
-        |w| w.driver().unwrap().pending_request().is_some(),
-        |_| true,
-    );
+    let (mut worker, _dir) = worker_at_first_request();
     let mut model = model_of(worker.snapshot());
     let _ = model.update(Message::Key(Key::Char('a')));
     let commands = model.update(Message::Key(Key::Esc));
@@ -314,5 +314,45 @@ fn esc_closes_the_answer_form_and_the_request_stays_open() {
             .iter()
             .any(|e| matches!(e, WorkerEvent::Session(s) if matches!(**s, crate::session::SessionEvent::Declined(_)))),
         "{events:?}"
+    );
+}
+
+#[test]
+fn a_panic_on_the_worker_thread_is_caught_and_reported() {
+    let dir = tempfile::tempdir().unwrap();
+    let worker = {
+        let session = Session::new(operator_scenario(400)).unwrap();
+        let settings = DriverSettings {
+            out: dir.path().join("run"),
+            start: OutputStart::Fresh,
+            operator: None,
+            live: true,
+            save_every: 0,
+            save_at_start: false,
+        };
+        let driver = Driver::new(session, settings, None).unwrap();
+        #[allow(clippy::panic)]
+        let loader: crate::console::worker::Loader =
+            Box::new(|_| panic!("a loader that fails hard"));
+        Worker::new(driver, loader)
+    };
+    let handle =
+        crate::console::worker::spawn(worker, std::time::Duration::from_millis(10)).unwrap();
+    handle
+        .commands
+        .send(Command::Load("any.save".into()))
+        .unwrap();
+    let event = handle
+        .events
+        .iter()
+        .find(|e| matches!(e, WorkerEvent::Panicked(_)))
+        .unwrap();
+    assert_eq!(
+        event,
+        WorkerEvent::Panicked("a loader that fails hard".to_string())
+    );
+    assert!(
+        handle.thread.join().is_ok(),
+        "the thread ended cleanly after the panic"
     );
 }

@@ -539,12 +539,20 @@ impl Driver {
             let reached = episode.outcome.point(g.goal.space)?;
             Some(spaces.get(g.goal.space)?.distance(&g.goal.point, reached))
         });
+        let region = goal.and_then(|g| {
+            let tree = learner
+                .state
+                .interest
+                .tree(g.goal.space, episode.strategy)?;
+            Some(tree.leaf_at(&spaces.get(g.goal.space)?.normalise(&g.goal.point)))
+        });
         events.push(SessionEvent::Episode(EpisodeReport {
             number,
             strategy: episode.strategy,
             strategy_name: learner.strategy_name(episode.strategy),
             goal: goal.map(|g| g.goal.clone()),
             choice: goal.map(|g| g.choice),
+            region,
             outcomes: episode.outcome.points.clone(),
             goal_distance,
             policy_size: episode.policy.len(),

@@ -22,6 +22,10 @@ pub struct EpisodeReport {
     pub goal: Option<Goal>,
     /// How the goal was chosen, if there was one.
     pub choice: Option<ChoiceMode>,
+    /// The leaf of the (goal space, strategy) region tree that holds the goal after the
+    /// episode (an id into [`crate::learner::interest::RegionTree`]; `None` without a goal
+    /// or a tree).
+    pub region: Option<usize>,
     /// Per space, the point reached, if any.
     pub outcomes: Vec<Option<Vec<Real>>>,
     /// The normalised distance from the goal to what the episode reached in the goal's

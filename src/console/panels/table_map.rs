@@ -76,25 +76,9 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &mut Model, focused: bool) {
                 .as_ref()
                 .map_or(map.table.object_starts, |e| e.disks);
             if let Some(episode) = &model.snapshot.episode {
-                for pair in episode.tip_path.windows(2) {
-                    ctx.draw(&Line {
-                        x1: pair[0][0],
-                        y1: pair[0][1],
-                        x2: pair[1][0],
-                        y2: pair[1][1],
-                        color: TIP_PATH,
-                    });
-                }
+                polyline(ctx, &episode.tip_path, TIP_PATH);
                 ctx.layer();
-                for pair in episode.arm.windows(2) {
-                    ctx.draw(&Line {
-                        x1: pair[0][0],
-                        y1: pair[0][1],
-                        x2: pair[1][0],
-                        y2: pair[1][1],
-                        color: ARM,
-                    });
-                }
+                polyline(ctx, &episode.arm, ARM);
                 for touch in &episode.touches {
                     ctx.print(
                         touch[0],
@@ -158,4 +142,17 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &mut Model, focused: bool) {
             }
         });
     frame.render_widget(canvas, area);
+}
+
+/// Lines through `points` in order.
+fn polyline(ctx: &mut ratatui::widgets::canvas::Context<'_>, points: &[[Real; 2]], color: Color) {
+    for pair in points.windows(2) {
+        ctx.draw(&Line {
+            x1: pair[0][0],
+            y1: pair[0][1],
+            x2: pair[1][0],
+            y2: pair[1][1],
+            color,
+        });
+    }
 }
