@@ -8,10 +8,12 @@ pub mod bench;
 #[cfg(feature = "tui")]
 pub mod console;
 pub mod eval;
+pub mod goal;
 pub mod headless;
 pub mod input_file;
 pub mod learner;
 pub mod math;
+pub mod procedure;
 pub mod range;
 pub mod session;
 pub mod space;

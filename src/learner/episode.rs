@@ -2,20 +2,11 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::goal::Goal;
 use crate::learner::interest::ChoiceMode;
-use crate::learner::procedure::Procedure;
 use crate::learner::strategy::Strategy;
-use crate::math::Real;
+use crate::procedure::Procedure;
 use crate::world::{ComplexPolicy, Outcome};
-
-/// An outcome aimed at: a point of one space, in the space's own units.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Goal {
-    /// Index of the outcome space.
-    pub space: usize,
-    /// The point.
-    pub point: Vec<Real>,
-}
 
 /// An episode's goal and how the learner chose it (with its strategy).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

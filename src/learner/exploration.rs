@@ -3,20 +3,19 @@
 use rand::Rng;
 use rand_distr::{Distribution, StandardNormal};
 
-use crate::learner::episode::Goal;
+use crate::goal::Goal;
 use crate::learner::learner::Learner;
-use crate::learner::procedure::Procedure;
 use crate::learner::regression::locally_weighted;
 use crate::learner::strategy::Strategy;
 use crate::math::Real;
+use crate::procedure::Procedure;
+use crate::teacher::policy_teacher::MIMICRY_NOISE;
 use crate::world::{ComplexPolicy, Primitive, World};
 
 /// Perturbation of local policy exploration, normalised units.
 pub const LOCAL_POLICY_NOISE: Real = 0.1;
 /// Perturbation of a regressed procedure, normalised units.
 pub const LOCAL_PROCEDURE_NOISE: Real = 0.05;
-/// Noise of the repetition of a teacher's demonstration, normalised units.
-pub const MIMICRY_NOISE: Real = 0.02;
 /// Goal babbling's exploration noise: 0.1 of a joint's range, which is 2 normalised.
 pub const GOAL_BABBLING_NOISE: Real = 0.2;
 /// Random episodes goal babbling starts with.

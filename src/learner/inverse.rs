@@ -4,8 +4,8 @@
 
 use crate::learner::inverse_rule::InverseRule;
 use crate::learner::memory::Memory;
-use crate::learner::procedure::Procedure;
 use crate::math::Real;
+use crate::procedure::Procedure;
 use crate::world::ComplexPolicy;
 
 /// gamma of the performance d * gamma^n: how much each primitive more costs. It belongs to

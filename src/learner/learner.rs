@@ -7,15 +7,16 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
+use crate::goal::Goal;
 use crate::learner::algorithm::Algorithm;
-use crate::learner::episode::{Episode, EpisodeGoal, Goal};
+use crate::learner::episode::{Episode, EpisodeGoal};
 use crate::learner::interest::{ChoiceMode, InterestModel};
 use crate::learner::inverse_rule::InverseRule;
 use crate::learner::memory::Memory;
 use crate::learner::operator_request::{AnswerError, OperatorAnswer, OperatorRequest};
-use crate::learner::procedure::Procedure;
 use crate::learner::strategy::Strategy;
 use crate::math::Real;
+use crate::procedure::Procedure;
 use crate::teacher::{PolicyTeacher, ProceduralTeacher};
 use crate::world::{ComplexPolicy, World, episode_noise_key};
 
@@ -160,7 +161,7 @@ impl Learner {
 
     /// A strategy's display name (`policy`, `procedure`, `mimic:PolicyTeacher0`, ...).
     pub fn strategy_name(&self, strategy: Strategy) -> String {
-        strategy.label(self.algorithm)
+        strategy.label(self.algorithm.policy_teacher_names())
     }
 
     /// One step: an episode, or an operator request (the same one until it is answered).

@@ -3,10 +3,11 @@
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use crate::learner::episode::{EpisodeGoal, Goal};
+use crate::goal::Goal;
+use crate::learner::episode::EpisodeGoal;
 use crate::learner::interest::ChoiceMode;
-use crate::learner::procedure::Procedure;
 use crate::learner::strategy::Strategy;
+use crate::procedure::Procedure;
 use crate::world::ComplexPolicy;
 
 /// An open request: the episode waits for the operator.
@@ -88,39 +89,6 @@ pub enum AnswerError {
     /// An empty procedure or policy.
     #[error("the answer is empty")]
     Empty,
-    /// A step names a space by a name the world does not have.
-    #[error("step {step}: there is no outcome space named `{name}`")]
-    UnknownSpaceName {
-        /// 1-based step.
-        step: usize,
-        /// The name given.
-        name: String,
-    },
-    /// A pointed point lies off the table.
-    #[error("point {point}: ({}, {}) lies off the table", at[0], at[1])]
-    OffTable {
-        /// 1-based point.
-        point: usize,
-        /// The point.
-        at: [f64; 2],
-    },
-    /// The arm cannot reach a pointed point.
-    #[error("the arm cannot reach every pointed point")]
-    Unreachable,
-    /// The arm cannot reach this pointed point (after the ones before it).
-    #[error("point {point}: the arm cannot reach ({}, {})", at[0], at[1])]
-    UnreachablePoint {
-        /// 1-based point.
-        point: usize,
-        /// The point.
-        at: [f64; 2],
-    },
-    /// Pointing and teachers need the YuMi table.
-    #[error("pointing and procedural teachers need the YuMi world's table")]
-    NeedsTable,
-    /// A teacher named by a script does not exist.
-    #[error("no procedural teacher named `{0}` (ProceduralTeacher1 to ProceduralTeacher4)")]
-    UnknownTeacher(String),
     /// A policy's primitive has the wrong size.
     #[error("primitive {primitive}: {found} parameters where the world takes {expected}")]
     WrongPrimitive {

@@ -2,7 +2,6 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::learner::algorithm::Algorithm;
 use crate::math::Real;
 
 /// How an episode builds its policy.
@@ -40,13 +39,13 @@ impl Strategy {
     }
 
     /// The name in files and on screen (`policy`, `procedure`, `mimic:PolicyTeacher0`,
-    /// `imitate:ProceduralTeacher1`, ...), given the algorithm whose teachers the indices
-    /// refer to.
-    pub fn label(self, algorithm: Algorithm) -> String {
+    /// `imitate:ProceduralTeacher1`, ...), given the names of the policy teachers the
+    /// mimicry indices refer to (the algorithm's, `Algorithm::policy_teacher_names`).
+    pub fn label(self, policy_teachers: &[&str]) -> String {
         match self {
             Self::PolicyExploration => "policy".into(),
             Self::ProcedureExploration => "procedure".into(),
-            Self::Mimicry(i) => match algorithm.policy_teacher_names().get(i) {
+            Self::Mimicry(i) => match policy_teachers.get(i) {
                 Some(name) => format!("mimic:{name}"),
                 None => format!("mimic:{i}"),
             },

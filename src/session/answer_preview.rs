@@ -7,6 +7,7 @@ use crate::learner::{AnswerError, Learner, OperatorAnswer, ProcedureStep};
 use crate::math::Real;
 use crate::session::operator_action::ScriptAnswer;
 use crate::session::operator_script::to_answer;
+use crate::session::script_answer_error::ScriptAnswerError;
 use crate::space::OutcomeSpace;
 use crate::world::table::Table;
 use crate::world::touch_script::TouchScript;
@@ -40,46 +41,46 @@ pub fn validate(
     answer: &ScriptAnswer,
     spaces: &[OutcomeSpace],
     table: Option<&Table>,
-) -> Result<(), AnswerError> {
+) -> Result<(), ScriptAnswerError> {
     match answer {
         ScriptAnswer::Decline => Ok(()),
-        ScriptAnswer::Procedure(steps) if steps.is_empty() => Err(AnswerError::Empty),
+        ScriptAnswer::Procedure(steps) if steps.is_empty() => Err(AnswerError::Empty.into()),
         ScriptAnswer::Procedure(steps) => {
             for (i, (name, point)) in steps.iter().enumerate() {
                 let step = i + 1;
                 let spec = spaces.iter().find(|s| s.name == *name).ok_or_else(|| {
-                    AnswerError::UnknownSpaceName {
+                    ScriptAnswerError::UnknownSpaceName {
                         step,
                         name: name.clone(),
                     }
                 })?;
                 if point.len() != spec.dims() {
-                    return Err(AnswerError::WrongArity {
+                    return Err(ScriptAnswerError::Learner(AnswerError::WrongArity {
                         step,
                         space: spec.name.clone(),
                         expected: spec.dims(),
                         found: point.len(),
-                    });
+                    }));
                 }
                 if !point.iter().all(|v| v.is_finite()) || !spec.contains(point) {
-                    return Err(AnswerError::OutOfBounds {
+                    return Err(ScriptAnswerError::Learner(AnswerError::OutOfBounds {
                         step,
                         space: spec.name.clone(),
                         point: point.clone(),
-                    });
+                    }));
                 }
             }
             Ok(())
         }
-        ScriptAnswer::Pointing(points) if points.is_empty() => Err(AnswerError::Empty),
+        ScriptAnswer::Pointing(points) if points.is_empty() => Err(AnswerError::Empty.into()),
         ScriptAnswer::Pointing(points) => {
-            let table = table.ok_or(AnswerError::NeedsTable)?;
+            let table = table.ok_or(ScriptAnswerError::NeedsTable)?;
             match points
                 .iter()
                 .enumerate()
                 .find(|(_, p)| !p.iter().all(|v| v.is_finite()) || !table.contains(**p))
             {
-                Some((i, at)) => Err(AnswerError::OffTable {
+                Some((i, at)) => Err(ScriptAnswerError::OffTable {
                     point: i + 1,
                     at: *at,
                 }),
@@ -96,7 +97,7 @@ pub fn preview(
     answer: &ScriptAnswer,
     learner: &Learner,
     world: &AnyWorld,
-) -> Result<AnswerPreview, AnswerError> {
+) -> Result<AnswerPreview, ScriptAnswerError> {
     validate(answer, world.spaces(), world.yumi().map(|y| y.table()))?;
     if let ScriptAnswer::Pointing(points) = answer
         && let Some(yumi) = world.yumi()
@@ -106,7 +107,7 @@ pub fn preview(
         let point = (1..=points.len())
             .find(|&k| TouchScript::through(yumi, &points[..k]).is_none())
             .unwrap_or(points.len());
-        return Err(AnswerError::UnreachablePoint {
+        return Err(ScriptAnswerError::UnreachablePoint {
             point,
             at: points[point - 1],
         });

@@ -26,6 +26,7 @@ use crate::session::operator_script::{OperatorScript, rule_problem, to_answer};
 use crate::session::request_view::RequestView;
 use crate::session::save_error::SaveError;
 use crate::session::save_writer::SaveWriter;
+use crate::session::script_answer_error::ScriptAnswerError;
 use crate::session::session::{Session, SessionStep};
 use crate::session::session_event::{DeclinedBy, EpisodeReport, SaveReport, SessionEvent};
 use crate::world::World;
@@ -65,9 +66,12 @@ pub enum Progress {
 /// An operator action that could not be done; the session is unchanged and goes on.
 #[derive(Debug, Error)]
 pub enum ActionError {
-    /// The answer or injection.
+    /// The answer or injection, refused by the learner.
     #[error(transparent)]
     Answer(#[from] AnswerError),
+    /// The answer or injection, as given, cannot be used.
+    #[error(transparent)]
+    Script(#[from] ScriptAnswerError),
     /// Writing outputs or the journal.
     #[error(transparent)]
     Output(#[from] OutputError),
@@ -301,7 +305,7 @@ impl Driver {
     }
 
     /// What `answer` would do now, without executing it.
-    pub fn preview(&self, answer: &ScriptAnswer) -> Result<AnswerPreview, AnswerError> {
+    pub fn preview(&self, answer: &ScriptAnswer) -> Result<AnswerPreview, ScriptAnswerError> {
         preview(answer, self.session.learner(), self.session.world())
     }
 
@@ -489,7 +493,7 @@ impl Driver {
         let answered = self
             .script
             .answer(&request, self.session.world())
-            .and_then(|answer| self.session.answer(answer));
+            .and_then(|answer| self.session.answer(answer).map_err(ScriptAnswerError::from));
         match answered {
             Ok(Some(number)) => {
                 self.announced = false;

@@ -33,6 +33,7 @@ pub mod save_worlds;
 pub mod save_writer;
 pub mod scenario;
 pub mod scenario_error;
+pub mod script_answer_error;
 #[allow(clippy::module_inception)]
 pub mod session;
 pub mod session_event;
@@ -58,6 +59,7 @@ pub use save_worlds::SaveWorlds;
 pub use save_writer::SaveWriter;
 pub use scenario::{EvaluationMode, EvaluationSettings, Scenario, WorldSettings};
 pub use scenario_error::ScenarioError;
+pub use script_answer_error::ScriptAnswerError;
 pub use session::{Session, SessionError, SessionStep};
 pub use session_event::{DeclinedBy, EpisodeReport, SaveReport, SessionEvent};
 pub use write_error::WriteError;

@@ -8,9 +8,10 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
-use crate::learner::{AnswerError, OperatorAnswer, OperatorRequest, Procedure, ProcedureStep};
+use crate::learner::{OperatorAnswer, OperatorRequest, Procedure, ProcedureStep};
 use crate::session::operator_action::{AnswerRule, OperatorAction, ScriptAnswer, TimedAction};
 use crate::session::scenario_error::ScenarioError;
+use crate::session::script_answer_error::ScriptAnswerError;
 use crate::space::OutcomeSpace;
 use crate::teacher::ProceduralTeacher;
 use crate::world::touch_script::TouchScript;
@@ -109,15 +110,15 @@ impl OperatorScript {
         &mut self,
         request: &OperatorRequest,
         world: &AnyWorld,
-    ) -> Result<OperatorAnswer, AnswerError> {
+    ) -> Result<OperatorAnswer, ScriptAnswerError> {
         match &self.answer {
             AnswerRule::Decline | AnswerRule::Ask => Ok(OperatorAnswer::Decline),
             AnswerRule::Teacher(name) => {
-                let yumi = world.yumi().ok_or(AnswerError::NeedsTable)?;
+                let yumi = world.yumi().ok_or(ScriptAnswerError::NeedsTable)?;
                 let teacher = ProceduralTeacher::all(yumi.table())
                     .into_iter()
                     .find(|t| &t.name == name)
-                    .ok_or_else(|| AnswerError::UnknownTeacher(name.clone()))?;
+                    .ok_or_else(|| ScriptAnswerError::UnknownTeacher(name.clone()))?;
                 Ok(OperatorAnswer::Procedure(teacher.procedure(&request.goal)))
             }
             AnswerRule::Fixed(answers) => {
@@ -134,7 +135,10 @@ impl OperatorScript {
 
 /// A scripted answer as the learner takes it: space names resolved, pointing turned into a
 /// policy by inverse kinematics.
-pub fn to_answer(answer: &ScriptAnswer, world: &AnyWorld) -> Result<OperatorAnswer, AnswerError> {
+pub fn to_answer(
+    answer: &ScriptAnswer,
+    world: &AnyWorld,
+) -> Result<OperatorAnswer, ScriptAnswerError> {
     match answer {
         ScriptAnswer::Decline => Ok(OperatorAnswer::Decline),
         ScriptAnswer::Procedure(steps) => {
@@ -145,7 +149,7 @@ pub fn to_answer(answer: &ScriptAnswer, world: &AnyWorld) -> Result<OperatorAnsw
                 .map(|(i, (name, point))| {
                     Ok(ProcedureStep {
                         space: space_named(spaces, name).ok_or_else(|| {
-                            AnswerError::UnknownSpaceName {
+                            ScriptAnswerError::UnknownSpaceName {
                                 step: i + 1,
                                 name: name.clone(),
                             }
@@ -153,24 +157,24 @@ pub fn to_answer(answer: &ScriptAnswer, world: &AnyWorld) -> Result<OperatorAnsw
                         point: point.clone(),
                     })
                 })
-                .collect::<Result<Vec<_>, AnswerError>>()?;
+                .collect::<Result<Vec<_>, ScriptAnswerError>>()?;
             Ok(OperatorAnswer::Procedure(Procedure(steps)))
         }
         ScriptAnswer::Pointing(points) => {
-            let yumi = world.yumi().ok_or(AnswerError::NeedsTable)?;
+            let yumi = world.yumi().ok_or(ScriptAnswerError::NeedsTable)?;
             if let Some((i, point)) = points
                 .iter()
                 .enumerate()
                 .find(|(_, p)| !yumi.table().contains(**p))
             {
-                return Err(AnswerError::OffTable {
+                return Err(ScriptAnswerError::OffTable {
                     point: i + 1,
                     at: *point,
                 });
             }
             TouchScript::through(yumi, points)
                 .map(OperatorAnswer::Policy)
-                .ok_or(AnswerError::Unreachable)
+                .ok_or(ScriptAnswerError::Unreachable)
         }
     }
 }

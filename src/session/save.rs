@@ -163,7 +163,7 @@ pub fn inspect_with(path: &Path, worlds: &mut SaveWorlds) -> Result<SaveSummary,
     let mut strategy_counts = BTreeMap::new();
     for episode in memory.episodes() {
         *strategy_counts
-            .entry(episode.strategy.label(algorithm))
+            .entry(episode.strategy.label(algorithm.policy_teacher_names()))
             .or_insert(0) += 1;
     }
     Ok(SaveSummary {

@@ -31,12 +31,12 @@ use std::path::Path;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-use crate::learner::exploration::MIMICRY_NOISE;
 use crate::math::Real;
 pub use crate::teacher::demo_targets::Aim;
 use crate::teacher::demo_targets::{double_moves, moves, single_touches};
 use crate::teacher::generation_budget::GenerationBudget;
 pub use crate::teacher::generation_report::{Failure, GenerationReport};
+use crate::teacher::policy_teacher::MIMICRY_NOISE;
 use crate::teacher::robust_touch::{TOUCH_WITHIN, refine};
 use crate::teacher::touch_search::{Touch, distance, search_touch, touch_of};
 use crate::teacher::{Demo, DemoSet};

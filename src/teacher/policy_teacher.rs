@@ -3,9 +3,13 @@
 
 use rand::Rng;
 
-use crate::learner::Goal;
+use crate::goal::Goal;
+use crate::math::Real;
 use crate::space::OutcomeSpace;
 use crate::teacher::demo_set::{Demo, DemoSet};
+
+/// Noise of the repetition of a teacher's demonstration (mimicry), normalised units.
+pub const MIMICRY_NOISE: Real = 0.02;
 
 /// A policy teacher.
 #[derive(Clone, Debug, PartialEq)]
@@ -47,7 +51,7 @@ impl PolicyTeacher {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::learner::Goal;
+    use crate::goal::Goal;
     use crate::world::ComplexPolicy;
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;

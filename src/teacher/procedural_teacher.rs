@@ -4,8 +4,9 @@
 
 use std::f64::consts::PI;
 
-use crate::learner::{Goal, Procedure};
+use crate::goal::Goal;
 use crate::math::Real;
+use crate::procedure::Procedure;
 use crate::world::table::{Table, TablePoint};
 
 /// The four rules.

@@ -19,8 +19,8 @@
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 
-use crate::learner::exploration::MIMICRY_NOISE;
 use crate::math::Real;
+use crate::teacher::policy_teacher::MIMICRY_NOISE;
 use crate::teacher::touch_search::{SearchSettings, distance, evolve, touch_of};
 use crate::world::table::TablePoint;
 use crate::world::{ComplexPolicy, Primitive, YumiWorld};

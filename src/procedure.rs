@@ -1,4 +1,5 @@
-//! Procedures: sequences of outcomes, each in its own space (SPEC 2.2).
+//! Procedures: sequences of outcomes, each in its own space (SPEC 2.2). Below the learner
+//! and the teachers alike: procedural teachers make them, the learner adapts them.
 
 use serde::{Deserialize, Serialize};
 
