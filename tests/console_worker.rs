@@ -210,6 +210,25 @@ fn a_console_save_resumed_in_the_console_continues_exactly() {
         read(&parts.join("episodes.csv"))
     );
     assert_eq!(read(&whole.join("eval.csv")), read(&parts.join("eval.csv")));
+    // The resumed session continued the journal (with the save the person made at 100),
+    // so replaying it gives the whole run again.
+    let journal = read(&parts.join("operator_journal.ron"));
+    assert!(journal.contains("Save(None)"), "{journal}");
+    let replay = dir.path().join("replay");
+    sgim(&[
+        "run",
+        scenario.to_str().unwrap(),
+        "--operator",
+        parts.join("operator_journal.ron").to_str().unwrap(),
+        "--out",
+        replay.to_str().unwrap(),
+        "--save",
+        dir.path().join("replay.save").to_str().unwrap(),
+    ]);
+    assert_eq!(
+        read(&whole.join("episodes.csv")),
+        read(&replay.join("episodes.csv"))
+    );
 }
 
 #[test]

@@ -152,10 +152,16 @@ impl Driver {
             .into_iter()
             .filter(|a| a.episode >= start_episodes)
             .collect();
-        let journal = if settings.live {
-            Some(Journal::start(&settings.out, script.answer.clone())?)
-        } else {
-            None
+        let journal = match (&settings.start, settings.live) {
+            (_, false) => None,
+            (OutputStart::Continue(_), true) => Some(Journal::resume(
+                &settings.out,
+                script.answer.clone(),
+                start_episodes,
+            )?),
+            (OutputStart::Fresh, true) => {
+                Some(Journal::start(&settings.out, script.answer.clone())?)
+            }
         };
         let mut driver = Self {
             session,

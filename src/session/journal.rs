@@ -32,6 +32,27 @@ impl Journal {
         Ok(journal)
     }
 
+    /// The journal of a run resumed in its own folder: the one already there, cut back to
+    /// the actions at or before `episodes` (those after belong to a future the save never
+    /// saw), so it still replays the whole run; a fresh one when there is none to read.
+    pub fn resume(folder: &Path, rule: AnswerRule, episodes: usize) -> Result<Self, OutputError> {
+        let path = folder.join(JOURNAL_FILE);
+        let script = match OperatorScript::from_file(&path) {
+            Ok(script) => {
+                let actions = script
+                    .actions
+                    .into_iter()
+                    .filter(|a| a.episode <= episodes)
+                    .collect();
+                OperatorScript::new(script.answer, actions)
+            }
+            Err(_) => return Self::start(folder, rule),
+        };
+        let journal = Self { path, script };
+        journal.write()?;
+        Ok(journal)
+    }
+
     /// The journal's file.
     pub fn path(&self) -> &Path {
         &self.path
