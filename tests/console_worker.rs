@@ -118,6 +118,23 @@ fn sgim(args: &[&str]) {
     );
 }
 
+/// `sgim run SCENARIO --operator FOLDER/operator_journal.ron` into `dir/replay`; the
+/// replay's folder.
+fn replay_journal(scenario: &Path, folder: &Path, dir: &Path) -> std::path::PathBuf {
+    let replay = dir.join("replay");
+    sgim(&[
+        "run",
+        scenario.to_str().unwrap(),
+        "--operator",
+        folder.join("operator_journal.ron").to_str().unwrap(),
+        "--out",
+        replay.to_str().unwrap(),
+        "--save",
+        dir.join("replay.save").to_str().unwrap(),
+    ]);
+    replay
+}
+
 fn read(path: &Path) -> String {
     std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
@@ -139,17 +156,7 @@ fn a_console_session_and_the_replay_of_its_journal_are_the_same_run() {
         "{journal}"
     );
 
-    let replay = dir.path().join("replay");
-    sgim(&[
-        "run",
-        scenario.to_str().unwrap(),
-        "--operator",
-        console.join("operator_journal.ron").to_str().unwrap(),
-        "--out",
-        replay.to_str().unwrap(),
-        "--save",
-        dir.path().join("replay.save").to_str().unwrap(),
-    ]);
+    let replay = replay_journal(&scenario, &console, dir.path());
     for file in [
         "episodes.csv",
         "eval.csv",
@@ -214,17 +221,7 @@ fn a_console_save_resumed_in_the_console_continues_exactly() {
     // so replaying it gives the whole run again.
     let journal = read(&parts.join("operator_journal.ron"));
     assert!(journal.contains("Save(None)"), "{journal}");
-    let replay = dir.path().join("replay");
-    sgim(&[
-        "run",
-        scenario.to_str().unwrap(),
-        "--operator",
-        parts.join("operator_journal.ron").to_str().unwrap(),
-        "--out",
-        replay.to_str().unwrap(),
-        "--save",
-        dir.path().join("replay.save").to_str().unwrap(),
-    ]);
+    let replay = replay_journal(&scenario, &parts, dir.path());
     assert_eq!(
         read(&whole.join("episodes.csv")),
         read(&replay.join("episodes.csv"))
