@@ -4,6 +4,8 @@
 //! without a terminal. Every session runs on a tmux server of its own (`-L`, no user
 //! configuration), writes only into a temporary folder, and is killed when its test ends,
 //! also when it fails.
+// The console is the `tui` feature; without it (`--no-default-features`) there is none.
+#![cfg(feature = "tui")]
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // tests assert with them
 
 use std::path::Path;

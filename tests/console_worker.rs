@@ -2,6 +2,8 @@
 //! would (answers, declines, an injection, a rule change), gives the same run as
 //! `sgim run --operator` with the journal it wrote; and a console save resumed in the
 //! console continues exactly.
+// The console is the `tui` feature; without it (`--no-default-features`) there is none.
+#![cfg(feature = "tui")]
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // tests assert with them
 
 use std::path::Path;
