@@ -34,6 +34,15 @@ pub enum PrepareError {
         /// Why.
         source: std::io::Error,
     },
+    /// A new run asked for more episodes than a run may have.
+    #[error(
+        "{episodes} episodes: a run may have at most {}",
+        crate::range::MAX_EPISODES
+    )]
+    Episodes {
+        /// Asked for.
+        episodes: usize,
+    },
     /// More episodes than can be counted.
     #[error(
         "--episodes {more}: with the {done} episodes saved, that is more than the {} a run may have",
@@ -97,9 +106,8 @@ pub fn default_out(scenario: &Scenario) -> PathBuf {
 pub fn prepare_new(run: NewRun<'_>) -> Result<PreparedRun, PrepareError> {
     let scenario = run.scenario;
     if scenario.episodes > crate::range::MAX_EPISODES {
-        return Err(PrepareError::TooMany {
-            more: scenario.episodes,
-            done: 0,
+        return Err(PrepareError::Episodes {
+            episodes: scenario.episodes,
         });
     }
     let out = run.out.unwrap_or_else(|| default_out(&scenario));
