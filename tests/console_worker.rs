@@ -76,7 +76,7 @@ fn operate(worker: &mut Worker, until: usize) {
             // open, as in the console; the person then declines.
             let refused = events
                 .iter()
-                .any(|e| matches!(e, sgim::console::WorkerEvent::Refused { .. }));
+                .any(|e| matches!(e, sgim::console::WorkerEvent::Refused(_)));
             events.clear();
             Some(match (&request.suggestion, request.episode % 2, refused) {
                 (Some(answer), 0, false) => OperatorAction::Answer(answer.clone()),

@@ -356,3 +356,23 @@ fn a_panic_on_the_worker_thread_is_caught_and_reported() {
         "the thread ended cleanly after the panic"
     );
 }
+
+#[test]
+fn a_new_request_at_the_same_episode_gets_its_own_countdown() {
+    let (worker, _dir) = worker_at_first_request();
+    let snapshot = worker.snapshot();
+    let timeout = snapshot.timeout_s;
+    let mut model = model_of(snapshot.clone());
+    assert_eq!(model.countdown, Some(timeout));
+    let _ = model.update(Message::Tick(10.0));
+    assert_eq!(model.countdown, Some(timeout - 10.0));
+    // The same request again keeps its time left.
+    let _ = model.update(Message::Snapshot(Box::new(snapshot.clone())));
+    assert_eq!(model.countdown, Some(timeout - 10.0));
+    // A decline adds no episode: the next request opens at the same count, with a new goal.
+    let mut next = snapshot;
+    let view = next.request.as_mut().unwrap();
+    view.request.goal.point[0] += 0.01;
+    let _ = model.update(Message::Snapshot(Box::new(next)));
+    assert_eq!(model.countdown, Some(timeout));
+}

@@ -13,7 +13,7 @@ use crate::console::form::{Form, FormKind, FormPurpose};
 use crate::console::panels::point_text as format_point;
 use crate::console::snapshot::{RunState, Snapshot};
 use crate::console::worker::WorkerEvent;
-use crate::learner::Strategy;
+use crate::learner::{OperatorRequest, Strategy};
 use crate::math::Real;
 use crate::session::answer_preview::validate;
 use crate::session::interest_view::StrategyFilter;
@@ -167,8 +167,9 @@ pub struct Model {
     pub pointer: Option<TablePoint>,
     /// Seconds left before the open request is declined.
     pub countdown: Option<Real>,
-    /// The episode count of the request the countdown belongs to.
-    countdown_for: Option<usize>,
+    /// The request the countdown belongs to (not its episode count: a decline adds no
+    /// episode, so the next request may open at the same count and needs its own time).
+    countdown_for: Option<OperatorRequest>,
     /// A message for the line above the keys: (text, is an error).
     pub message: Option<(String, bool)>,
     /// The speed asked for.
@@ -233,10 +234,10 @@ impl Model {
     }
 
     fn take_snapshot(&mut self, snapshot: Snapshot) {
-        match (&snapshot.request, self.countdown_for) {
-            (Some(request), for_episode) if for_episode != Some(request.episode) => {
+        match (&snapshot.request, &self.countdown_for) {
+            (Some(view), shown) if shown.as_ref() != Some(&view.request) => {
                 self.countdown = Some(snapshot.timeout_s);
-                self.countdown_for = Some(request.episode);
+                self.countdown_for = Some(view.request.clone());
             }
             (None, _) => {
                 self.countdown = None;
@@ -660,7 +661,7 @@ impl Model {
                     }
                 }
             }
-            WorkerEvent::Refused { message, .. } => {
+            WorkerEvent::Refused(message) => {
                 if let Mode::Form(form) = &mut self.mode {
                     form.error = Some(message.clone());
                 }

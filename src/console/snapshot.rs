@@ -24,8 +24,6 @@ pub enum RunState {
     Waiting,
     /// Evaluating the memory.
     Evaluating,
-    /// Writing a save.
-    Saving,
     /// The run has ended (budget spent, or quit).
     Finished,
 }
@@ -38,7 +36,6 @@ impl RunState {
             Self::Paused => "PAUSED",
             Self::Waiting => "WAITING",
             Self::Evaluating => "EVALUATING",
-            Self::Saving => "SAVING",
             Self::Finished => "FINISHED",
         }
     }

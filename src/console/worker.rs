@@ -36,13 +36,8 @@ pub enum WorkerEvent {
     Session(Box<SessionEvent>),
     /// The preview of an answer, or why it cannot be used.
     Preview(Result<AnswerPreview, String>),
-    /// An operator action was refused; nothing changed.
-    Refused {
-        /// The action.
-        action: OperatorAction,
-        /// Why.
-        message: String,
-    },
+    /// An operator action or a load was refused (why); nothing changed.
+    Refused(String),
     /// A save was loaded and replaces the session.
     Loaded(PathBuf),
     /// The run ended and its files were written (where they are), or could not be.
@@ -203,29 +198,19 @@ impl Worker {
 
     fn act(&mut self, action: OperatorAction, events: &mut Vec<WorkerEvent>) {
         let Some(driver) = self.driver.as_mut() else {
-            events.push(WorkerEvent::Refused {
-                action,
-                message: "the run has ended".to_string(),
-            });
+            events.push(WorkerEvent::Refused("the run has ended".to_string()));
             return;
         };
-        let saving = matches!(action, OperatorAction::Save(_));
         let stop = action == OperatorAction::Stop;
         let mut session_events = Vec::new();
-        if let Err(error) = driver.apply(action.clone(), &mut session_events) {
-            events.push(WorkerEvent::Refused {
-                action,
-                message: error.to_string(),
-            });
+        if let Err(error) = driver.apply(action, &mut session_events) {
+            events.push(WorkerEvent::Refused(error.to_string()));
         }
         self.absorb(session_events, events);
         // A waiting worker looks again: the action may have answered the request (a step
         // finds out at once if it still waits).
         if self.state == RunState::Waiting {
             self.state = RunState::Running;
-        }
-        if saving {
-            self.saved_at = Some(Instant::now());
         }
         if stop {
             self.end(events);
@@ -249,10 +234,10 @@ impl Worker {
                 self.take(driver);
                 events.push(WorkerEvent::Loaded(path.to_path_buf()));
             }
-            Err(message) => events.push(WorkerEvent::Refused {
-                action: OperatorAction::Save(Some(path.display().to_string())),
-                message: format!("cannot load {}: {message}", path.display()),
-            }),
+            Err(message) => events.push(WorkerEvent::Refused(format!(
+                "cannot load {}: {message}",
+                path.display()
+            ))),
         }
     }
 

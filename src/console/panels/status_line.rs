@@ -18,9 +18,7 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model) {
         RunState::Waiting => Style::default().fg(Color::Black).bg(WAITING),
         RunState::Paused => Style::default().fg(Color::Black).bg(Color::Gray),
         RunState::Finished => Style::default().fg(Color::Black).bg(Color::Green),
-        RunState::Evaluating | RunState::Saving => {
-            Style::default().fg(Color::Black).bg(Color::Cyan)
-        }
+        RunState::Evaluating => Style::default().fg(Color::Black).bg(Color::Cyan),
         RunState::Running => Style::default().fg(Color::Black).bg(Color::LightGreen),
     }
     .add_modifier(Modifier::BOLD);
