@@ -4,6 +4,10 @@ use std::path::PathBuf;
 
 use clap::{Parser, Subcommand};
 
+use sgim::experiment::Shard;
+use sgim::learner::Algorithm;
+use sgim::session::EvaluationMode;
+
 /// sgim: a simulated YuMi arm that learns to act on an interactive table from its own
 /// curiosity and from teachers (SGIM-PB).
 #[derive(Debug, Parser)]
@@ -62,6 +66,15 @@ pub enum Command {
         #[arg(long)]
         save_every: Option<usize>,
     },
+    /// Compare algorithms over seeds: every scenario x algorithm x seed x evaluation mode
+    /// as an independent headless run in its own folder of DIR, `--jobs` at a time, plus
+    /// the "teachers" reference. Runs already complete in DIR are not run again; a run that
+    /// fails is reported and the others go on. `sgim report DIR` draws the comparison.
+    Experiment(ExperimentArgs),
+    /// Merge run folders (experiments' folders, or single runs, gathered from anywhere)
+    /// into a report: the paper's figures 4 to 7 as SVG, mean and spread over seeds, and
+    /// `report.md` with the final errors, the timing and the paper's claims checked.
+    Report(ReportArgs),
     /// Summarise a save (scenario, episodes, spaces reached, last errors, strategy counts)
     /// without resuming it.
     Inspect {
@@ -121,6 +134,81 @@ pub struct ConsoleArgs {
     pub ascii: bool,
 }
 
+/// Arguments of `sgim experiment`.
+#[derive(Debug, clap::Args)]
+pub struct ExperimentArgs {
+    /// Scenario files; the embedded default when omitted. Without `--algorithms`, a named
+    /// scenario runs its own algorithm and the embedded default runs the paper's four.
+    pub scenarios: Vec<PathBuf>,
+    /// Algorithms, comma-separated, each run on every scenario (random-policy, sagg-riac,
+    /// sgim-acts, sgim-pb, goal-babbling, teachers).
+    #[arg(long, value_delimiter = ',', value_parser = parse_algorithm)]
+    pub algorithms: Option<Vec<Algorithm>>,
+    /// Seeds 0 to N-1 for each algorithm.
+    #[arg(long, default_value_t = 3)]
+    pub seeds: u64,
+    /// Episodes of every run (each scenario's budget when omitted).
+    #[arg(long)]
+    pub episodes: Option<usize>,
+    /// Runs at a time (the machine's cores when omitted).
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    pub jobs: Option<u64>,
+    /// Evaluation mode; `both` makes two runs per algorithm and seed (each scenario's mode
+    /// when omitted).
+    #[arg(long, value_enum)]
+    pub eval_mode: Option<ExperimentEvalMode>,
+    /// The experiment's folder: one folder and one save per run, and its record.
+    #[arg(long, default_value = "runs/experiment")]
+    pub out: PathBuf,
+    /// Leave out the "teachers" reference.
+    #[arg(long)]
+    pub no_teachers: bool,
+    /// Print the runs not yet complete in DIR as one ready `sgim run` command per line
+    /// (for a scheduler: SLURM, GNU parallel) instead of running them; DIR is made.
+    #[arg(long)]
+    pub plan: bool,
+    /// Only the K-th of N slices of the runs (dealt round-robin), e.g. `--shard 2/4`.
+    #[arg(long)]
+    pub shard: Option<Shard>,
+}
+
+/// `sgim experiment --eval-mode` values.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ExperimentEvalMode {
+    /// Nearest reached outcome.
+    Nn,
+    /// Re-execute L(point) for a sample of points.
+    Exec,
+    /// One run in each mode.
+    Both,
+}
+
+impl ExperimentEvalMode {
+    /// The modes to run.
+    pub fn modes(self) -> Vec<EvaluationMode> {
+        match self {
+            Self::Nn => vec![EvaluationMode::Nn],
+            Self::Exec => vec![EvaluationMode::Exec],
+            Self::Both => vec![EvaluationMode::Nn, EvaluationMode::Exec],
+        }
+    }
+}
+
+/// Arguments of `sgim report`.
+#[derive(Debug, clap::Args)]
+pub struct ReportArgs {
+    /// Folders holding run folders (searched two levels deep), or run folders.
+    #[arg(required = true)]
+    pub folders: Vec<PathBuf>,
+    /// Where the report goes (`report.md` and the figures).
+    #[arg(long, default_value = "report")]
+    pub out: PathBuf,
+    /// A Markdown file of findings, sections headed `## Claim N`, each put under its claim
+    /// (why a claim does not hold is analysis the numbers alone do not give).
+    #[arg(long)]
+    pub findings: Option<PathBuf>,
+}
+
 /// Arguments of `sgim run`.
 #[derive(Debug, Default, clap::Args)]
 pub struct RunArgs {
@@ -132,6 +220,10 @@ pub struct RunArgs {
     /// Seed of the learner (the scenario's when omitted).
     #[arg(long)]
     pub seed: Option<u64>,
+    /// The algorithm instead of the scenario's (random-policy, sagg-riac, sgim-acts,
+    /// sgim-pb, goal-babbling, teachers).
+    #[arg(long, value_parser = parse_algorithm)]
+    pub algorithm: Option<Algorithm>,
     /// Output folder (default `runs/<scenario>-<seed>/`).
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -165,6 +257,20 @@ pub enum EvalModeArg {
     Nn,
     /// Re-execute L(point) for a sample of points.
     Exec,
+}
+
+impl From<EvalModeArg> for EvaluationMode {
+    fn from(mode: EvalModeArg) -> Self {
+        match mode {
+            EvalModeArg::Nn => EvaluationMode::Nn,
+            EvalModeArg::Exec => EvaluationMode::Exec,
+        }
+    }
+}
+
+/// An algorithm's name, as scenarios write it.
+pub fn parse_algorithm(name: &str) -> Result<Algorithm, String> {
+    Algorithm::try_from(name.to_string())
 }
 
 /// What `sgim bench` measures.

@@ -4,14 +4,16 @@
 use sgim::eval::evaluation::error_text;
 use std::path::{Path, PathBuf};
 
-use anyhow::Result;
+use anyhow::{Context, Result};
 
-use crate::cli::{EvalModeArg, RunArgs};
+use crate::cli::{ExperimentArgs, ExperimentEvalMode, RunArgs};
+use sgim::experiment::{ExperimentPlan, PlanRequest, run_experiment};
 use sgim::headless::prepared_run::{NewRun, PreparedRun, prepare_new, prepare_resume};
 use sgim::headless::run as headless_run;
+use sgim::report::{ExperimentReport, Findings};
 use sgim::session::WorldSettings;
 use sgim::session::save::SAVE_FORMAT_VERSION;
-use sgim::session::{EvaluationMode, OperatorScript, Scenario, inspect};
+use sgim::session::{EvaluationMode, OperatorScript, Scenario, ScenarioChanges, inspect};
 use sgim::teacher::demo_generation::{
     MIMICRY_MARGIN, generate_demo_sets_reported, write_demo_sets,
 };
@@ -21,24 +23,15 @@ use sgim::teacher::generation_budget::GenerationBudget;
 /// benchmark, output folder) before the first episode, then runs.
 pub(crate) fn run_headless(args: RunArgs) -> Result<()> {
     let mut scenario = load(args.scenario.as_deref())?;
-    if let Some(episodes) = args.episodes {
-        scenario.episodes = episodes;
+    ScenarioChanges {
+        algorithm: args.algorithm,
+        episodes: args.episodes,
+        seed: args.seed,
+        eval_every: args.eval_every.map(|every| every as usize),
+        eval_mode: args.eval_mode.map(EvaluationMode::from),
+        benchmark: args.benchmark.clone(),
     }
-    if let Some(seed) = args.seed {
-        scenario.seed = seed;
-    }
-    if let Some(every) = args.eval_every {
-        scenario.evaluation.every = every as usize;
-    }
-    if let Some(mode) = args.eval_mode {
-        scenario.evaluation.mode = match mode {
-            EvalModeArg::Nn => EvaluationMode::Nn,
-            EvalModeArg::Exec => EvaluationMode::Exec,
-        };
-    }
-    if let Some(benchmark) = args.benchmark {
-        scenario.evaluation.benchmark = Some(benchmark);
-    }
+    .apply(&mut scenario)?;
     let operator = match &args.operator {
         Some(path) => {
             scenario.learner.operator = true;
@@ -119,6 +112,57 @@ pub(crate) fn resume(
         }
     );
     Ok(())
+}
+
+/// `sgim experiment`: plans the runs and prints them (`--plan`) or runs them; exits 1
+/// when a run failed (the others ran).
+pub(crate) fn experiment(args: ExperimentArgs) -> Result<std::process::ExitCode> {
+    let plan = ExperimentPlan::new(&PlanRequest {
+        scenarios: args.scenarios,
+        algorithms: args.algorithms,
+        seeds: args.seeds,
+        episodes: args.episodes,
+        modes: args.eval_mode.map(ExperimentEvalMode::modes),
+        teachers: !args.no_teachers,
+        out: args.out.clone(),
+    })?;
+    let runs = plan.slice(args.shard);
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("cannot make the experiment's folder {}", args.out.display()))?;
+    if args.plan {
+        for run in runs.iter().filter(|run| !run.is_complete()) {
+            say!("{}", run.command_line());
+        }
+        return Ok(std::process::ExitCode::SUCCESS);
+    }
+    let jobs = args.jobs.map_or_else(
+        || std::thread::available_parallelism().map_or(1, usize::from),
+        |jobs| jobs as usize,
+    );
+    let record = run_experiment(&runs, jobs, args.shard.map(|s| s.to_string()), true);
+    let path = record.write(&args.out, args.shard)?;
+    let failed = record.count(false, false, true);
+    say!(
+        "{} runs{}: {} ran, {} already complete, {failed} failed; {:.1} s wall, {:.1} s of runs, {jobs} at a time",
+        record.runs.len(),
+        args.shard
+            .map(|s| format!(" (shard {s})"))
+            .unwrap_or_default(),
+        record.count(true, false, false),
+        record.count(false, true, false),
+        record.wall_seconds,
+        record.run_seconds(),
+    );
+    say!(
+        "record in {}; draw it with `sgim report {}`",
+        path.display(),
+        args.out.display()
+    );
+    Ok(if failed > 0 {
+        std::process::ExitCode::FAILURE
+    } else {
+        std::process::ExitCode::SUCCESS
+    })
 }
 
 /// `sgim demos`: generates and writes the four demonstration sets for the scenario's arm
@@ -416,4 +460,26 @@ pub(crate) fn bench_console(_: Option<&Path>, _: usize, _: bool) -> Result<()> {
     Err(anyhow::anyhow!(
         "this sgim was built without the console (the `tui` feature)"
     ))
+}
+
+/// `sgim report`: gathers the runs, writes the report and its figures, and prints where
+/// and how each claim fares.
+pub(crate) fn report(args: crate::cli::ReportArgs) -> Result<()> {
+    let findings = match &args.findings {
+        Some(path) => Findings::read(path)?,
+        None => Findings::default(),
+    };
+    let report = ExperimentReport::build(&args.folders)?;
+    let files = report.write(&args.out, &findings)?;
+    let runs: usize = report.runs.arms.iter().map(|a| a.runs.len()).sum();
+    say!(
+        "{runs} runs in {} arms; {} files in {}",
+        report.runs.arms.len(),
+        files.len(),
+        args.out.display()
+    );
+    for claim in &report.claims {
+        say!("claim {}: {}", claim.number, claim.verdict);
+    }
+    Ok(())
 }

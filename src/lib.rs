@@ -8,6 +8,7 @@ pub mod bench;
 #[cfg(feature = "tui")]
 pub mod console;
 pub mod eval;
+pub mod experiment;
 pub mod goal;
 pub mod headless;
 pub mod input_file;
@@ -15,6 +16,7 @@ pub mod learner;
 pub mod math;
 pub mod procedure;
 pub mod range;
+pub mod report;
 pub mod session;
 pub mod space;
 pub mod teacher;

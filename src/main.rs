@@ -86,6 +86,8 @@ fn run(cli: Cli) -> Result<ExitCode> {
             }
         }
         Some(Command::Run(args)) => run_headless(args)?,
+        Some(Command::Experiment(args)) => return commands::experiment(args),
+        Some(Command::Report(args)) => commands::report(args)?,
         Some(Command::Resume {
             save,
             episodes,

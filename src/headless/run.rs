@@ -18,25 +18,37 @@ pub fn run(
     progress: bool,
     save: Option<SaveWriter>,
 ) -> Result<(Session, RunSummary), OutputError> {
-    let budget = session.budget();
-    let done = session.learner().memory().len();
+    let bar = progress_bar(progress, session.budget(), session.learner().memory().len());
+    let ended = run_observed(session, settings, save, |event| match event {
+        SessionEvent::Episode(_) => bar.inc(1),
+        SessionEvent::Evaluated(evaluation) => {
+            bar.set_message(format!("error {:.4}", evaluation.global));
+        }
+        SessionEvent::BudgetChanged(budget) => bar.set_length(*budget as u64),
+        SessionEvent::Error(message) => bar.suspend(|| {
+            crate::warning::warn(format_args!("sgim: {message}"));
+        }),
+        _ => {}
+    });
+    bar.finish_and_clear();
+    ended
+}
+
+/// As [`run`], without a progress bar: every event goes to `observe` (an experiment counts
+/// the episodes of all its runs this way); the script's refusals are still said once on
+/// standard error.
+pub fn run_observed(
+    session: Session,
+    settings: DriverSettings,
+    save: Option<SaveWriter>,
+    mut observe: impl FnMut(&SessionEvent),
+) -> Result<(Session, RunSummary), OutputError> {
     let mut driver = Driver::new(session, settings, save)?;
-    let bar = progress_bar(progress, budget, done);
     let mut events = Vec::new();
     loop {
         let step = driver.step(&mut events)?;
         for event in events.drain(..) {
-            match event {
-                SessionEvent::Episode(_) => bar.inc(1),
-                SessionEvent::Evaluated(evaluation) => {
-                    bar.set_message(format!("error {:.4}", evaluation.global));
-                }
-                SessionEvent::BudgetChanged(budget) => bar.set_length(budget as u64),
-                SessionEvent::Error(message) => bar.suspend(|| {
-                    crate::warning::warn(format_args!("sgim: {message}"));
-                }),
-                _ => {}
-            }
+            observe(&event);
         }
         // Without a person, `Waiting` cannot happen (an `Ask` rule declines); were it to,
         // stopping is better than spinning.
@@ -50,9 +62,7 @@ pub fn run(
             "sgim: operator: {refused} answers were refused and declined in all"
         ));
     }
-    let ended = driver.finish();
-    bar.finish_and_clear();
-    ended
+    driver.finish()
 }
 
 fn progress_bar(show: bool, budget: usize, done: usize) -> ProgressBar {

@@ -15,6 +15,7 @@ use crate::eval::evaluation::{Evaluation, error_field};
 use crate::eval::policy_sizes::PolicySizeShare;
 use crate::learner::{Episode, Learner};
 use crate::session::OutputMarks;
+use crate::session::atomic_write::{WriteTarget, write_atomically};
 use crate::space::{OutcomeSpace, format_point};
 
 /// The CSV of the evaluations.
@@ -250,7 +251,16 @@ pub fn write_summary<S: Serialize>(folder: &Path, summary: &S) -> Result<(), Out
         path: path.display().to_string(),
         source: source.into(),
     })?;
-    std::fs::write(&path, text + "\n").map_err(|source| io_error(&path, source))
+    // Written last and atomically: an experiment takes a run whose summary parses as
+    // complete, so a kill mid-write must not leave half a file under the name.
+    let write_error = |source| OutputError::Write {
+        path: path.display().to_string(),
+        source,
+    };
+    let target = WriteTarget::check(&path).map_err(write_error)?;
+    write_atomically(&target, &[text.as_bytes(), b"\n"], false)
+        .map(drop)
+        .map_err(write_error)
 }
 
 /// Cuts `path` back to `mark` bytes; a file shorter than that is refused.

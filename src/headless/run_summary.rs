@@ -4,7 +4,7 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::eval::policy_sizes::policy_size_shares;
 use crate::headless::figures::{
@@ -18,7 +18,7 @@ use crate::session::Session;
 use crate::world::{AnyWorld, World};
 
 /// The table's geometry, for `summary.json`.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TableGeometry {
     /// Width, metres.
     pub table_width: Real,
@@ -28,8 +28,8 @@ pub struct TableGeometry {
     pub object_radius: Real,
 }
 
-/// `summary.json`.
-#[derive(Clone, Debug, Serialize)]
+/// `summary.json`; read back by `sgim experiment` (is a run complete?) and `sgim report`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RunSummary {
     /// Scenario name.
     pub scenario: String,
@@ -37,6 +37,10 @@ pub struct RunSummary {
     pub algorithm: String,
     /// Seed.
     pub seed: u64,
+    /// The evaluation mode of `final_errors` and `eval.csv` (`nn` or `exec`; empty in the
+    /// summaries of earlier builds, which did not record it).
+    #[serde(default)]
+    pub eval_mode: String,
     /// Episodes in the memory at the end.
     pub episodes: usize,
     /// Wall-clock seconds of this process's part of the run, evaluations and saves included.
@@ -120,6 +124,7 @@ pub fn write_run_summary(
         scenario: session.scenario().name.clone(),
         algorithm: session.scenario().algorithm.name().to_string(),
         seed: session.scenario().seed,
+        eval_mode: String::from(session.scenario().evaluation.mode),
         episodes: memory.len(),
         seconds,
         save_seconds,

@@ -32,6 +32,7 @@ pub mod save_world;
 pub mod save_worlds;
 pub mod save_writer;
 pub mod scenario;
+pub mod scenario_changes;
 pub mod scenario_error;
 pub mod script_answer_error;
 #[allow(clippy::module_inception)]
@@ -58,6 +59,7 @@ pub use save_world::SaveWorld;
 pub use save_worlds::SaveWorlds;
 pub use save_writer::SaveWriter;
 pub use scenario::{EvaluationMode, EvaluationSettings, Scenario, WorldSettings};
+pub use scenario_changes::ScenarioChanges;
 pub use scenario_error::ScenarioError;
 pub use script_answer_error::ScriptAnswerError;
 pub use session::{Session, SessionError, SessionStep};

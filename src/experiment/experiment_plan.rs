@@ -1,0 +1,306 @@
+//! The runs of an experiment: scenarios x algorithms x seeds x evaluation modes, plus the
+//! "teachers" reference, each with its folder and save in the experiment's folder.
+
+use std::collections::BTreeSet;
+use std::path::PathBuf;
+
+use crate::experiment::experiment_error::ExperimentError;
+use crate::experiment::planned_run::{PlannedRun, RunSource};
+use crate::experiment::shard::Shard;
+use crate::learner::Algorithm;
+use crate::session::{EvaluationMode, Scenario, ScenarioChanges, WorldSettings};
+
+/// The algorithms compared when none are named: the paper's four (section IV).
+pub const PAPER_ALGORITHMS: [Algorithm; 4] = [
+    Algorithm::RandomPolicy,
+    Algorithm::SaggRiac,
+    Algorithm::SgimActs,
+    Algorithm::SgimPb,
+];
+
+/// What `sgim experiment` was asked for.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlanRequest {
+    /// Scenario files; the embedded default when empty.
+    pub scenarios: Vec<PathBuf>,
+    /// The algorithms each scenario runs with; `None`: a named scenario runs its own
+    /// algorithm, the embedded default runs the paper's four.
+    pub algorithms: Option<Vec<Algorithm>>,
+    /// Seeds 0 to `seeds - 1`.
+    pub seeds: u64,
+    /// The episode budget of every run (each scenario's when `None`).
+    pub episodes: Option<usize>,
+    /// The evaluation modes, one run each (each scenario's when `None`).
+    pub modes: Option<Vec<EvaluationMode>>,
+    /// Add the "teachers" reference (the first YuMi scenario's demonstrations replayed),
+    /// once per mode.
+    pub teachers: bool,
+    /// The experiment's folder.
+    pub out: PathBuf,
+}
+
+/// The runs, in plan order: scenario, then algorithm, then seed, then mode, the teachers
+/// reference last.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ExperimentPlan {
+    /// The experiment's folder.
+    pub out: PathBuf,
+    /// Every run.
+    pub runs: Vec<PlannedRun>,
+}
+
+impl ExperimentPlan {
+    /// Plans `request`, reading every scenario and checking each run's changes first, so
+    /// a bad scenario or an algorithm its world cannot run stops the experiment before its
+    /// first episode.
+    pub fn new(request: &PlanRequest) -> Result<Self, ExperimentError> {
+        if request.seeds == 0 {
+            return Err(ExperimentError::Option {
+                option: "--seeds",
+                message: "0 seeds: give 1 or more".to_string(),
+            });
+        }
+        if request.algorithms.as_ref().is_some_and(Vec::is_empty) {
+            return Err(ExperimentError::Empty {
+                why: "--algorithms names none".to_string(),
+            });
+        }
+        let sources: Vec<(Option<PathBuf>, Scenario)> = if request.scenarios.is_empty() {
+            vec![(None, Scenario::embedded_default())]
+        } else {
+            request
+                .scenarios
+                .iter()
+                .map(|path| Ok((Some(path.clone()), Scenario::from_file(path)?)))
+                .collect::<Result<_, ExperimentError>>()?
+        };
+        let mut runs = Vec::new();
+        let mut teachers_source = None;
+        for (path, scenario) in &sources {
+            let algorithms = match (&request.algorithms, path) {
+                (Some(algorithms), _) => algorithms.clone(),
+                (None, None) => PAPER_ALGORITHMS.to_vec(),
+                (None, Some(_)) => vec![scenario.algorithm],
+            };
+            let modes = request
+                .modes
+                .clone()
+                .unwrap_or_else(|| vec![scenario.evaluation.mode]);
+            if teachers_source.is_none() && matches!(scenario.world, WorldSettings::Arm(_)) {
+                teachers_source = Some((path.clone(), scenario.clone(), modes.clone()));
+            }
+            for algorithm in algorithms {
+                // The reference's demonstrations are seed-independent: one run per mode.
+                let seeds = if algorithm == Algorithm::Teachers {
+                    1
+                } else {
+                    request.seeds
+                };
+                for seed in 0..seeds {
+                    for &mode in &modes {
+                        runs.push(plan_run(request, path, scenario, algorithm, seed, mode)?);
+                    }
+                }
+            }
+        }
+        let has_teachers = runs.iter().any(|r| r.algorithm == Algorithm::Teachers);
+        if request.teachers
+            && !has_teachers
+            && let Some((path, scenario, modes)) = teachers_source
+        {
+            for mode in modes {
+                runs.push(plan_run(
+                    request,
+                    &path,
+                    &scenario,
+                    Algorithm::Teachers,
+                    0,
+                    mode,
+                )?);
+            }
+        }
+        let mut folders = BTreeSet::new();
+        for run in &runs {
+            if !folders.insert(run.folder.clone()) {
+                return Err(ExperimentError::SameFolder {
+                    folder: run.folder.clone(),
+                });
+            }
+        }
+        Ok(Self {
+            out: request.out.clone(),
+            runs,
+        })
+    }
+
+    /// The runs of one slice (every run without a shard), in plan order.
+    pub fn slice(&self, shard: Option<Shard>) -> Vec<PlannedRun> {
+        self.runs
+            .iter()
+            .enumerate()
+            .filter(|(position, _)| shard.is_none_or(|s| s.holds(*position)))
+            .map(|(_, run)| run.clone())
+            .collect()
+    }
+}
+
+/// One run, its scenario checked with its changes made.
+fn plan_run(
+    request: &PlanRequest,
+    path: &Option<PathBuf>,
+    scenario: &Scenario,
+    algorithm: Algorithm,
+    seed: u64,
+    mode: EvaluationMode,
+) -> Result<PlannedRun, ExperimentError> {
+    let changes = ScenarioChanges {
+        algorithm: Some(algorithm),
+        seed: Some(seed),
+        episodes: Some(request.episodes.unwrap_or(scenario.episodes)),
+        eval_mode: Some(mode),
+        ..ScenarioChanges::default()
+    };
+    let mut changed = scenario.clone();
+    changes.apply(&mut changed)?;
+    if changed.episodes > crate::range::MAX_EPISODES {
+        return Err(ExperimentError::Option {
+            option: "--episodes",
+            message: format!(
+                "{} episodes: a run may have at most {}",
+                changed.episodes,
+                crate::range::MAX_EPISODES
+            ),
+        });
+    }
+    let id = format!(
+        "{}-{}-{seed}-{}",
+        scenario.name,
+        algorithm.name(),
+        String::from(mode)
+    );
+    Ok(PlannedRun {
+        folder: request.out.join(&id),
+        save: request.out.join(format!("{id}.save")),
+        id,
+        source: RunSource::Scenario {
+            path: path.clone(),
+            changes,
+        },
+        algorithm,
+        seed,
+        mode,
+        episodes: changed.episodes,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn request() -> PlanRequest {
+        PlanRequest {
+            scenarios: Vec::new(),
+            algorithms: None,
+            seeds: 3,
+            episodes: Some(100),
+            modes: None,
+            teachers: true,
+            out: PathBuf::from("/tmp/experiment"),
+        }
+    }
+
+    #[test]
+    fn the_default_experiment_is_the_papers_four_on_three_seeds_and_the_teachers() {
+        let plan = ExperimentPlan::new(&request()).unwrap();
+        let ids: Vec<&str> = plan.runs.iter().map(|r| r.id.as_str()).collect();
+        assert_eq!(ids.len(), 13);
+        assert_eq!(ids[0], "yumi_sgim_pb-random-policy-0-nn");
+        assert_eq!(ids[11], "yumi_sgim_pb-sgim-pb-2-nn");
+        assert_eq!(ids[12], "yumi_sgim_pb-teachers-0-nn");
+        assert!(plan.runs.iter().all(|r| r.episodes == 100));
+        assert_eq!(
+            plan.runs[0].command_line(),
+            "sgim run --algorithm random-policy --seed 0 --episodes 100 --eval-mode nn \
+             --out /tmp/experiment/yumi_sgim_pb-random-policy-0-nn \
+             --save /tmp/experiment/yumi_sgim_pb-random-policy-0-nn.save --save-every 0"
+        );
+    }
+
+    #[test]
+    fn both_modes_double_the_runs_but_not_the_reference_seeds() {
+        let plan = ExperimentPlan::new(&PlanRequest {
+            modes: Some(vec![EvaluationMode::Nn, EvaluationMode::Exec]),
+            algorithms: Some(vec![Algorithm::SgimPb, Algorithm::Teachers]),
+            ..request()
+        })
+        .unwrap();
+        let ids: Vec<&str> = plan.runs.iter().map(|r| r.id.as_str()).collect();
+        assert_eq!(
+            ids,
+            [
+                "yumi_sgim_pb-sgim-pb-0-nn",
+                "yumi_sgim_pb-sgim-pb-0-exec",
+                "yumi_sgim_pb-sgim-pb-1-nn",
+                "yumi_sgim_pb-sgim-pb-1-exec",
+                "yumi_sgim_pb-sgim-pb-2-nn",
+                "yumi_sgim_pb-sgim-pb-2-exec",
+                "yumi_sgim_pb-teachers-0-nn",
+                "yumi_sgim_pb-teachers-0-exec",
+            ]
+        );
+    }
+
+    #[test]
+    fn the_slices_of_a_plan_hold_every_run_once() {
+        let plan = ExperimentPlan::new(&request()).unwrap();
+        let mut seen: Vec<String> = (1..=4)
+            .flat_map(|index| plan.slice(Some(Shard { index, count: 4 })))
+            .map(|r| r.id)
+            .collect();
+        seen.sort();
+        let mut all: Vec<String> = plan.runs.iter().map(|r| r.id.clone()).collect();
+        all.sort();
+        assert_eq!(seen, all);
+    }
+
+    #[test]
+    fn bad_requests_say_which_option() {
+        let error = ExperimentPlan::new(&PlanRequest {
+            seeds: 0,
+            ..request()
+        })
+        .unwrap_err();
+        assert_eq!(error.to_string(), "--seeds: 0 seeds: give 1 or more");
+        let error = ExperimentPlan::new(&PlanRequest {
+            scenarios: vec![PathBuf::from("/nonexistent/scenario.ron")],
+            ..request()
+        })
+        .unwrap_err();
+        assert!(
+            error.to_string().contains("/nonexistent/scenario.ron"),
+            "{error}"
+        );
+        let error = ExperimentPlan::new(&PlanRequest {
+            scenarios: vec![PathBuf::from(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/scenarios/yumi_sgim_pb.ron"
+            ))],
+            algorithms: Some(vec![Algorithm::SgimPb]),
+            ..request()
+        });
+        assert!(error.is_ok());
+        let twice = PathBuf::from(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/scenarios/yumi_sgim_pb.ron"
+        ));
+        let error = ExperimentPlan::new(&PlanRequest {
+            scenarios: vec![twice.clone(), twice],
+            ..request()
+        })
+        .unwrap_err();
+        assert!(
+            error.to_string().contains("two runs would write into"),
+            "{error}"
+        );
+    }
+}

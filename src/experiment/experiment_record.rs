@@ -1,0 +1,94 @@
+//! What an experiment did, run by run: `experiment.json` in its folder (or
+//! `experiment-shard-K-of-N.json` for a slice, so slices gathered into one folder keep
+//! each its own record).
+
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use crate::experiment::experiment_error::ExperimentError;
+use crate::experiment::shard::Shard;
+
+/// The record of an experiment without a shard.
+pub const RECORD_FILE: &str = "experiment.json";
+
+/// How one run went.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "status", rename_all = "snake_case")]
+pub enum RunOutcome {
+    /// It ran to its budget.
+    Ran {
+        /// Episodes in its memory at the end.
+        episodes: usize,
+    },
+    /// Its folder held it complete already.
+    Skipped,
+    /// It failed; the others went on.
+    Failed {
+        /// Why, as the error said it.
+        message: String,
+    },
+}
+
+/// One run's result.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RunResult {
+    /// The run's name (its folder's).
+    pub id: String,
+    /// How it went.
+    #[serde(flatten)]
+    pub outcome: RunOutcome,
+    /// Wall-clock seconds it took here (0 when skipped).
+    pub seconds: f64,
+}
+
+/// What an experiment (or one slice of it) did.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ExperimentRecord {
+    /// The slice, as `K/N`, if one.
+    pub shard: Option<String>,
+    /// Runs at a time.
+    pub jobs: usize,
+    /// Wall-clock seconds of the whole.
+    pub wall_seconds: f64,
+    /// Every run of the slice, in the order they finished (skipped ones first).
+    pub runs: Vec<RunResult>,
+}
+
+impl ExperimentRecord {
+    /// How many runs ended so.
+    pub fn count(&self, ran: bool, skipped: bool, failed: bool) -> usize {
+        self.runs
+            .iter()
+            .filter(|r| match r.outcome {
+                RunOutcome::Ran { .. } => ran,
+                RunOutcome::Skipped => skipped,
+                RunOutcome::Failed { .. } => failed,
+            })
+            .count()
+    }
+
+    /// The seconds of the runs made here, summed: the experiment's CPU time, about.
+    pub fn run_seconds(&self) -> f64 {
+        self.runs.iter().map(|r| r.seconds).sum()
+    }
+
+    /// The record's file in `folder` for `shard`.
+    pub fn path(folder: &Path, shard: Option<Shard>) -> PathBuf {
+        folder.join(shard.map_or_else(|| RECORD_FILE.to_string(), Shard::record_name))
+    }
+
+    /// Writes the record into the experiment's folder.
+    pub fn write(&self, folder: &Path, shard: Option<Shard>) -> Result<PathBuf, ExperimentError> {
+        let path = Self::path(folder, shard);
+        let text = serde_json::to_string_pretty(self).map_err(|source| ExperimentError::Io {
+            path: path.clone(),
+            source: source.into(),
+        })?;
+        std::fs::write(&path, text + "\n").map_err(|source| ExperimentError::Io {
+            path: path.clone(),
+            source,
+        })?;
+        Ok(path)
+    }
+}

@@ -1,0 +1,17 @@
+//! `sgim experiment`: every algorithm x seed of a comparison as an independent headless
+//! run, in parallel on the machine's cores, resumable, sliceable into shards for a
+//! scheduler, or printed as a plan of `sgim run` commands.
+
+pub mod experiment_error;
+pub mod experiment_plan;
+pub mod experiment_record;
+pub mod experiment_runner;
+pub mod planned_run;
+pub mod shard;
+
+pub use experiment_error::ExperimentError;
+pub use experiment_plan::{ExperimentPlan, PlanRequest};
+pub use experiment_record::{ExperimentRecord, RunOutcome, RunResult};
+pub use experiment_runner::run_experiment;
+pub use planned_run::{PlannedRun, RunSource};
+pub use shard::Shard;

@@ -1,0 +1,128 @@
+//! One run of an experiment: where it comes from, where it writes, the `sgim run` command
+//! that makes it on another machine, and whether a folder already holds it complete.
+
+use std::path::{Path, PathBuf};
+
+use crate::headless::run_summary::RunSummary;
+use crate::learner::Algorithm;
+use crate::session::{EvaluationMode, ScenarioChanges};
+
+/// The name of a run's summary, written last: a run whose summary reads back with the
+/// planned algorithm, seed, mode and episodes is complete.
+pub const SUMMARY_FILE: &str = "summary.json";
+
+/// What a run starts from.
+#[derive(Clone, Debug, PartialEq)]
+pub enum RunSource {
+    /// A scenario (its file, or the embedded default) with the command line's changes.
+    Scenario {
+        /// The file; the embedded default when `None`.
+        path: Option<PathBuf>,
+        /// The algorithm, seed, episodes and evaluation mode of this run.
+        changes: ScenarioChanges,
+    },
+}
+
+/// One run of an experiment.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlannedRun {
+    /// Its name, and the name of its folder in the experiment's folder.
+    pub id: String,
+    /// What it starts from.
+    pub source: RunSource,
+    /// Its algorithm.
+    pub algorithm: Algorithm,
+    /// Its seed.
+    pub seed: u64,
+    /// Its evaluation mode.
+    pub mode: EvaluationMode,
+    /// The episodes it runs to (the "teachers" reference replays its demonstrations
+    /// whatever this says).
+    pub episodes: usize,
+    /// Its run folder.
+    pub folder: PathBuf,
+    /// Its save, beside the folder (written at the start and at the end only).
+    pub save: PathBuf,
+}
+
+impl PlannedRun {
+    /// The arguments of the `sgim` command that makes this run (without the program).
+    pub fn arguments(&self) -> Vec<String> {
+        let mut args = vec!["run".to_string()];
+        match &self.source {
+            RunSource::Scenario { path, changes } => {
+                if let Some(path) = path {
+                    args.push(path.display().to_string());
+                }
+                if let Some(algorithm) = changes.algorithm {
+                    args.extend(["--algorithm".to_string(), algorithm.name().to_string()]);
+                }
+                if let Some(seed) = changes.seed {
+                    args.extend(["--seed".to_string(), seed.to_string()]);
+                }
+                if let Some(episodes) = changes.episodes {
+                    args.extend(["--episodes".to_string(), episodes.to_string()]);
+                }
+                if let Some(mode) = changes.eval_mode {
+                    args.extend(["--eval-mode".to_string(), String::from(mode)]);
+                }
+            }
+        }
+        args.extend([
+            "--out".to_string(),
+            self.folder.display().to_string(),
+            "--save".to_string(),
+            self.save.display().to_string(),
+            "--save-every".to_string(),
+            "0".to_string(),
+        ]);
+        args
+    }
+
+    /// The command as one shell line, quoted where a path needs it.
+    pub fn command_line(&self) -> String {
+        let mut words = vec!["sgim".to_string()];
+        words.extend(self.arguments());
+        shlex::try_join(words.iter().map(String::as_str)).unwrap_or_else(|_| {
+            // Only a NUL byte cannot be quoted, and paths from the command line hold none.
+            words.join(" ")
+        })
+    }
+
+    /// Whether `folder` holds this run complete (its summary says so).
+    pub fn is_complete_in(&self, folder: &Path) -> bool {
+        let Ok(text) = std::fs::read_to_string(folder.join(SUMMARY_FILE)) else {
+            return false;
+        };
+        let Ok(summary) = serde_json::from_str::<RunSummary>(&text) else {
+            return false;
+        };
+        summary.algorithm == self.algorithm.name()
+            && summary.seed == self.seed
+            && summary.eval_mode == String::from(self.mode)
+            && (self.algorithm == Algorithm::Teachers || summary.episodes == self.episodes)
+    }
+
+    /// Whether its own folder holds it complete.
+    pub fn is_complete(&self) -> bool {
+        self.is_complete_in(&self.folder)
+    }
+
+    /// A rough cost, to start the longest runs first so the last ones to finish are short
+    /// (measured on the embedded YuMi: sgim-pb about twice sgim-acts; nn evaluations
+    /// are cheap, exec ones re-execute 200 points per space).
+    pub fn cost(&self) -> f64 {
+        let per_episode = match self.algorithm {
+            Algorithm::SgimPb => 4.0,
+            Algorithm::SgimActs => 2.0,
+            Algorithm::SaggRiac => 1.5,
+            Algorithm::RandomPolicy | Algorithm::GoalBabbling => 1.0,
+            Algorithm::Teachers => 0.0,
+        };
+        let mode = match self.mode {
+            EvaluationMode::Nn => 1.0,
+            EvaluationMode::Exec => 1.3,
+        };
+        per_episode * mode * self.episodes as f64
+    }
+}

@@ -1,0 +1,19 @@
+//! `sgim report`: merges run folders gathered from anywhere into the paper's figures and
+//! a Markdown report with the final errors, the timing and the paper's claims checked.
+
+pub mod claim_check;
+pub mod claims;
+pub mod experiment_report;
+pub mod findings;
+pub mod report_error;
+pub mod report_figures;
+pub mod run_collection;
+pub mod run_record;
+pub mod statistics;
+
+pub use claim_check::{ClaimCheck, ClaimPart, Verdict};
+pub use experiment_report::{ExperimentReport, REPORT_FILE};
+pub use findings::Findings;
+pub use report_error::ReportError;
+pub use run_collection::{Arm, RunCollection};
+pub use run_record::RunRecord;

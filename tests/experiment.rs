@@ -1,0 +1,384 @@
+//! `sgim experiment` as a user drives it: plans and their shards, parallel runs that
+//! resume after a kill without redoing what finished, a failing run that leaves the
+//! others to finish, and reports over shards gathered from two places.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // tests assert with them
+
+mod common;
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+use common::sgim;
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+fn path(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+/// Every file under `folder`, relative path -> bytes.
+fn files(folder: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
+    let mut found = BTreeMap::new();
+    let mut stack = vec![folder.to_path_buf()];
+    while let Some(dir) = stack.pop() {
+        for entry in std::fs::read_dir(&dir).unwrap() {
+            let entry = entry.unwrap().path();
+            if entry.is_dir() {
+                stack.push(entry);
+            } else {
+                let bytes = std::fs::read(&entry).unwrap();
+                found.insert(entry.strip_prefix(folder).unwrap().to_path_buf(), bytes);
+            }
+        }
+    }
+    found
+}
+
+fn record(folder: &Path, name: &str) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(folder.join(name)).unwrap()).unwrap()
+}
+
+fn statuses(record: &serde_json::Value) -> BTreeMap<String, String> {
+    record["runs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| {
+            (
+                r["id"].as_str().unwrap().to_string(),
+                r["status"].as_str().unwrap().to_string(),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn the_shards_of_a_plan_hold_every_run_exactly_once() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("exp");
+    let plan = |extra: &[&str]| {
+        let mut args = vec![
+            "experiment",
+            "--plan",
+            "--seeds",
+            "3",
+            "--episodes",
+            "50",
+            "--eval-mode",
+            "both",
+            "--out",
+            path(&out),
+        ];
+        args.extend_from_slice(extra);
+        let output = sgim(&args);
+        assert!(output.status.success(), "{}", text(&output.stderr));
+        text(&output.stdout)
+            .lines()
+            .map(str::to_string)
+            .collect::<Vec<_>>()
+    };
+    let whole = plan(&[]);
+    // 4 algorithms x 3 seeds x 2 modes, and the teachers in both modes.
+    assert_eq!(whole.len(), 26);
+    assert!(whole.iter().all(|line| line.starts_with("sgim run ")));
+    let mut dealt: Vec<String> = Vec::new();
+    for k in 1..=4 {
+        let shard = format!("{k}/4");
+        let lines = plan(&["--shard", &shard]);
+        assert!(!lines.is_empty(), "shard {shard} is empty");
+        dealt.extend(lines);
+    }
+    let mut sorted_whole = whole.clone();
+    sorted_whole.sort();
+    dealt.sort();
+    assert_eq!(dealt, sorted_whole, "every run in exactly one shard");
+    let bad = sgim(&[
+        "experiment",
+        "--plan",
+        "--shard",
+        "5/4",
+        "--out",
+        path(&out),
+    ]);
+    assert!(!bad.status.success());
+    assert!(
+        text(&bad.stderr).contains("`5/4` is not a shard"),
+        "{}",
+        text(&bad.stderr)
+    );
+}
+
+#[test]
+fn a_plan_line_makes_the_same_run_as_the_experiment() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("exp");
+    let args = [
+        "experiment",
+        "--algorithms",
+        "sgim-pb",
+        "--seeds",
+        "1",
+        "--episodes",
+        "300",
+        "--no-teachers",
+        "--out",
+        path(&out),
+    ];
+    let mut planned = args.to_vec();
+    planned.push("--plan");
+    let plan = sgim(&planned);
+    let line = text(&plan.stdout);
+    let words = shlex::split(line.trim()).unwrap();
+    assert_eq!(words[0], "sgim");
+    let by_plan = sgim(&words[1..].iter().map(String::as_str).collect::<Vec<_>>());
+    assert!(by_plan.status.success(), "{}", text(&by_plan.stderr));
+    let folder = out.join("yumi_sgim_pb-sgim-pb-0-nn");
+    let planned_files = files(&folder);
+    std::fs::remove_dir_all(&folder).unwrap();
+    let ran = sgim(&args);
+    assert!(ran.status.success(), "{}", text(&ran.stderr));
+    let experiment_files = files(&folder);
+    for name in [
+        "episodes.csv",
+        "eval.csv",
+        "policy_sizes.csv",
+        "strategy_choices.csv",
+    ] {
+        assert_eq!(
+            planned_files[Path::new(name)],
+            experiment_files[Path::new(name)],
+            "{name}"
+        );
+    }
+}
+
+#[test]
+fn a_killed_experiment_resumes_without_redoing_finished_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("exp");
+    let args = [
+        "experiment",
+        "--seeds",
+        "2",
+        "--episodes",
+        "4000",
+        "--jobs",
+        "1",
+        "--out",
+        path(&out),
+    ];
+    let mut child = Command::new(env!("CARGO_BIN_EXE_sgim"))
+        .args(args)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    // The longest runs go first (sgim-pb), one at a time: kill once the first is done.
+    let first = out.join("yumi_sgim_pb-sgim-pb-0-nn").join("summary.json");
+    let second = out.join("yumi_sgim_pb-sgim-pb-1-nn").join("summary.json");
+    let started = Instant::now();
+    while !first.exists() && !second.exists() {
+        assert!(
+            started.elapsed() < Duration::from_secs(120),
+            "no run finished"
+        );
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "the experiment ended early"
+        );
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    child.kill().unwrap(); // SIGKILL
+    child.wait().unwrap();
+    let finished: Vec<PathBuf> = std::fs::read_dir(&out)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.join("summary.json").is_file())
+        .collect();
+    assert!(!finished.is_empty());
+    assert!(finished.len() < 9, "the kill came after the end");
+    let before: BTreeMap<PathBuf, Vec<u8>> = finished
+        .iter()
+        .map(|p| (p.clone(), std::fs::read(p.join("summary.json")).unwrap()))
+        .collect();
+    assert!(!out.join("experiment.json").exists());
+
+    let again = sgim(&args);
+    assert!(again.status.success(), "{}", text(&again.stderr));
+    let statuses = statuses(&record(&out, "experiment.json"));
+    assert_eq!(statuses.len(), 9);
+    for folder in &finished {
+        let id = folder.file_name().unwrap().to_str().unwrap();
+        assert_eq!(statuses[id], "skipped", "{id} was run again");
+        assert_eq!(
+            std::fs::read(folder.join("summary.json")).unwrap(),
+            before[folder],
+            "{id}'s outputs changed"
+        );
+    }
+    assert_eq!(
+        statuses.values().filter(|s| *s == "ran").count(),
+        9 - finished.len()
+    );
+    // Now complete: a third time runs nothing.
+    let third = sgim(&args);
+    assert!(third.status.success());
+    assert!(
+        text(&third.stdout).contains("0 ran, 9 already complete"),
+        "{}",
+        text(&third.stdout)
+    );
+}
+
+#[test]
+fn a_failing_run_is_reported_and_the_others_go_on() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("exp");
+    std::fs::create_dir_all(&out).unwrap();
+    // A file where a run's folder should be.
+    let blocker = out.join("yumi_sgim_pb-sagg-riac-0-nn");
+    std::fs::write(&blocker, "not a folder").unwrap();
+    let output = sgim(&[
+        "experiment",
+        "--algorithms",
+        "random-policy,sagg-riac",
+        "--seeds",
+        "2",
+        "--episodes",
+        "200",
+        "--out",
+        path(&out),
+    ]);
+    assert_eq!(output.status.code(), Some(1));
+    let stderr = text(&output.stderr);
+    assert!(
+        stderr.contains("run yumi_sgim_pb-sagg-riac-0-nn failed")
+            && stderr.contains(path(&blocker)),
+        "{stderr}"
+    );
+    let record = record(&out, "experiment.json");
+    let statuses = statuses(&record);
+    assert_eq!(statuses["yumi_sgim_pb-sagg-riac-0-nn"], "failed");
+    assert_eq!(statuses.values().filter(|s| *s == "ran").count(), 4);
+    assert_eq!(std::fs::read(&blocker).unwrap(), b"not a folder");
+}
+
+#[test]
+fn bad_experiments_stop_before_any_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("exp");
+    let planar = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/planar_arm.ron");
+    let cases: [(&[&str], &str); 4] = [
+        (
+            &["--algorithms", "sgim-pb,nonsense"],
+            "unknown algorithm `nonsense`",
+        ),
+        (&["--seeds", "0"], "--seeds: 0 seeds"),
+        (
+            &[planar, "--algorithms", "sgim-pb"],
+            "algorithm: sgim-pb needs the YuMi world",
+        ),
+        (&["/nonexistent/x.ron"], "/nonexistent/x.ron"),
+    ];
+    for (extra, expected) in cases {
+        let mut args = vec!["experiment", "--episodes", "10", "--out", path(&out)];
+        args.extend_from_slice(extra);
+        let output = sgim(&args);
+        assert!(!output.status.success(), "{extra:?}");
+        assert!(
+            text(&output.stderr).contains(expected),
+            "{extra:?}: {}",
+            text(&output.stderr)
+        );
+        assert!(!out.join("experiment.json").exists());
+    }
+}
+
+#[test]
+fn a_report_over_two_shards_equals_the_report_over_one_folder() {
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b, merged) = (
+        dir.path().join("a"),
+        dir.path().join("b"),
+        dir.path().join("c"),
+    );
+    for (shard, out) in [("1/2", &a), ("2/2", &b)] {
+        let output = sgim(&[
+            "experiment",
+            "--seeds",
+            "2",
+            "--episodes",
+            "300",
+            "--jobs",
+            "2",
+            "--shard",
+            shard,
+            "--out",
+            path(out),
+        ]);
+        assert!(output.status.success(), "{}", text(&output.stderr));
+    }
+    std::fs::create_dir_all(&merged).unwrap();
+    for (from, bytes) in files(&a).into_iter().chain(files(&b)) {
+        let to = merged.join(from);
+        std::fs::create_dir_all(to.parent().unwrap()).unwrap();
+        std::fs::write(to, bytes).unwrap();
+    }
+    let (r1, r2, r3) = (
+        dir.path().join("r1"),
+        dir.path().join("r2"),
+        dir.path().join("r3"),
+    );
+    let one = sgim(&["report", path(&a), path(&b), "--out", path(&r1)]);
+    assert!(one.status.success(), "{}", text(&one.stderr));
+    let two = sgim(&["report", path(&merged), "--out", path(&r2)]);
+    assert!(two.status.success(), "{}", text(&two.stderr));
+    // The order the folders are given in does not matter either.
+    let three = sgim(&["report", path(&b), path(&a), "--out", path(&r3)]);
+    assert!(three.status.success(), "{}", text(&three.stderr));
+    let (f1, f2, f3) = (files(&r1), files(&r2), files(&r3));
+    assert_eq!(f1, f2);
+    assert_eq!(f1, f3);
+    assert!(f1.contains_key(Path::new("report.md")));
+    assert!(f1.contains_key(Path::new("fig4_global_nn.svg")));
+    let report = text(&f1[Path::new("report.md")]);
+    assert!(report.contains("| sgim-pb | nn | 2 |"), "{report}");
+    assert!(
+        report.contains("| 1/2 | 2 |") && report.contains("| 2/2 | 2 |"),
+        "{report}"
+    );
+    // The same shard twice is the same runs, counted once.
+    let twice = sgim(&["report", path(&a), path(&merged), "--out", path(&r3)]);
+    assert!(twice.status.success(), "{}", text(&twice.stderr));
+    assert_eq!(files(&r3), f1);
+}
+
+#[test]
+fn a_report_refuses_what_is_not_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let empty = dir.path().join("empty");
+    std::fs::create_dir_all(&empty).unwrap();
+    let output = sgim(&["report", path(&empty), "--out", path(&dir.path().join("r"))]);
+    assert!(!output.status.success());
+    assert!(
+        text(&output.stderr).contains("no run folder"),
+        "{}",
+        text(&output.stderr)
+    );
+    let broken = dir.path().join("broken");
+    std::fs::create_dir_all(&broken).unwrap();
+    std::fs::write(broken.join("summary.json"), "{ not json").unwrap();
+    let output = sgim(&[
+        "report",
+        path(&broken),
+        "--out",
+        path(&dir.path().join("r")),
+    ]);
+    assert!(!output.status.success());
+    let stderr = text(&output.stderr);
+    assert!(stderr.contains("broken/summary.json"), "{stderr}");
+}
