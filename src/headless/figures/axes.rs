@@ -20,6 +20,12 @@ pub(super) fn log_tick(v: f64) -> String {
     s.to_string()
 }
 
+/// Formats a linear-axis tick without float noise (`0.25`, `5000`), never as `-0`.
+pub(super) fn short_tick(v: f64) -> String {
+    let s = log_tick(v);
+    if s == "-0" { "0".to_string() } else { s }
+}
+
 /// Formats a count tick, or nothing for a tick between whole numbers.
 pub(super) fn whole_tick(v: f64) -> String {
     if (v - v.round()).abs() < 1e-9 {
@@ -95,6 +101,9 @@ mod tests {
         assert_eq!(log_tick(0.5000000001), "0.5");
         assert_eq!(log_tick(10.0), "10");
         assert_eq!(whole_tick(3.0000000001), "3");
+        assert_eq!(short_tick(0.30000000000000004), "0.3");
+        assert_eq!(short_tick(25000.0), "25000");
+        assert_eq!(short_tick(-0.0001), "0");
         assert_eq!(whole_tick(0.5), "");
         assert_eq!(group_label(&names("a", 2), 1.5), "a1");
         assert_eq!(group_label(&names("a", 2), 1.0), "");

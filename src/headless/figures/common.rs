@@ -4,6 +4,7 @@
 use std::path::Path;
 
 use plotters::coord::Shift;
+use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
@@ -54,7 +55,19 @@ pub(super) enum Mark {
     Line(RGBColor, u32),
     /// A filled square, as in a bar chart.
     Bar(RGBColor),
+    /// A line over a translucent box of the same colour, as in a band chart.
+    Band {
+        /// The line's and the box's colour.
+        colour: RGBColor,
+        /// The line's width.
+        width: u32,
+        /// Whether the line is dashed (a reference series).
+        dashed: bool,
+    },
 }
+
+/// Opacity of the box behind a [`Mark::Band`], as the band it stands for.
+const LEGEND_BAND_OPACITY: f64 = 0.2;
 
 /// Height of one legend row, in pixels.
 const LEGEND_ROW: i32 = 20;
@@ -111,6 +124,22 @@ pub(super) fn split_legend<'a>(
                 c.stroke_width(width),
             )),
             Mark::Bar(c) => legend.draw(&Rectangle::new([(13, y - 6), (27, y + 6)], c.filled())),
+            Mark::Band {
+                colour,
+                width,
+                dashed,
+            } => {
+                let fill = colour.mix(LEGEND_BAND_OPACITY).filled();
+                legend
+                    .draw(&Rectangle::new([(8, y - 6), (32, y + 6)], fill))
+                    .map_err(draw_err(path))?;
+                let stroke = colour.stroke_width(width);
+                if dashed {
+                    legend.draw(&DashedPathElement::new(vec![(8, y), (32, y)], 7, 4, stroke))
+                } else {
+                    legend.draw(&PathElement::new(vec![(8, y), (32, y)], stroke))
+                }
+            }
         }
         .map_err(draw_err(path))?;
         legend
@@ -152,6 +181,21 @@ where
     root.fill(&WHITE).map_err(draw_err(path))?;
     body(&root)?;
     root.present().map_err(write_err(path))
+}
+
+/// Writes `note` in the middle of `area`.
+pub(super) fn draw_note(path: &Path, area: &Area<'_>, note: &str) -> Result<(), FigureError> {
+    let (w, h) = area.dim_in_pixel();
+    let font = ("sans-serif", 18)
+        .into_font()
+        .color(&BLACK)
+        .pos(Pos::new(HPos::Center, VPos::Center));
+    area.draw(&Text::new(
+        note.to_string(),
+        (w as i32 / 2, h as i32 / 2),
+        font,
+    ))
+    .map_err(draw_err(path))
 }
 
 /// Draws a figure with nothing to show: the title, the "no data" note and, when there are
