@@ -35,26 +35,13 @@ fn main() -> ExitCode {
     match run(cli) {
         Ok(code) => code,
         Err(error) => {
-            sgim::warning::warn(format_args!("sgim: {}", message(&error)));
+            sgim::warning::warn(format_args!(
+                "sgim: {}",
+                sgim::warning::error_chain(error.as_ref())
+            ));
             ExitCode::FAILURE
         }
     }
-}
-
-/// The error and its causes, each said once: our typed errors already quote their
-/// source in their own message, so a cause whose text is already there is not repeated.
-fn message(error: &anyhow::Error) -> String {
-    let mut text = String::new();
-    for cause in error.chain() {
-        let part = cause.to_string();
-        if !text.contains(&part) {
-            if !text.is_empty() {
-                text.push_str(": ");
-            }
-            text.push_str(&part);
-        }
-    }
-    text
 }
 
 fn run(cli: Cli) -> Result<ExitCode> {

@@ -35,3 +35,21 @@ pub fn warn(line: impl std::fmt::Display) {
     }
     let _ = writeln!(std::io::stderr(), "{line}");
 }
+
+/// An error and its causes, each said once: our typed errors already quote their source
+/// in their own message, so a cause whose text is already there is not repeated.
+pub fn error_chain(error: &(dyn std::error::Error + 'static)) -> String {
+    let mut text = String::new();
+    let mut cause = Some(error);
+    while let Some(error) = cause {
+        let part = error.to_string();
+        if !text.contains(&part) {
+            if !text.is_empty() {
+                text.push_str(": ");
+            }
+            text.push_str(&part);
+        }
+        cause = error.source();
+    }
+    text
+}

@@ -15,6 +15,7 @@ use crate::headless::prepared_run::{NewRun, prepare_new};
 use crate::headless::run::run_observed;
 use crate::learner::Algorithm;
 use crate::session::{Scenario, SessionEvent};
+use crate::warning::error_chain;
 
 /// Runs `runs` (one slice of an experiment) `jobs` at a time; `shard` is only recorded.
 /// With `progress`, a bar on standard error shows the runs done, the episodes per second
@@ -127,10 +128,10 @@ fn execute_caught(run: &PlannedRun, bar: &ProgressBar) -> RunResult {
 fn execute(run: &PlannedRun, bar: &ProgressBar) -> Result<usize, String> {
     let RunSource::Scenario { path, changes } = &run.source;
     let mut scenario = match path {
-        Some(path) => Scenario::from_file(path).map_err(|e| chain(&e))?,
+        Some(path) => Scenario::from_file(path).map_err(|e| error_chain(&e))?,
         None => Scenario::embedded_default(),
     };
-    changes.apply(&mut scenario).map_err(|e| chain(&e))?;
+    changes.apply(&mut scenario).map_err(|e| error_chain(&e))?;
     // A summary left by an earlier, different run of this name would make the folder
     // look complete should this one be interrupted.
     match std::fs::remove_file(run.folder.join(SUMMARY_FILE)) {
@@ -151,7 +152,7 @@ fn execute(run: &PlannedRun, bar: &ProgressBar) -> Result<usize, String> {
         save_every: Some(0),
         live: false,
     })
-    .map_err(|e| chain(&e))?;
+    .map_err(|e| error_chain(&e))?;
     let counted = counts_episodes(run);
     let (_, summary) = run_observed(
         prepared.session,
@@ -165,23 +166,8 @@ fn execute(run: &PlannedRun, bar: &ProgressBar) -> Result<usize, String> {
             _ => {}
         },
     )
-    .map_err(|e| chain(&e))?;
+    .map_err(|e| error_chain(&e))?;
     Ok(summary.episodes)
-}
-
-/// An error and its causes, each said once (our errors often quote their source).
-fn chain(error: &dyn std::error::Error) -> String {
-    let mut text = error.to_string();
-    let mut cause = error.source();
-    while let Some(source) = cause {
-        let part = source.to_string();
-        if !text.contains(&part) {
-            text.push_str(": ");
-            text.push_str(&part);
-        }
-        cause = source.source();
-    }
-    text
 }
 
 fn progress_bar(show: bool, episodes: u64) -> ProgressBar {
