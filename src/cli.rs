@@ -48,20 +48,9 @@ pub enum Command {
     /// Continue a saved run exactly where it stopped; its outputs continue the earlier ones
     /// (in the run's own folder, its CSVs are cut back to where the save recorded them and
     /// continued; elsewhere they are written anew from the save). A format-2 save is
-    /// converted to format 3.
-    Resume {
-        /// The save file (format 3, or format 2 of earlier builds).
-        save: PathBuf,
-        /// Run this many more episodes (to the saved budget when omitted).
-        #[arg(long)]
-        episodes: Option<usize>,
-        /// Output folder (the run's own folder, recorded in the save, when omitted).
-        #[arg(long)]
-        out: Option<PathBuf>,
-        /// Autosave every N episodes (the scenario's when omitted; 0: only at the end).
-        #[arg(long)]
-        save_every: Option<usize>,
-    },
+    /// converted to format 3. With `--save NEW`, branch instead: continue into a new save
+    /// and run folder, leaving SAVE and its folder as they are.
+    Resume(ResumeArgs),
     /// Summarise a save (scenario, episodes, spaces reached, last errors, strategy counts)
     /// without resuming it.
     Inspect {
@@ -119,6 +108,38 @@ pub struct ConsoleArgs {
     /// Draw with ASCII dots instead of braille (terminals without braille fonts).
     #[arg(long)]
     pub ascii: bool,
+}
+
+/// Arguments of `sgim resume`.
+#[derive(Debug, clap::Args)]
+pub struct ResumeArgs {
+    /// The save file (format 3, or format 2 of earlier builds).
+    pub save: PathBuf,
+    /// Run this many more episodes (to the saved budget when omitted).
+    #[arg(long)]
+    pub episodes: Option<usize>,
+    /// Output folder (the run's own folder, recorded in the save, when omitted; with
+    /// --save NEW, `runs/<file stem of NEW>`).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Autosave every N episodes (the scenario's when omitted; 0: only at the end).
+    #[arg(long)]
+    pub save_every: Option<usize>,
+    /// Branch: continue into this new save (it must not exist; naming SAVE itself is a
+    /// plain resume) and a new run folder whose CSVs start with the saved history. SAVE
+    /// and its run folder are only read, so branches of one save may run at once.
+    #[arg(long = "save", value_name = "NEW")]
+    pub branch: Option<PathBuf>,
+    /// An operator script (RON) for the continued run, as `sgim run --operator`; actions
+    /// before the save's episode are skipped. A learner saved without the operator
+    /// strategies keeps without them: a script that answers requests is refused then.
+    #[arg(long)]
+    pub operator: Option<PathBuf>,
+    /// A branch's learner draws from a fresh random generator seeded with S (without it,
+    /// the saved generator continues, so a branch without a script equals the straight
+    /// run).
+    #[arg(long, requires = "branch")]
+    pub seed: Option<u64>,
 }
 
 /// Arguments of `sgim run`.

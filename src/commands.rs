@@ -6,8 +6,10 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Result;
 
-use crate::cli::{EvalModeArg, RunArgs};
-use sgim::headless::prepared_run::{NewRun, PreparedRun, prepare_new, prepare_resume};
+use crate::cli::{EvalModeArg, ResumeArgs, RunArgs};
+use sgim::headless::prepared_run::{
+    NewRun, PreparedRun, ResumeRun, Resumed, prepare_new, prepare_resume,
+};
 use sgim::headless::run as headless_run;
 use sgim::session::WorldSettings;
 use sgim::session::save::SAVE_FORMAT_VERSION;
@@ -79,46 +81,73 @@ pub(crate) fn run_headless(args: RunArgs) -> Result<()> {
     Ok(())
 }
 
-/// `sgim resume`: continues a save into its run folder (or another). In its own folder the
-/// CSVs are cut back to where the save recorded them and continued; elsewhere, or when
-/// they are gone or shorter, they are written anew from the save's history. A format-2
-/// save is converted at once.
-pub(crate) fn resume(
-    save_path: &Path,
-    episodes: Option<usize>,
-    out: Option<PathBuf>,
-    save_every: Option<usize>,
-) -> Result<()> {
+/// `sgim resume`: continues a save into its run folder (or another), or with `--save NEW`
+/// branches it into a new save and folder. In its own folder the CSVs are cut back to where
+/// the save recorded them and continued; elsewhere, or when they are gone or shorter, they
+/// are written anew from the save's history. A format-2 save is converted at once (a
+/// branch leaves it as it is and writes NEW in format 3).
+pub(crate) fn resume(args: ResumeArgs) -> Result<()> {
+    let save_path = args.save.as_path();
+    let operator = match &args.operator {
+        Some(path) => Some(OperatorScript::from_file(path)?),
+        None => None,
+    };
     let PreparedRun {
         session,
         settings,
         writer,
         resumed,
-    } = prepare_resume(save_path, episodes, out, save_every, false)?;
-    let (done, format_version, continued) = resumed
-        .map(|r| (r.episodes, r.format_version, r.continued))
-        .unwrap_or_default();
-    if format_version < SAVE_FORMAT_VERSION {
+    } = prepare_resume(ResumeRun {
+        branch: args.branch.clone(),
+        more: args.episodes,
+        out: args.out.clone(),
+        save_every: args.save_every,
+        operator: operator.zip(args.operator.as_deref()),
+        seed: args.seed,
+        ..ResumeRun::of(save_path)
+    })?;
+    let resumed = resumed.unwrap_or_default();
+    warn_skipped(args.operator.as_deref(), &resumed, save_path);
+    if resumed.format_version < SAVE_FORMAT_VERSION && resumed.branch.is_none() {
         say!(
-            "{}: converted from format {format_version} to format {SAVE_FORMAT_VERSION}",
-            save_path.display()
+            "{}: converted from format {} to format {SAVE_FORMAT_VERSION}",
+            save_path.display(),
+            resumed.format_version
         );
     }
     let out = settings.out.clone();
     let (_, summary) = headless_run::run(session, settings, true, Some(writer))?;
+    let (how, into) = match &resumed.branch {
+        Some(branch) => ("branched", format!(" into {}", branch.save.display())),
+        None => ("resumed", String::new()),
+    };
     say!(
-        "resumed {} at episode {done}: now {} episodes in {:.1} s; outputs in {}{}",
+        "{how} {} at episode {}{into}: now {} episodes in {:.1} s; outputs in {}{}",
         save_path.display(),
+        resumed.episodes,
         summary.episodes,
         summary.seconds,
         out.display(),
-        if continued {
+        if resumed.continued {
             " (appended)"
         } else {
             " (written anew from the save)"
         }
     );
     Ok(())
+}
+
+/// One warning for the script's timed actions that a resume skips, being before the save.
+fn warn_skipped(script: Option<&Path>, resumed: &Resumed, save: &Path) {
+    if let (Some(script), skipped @ 1..) = (script, resumed.skipped_actions) {
+        sgim::warning::warn(format_args!(
+            "sgim: {}: {skipped} timed action{} before episode {} (where {} stops) skipped",
+            script.display(),
+            if skipped == 1 { "" } else { "s" },
+            resumed.episodes,
+            save.display()
+        ));
+    }
 }
 
 /// `sgim demos`: generates and writes the four demonstration sets for the scenario's arm
@@ -319,8 +348,15 @@ fn open_console(args: crate::cli::ConsoleArgs) -> Result<std::process::ExitCode>
     };
     let prepared = match &args.resume {
         Some(save) => {
-            let mut prepared = prepare_resume(save, None, args.out.clone(), None, true)?;
-            prepared.settings.operator = operator;
+            let prepared = prepare_resume(ResumeRun {
+                out: args.out.clone(),
+                operator: operator.zip(args.operator.as_deref()),
+                live: true,
+                ..ResumeRun::of(save)
+            })?;
+            if let Some(resumed) = &prepared.resumed {
+                warn_skipped(args.operator.as_deref(), resumed, save);
+            }
             prepared
         }
         None => {
@@ -343,7 +379,11 @@ fn open_console(args: crate::cli::ConsoleArgs) -> Result<std::process::ExitCode>
     let save_path = prepared.writer.path().to_path_buf();
     let driver = Driver::new(prepared.session, prepared.settings, Some(prepared.writer))?;
     let loader: Loader = Box::new(|path| {
-        let prepared = prepare_resume(path, None, None, None, true).map_err(|e| e.to_string())?;
+        let prepared = prepare_resume(ResumeRun {
+            live: true,
+            ..ResumeRun::of(path)
+        })
+        .map_err(|e| e.to_string())?;
         Driver::new(prepared.session, prepared.settings, Some(prepared.writer))
             .map_err(|e| e.to_string())
     });

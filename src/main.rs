@@ -86,12 +86,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             }
         }
         Some(Command::Run(args)) => run_headless(args)?,
-        Some(Command::Resume {
-            save,
-            episodes,
-            out,
-            save_every,
-        }) => resume(&save, episodes, out, save_every)?,
+        Some(Command::Resume(args)) => resume(args)?,
         Some(Command::Inspect { save }) => print_inspection(&save)?,
         Some(Command::Demos {
             scenario,

@@ -48,6 +48,12 @@ impl PathCollision {
     }
 }
 
+/// Whether two paths name the same file (or the same place for one not made yet), with
+/// symbolic links and `..` resolved.
+pub fn same_path(one: &Path, other: &Path) -> bool {
+    resolved(one) == resolved(other)
+}
+
 /// `path` absolute, with the part that exists canonicalised (links and `..` resolved) and
 /// the rest appended as it is.
 fn resolved(path: &Path) -> PathBuf {

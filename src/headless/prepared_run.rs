@@ -6,13 +6,14 @@ use std::path::{Path, PathBuf};
 
 use thiserror::Error;
 
+use crate::headless::branch::BranchError;
 use crate::headless::path_collision::PathCollision;
-use crate::headless::run_outputs::{OutputStart, RunOutputs};
-use crate::session::save::SAVE_FORMAT_VERSION;
+use crate::headless::run_outputs::OutputStart;
 use crate::session::{
-    DriverSettings, OperatorScript, Restored, SaveError, SaveWriter, Scenario, Session,
-    SessionError,
+    DriverSettings, OperatorScript, SaveError, SaveWriter, Scenario, Session, SessionError,
 };
+
+pub use crate::headless::resume_run::{ResumeRun, Resumed, prepare_resume};
 
 /// A run that cannot be made ready.
 #[derive(Debug, Error)]
@@ -26,6 +27,21 @@ pub enum PrepareError {
     /// The save would replace an input or an output.
     #[error(transparent)]
     Collision(#[from] PathCollision),
+    /// A branch would change what it branches from.
+    #[error(transparent)]
+    Branch(#[from] BranchError),
+    /// The operator script answers requests that the resumed learner never makes.
+    #[error(
+        "{script}: {field} answers the learner's requests, but the learner of {save} was made without the operator strategies and never asks; a resumed learner keeps its strategies (the save's interest model has a region tree per strategy), so keep to injections, saves, Stop, Budget and the Decline rule, or start the run with the operator strategies (`sgim run --operator`, or `learner: (operator: true)` in its scenario)"
+    )]
+    NoOperatorStrategies {
+        /// The script file.
+        script: String,
+        /// The part of the script that answers requests.
+        field: String,
+        /// The save resumed.
+        save: String,
+    },
     /// The default save folder cannot be made.
     #[error("{folder}: cannot make the save folder: {source}")]
     SaveFolder {
@@ -66,17 +82,6 @@ pub struct PreparedRun {
     pub writer: SaveWriter,
     /// For a resumed run: the episodes saved, the format read, whether the CSVs continue.
     pub resumed: Option<Resumed>,
-}
-
-/// What a resumed run started from.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Resumed {
-    /// Episodes in the save.
-    pub episodes: usize,
-    /// The save's format version (older ones are converted by the first save).
-    pub format_version: u32,
-    /// Whether the run folder's CSVs are continued (else written anew).
-    pub continued: bool,
 }
 
 /// What a new run is made from.
@@ -149,67 +154,5 @@ pub fn prepare_new(run: NewRun<'_>) -> Result<PreparedRun, PrepareError> {
         },
         writer,
         resumed: None,
-    })
-}
-
-/// Prepares the continuation of a save into its run folder (or `out`): in its own folder
-/// the CSVs are cut back to where the save recorded them and continued; elsewhere, or when
-/// they are gone or shorter, written anew. `more` episodes past the save (to the saved
-/// budget when omitted).
-pub fn prepare_resume(
-    save_path: &Path,
-    more: Option<usize>,
-    out: Option<PathBuf>,
-    save_every: Option<usize>,
-    live: bool,
-) -> Result<PreparedRun, PrepareError> {
-    let Restored {
-        mut session,
-        run_folder,
-        outputs,
-        format_version,
-    } = crate::session::load(save_path)?;
-    let writer = SaveWriter::open(save_path)?;
-    let done = session.learner().memory().len();
-    if let Some(more) = more {
-        let budget = done
-            .checked_add(more)
-            .filter(|b| *b <= crate::range::MAX_EPISODES)
-            .ok_or(PrepareError::TooMany { more, done })?;
-        session.set_budget(budget);
-    }
-    let scenario = session.scenario();
-    let own = run_folder.unwrap_or_else(|| default_out(scenario));
-    let out = out.unwrap_or_else(|| own.clone());
-    let start = match outputs {
-        Some(marks) if out == own && RunOutputs::can_continue(&out, &marks) => {
-            OutputStart::Continue(marks)
-        }
-        _ => OutputStart::Fresh,
-    };
-    let mut inputs: Vec<(&'static str, &Path)> = Vec::new();
-    if let Some(path) = &scenario.evaluation.benchmark {
-        inputs.push(("the benchmark", path));
-    }
-    PathCollision::check(save_path, &inputs, &out)?;
-    let converted = format_version < SAVE_FORMAT_VERSION;
-    let continued = matches!(start, OutputStart::Continue(_));
-    let save_every = save_every.unwrap_or(scenario.autosave_every);
-    Ok(PreparedRun {
-        session,
-        settings: DriverSettings {
-            out,
-            start,
-            operator: None,
-            live,
-            save_every,
-            save_at_start: converted,
-        },
-        writer,
-        resumed: Some(Resumed {
-            episodes: done,
-            format_version,
-            continued,
-        }),
     })
 }

@@ -144,6 +144,17 @@ impl Learner {
         self.state = state;
     }
 
+    /// Replaces the random generator by a fresh one seeded with `seed`, keeping the memory,
+    /// the interest model and an open request: a branch of a save (`sgim resume SAVE --save
+    /// NEW --seed S`) continues the same learner on another random stream, so "what if"
+    /// comparisons can spread over seeds. The new generator is saved like the old one, so
+    /// the branch resumes exactly. The execution noise stays keyed by the scenario's seed
+    /// and the episode's number: only the learner's own draws (goals, strategies,
+    /// exploration) change.
+    pub fn reseed(&mut self, seed: u64) {
+        self.state.rng = ChaCha8Rng::seed_from_u64(seed);
+    }
+
     /// The algorithm.
     pub fn algorithm(&self) -> Algorithm {
         self.algorithm

@@ -436,6 +436,42 @@ fn every_episode_with_a_goal_keeps_how_it_was_chosen() {
     }
 }
 
+#[test]
+fn a_reseeded_learner_keeps_its_memory_and_draws_another_stream_the_same_for_the_same_seed() {
+    let world = arm();
+    let steps = |learner: &mut Learner, n: usize| {
+        for _ in 0..n {
+            learner.step(&world);
+        }
+    };
+    let goals = |learner: &Learner| -> Vec<Option<EpisodeGoal>> {
+        learner
+            .memory()
+            .episodes()
+            .iter()
+            .map(|e| e.goal.clone())
+            .collect()
+    };
+    let [mut kept, mut first, mut second] =
+        [0; 3].map(|_| learner(&world, Algorithm::SaggRiac, false));
+    for learner in [&mut kept, &mut first, &mut second] {
+        steps(learner, 20);
+    }
+    first.reseed(5);
+    second.reseed(5);
+    assert_eq!(goals(&first), goals(&kept), "the memory is kept");
+    for learner in [&mut kept, &mut first, &mut second] {
+        steps(learner, 20);
+    }
+    assert_eq!(
+        goals(&first),
+        goals(&second),
+        "the same seed, the same stream"
+    );
+    assert_eq!(goals(&first)[..20], goals(&kept)[..20]);
+    assert_ne!(goals(&first)[20..], goals(&kept)[20..], "another stream");
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(24))]
 

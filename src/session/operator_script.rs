@@ -96,6 +96,41 @@ impl OperatorScript {
             })
     }
 
+    /// The first part of the script that answers the learner's requests (an answer rule
+    /// other than `Decline` or `Ask`, an `Answer` or `Decline` action, an action done while
+    /// a request waits, a later such rule), as its field: such a part can only take effect
+    /// for a learner with the operator strategies, the only ones that ask.
+    pub fn request_use(&self) -> Option<String> {
+        let answers = |rule: &AnswerRule| matches!(rule, AnswerRule::Teacher(_) | AnswerRule::Fixed(_));
+        if answers(&self.answer) {
+            return Some("answer".to_string());
+        }
+        self.actions.iter().enumerate().find_map(|(i, timed)| match &timed.action {
+            OperatorAction::Rule(rule) if answers(rule) => Some(format!("actions[{i}].Rule")),
+            OperatorAction::Answer(_) => Some(format!("actions[{i}].Answer")),
+            OperatorAction::Decline => Some(format!("actions[{i}].Decline")),
+            _ if timed.while_asking => Some(format!("actions[{i}].while_asking")),
+            _ => None,
+        })
+    }
+
+    /// How many timed actions fall before `episode` (a save's episode count: a run resumed
+    /// there never reaches them).
+    pub fn actions_before(&self, episode: usize) -> usize {
+        self.actions.iter().filter(|a| a.episode < episode).count()
+    }
+
+    /// The files the script's `Save(Some(file))` actions save into, with their index.
+    pub fn save_files(&self) -> impl Iterator<Item = (usize, &Path)> {
+        self.actions
+            .iter()
+            .enumerate()
+            .filter_map(|(i, timed)| match &timed.action {
+                OperatorAction::Save(Some(file)) => Some((i, Path::new(file.as_str()))),
+                _ => None,
+            })
+    }
+
     /// A script of this rule and these actions (a journal).
     pub fn new(answer: AnswerRule, actions: Vec<TimedAction>) -> Self {
         Self {
@@ -223,4 +258,57 @@ pub(crate) fn answer_problem(answer: &ScriptAnswer) -> Option<String> {
 
 fn space_named(spaces: &[OutcomeSpace], name: &str) -> Option<usize> {
     spaces.iter().position(|s| s.name == name)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn script(text: &str) -> OperatorScript {
+        ron::from_str(text).unwrap()
+    }
+
+    #[test]
+    fn a_script_answers_requests_by_its_rule_its_answers_or_what_it_does_while_asked() {
+        let quiet = script(
+            "(answer: Decline, actions: [(episode: 5, action: Inject(Pointing([(0.1, 0.0)]))), (episode: 9, action: Stop)])",
+        );
+        assert_eq!(quiet.request_use(), None);
+        assert_eq!(script("(answer: Ask)").request_use(), None);
+        for (text, field) in [
+            ("(answer: Teacher(\"ProceduralTeacher1\"))", "answer"),
+            ("(answer: Fixed([Decline]))", "answer"),
+            (
+                "(actions: [(episode: 3, action: Stop), (episode: 4, action: Decline)])",
+                "actions[1].Decline",
+            ),
+            (
+                "(actions: [(episode: 4, action: Answer(Pointing([(0.1, 0.0)])))])",
+                "actions[0].Answer",
+            ),
+            (
+                "(actions: [(episode: 4, action: Rule(Teacher(\"ProceduralTeacher2\")))])",
+                "actions[0].Rule",
+            ),
+            (
+                "(actions: [(episode: 4, action: Stop, while_asking: true)])",
+                "actions[0].while_asking",
+            ),
+        ] {
+            assert_eq!(script(text).request_use().as_deref(), Some(field), "{text}");
+        }
+    }
+
+    #[test]
+    fn actions_before_an_episode_and_the_files_saved_into_are_counted() {
+        let script = script(
+            "(actions: [(episode: 9, action: Stop), (episode: 2, action: Save(Some(\"a.save\"))), (episode: 5, action: Save(None))])",
+        );
+        assert_eq!(script.actions_before(5), 1);
+        assert_eq!(script.actions_before(10), 3);
+        assert_eq!(
+            script.save_files().collect::<Vec<_>>(),
+            vec![(1, Path::new("a.save"))]
+        );
+    }
 }

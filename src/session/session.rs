@@ -194,6 +194,11 @@ impl Session {
         self.learner.inject(&self.world, answer)
     }
 
+    /// Gives the learner a fresh random generator seeded with `seed` ([`Learner::reseed`]).
+    pub fn reseed_learner(&mut self, seed: u64) {
+        self.learner.reseed(seed);
+    }
+
     /// Sets the episode budget (the total the session runs to).
     pub fn set_budget(&mut self, episodes: usize) {
         self.budget = episodes;
