@@ -101,17 +101,21 @@ impl OperatorScript {
     /// a request waits, a later such rule), as its field: such a part can only take effect
     /// for a learner with the operator strategies, the only ones that ask.
     pub fn request_use(&self) -> Option<String> {
-        let answers = |rule: &AnswerRule| matches!(rule, AnswerRule::Teacher(_) | AnswerRule::Fixed(_));
+        let answers =
+            |rule: &AnswerRule| matches!(rule, AnswerRule::Teacher(_) | AnswerRule::Fixed(_));
         if answers(&self.answer) {
             return Some("answer".to_string());
         }
-        self.actions.iter().enumerate().find_map(|(i, timed)| match &timed.action {
-            OperatorAction::Rule(rule) if answers(rule) => Some(format!("actions[{i}].Rule")),
-            OperatorAction::Answer(_) => Some(format!("actions[{i}].Answer")),
-            OperatorAction::Decline => Some(format!("actions[{i}].Decline")),
-            _ if timed.while_asking => Some(format!("actions[{i}].while_asking")),
-            _ => None,
-        })
+        self.actions
+            .iter()
+            .enumerate()
+            .find_map(|(i, timed)| match &timed.action {
+                OperatorAction::Rule(rule) if answers(rule) => Some(format!("actions[{i}].Rule")),
+                OperatorAction::Answer(_) => Some(format!("actions[{i}].Answer")),
+                OperatorAction::Decline => Some(format!("actions[{i}].Decline")),
+                _ if timed.while_asking => Some(format!("actions[{i}].while_asking")),
+                _ => None,
+            })
     }
 
     /// How many timed actions fall before `episode` (a save's episode count: a run resumed
