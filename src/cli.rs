@@ -133,12 +133,12 @@ pub struct ResumeArgs {
     /// An operator script (RON) for the continued run, as `sgim run --operator`; actions
     /// before the save's episode are skipped. A learner saved without the operator
     /// strategies keeps without them: a script that answers requests is refused then.
-    #[arg(long)]
+    #[arg(long, value_name = "SCRIPT")]
     pub operator: Option<PathBuf>,
     /// A branch's learner draws from a fresh random generator seeded with S (without it,
     /// the saved generator continues, so a branch without a script equals the straight
     /// run).
-    #[arg(long, requires = "branch")]
+    #[arg(long, value_name = "S", requires = "branch")]
     pub seed: Option<u64>,
 }
 

@@ -11,9 +11,7 @@ use std::process::Command as Process;
 use std::time::Duration;
 
 use sgim::console::{Command, Worker};
-use sgim::headless::prepared_run::{
-    NewRun, PreparedRun, ResumeRun, prepare_new, prepare_resume,
-};
+use sgim::headless::prepared_run::{NewRun, PreparedRun, ResumeRun, prepare_new, prepare_resume};
 use sgim::session::{AnswerRule, Driver, OperatorAction, Scenario, ScriptAnswer};
 
 const EPISODES: usize = 240;
@@ -212,11 +210,13 @@ fn a_console_save_resumed_in_the_console_continues_exactly() {
     let mut events = Vec::new();
     worker.handle(Command::Act(OperatorAction::Save(None)), &mut events);
     drop(worker);
-    let mut worker = worker_of(prepare_resume(ResumeRun {
-        live: true,
-        ..ResumeRun::of(&save)
-    })
-    .unwrap());
+    let mut worker = worker_of(
+        prepare_resume(ResumeRun {
+            live: true,
+            ..ResumeRun::of(&save)
+        })
+        .unwrap(),
+    );
     assert_eq!(worker.driver().unwrap().episodes(), 100);
     operate(&mut worker, usize::MAX);
     finish(&mut worker);

@@ -135,14 +135,16 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_branch_into_the_save_itself_is_a_resume_and_one_into_a_file_or_its_folder_is_refused()
-    {
+    fn a_branch_into_the_save_itself_is_a_resume_and_one_into_a_file_or_its_folder_is_refused() {
         let dir = tempfile::tempdir().unwrap();
         let save = dir.path().join("run.save");
         std::fs::write(&save, "saved").unwrap();
         let own = dir.path().join("run");
         let through_dots = dir.path().join("sub/../run.save");
-        assert_eq!(Branch::plan(&save, &through_dots, None, &own).unwrap(), None);
+        assert_eq!(
+            Branch::plan(&save, &through_dots, None, &own).unwrap(),
+            None
+        );
 
         let new = dir.path().join("what_if.save");
         let branch = Branch::plan(&save, &new, None, &own).unwrap().unwrap();

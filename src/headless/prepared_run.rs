@@ -32,7 +32,7 @@ pub enum PrepareError {
     Branch(#[from] BranchError),
     /// The operator script answers requests that the resumed learner never makes.
     #[error(
-        "{script}: {field} answers the learner's requests, but the learner of {save} was made without the operator strategies and never asks; a resumed learner keeps its strategies (the save's interest model has a region tree per strategy), so keep to injections, saves, Stop, Budget and the Decline rule, or start the run with the operator strategies (`sgim run --operator`, or `learner: (operator: true)` in its scenario)"
+        "{script}: `{field}` answers the learner's requests, but the learner of {save} was made without the operator strategies and never asks; a resumed learner keeps its strategies (the save's interest model has a region tree per strategy), so keep to injections, saves, Stop, Budget and the Decline rule, or start the run with the operator strategies (`sgim run --operator`, or `learner: (operator: true)` in its scenario)"
     )]
     NoOperatorStrategies {
         /// The script file.
