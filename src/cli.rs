@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 
 use clap::{Parser, Subcommand};
+use sgim::bench::all_bench;
 
 /// sgim: a simulated YuMi arm that learns to act on an interactive table from its own
 /// curiosity and from teachers (SGIM-PB).
@@ -78,11 +79,17 @@ pub enum Command {
         #[arg(long)]
         quick: bool,
     },
-    /// Measure the speed of a part of sgim.
+    /// Measure the speed of a part of sgim; without a target, every benchmark in turn
+    /// (world, learner, a save of the learner's session, console) and one table of their
+    /// figures.
+    #[command(args_conflicts_with_subcommands = true)]
     Bench {
-        /// What to measure.
+        /// What to measure (every benchmark when omitted).
         #[command(subcommand)]
-        target: BenchTarget,
+        target: Option<BenchTarget>,
+        /// The sizes of the benchmarks, without a target.
+        #[command(flatten)]
+        all: AllBenchArgs,
     },
 }
 
@@ -188,6 +195,31 @@ pub enum EvalModeArg {
     Exec,
 }
 
+/// Arguments of `sgim bench` without a target; each default is its own target's.
+#[derive(Debug, clap::Args)]
+pub struct AllBenchArgs {
+    /// Scenario file (RON); the embedded default when omitted.
+    #[arg(long)]
+    pub scenario: Option<PathBuf>,
+    /// Episodes of the learner benchmark (the scenario's budget when omitted; its save is
+    /// the save benchmark's) and of the console benchmark (5,000 when omitted).
+    #[arg(long)]
+    pub episodes: Option<usize>,
+    /// Episodes per timed segment of the learner benchmark.
+    #[arg(long, default_value_t = all_bench::DEFAULT_SEGMENT)]
+    pub segment: usize,
+    /// Random primitives of the world benchmark.
+    #[arg(long, default_value_t = all_bench::DEFAULT_PRIMITIVES)]
+    pub primitives: usize,
+    /// Seed of the world benchmark's primitives.
+    #[arg(long, default_value_t = all_bench::DEFAULT_WORLD_SEED)]
+    pub seed: u64,
+    /// Print one JSON object (keys `world`, `learner`, `save`, `console`, each the report
+    /// of that target's `--json`) instead of the table.
+    #[arg(long)]
+    pub json: bool,
+}
+
 /// What `sgim bench` measures.
 #[derive(Debug, Subcommand)]
 pub enum BenchTarget {
@@ -209,7 +241,7 @@ pub enum BenchTarget {
         #[arg(long)]
         episodes: Option<usize>,
         /// Episodes per timed segment.
-        #[arg(long, default_value_t = 25_000)]
+        #[arg(long, default_value_t = all_bench::DEFAULT_SEGMENT)]
         segment: usize,
         /// Print one JSON object instead of text.
         #[arg(long)]
@@ -222,7 +254,7 @@ pub enum BenchTarget {
         /// Scenario file (RON); the embedded default when omitted.
         scenario: Option<PathBuf>,
         /// Episodes of each run.
-        #[arg(long, default_value_t = 5_000)]
+        #[arg(long, default_value_t = all_bench::DEFAULT_CONSOLE_EPISODES)]
         episodes: usize,
         /// Print one JSON object instead of text.
         #[arg(long)]
@@ -235,10 +267,10 @@ pub enum BenchTarget {
         #[arg(long)]
         scenario: Option<PathBuf>,
         /// Number of random primitives.
-        #[arg(long, default_value_t = 20_000)]
+        #[arg(long, default_value_t = all_bench::DEFAULT_PRIMITIVES)]
         primitives: usize,
         /// Seed of the random primitives.
-        #[arg(long, default_value_t = 1)]
+        #[arg(long, default_value_t = all_bench::DEFAULT_WORLD_SEED)]
         seed: u64,
         /// Print one JSON object instead of text.
         #[arg(long)]

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Result;
 
-use crate::cli::{EvalModeArg, ResumeArgs, RunArgs};
+use crate::cli::{AllBenchArgs, EvalModeArg, ResumeArgs, RunArgs};
 use sgim::headless::prepared_run::{
     NewRun, PreparedRun, ResumeRun, Resumed, prepare_new, prepare_resume,
 };
@@ -412,6 +412,27 @@ fn open_console(_: crate::cli::ConsoleArgs) -> Result<std::process::ExitCode> {
     Err(anyhow::anyhow!(
         "this sgim was built without the console (the `tui` feature); run headless with `sgim run`"
     ))
+}
+
+/// `sgim bench` without a target: every benchmark, each announced on standard error as it
+/// starts (the whole takes minutes at the default sizes), then the table or the JSON.
+pub(crate) fn bench_all(args: AllBenchArgs) -> Result<()> {
+    let scenario = load(args.scenario.as_deref())?;
+    let sizes = sgim::bench::BenchSizes {
+        episodes: args.episodes,
+        primitives: args.primitives,
+        world_seed: args.seed,
+        segment: args.segment,
+    };
+    let report = sgim::bench::bench_all(scenario, &sizes, |benchmark| {
+        sgim::warning::warn(format_args!("sgim bench: {benchmark}..."));
+    })?;
+    if args.json {
+        say!("{}", serde_json::to_string(&report)?);
+    } else {
+        say_raw!("{report}");
+    }
+    Ok(())
 }
 
 /// `sgim bench console`.

@@ -94,8 +94,9 @@ fn run(cli: Cli) -> Result<ExitCode> {
             seed,
             quick,
         }) => demos(scenario.as_deref(), out, seed, quick)?,
-        Some(Command::Bench { target }) => match target {
-            BenchTarget::Save { save, json } => {
+        Some(Command::Bench { target, all }) => match target {
+            None => commands::bench_all(all)?,
+            Some(BenchTarget::Save { save, json }) => {
                 let report = bench_save(&save)?;
                 if json {
                     say!("{}", serde_json::to_string(&report)?);
@@ -103,12 +104,12 @@ fn run(cli: Cli) -> Result<ExitCode> {
                     say_raw!("{report}");
                 }
             }
-            BenchTarget::Learner {
+            Some(BenchTarget::Learner {
                 scenario,
                 episodes,
                 segment,
                 json,
-            } => {
+            }) => {
                 let scenario = load(scenario.as_deref())?;
                 let episodes = episodes.unwrap_or(scenario.episodes);
                 let report = bench_learner(scenario, episodes, segment)?;
@@ -145,17 +146,17 @@ fn run(cli: Cli) -> Result<ExitCode> {
                     }
                 }
             }
-            BenchTarget::Console {
+            Some(BenchTarget::Console {
                 scenario,
                 episodes,
                 json,
-            } => commands::bench_console(scenario.as_deref(), episodes, json)?,
-            BenchTarget::World {
+            }) => commands::bench_console(scenario.as_deref(), episodes, json)?,
+            Some(BenchTarget::World {
                 scenario,
                 primitives,
                 seed,
                 json,
-            } => {
+            }) => {
                 let world = load(scenario.as_deref())?.build_yumi_world()?;
                 let report = bench_world(&world, primitives, seed);
                 if json {

@@ -113,6 +113,123 @@ fn bench_world_json_has_every_key_with_sane_values() {
     assert_eq!(report["primitives"], 300);
 }
 
+/// `sgim bench` without a target, small: 60 episodes of quick.ron in segments of 30, 200
+/// random primitives.
+fn bench_all(json: bool) -> Output {
+    let mut args = vec![
+        "bench",
+        "--scenario",
+        "scenarios/quick.ron",
+        "--episodes",
+        "60",
+        "--segment",
+        "30",
+        "--primitives",
+        "200",
+    ];
+    if json {
+        args.push("--json");
+    }
+    let output = sgim(&args);
+    assert!(output.status.success(), "{}", stderr(&output));
+    output
+}
+
+#[test]
+fn bench_without_a_target_reports_every_benchmark_under_its_key() {
+    let report: serde_json::Value = serde_json::from_str(stdout(&bench_all(true)).trim()).unwrap();
+    let mut keys = vec!["learner", "save", "world"];
+    if cfg!(feature = "tui") {
+        keys.insert(0, "console");
+    }
+    let mut found: Vec<&str> = report
+        .as_object()
+        .unwrap()
+        .keys()
+        .map(String::as_str)
+        .collect();
+    found.sort_unstable();
+    assert_eq!(found, keys, "{report}");
+    let positive = |bench: &str, key: &str| {
+        let value = report[bench][key].as_f64().unwrap();
+        assert!(value > 0.0, "{bench}.{key}: {value}");
+    };
+    positive("world", "primitives_per_second");
+    positive("world", "step_ns");
+    positive("learner", "episodes_per_second");
+    positive("learner", "us_per_episode");
+    positive("save", "bytes");
+    positive("save", "load_seconds");
+    positive("save", "save_seconds");
+    assert_eq!(report["world"]["primitives"], 200);
+    assert_eq!(report["learner"]["episodes"], 60);
+    assert_eq!(report["learner"]["segments"].as_array().unwrap().len(), 2);
+    assert_eq!(
+        report["save"]["episodes"], 60,
+        "the learner's session saved"
+    );
+    assert_eq!(report["save"]["input_format"], 3);
+    if cfg!(feature = "tui") {
+        positive("console", "headless_episodes_per_second");
+        positive("console", "console_episodes_per_second");
+        assert_eq!(report["console"]["episodes"], 60);
+    }
+}
+
+#[test]
+fn bench_without_a_target_prints_one_line_per_figure() {
+    let text = stdout(&bench_all(false));
+    let lines: Vec<Vec<&str>> = text
+        .lines()
+        .map(|l| l.split_whitespace().collect())
+        .collect();
+    assert_eq!(lines[0], ["benchmark", "figure", "value", "unit"]);
+    let mut figures = Vec::new();
+    for line in &lines[1..] {
+        let [benchmark, figure, value, _unit] = line.as_slice() else {
+            panic!("not four columns: {line:?}");
+        };
+        assert!(value.parse::<f64>().is_ok(), "{line:?}");
+        figures.push(format!("{benchmark} {figure}"));
+    }
+    let mut expected = vec![
+        "world primitives_per_second",
+        "world step_ns",
+        "world collision_share",
+        "learner episodes_per_second",
+        "learner us_per_episode",
+        "learner us_per_episode[0..30]",
+        "learner us_per_episode[30..60]",
+        "save bytes",
+        "save load_seconds",
+        "save ron_save_seconds",
+    ];
+    if cfg!(feature = "tui") {
+        expected.extend(["console ratio", "console key_to_frame_ms_p99"]);
+    }
+    for figure in expected {
+        assert_eq!(
+            figures.iter().filter(|f| *f == figure).count(),
+            1,
+            "{figure} once in:\n{text}"
+        );
+    }
+    let per_benchmark = |name: &str| figures.iter().filter(|f| f.starts_with(name)).count();
+    assert_eq!(per_benchmark("world "), 9);
+    assert_eq!(per_benchmark("learner "), 6 + 2);
+    assert_eq!(per_benchmark("save "), 9);
+    let console = if cfg!(feature = "tui") { 9 } else { 0 };
+    assert_eq!(per_benchmark("console "), console);
+    assert_eq!(lines.len(), 1 + 9 + 8 + 9 + console);
+}
+
+#[test]
+fn bench_without_a_target_takes_no_target_option() {
+    let output = sgim(&["bench", "--episodes", "5", "world"]);
+    assert_eq!(output.status.code(), Some(2));
+    assert!(stderr(&output).contains("cannot be used with"));
+}
+
 #[test]
 fn bench_world_shares_are_fixed_by_the_seed() {
     let run = || {

@@ -46,10 +46,20 @@ pub struct LearnerBenchReport {
 /// Runs `scenario` for `episodes` episodes (its own evaluation schedule), timing segments of
 /// `segment` episodes. Operator requests are declined.
 pub fn bench_learner(
-    mut scenario: Scenario,
+    scenario: Scenario,
     episodes: usize,
     segment: usize,
 ) -> Result<LearnerBenchReport, SessionError> {
+    bench_learner_session(scenario, episodes, segment).map(|(report, _)| report)
+}
+
+/// [`bench_learner`], and the session as it ended (`sgim bench` saves it to time a save of
+/// that size).
+pub fn bench_learner_session(
+    mut scenario: Scenario,
+    episodes: usize,
+    segment: usize,
+) -> Result<(LearnerBenchReport, Session), SessionError> {
     scenario.episodes = episodes;
     let mut session = Session::new(scenario)?;
     let segment = segment.max(1);
@@ -91,7 +101,7 @@ pub fn bench_learner(
     }
     let seconds = started.elapsed().as_secs_f64();
     let run = session.learner().memory().len();
-    Ok(LearnerBenchReport {
+    let report = LearnerBenchReport {
         scenario: session.scenario().name.clone(),
         algorithm: session.scenario().algorithm.name().to_string(),
         episodes: run,
@@ -101,5 +111,6 @@ pub fn bench_learner(
         episodes_per_second: run as Real / seconds,
         us_per_episode: (seconds - evaluation_seconds) * 1e6 / run.max(1) as Real,
         segments,
-    })
+    };
+    Ok((report, session))
 }

@@ -1,12 +1,16 @@
 //! Benchmarks run by `sgim bench ...`: fixed seeded workloads whose figures go into
 //! `docs/performance.md`.
 
+pub mod all_bench;
+pub mod bench_figure;
 #[cfg(feature = "tui")]
 pub mod console_bench;
 pub mod learner_bench;
 pub mod save_bench;
 pub mod world_bench;
 
+pub use all_bench::{AllBenchReport, BenchSizes, bench_all};
+pub use bench_figure::BenchFigure;
 pub use learner_bench::{LearnerBenchReport, bench_learner};
 pub use save_bench::{SaveBenchReport, bench_save};
 pub use world_bench::{WorldBenchReport, bench_world};
