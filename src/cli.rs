@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 
 use clap::{Parser, Subcommand};
+use sgim::bench::all_bench;
 
 use sgim::experiment::Shard;
 use sgim::learner::Algorithm;
@@ -52,20 +53,9 @@ pub enum Command {
     /// Continue a saved run exactly where it stopped; its outputs continue the earlier ones
     /// (in the run's own folder, its CSVs are cut back to where the save recorded them and
     /// continued; elsewhere they are written anew from the save). A format-2 save is
-    /// converted to format 3.
-    Resume {
-        /// The save file (format 3, or format 2 of earlier builds).
-        save: PathBuf,
-        /// Run this many more episodes (to the saved budget when omitted).
-        #[arg(long)]
-        episodes: Option<usize>,
-        /// Output folder (the run's own folder, recorded in the save, when omitted).
-        #[arg(long)]
-        out: Option<PathBuf>,
-        /// Autosave every N episodes (the scenario's when omitted; 0: only at the end).
-        #[arg(long)]
-        save_every: Option<usize>,
-    },
+    /// converted to format 3. With `--save NEW`, branch instead: continue into a new save
+    /// and run folder, leaving SAVE and its folder as they are.
+    Resume(ResumeArgs),
     /// Compare algorithms over seeds: every scenario x algorithm x seed x evaluation mode
     /// as an independent headless run in its own folder of DIR, `--jobs` at a time, plus
     /// the "teachers" reference. Runs already complete in DIR are not run again; a run that
@@ -102,11 +92,17 @@ pub enum Command {
         #[arg(long)]
         quick: bool,
     },
-    /// Measure the speed of a part of sgim.
+    /// Measure the speed of a part of sgim; without a target, every benchmark in turn
+    /// (world, learner, a save of the learner's session, console) and one table of their
+    /// figures.
+    #[command(args_conflicts_with_subcommands = true)]
     Bench {
-        /// What to measure.
+        /// What to measure (every benchmark when omitted).
         #[command(subcommand)]
-        target: BenchTarget,
+        target: Option<BenchTarget>,
+        /// The sizes of the benchmarks, without a target.
+        #[command(flatten)]
+        all: AllBenchArgs,
     },
 }
 
@@ -209,6 +205,38 @@ pub struct ReportArgs {
     pub findings: Option<PathBuf>,
 }
 
+/// Arguments of `sgim resume`.
+#[derive(Debug, clap::Args)]
+pub struct ResumeArgs {
+    /// The save file (format 3, or format 2 of earlier builds).
+    pub save: PathBuf,
+    /// Run this many more episodes (to the saved budget when omitted).
+    #[arg(long)]
+    pub episodes: Option<usize>,
+    /// Output folder (the run's own folder, recorded in the save, when omitted; with
+    /// --save NEW, `runs/<file stem of NEW>`).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Autosave every N episodes (the scenario's when omitted; 0: only at the end).
+    #[arg(long)]
+    pub save_every: Option<usize>,
+    /// Branch: continue into this new save (it must not exist; naming SAVE itself is a
+    /// plain resume) and a new run folder whose CSVs start with the saved history. SAVE
+    /// and its run folder are only read, so branches of one save may run at once.
+    #[arg(long = "save", value_name = "NEW")]
+    pub branch: Option<PathBuf>,
+    /// An operator script (RON) for the continued run, as `sgim run --operator`; actions
+    /// before the save's episode are skipped. A learner saved without the operator
+    /// strategies keeps without them: a script that answers requests is refused then.
+    #[arg(long, value_name = "SCRIPT")]
+    pub operator: Option<PathBuf>,
+    /// A branch's learner draws from a fresh random generator seeded with S (without it,
+    /// the saved generator continues, so a branch without a script equals the straight
+    /// run).
+    #[arg(long, value_name = "S", requires = "branch")]
+    pub seed: Option<u64>,
+}
+
 /// Arguments of `sgim run`.
 #[derive(Debug, Default, clap::Args)]
 pub struct RunArgs {
@@ -273,6 +301,31 @@ pub fn parse_algorithm(name: &str) -> Result<Algorithm, String> {
     Algorithm::try_from(name.to_string())
 }
 
+/// Arguments of `sgim bench` without a target; each default is its own target's.
+#[derive(Debug, clap::Args)]
+pub struct AllBenchArgs {
+    /// Scenario file (RON); the embedded default when omitted.
+    #[arg(long)]
+    pub scenario: Option<PathBuf>,
+    /// Episodes of the learner benchmark (the scenario's budget when omitted; its save is
+    /// the save benchmark's) and of the console benchmark (5,000 when omitted).
+    #[arg(long)]
+    pub episodes: Option<usize>,
+    /// Episodes per timed segment of the learner benchmark.
+    #[arg(long, default_value_t = all_bench::DEFAULT_SEGMENT)]
+    pub segment: usize,
+    /// Random primitives of the world benchmark.
+    #[arg(long, default_value_t = all_bench::DEFAULT_PRIMITIVES)]
+    pub primitives: usize,
+    /// Seed of the world benchmark's primitives.
+    #[arg(long, default_value_t = all_bench::DEFAULT_WORLD_SEED)]
+    pub seed: u64,
+    /// Print one JSON object (keys `world`, `learner`, `save`, `console`, each the report
+    /// of that target's `--json`) instead of the table.
+    #[arg(long)]
+    pub json: bool,
+}
+
 /// What `sgim bench` measures.
 #[derive(Debug, Subcommand)]
 pub enum BenchTarget {
@@ -294,7 +347,7 @@ pub enum BenchTarget {
         #[arg(long)]
         episodes: Option<usize>,
         /// Episodes per timed segment.
-        #[arg(long, default_value_t = 25_000)]
+        #[arg(long, default_value_t = all_bench::DEFAULT_SEGMENT)]
         segment: usize,
         /// Print one JSON object instead of text.
         #[arg(long)]
@@ -307,7 +360,7 @@ pub enum BenchTarget {
         /// Scenario file (RON); the embedded default when omitted.
         scenario: Option<PathBuf>,
         /// Episodes of each run.
-        #[arg(long, default_value_t = 5_000)]
+        #[arg(long, default_value_t = all_bench::DEFAULT_CONSOLE_EPISODES)]
         episodes: usize,
         /// Print one JSON object instead of text.
         #[arg(long)]
@@ -320,10 +373,10 @@ pub enum BenchTarget {
         #[arg(long)]
         scenario: Option<PathBuf>,
         /// Number of random primitives.
-        #[arg(long, default_value_t = 20_000)]
+        #[arg(long, default_value_t = all_bench::DEFAULT_PRIMITIVES)]
         primitives: usize,
         /// Seed of the random primitives.
-        #[arg(long, default_value_t = 1)]
+        #[arg(long, default_value_t = all_bench::DEFAULT_WORLD_SEED)]
         seed: u64,
         /// Print one JSON object instead of text.
         #[arg(long)]

@@ -6,9 +6,11 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 
-use crate::cli::{ExperimentArgs, ExperimentEvalMode, RunArgs};
+use crate::cli::{AllBenchArgs, ExperimentArgs, ExperimentEvalMode, ResumeArgs, RunArgs};
 use sgim::experiment::{ExperimentPlan, PlanRequest, run_experiment};
-use sgim::headless::prepared_run::{NewRun, PreparedRun, prepare_new, prepare_resume};
+use sgim::headless::prepared_run::{
+    NewRun, PreparedRun, ResumeRun, Resumed, prepare_new, prepare_resume,
+};
 use sgim::headless::run as headless_run;
 use sgim::report::{ExperimentReport, Findings};
 use sgim::session::WorldSettings;
@@ -72,40 +74,54 @@ pub(crate) fn run_headless(args: RunArgs) -> Result<()> {
     Ok(())
 }
 
-/// `sgim resume`: continues a save into its run folder (or another). In its own folder the
-/// CSVs are cut back to where the save recorded them and continued; elsewhere, or when
-/// they are gone or shorter, they are written anew from the save's history. A format-2
-/// save is converted at once.
-pub(crate) fn resume(
-    save_path: &Path,
-    episodes: Option<usize>,
-    out: Option<PathBuf>,
-    save_every: Option<usize>,
-) -> Result<()> {
+/// `sgim resume`: continues a save into its run folder (or another), or with `--save NEW`
+/// branches it into a new save and folder. In its own folder the CSVs are cut back to where
+/// the save recorded them and continued; elsewhere, or when they are gone or shorter, they
+/// are written anew from the save's history. A format-2 save is converted at once (a
+/// branch leaves it as it is and writes NEW in format 3).
+pub(crate) fn resume(args: ResumeArgs) -> Result<()> {
+    let save_path = args.save.as_path();
+    let operator = match &args.operator {
+        Some(path) => Some(OperatorScript::from_file(path)?),
+        None => None,
+    };
     let PreparedRun {
         session,
         settings,
         writer,
         resumed,
-    } = prepare_resume(save_path, episodes, out, save_every, false)?;
-    let (done, format_version, continued) = resumed
-        .map(|r| (r.episodes, r.format_version, r.continued))
-        .unwrap_or_default();
-    if format_version < SAVE_FORMAT_VERSION {
+    } = prepare_resume(ResumeRun {
+        branch: args.branch.clone(),
+        more: args.episodes,
+        out: args.out.clone(),
+        save_every: args.save_every,
+        operator: operator.zip(args.operator.as_deref()),
+        seed: args.seed,
+        ..ResumeRun::of(save_path)
+    })?;
+    let resumed = resumed.unwrap_or_default();
+    warn_skipped(args.operator.as_deref(), &resumed, save_path);
+    if resumed.format_version < SAVE_FORMAT_VERSION && resumed.branch.is_none() {
         say!(
-            "{}: converted from format {format_version} to format {SAVE_FORMAT_VERSION}",
-            save_path.display()
+            "{}: converted from format {} to format {SAVE_FORMAT_VERSION}",
+            save_path.display(),
+            resumed.format_version
         );
     }
     let out = settings.out.clone();
     let (_, summary) = headless_run::run(session, settings, true, Some(writer))?;
+    let (how, into) = match &resumed.branch {
+        Some(branch) => ("branched", format!(" into {}", branch.save.display())),
+        None => ("resumed", String::new()),
+    };
     say!(
-        "resumed {} at episode {done}: now {} episodes in {:.1} s; outputs in {}{}",
+        "{how} {} at episode {}{into}: now {} episodes in {:.1} s; outputs in {}{}",
         save_path.display(),
+        resumed.episodes,
         summary.episodes,
         summary.seconds,
         out.display(),
-        if continued {
+        if resumed.continued {
             " (appended)"
         } else {
             " (written anew from the save)"
@@ -163,6 +179,19 @@ pub(crate) fn experiment(args: ExperimentArgs) -> Result<std::process::ExitCode>
     } else {
         std::process::ExitCode::SUCCESS
     })
+}
+
+/// One warning for the script's timed actions that a resume skips, being before the save.
+fn warn_skipped(script: Option<&Path>, resumed: &Resumed, save: &Path) {
+    if let (Some(script), skipped @ 1..) = (script, resumed.skipped_actions) {
+        sgim::warning::warn(format_args!(
+            "sgim: {}: {skipped} timed action{} before episode {} (where {} stops) skipped",
+            script.display(),
+            if skipped == 1 { "" } else { "s" },
+            resumed.episodes,
+            save.display()
+        ));
+    }
 }
 
 /// `sgim demos`: generates and writes the four demonstration sets for the scenario's arm
@@ -363,8 +392,15 @@ fn open_console(args: crate::cli::ConsoleArgs) -> Result<std::process::ExitCode>
     };
     let prepared = match &args.resume {
         Some(save) => {
-            let mut prepared = prepare_resume(save, None, args.out.clone(), None, true)?;
-            prepared.settings.operator = operator;
+            let prepared = prepare_resume(ResumeRun {
+                out: args.out.clone(),
+                operator: operator.zip(args.operator.as_deref()),
+                live: true,
+                ..ResumeRun::of(save)
+            })?;
+            if let Some(resumed) = &prepared.resumed {
+                warn_skipped(args.operator.as_deref(), resumed, save);
+            }
             prepared
         }
         None => {
@@ -387,7 +423,11 @@ fn open_console(args: crate::cli::ConsoleArgs) -> Result<std::process::ExitCode>
     let save_path = prepared.writer.path().to_path_buf();
     let driver = Driver::new(prepared.session, prepared.settings, Some(prepared.writer))?;
     let loader: Loader = Box::new(|path| {
-        let prepared = prepare_resume(path, None, None, None, true).map_err(|e| e.to_string())?;
+        let prepared = prepare_resume(ResumeRun {
+            live: true,
+            ..ResumeRun::of(path)
+        })
+        .map_err(|e| e.to_string())?;
         Driver::new(prepared.session, prepared.settings, Some(prepared.writer))
             .map_err(|e| e.to_string())
     });
@@ -416,6 +456,27 @@ fn open_console(_: crate::cli::ConsoleArgs) -> Result<std::process::ExitCode> {
     Err(anyhow::anyhow!(
         "this sgim was built without the console (the `tui` feature); run headless with `sgim run`"
     ))
+}
+
+/// `sgim bench` without a target: every benchmark, each announced on standard error as it
+/// starts (the whole takes minutes at the default sizes), then the table or the JSON.
+pub(crate) fn bench_all(args: AllBenchArgs) -> Result<()> {
+    let scenario = load(args.scenario.as_deref())?;
+    let sizes = sgim::bench::BenchSizes {
+        episodes: args.episodes,
+        primitives: args.primitives,
+        world_seed: args.seed,
+        segment: args.segment,
+    };
+    let report = sgim::bench::bench_all(scenario, &sizes, |benchmark| {
+        sgim::warning::warn(format_args!("sgim bench: {benchmark}..."));
+    })?;
+    if args.json {
+        say!("{}", serde_json::to_string(&report)?);
+    } else {
+        say_raw!("{report}");
+    }
+    Ok(())
 }
 
 /// `sgim bench console`.

@@ -75,12 +75,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
         Some(Command::Run(args)) => run_headless(args)?,
         Some(Command::Experiment(args)) => return commands::experiment(args),
         Some(Command::Report(args)) => commands::report(args)?,
-        Some(Command::Resume {
-            save,
-            episodes,
-            out,
-            save_every,
-        }) => resume(&save, episodes, out, save_every)?,
+        Some(Command::Resume(args)) => resume(args)?,
         Some(Command::Inspect { save }) => print_inspection(&save)?,
         Some(Command::Demos {
             scenario,
@@ -88,8 +83,9 @@ fn run(cli: Cli) -> Result<ExitCode> {
             seed,
             quick,
         }) => demos(scenario.as_deref(), out, seed, quick)?,
-        Some(Command::Bench { target }) => match target {
-            BenchTarget::Save { save, json } => {
+        Some(Command::Bench { target, all }) => match target {
+            None => commands::bench_all(all)?,
+            Some(BenchTarget::Save { save, json }) => {
                 let report = bench_save(&save)?;
                 if json {
                     say!("{}", serde_json::to_string(&report)?);
@@ -97,12 +93,12 @@ fn run(cli: Cli) -> Result<ExitCode> {
                     say_raw!("{report}");
                 }
             }
-            BenchTarget::Learner {
+            Some(BenchTarget::Learner {
                 scenario,
                 episodes,
                 segment,
                 json,
-            } => {
+            }) => {
                 let scenario = load(scenario.as_deref())?;
                 let episodes = episodes.unwrap_or(scenario.episodes);
                 let report = bench_learner(scenario, episodes, segment)?;
@@ -139,17 +135,17 @@ fn run(cli: Cli) -> Result<ExitCode> {
                     }
                 }
             }
-            BenchTarget::Console {
+            Some(BenchTarget::Console {
                 scenario,
                 episodes,
                 json,
-            } => commands::bench_console(scenario.as_deref(), episodes, json)?,
-            BenchTarget::World {
+            }) => commands::bench_console(scenario.as_deref(), episodes, json)?,
+            Some(BenchTarget::World {
                 scenario,
                 primitives,
                 seed,
                 json,
-            } => {
+            }) => {
                 let world = load(scenario.as_deref())?.build_yumi_world()?;
                 let report = bench_world(&world, primitives, seed);
                 if json {
