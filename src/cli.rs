@@ -166,6 +166,15 @@ pub struct ExperimentArgs {
     /// Only the K-th of N slices of the runs (dealt round-robin), e.g. `--shard 2/4`.
     #[arg(long)]
     pub shard: Option<Shard>,
+    /// "What if": branch every run from this save (`sgim resume SAVE --save NEW --seed S`)
+    /// instead of starting from scenarios; the arms are its `--operator` scripts and the
+    /// arm "alone" without one, each on every seed, `--episodes` more episodes (to the
+    /// saved budget when omitted).
+    #[arg(long, value_name = "SAVE", conflicts_with_all = ["scenarios", "algorithms", "no_teachers"])]
+    pub from: Option<PathBuf>,
+    /// With `--from`: an operator script, one arm each (repeat the option).
+    #[arg(long, value_name = "SCRIPT", requires = "from")]
+    pub operator: Vec<PathBuf>,
 }
 
 /// `sgim experiment --eval-mode` values.

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result};
 
 use crate::cli::{AllBenchArgs, ExperimentArgs, ExperimentEvalMode, ResumeArgs, RunArgs};
-use sgim::experiment::{ExperimentPlan, PlanRequest, run_experiment};
+use sgim::experiment::{BranchRequest, ExperimentPlan, PlanRequest, run_experiment};
 use sgim::headless::prepared_run::{
     NewRun, PreparedRun, ResumeRun, Resumed, prepare_new, prepare_resume,
 };
@@ -141,6 +141,10 @@ pub(crate) fn experiment(args: ExperimentArgs) -> Result<std::process::ExitCode>
         modes: args.eval_mode.map(ExperimentEvalMode::modes),
         teachers: !args.no_teachers,
         out: args.out.clone(),
+        from: args.from.map(|save| BranchRequest {
+            save,
+            operators: args.operator,
+        }),
     })?;
     let runs = plan.slice(args.shard);
     std::fs::create_dir_all(&args.out)

@@ -92,6 +92,7 @@ fn driver(scenario: &Scenario, folder: &std::path::Path) -> Result<Driver, Conso
         live: true,
         save_every: 0,
         save_at_start: false,
+        provenance: Default::default(),
     };
     Ok(Driver::new(
         Session::new(scenario.clone())?,

@@ -34,6 +34,7 @@ fn worker(scenario: Scenario, folder: &std::path::Path) -> Worker {
         live: true,
         save_every: 0,
         save_at_start: false,
+        provenance: Default::default(),
     };
     let save = crate::session::SaveWriter::open(&folder.join("run.save")).unwrap();
     let driver = Driver::new(session, settings, Some(save)).unwrap();
@@ -329,6 +330,7 @@ fn a_panic_on_the_worker_thread_is_caught_and_reported() {
             live: true,
             save_every: 0,
             save_at_start: false,
+            provenance: Default::default(),
         };
         let driver = Driver::new(session, settings, None).unwrap();
         #[allow(clippy::panic)]

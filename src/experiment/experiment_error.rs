@@ -16,6 +16,7 @@ pub enum ExperimentError {
     /// The save an experiment branches from cannot be read.
     #[error(transparent)]
     Save(#[from] SaveError),
+
     /// Nothing to run.
     #[error("the experiment has no runs: {why}")]
     Empty {

@@ -37,6 +37,17 @@ pub struct PlanRequest {
     pub teachers: bool,
     /// The experiment's folder.
     pub out: PathBuf,
+    /// Branch every run from this save instead of starting from scenarios.
+    pub from: Option<BranchRequest>,
+}
+
+/// The arms of a "what if" comparison from one saved state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BranchRequest {
+    /// The save every run continues (only read).
+    pub save: PathBuf,
+    /// One arm per script; the arm without a script ("alone") is always there.
+    pub operators: Vec<PathBuf>,
 }
 
 /// The runs, in plan order: scenario, then algorithm, then seed, then mode, the teachers
@@ -59,6 +70,9 @@ impl ExperimentPlan {
                 option: "--seeds",
                 message: "0 seeds: give 1 or more".to_string(),
             });
+        }
+        if let Some(from) = &request.from {
+            return Self::branches(request, from);
         }
         if request.algorithms.as_ref().is_some_and(Vec::is_empty) {
             return Err(ExperimentError::Empty {
@@ -119,6 +133,11 @@ impl ExperimentPlan {
                 )?);
             }
         }
+        Self::checked(request, runs)
+    }
+
+    /// Refuses two runs in one folder.
+    fn checked(request: &PlanRequest, runs: Vec<PlannedRun>) -> Result<Self, ExperimentError> {
         let mut folders = BTreeSet::new();
         for run in &runs {
             if !folders.insert(run.folder.clone()) {
@@ -131,6 +150,71 @@ impl ExperimentPlan {
             out: request.out.clone(),
             runs,
         })
+    }
+
+    /// Every arm (no script, then each script) x seed as a branch of one save: each run
+    /// continues the saved learner with a fresh generator seeded with its seed, so the arms
+    /// of one seed differ only by their teaching.
+    fn branches(request: &PlanRequest, from: &BranchRequest) -> Result<Self, ExperimentError> {
+        if !request.scenarios.is_empty() || request.algorithms.is_some() {
+            return Err(ExperimentError::Option {
+                option: "--from",
+                message: "a branch continues its save's scenario and algorithm: give no SCENARIO and no --algorithms".to_string(),
+            });
+        }
+        if request.modes.is_some() {
+            return Err(ExperimentError::Option {
+                option: "--eval-mode",
+                message: "a branch keeps its save's evaluation mode: leave --eval-mode out with --from".to_string(),
+            });
+        }
+        let header = crate::session::read_header(&from.save)?;
+        // A broken script stops the experiment before its first run, not each of its arm's.
+        for script in &from.operators {
+            crate::session::OperatorScript::from_file(script)?;
+        }
+        let episodes = match request.episodes {
+            Some(more) => header.episodes.saturating_add(more),
+            None => header.budget,
+        };
+        if episodes > crate::range::MAX_EPISODES {
+            return Err(ExperimentError::Option {
+                option: "--episodes",
+                message: format!(
+                    "{episodes} episodes: a run may have at most {}",
+                    crate::range::MAX_EPISODES
+                ),
+            });
+        }
+        let stem = |path: &std::path::Path| {
+            path.file_stem()
+                .map_or_else(|| "branch".to_string(), |s| s.to_string_lossy().into_owned())
+        };
+        let arms = std::iter::once(None).chain(from.operators.iter().cloned().map(Some));
+        let mode = header.scenario.evaluation.mode;
+        let mut runs = Vec::new();
+        for operator in arms {
+            let arm = operator.as_deref().map_or_else(|| "alone".to_string(), stem);
+            for seed in 0..request.seeds {
+                let id = format!("{}-{arm}-{seed}-{}", stem(&from.save), String::from(mode));
+                runs.push(PlannedRun {
+                    folder: request.out.join(&id),
+                    save: request.out.join(format!("{id}.save")),
+                    id,
+                    source: RunSource::Branch {
+                        from: from.save.clone(),
+                        saved: header.episodes,
+                        operator: operator.clone(),
+                        more: request.episodes,
+                    },
+                    algorithm: header.scenario.algorithm,
+                    seed,
+                    mode,
+                    episodes,
+                });
+            }
+        }
+        Self::checked(request, runs)
     }
 
     /// The runs of one slice (every run without a shard), in plan order.
@@ -206,6 +290,7 @@ mod tests {
             modes: None,
             teachers: true,
             out: PathBuf::from("/tmp/experiment"),
+            from: None,
         }
     }
 

@@ -12,9 +12,10 @@ use indicatif::{ProgressBar, ProgressStyle};
 use crate::experiment::experiment_record::{ExperimentRecord, RunOutcome, RunResult};
 use crate::experiment::planned_run::{PlannedRun, RunSource, SUMMARY_FILE};
 use crate::headless::prepared_run::{NewRun, prepare_new};
+use crate::headless::resume_run::{ResumeRun, prepare_resume};
 use crate::headless::run::run_observed;
 use crate::learner::Algorithm;
-use crate::session::{Scenario, SessionEvent};
+use crate::session::{OperatorScript, Scenario, SessionEvent};
 use crate::warning::error_chain;
 
 /// Runs `runs` (one slice of an experiment) `jobs` at a time; `shard` is only recorded.
@@ -124,34 +125,52 @@ fn execute_caught(run: &PlannedRun, bar: &ProgressBar) -> RunResult {
     }
 }
 
-/// Makes one run into its folder, as `sgim run` with the run's arguments would.
+/// Makes one run into its folder, as the `sgim` command of its plan line would.
 fn execute(run: &PlannedRun, bar: &ProgressBar) -> Result<usize, String> {
-    let RunSource::Scenario { path, changes } = &run.source;
-    let mut scenario = match path {
-        Some(path) => Scenario::from_file(path).map_err(|e| error_chain(&e))?,
-        None => Scenario::embedded_default(),
-    };
-    changes.apply(&mut scenario).map_err(|e| error_chain(&e))?;
     // A summary left by an earlier, different run of this name would make the folder
     // look complete should this one be interrupted.
-    match std::fs::remove_file(run.folder.join(SUMMARY_FILE)) {
-        Err(error) if error.kind() != std::io::ErrorKind::NotFound => {
-            return Err(format!(
-                "{}: {error}",
-                run.folder.join(SUMMARY_FILE).display()
-            ));
+    remove_if_there(&run.folder.join(SUMMARY_FILE))?;
+    let prepared = match &run.source {
+        RunSource::Scenario { path, changes } => {
+            let mut scenario = match path {
+                Some(path) => Scenario::from_file(path).map_err(|e| error_chain(&e))?,
+                None => Scenario::embedded_default(),
+            };
+            changes.apply(&mut scenario).map_err(|e| error_chain(&e))?;
+            prepare_new(NewRun {
+                scenario,
+                scenario_path: path.as_deref(),
+                operator: None,
+                out: Some(run.folder.clone()),
+                save: Some(run.save.clone()),
+                save_every: Some(0),
+                live: false,
+            })
         }
-        _ => {}
+        RunSource::Branch {
+            from,
+            operator,
+            more,
+            ..
+        } => {
+            // A branch's new save must not exist: one left by an interrupted attempt is
+            // this run's own, and it starts again.
+            remove_if_there(&run.save)?;
+            let script = match operator {
+                Some(path) => Some(OperatorScript::from_file(path).map_err(|e| error_chain(&e))?),
+                None => None,
+            };
+            prepare_resume(ResumeRun {
+                branch: Some(run.save.clone()),
+                more: *more,
+                out: Some(run.folder.clone()),
+                save_every: Some(0),
+                operator: script.zip(operator.as_deref()),
+                seed: Some(run.seed),
+                ..ResumeRun::of(from)
+            })
+        }
     }
-    let prepared = prepare_new(NewRun {
-        scenario,
-        scenario_path: path.as_deref(),
-        operator: None,
-        out: Some(run.folder.clone()),
-        save: Some(run.save.clone()),
-        save_every: Some(0),
-        live: false,
-    })
     .map_err(|e| error_chain(&e))?;
     let counted = counts_episodes(run);
     let (_, summary) = run_observed(
@@ -168,6 +187,15 @@ fn execute(run: &PlannedRun, bar: &ProgressBar) -> Result<usize, String> {
     )
     .map_err(|e| error_chain(&e))?;
     Ok(summary.episodes)
+}
+
+fn remove_if_there(path: &std::path::Path) -> Result<(), String> {
+    match std::fs::remove_file(path) {
+        Err(error) if error.kind() != std::io::ErrorKind::NotFound => {
+            Err(format!("{}: {error}", path.display()))
+        }
+        _ => Ok(()),
+    }
 }
 
 fn progress_bar(show: bool, episodes: u64) -> ProgressBar {

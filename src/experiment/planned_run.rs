@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use crate::headless::run_summary::RunSummary;
 use crate::learner::Algorithm;
-use crate::session::{EvaluationMode, ScenarioChanges};
+use crate::session::{BranchOrigin, EvaluationMode, ScenarioChanges};
 
 /// The name of a run's summary, written last: a run whose summary reads back with the
 /// planned algorithm, seed, mode and episodes is complete.
@@ -20,6 +20,18 @@ pub enum RunSource {
         path: Option<PathBuf>,
         /// The algorithm, seed, episodes and evaluation mode of this run.
         changes: ScenarioChanges,
+    },
+    /// A branch of a save (`sgim resume SAVE --save NEW --seed S`), for "what if"
+    /// comparisons: every arm continues the same saved state.
+    Branch {
+        /// The save branched from (only read).
+        from: PathBuf,
+        /// Its episodes.
+        saved: usize,
+        /// The operator script of this arm, if any.
+        operator: Option<PathBuf>,
+        /// Episodes past the save (to the saved budget when `None`).
+        more: Option<usize>,
     },
 }
 
@@ -36,8 +48,8 @@ pub struct PlannedRun {
     pub seed: u64,
     /// Its evaluation mode.
     pub mode: EvaluationMode,
-    /// The episodes it runs to (the "teachers" reference replays its demonstrations
-    /// whatever this says).
+    /// The episodes it runs to, a branch's saved ones included (the "teachers" reference
+    /// replays its demonstrations whatever this says).
     pub episodes: usize,
     /// Its run folder.
     pub folder: PathBuf,
@@ -48,9 +60,10 @@ pub struct PlannedRun {
 impl PlannedRun {
     /// The arguments of the `sgim` command that makes this run (without the program).
     pub fn arguments(&self) -> Vec<String> {
-        let mut args = vec!["run".to_string()];
+        let mut args = Vec::new();
         match &self.source {
             RunSource::Scenario { path, changes } => {
+                args.push("run".to_string());
                 if let Some(path) = path {
                     args.push(path.display().to_string());
                 }
@@ -65,6 +78,21 @@ impl PlannedRun {
                 }
                 if let Some(mode) = changes.eval_mode {
                     args.extend(["--eval-mode".to_string(), String::from(mode)]);
+                }
+            }
+            RunSource::Branch {
+                from,
+                operator,
+                more,
+                ..
+            } => {
+                args.extend(["resume".to_string(), from.display().to_string()]);
+                if let Some(operator) = operator {
+                    args.extend(["--operator".to_string(), operator.display().to_string()]);
+                }
+                args.extend(["--seed".to_string(), self.seed.to_string()]);
+                if let Some(more) = more {
+                    args.extend(["--episodes".to_string(), more.to_string()]);
                 }
             }
         }
@@ -97,8 +125,28 @@ impl PlannedRun {
         let Ok(summary) = serde_json::from_str::<RunSummary>(&text) else {
             return false;
         };
-        summary.algorithm == self.algorithm.name()
-            && summary.seed == self.seed
+        let same_source = match &self.source {
+            RunSource::Scenario { .. } => {
+                summary.seed == self.seed && summary.provenance.branched_from.is_none()
+            }
+            RunSource::Branch {
+                from,
+                saved,
+                operator,
+                ..
+            } => {
+                summary.provenance.branched_from
+                    == Some(BranchOrigin {
+                        save: from.display().to_string(),
+                        episodes: *saved,
+                        seed: Some(self.seed),
+                    })
+                    && summary.provenance.operator_script
+                        == operator.as_ref().map(|p| p.display().to_string())
+            }
+        };
+        same_source
+            && summary.algorithm == self.algorithm.name()
             && summary.eval_mode == String::from(self.mode)
             && (self.algorithm == Algorithm::Teachers || summary.episodes == self.episodes)
     }

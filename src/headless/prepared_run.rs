@@ -9,6 +9,7 @@ use thiserror::Error;
 use crate::headless::branch::BranchError;
 use crate::headless::path_collision::PathCollision;
 use crate::headless::run_outputs::OutputStart;
+use crate::session::RunProvenance;
 use crate::session::{
     DriverSettings, OperatorScript, SaveError, SaveWriter, Scenario, Session, SessionError,
 };
@@ -140,6 +141,7 @@ pub fn prepare_new(run: NewRun<'_>) -> Result<PreparedRun, PrepareError> {
         inputs.push(("the operator script", path));
     }
     PathCollision::check(&save_path, &inputs, &out)?;
+    let operator_script = run.operator.as_ref().map(|(_, path)| *path);
     let writer = SaveWriter::open(&save_path)?;
     let session = Session::new(scenario)?;
     Ok(PreparedRun {
@@ -151,6 +153,10 @@ pub fn prepare_new(run: NewRun<'_>) -> Result<PreparedRun, PrepareError> {
             live: run.live,
             save_every,
             save_at_start: true,
+            provenance: RunProvenance {
+                operator_script: operator_script.map(|p| p.display().to_string()),
+                branched_from: None,
+            },
         },
         writer,
         resumed: None,

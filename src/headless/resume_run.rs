@@ -21,6 +21,7 @@ use crate::headless::path_collision::{PathCollision, same_path};
 use crate::headless::prepared_run::{PrepareError, PreparedRun, default_out};
 use crate::headless::run_outputs::{OutputStart, RunOutputs};
 use crate::learner::Strategy;
+use crate::session::{BranchOrigin, RunProvenance};
 use crate::session::save::SAVE_FORMAT_VERSION;
 use crate::session::{DriverSettings, OperatorScript, Restored, SaveWriter};
 
@@ -155,6 +156,14 @@ pub fn prepare_resume(run: ResumeRun<'_>) -> Result<PreparedRun, PrepareError> {
     if let Some(seed) = run.seed {
         session.reseed_learner(seed);
     }
+    let provenance = RunProvenance {
+        operator_script: run.operator.as_ref().map(|(_, path)| path.display().to_string()),
+        branched_from: branch.as_ref().map(|_| BranchOrigin {
+            save: run.save.display().to_string(),
+            episodes: done,
+            seed: run.seed,
+        }),
+    };
     let converted = format_version < SAVE_FORMAT_VERSION;
     let continued = matches!(start, OutputStart::Continue(_));
     Ok(PreparedRun {
@@ -166,6 +175,7 @@ pub fn prepare_resume(run: ResumeRun<'_>) -> Result<PreparedRun, PrepareError> {
             live: run.live,
             save_every,
             save_at_start: converted || branch.is_some(),
+            provenance,
         },
         writer,
         resumed: Some(Resumed {

@@ -14,7 +14,7 @@ use crate::headless::output_error::OutputError;
 use crate::headless::run_outputs::{write_policy_sizes, write_summary};
 use crate::headless::strategy_choices::StrategyChoices;
 use crate::math::Real;
-use crate::session::Session;
+use crate::session::{RunProvenance, Session};
 use crate::world::{AnyWorld, World};
 
 /// The table's geometry, for `summary.json`.
@@ -59,6 +59,22 @@ pub struct RunSummary {
     pub world: String,
     /// The table's geometry (the YuMi world only).
     pub geometry: Option<TableGeometry>,
+    /// The operator script that taught the run, and for a branch the save it continued
+    /// (absent in the summaries of earlier builds).
+    #[serde(default, flatten)]
+    pub provenance: RunProvenance,
+}
+
+impl RunSummary {
+    /// The seed that drew the run's choices: a branch's fresh seed if it was given one,
+    /// else the scenario's.
+    pub fn run_seed(&self) -> u64 {
+        self.provenance
+            .branched_from
+            .as_ref()
+            .and_then(|b| b.seed)
+            .unwrap_or(self.seed)
+    }
 }
 
 /// Writes the end-of-run files and returns the summary.
@@ -67,6 +83,7 @@ pub fn write_run_summary(
     folder: &Path,
     start_episodes: usize,
     (seconds, save_seconds): (Real, Real),
+    provenance: &RunProvenance,
 ) -> Result<RunSummary, OutputError> {
     let world = session.world();
     let spaces = world.spaces();
@@ -137,6 +154,7 @@ pub fn write_run_summary(
             table_depth: yumi.table().depth,
             object_radius: yumi.table().object_radius,
         }),
+        provenance: provenance.clone(),
     };
     write_summary(folder, &summary)?;
     Ok(summary)

@@ -35,7 +35,7 @@ impl Arm {
 
     /// The seeds, in order.
     pub fn seeds(&self) -> Vec<u64> {
-        self.runs.iter().map(|r| r.summary.seed).collect()
+        self.runs.iter().map(|r| r.summary.run_seed()).collect()
     }
 }
 
@@ -53,7 +53,7 @@ impl RunCollection {
     /// theirs) are. The same run found twice (a shard copied into two places) counts once;
     /// found twice with different final errors, it is refused.
     pub fn gather(folders: &[PathBuf]) -> Result<Self, ReportError> {
-        let mut runs: BTreeMap<(String, String, u64, String), RunRecord> = BTreeMap::new();
+        let mut runs: BTreeMap<(String, String, String, u64, String), RunRecord> = BTreeMap::new();
         let mut records = Vec::new();
         for folder in folders {
             if !folder.is_dir() {
@@ -69,14 +69,15 @@ impl RunCollection {
                 let key = (
                     run.summary.scenario.clone(),
                     run.summary.algorithm.clone(),
-                    run.summary.seed,
+                    arm_name(&run),
+                    run.summary.run_seed(),
                     run.summary.eval_mode.clone(),
                 );
                 match runs.get(&key) {
                     Some(first) if same_results(first, &run) => {}
                     Some(first) => {
                         return Err(ReportError::Conflict {
-                            run: format!("{} {} seed {} {}", key.0, key.1, key.2, key.3),
+                            run: format!("{} {}{} seed {} {}", key.0, key.1, key.2, key.3, key.4),
                             first: first.folder.clone(),
                             second: run.folder,
                         });
@@ -169,6 +170,23 @@ fn search(
     Ok(())
 }
 
+/// What sets a run's arm apart besides its algorithm: the operator script that taught it
+/// (` + teach`) and the save it branched from (` from base`); empty for a plain run.
+fn arm_name(run: &RunRecord) -> String {
+    let provenance = &run.summary.provenance;
+    let mut name = String::new();
+    if let Some(teaching) = provenance.teaching() {
+        name.push_str(&format!(" + {teaching}"));
+    }
+    if let Some(origin) = &provenance.branched_from {
+        let stem = std::path::Path::new(&origin.save)
+            .file_stem()
+            .map_or_else(|| origin.save.clone(), |s| s.to_string_lossy().into_owned());
+        name.push_str(&format!(" from {stem}"));
+    }
+    name
+}
+
 /// Groups runs into arms and orders them.
 fn arms_of(runs: Vec<RunRecord>) -> Vec<Arm> {
     let mut scenarios: BTreeMap<String, Vec<String>> = BTreeMap::new();
@@ -181,11 +199,10 @@ fn arms_of(runs: Vec<RunRecord>) -> Vec<Arm> {
     let mut arms: BTreeMap<(usize, String, (usize, String)), Arm> = BTreeMap::new();
     for run in runs {
         let algorithm = run.summary.algorithm.clone();
-        let label = if scenarios[&algorithm].len() > 1 {
-            format!("{algorithm} ({})", run.summary.scenario)
-        } else {
-            algorithm.clone()
-        };
+        let mut label = format!("{algorithm}{}", arm_name(&run));
+        if scenarios[&algorithm].len() > 1 {
+            label.push_str(&format!(" ({})", run.summary.scenario));
+        }
         let rank = ALGORITHMS
             .iter()
             .position(|a| a.name() == algorithm)
@@ -203,7 +220,7 @@ fn arms_of(runs: Vec<RunRecord>) -> Vec<Arm> {
     }
     arms.into_values()
         .map(|mut arm| {
-            arm.runs.sort_by_key(|r| r.summary.seed);
+            arm.runs.sort_by_key(|r| r.summary.run_seed());
             arm
         })
         .collect()

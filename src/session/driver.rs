@@ -16,6 +16,7 @@ use crate::headless::run_outputs::{OutputStart, RunOutputs};
 use crate::headless::run_summary::{RunSummary, write_run_summary};
 use crate::learner::{AnswerError, OperatorAnswer};
 use crate::math::Real;
+use crate::session::run_provenance::RunProvenance;
 use crate::range::MAX_EPISODES;
 use crate::session::answer_preview::{AnswerPreview, preview};
 use crate::session::encoded_save::EncodedSave;
@@ -50,6 +51,8 @@ pub struct DriverSettings {
     /// Save before the first episode, so the save matches this run's outputs from the
     /// start (a new run over an older save of the same name).
     pub save_at_start: bool,
+    /// The script's file and the save branched from, for `summary.json`.
+    pub provenance: RunProvenance,
 }
 
 /// What a step did.
@@ -113,6 +116,7 @@ pub struct Driver {
     save_seconds: Real,
     started: Instant,
     start_episodes: usize,
+    provenance: RunProvenance,
     refused: usize,
     announced: bool,
     stopped: bool,
@@ -176,6 +180,7 @@ impl Driver {
             save_seconds: 0.0,
             started: Instant::now(),
             start_episodes,
+            provenance: settings.provenance,
             refused: 0,
             announced: false,
             stopped: false,
@@ -286,6 +291,7 @@ impl Driver {
             self.outputs.folder(),
             self.start_episodes,
             (seconds, self.save_seconds),
+            &self.provenance,
         )?;
         Ok((self.session, summary))
     }

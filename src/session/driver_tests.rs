@@ -13,6 +13,7 @@ fn driver(dir: &Path, every: usize, live: bool, script: Option<OperatorScript>) 
         live,
         save_every: 0,
         save_at_start: false,
+        provenance: Default::default(),
     };
     Driver::new(Session::new(scenario).unwrap(), settings, None).unwrap()
 }

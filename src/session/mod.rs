@@ -20,6 +20,7 @@ pub mod operator_script;
 pub mod output_marks;
 pub mod postcard_body;
 pub mod request_view;
+pub mod run_provenance;
 pub mod save;
 pub mod save_check;
 pub mod save_check_error;
@@ -47,6 +48,7 @@ pub use operator_action::{AnswerRule, OperatorAction, ScriptAnswer, TimedAction}
 pub use operator_script::OperatorScript;
 pub use output_marks::OutputMarks;
 pub use request_view::{RegionView, RequestView};
+pub use run_provenance::{BranchOrigin, RunProvenance};
 pub use save::{
     Restored, SaveSummary, inspect, inspect_with, load, read_header, read_unchecked, save,
     save_bytes,
