@@ -382,3 +382,130 @@ fn a_report_refuses_what_is_not_runs() {
     let stderr = text(&output.stderr);
     assert!(stderr.contains("broken/summary.json"), "{stderr}");
 }
+
+#[test]
+fn an_experiment_from_a_save_runs_every_arm_on_every_seed_and_leaves_the_save_alone() {
+    let dir = tempfile::tempdir().unwrap();
+    let base = dir.path().join("base.save");
+    let made = sgim(&[
+        "run",
+        "--episodes",
+        "300",
+        "--save",
+        path(&base),
+        "--out",
+        path(&dir.path().join("base")),
+    ]);
+    assert!(made.status.success(), "{}", text(&made.stderr));
+    let script = dir.path().join("teach.ron");
+    std::fs::write(
+        &script,
+        "(answer: Decline, actions: [(episode: 300, action: Inject(Procedure([(\"omega1\", [0.12, 0.1])])))])",
+    )
+    .unwrap();
+    let before = std::fs::read(&base).unwrap();
+    let base_folder = files(&dir.path().join("base"));
+    let out = dir.path().join("what-if");
+    let args = [
+        "experiment",
+        "--from",
+        path(&base),
+        "--operator",
+        path(&script),
+        "--seeds",
+        "2",
+        "--episodes",
+        "200",
+        "--out",
+        path(&out),
+    ];
+    let mut planned = args.to_vec();
+    planned.push("--plan");
+    let plan = text(&sgim(&planned).stdout);
+    let lines: Vec<&str> = plan.lines().collect();
+    assert_eq!(lines.len(), 4, "{plan}");
+    assert!(
+        lines.iter().all(|l| l.starts_with("sgim resume ")),
+        "{plan}"
+    );
+    assert!(
+        lines[2].contains("--operator") && lines[2].contains("--seed 0"),
+        "{plan}"
+    );
+
+    let ran = sgim(&args);
+    assert!(ran.status.success(), "{}", text(&ran.stderr));
+    assert_eq!(
+        std::fs::read(&base).unwrap(),
+        before,
+        "the save branched from changed"
+    );
+    assert_eq!(
+        files(&dir.path().join("base")),
+        base_folder,
+        "its run folder changed"
+    );
+    let statuses = statuses(&record(&out, "experiment.json"));
+    let ids: Vec<&str> = statuses.keys().map(String::as_str).collect();
+    assert_eq!(
+        ids,
+        [
+            "base-alone-0-nn",
+            "base-alone-1-nn",
+            "base-teach-0-nn",
+            "base-teach-1-nn"
+        ]
+    );
+    // Each branch starts with the saved history; the taught arm's episode 300 is the
+    // operator's.
+    let history = |id: &str| {
+        let episodes = std::fs::read_to_string(out.join(id).join("episodes.csv")).unwrap();
+        episodes.lines().map(str::to_string).collect::<Vec<_>>()
+    };
+    let straight = history("base-alone-0-nn");
+    let taught = history("base-teach-0-nn");
+    assert_eq!(straight.len(), 501);
+    assert_eq!(straight[..301], taught[..301]);
+    assert!(
+        taught[301].starts_with("300,operator-procedure,"),
+        "{}",
+        taught[301]
+    );
+    assert_ne!(
+        history("base-alone-1-nn")[302..],
+        straight[302..],
+        "seeds differ"
+    );
+
+    // The report keeps the arms apart.
+    let report_dir = dir.path().join("report");
+    let report = sgim(&["report", path(&out), "--out", path(&report_dir)]);
+    assert!(report.status.success(), "{}", text(&report.stderr));
+    let report = std::fs::read_to_string(report_dir.join("report.md")).unwrap();
+    assert!(
+        report.contains("| sgim-pb from base | nn | 2 |"),
+        "{report}"
+    );
+    assert!(
+        report.contains("| sgim-pb + teach from base | nn | 2 |"),
+        "{report}"
+    );
+
+    // Killed or not, a second time runs nothing.
+    let again = sgim(&args);
+    assert!(
+        text(&again.stdout).contains("0 ran, 4 already complete"),
+        "{}",
+        text(&again.stdout)
+    );
+    // Options that do not fit a branch are refused.
+    let mut bad = args.to_vec();
+    bad.extend(["--eval-mode", "exec"]);
+    let refused = sgim(&bad);
+    assert!(!refused.status.success());
+    assert!(
+        text(&refused.stderr).contains("--eval-mode: a branch keeps"),
+        "{}",
+        text(&refused.stderr)
+    );
+}

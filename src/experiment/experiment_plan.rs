@@ -165,7 +165,9 @@ impl ExperimentPlan {
         if request.modes.is_some() {
             return Err(ExperimentError::Option {
                 option: "--eval-mode",
-                message: "a branch keeps its save's evaluation mode: leave --eval-mode out with --from".to_string(),
+                message:
+                    "a branch keeps its save's evaluation mode: leave --eval-mode out with --from"
+                        .to_string(),
             });
         }
         let header = crate::session::read_header(&from.save)?;
@@ -187,14 +189,18 @@ impl ExperimentPlan {
             });
         }
         let stem = |path: &std::path::Path| {
-            path.file_stem()
-                .map_or_else(|| "branch".to_string(), |s| s.to_string_lossy().into_owned())
+            path.file_stem().map_or_else(
+                || "branch".to_string(),
+                |s| s.to_string_lossy().into_owned(),
+            )
         };
         let arms = std::iter::once(None).chain(from.operators.iter().cloned().map(Some));
         let mode = header.scenario.evaluation.mode;
         let mut runs = Vec::new();
         for operator in arms {
-            let arm = operator.as_deref().map_or_else(|| "alone".to_string(), stem);
+            let arm = operator
+                .as_deref()
+                .map_or_else(|| "alone".to_string(), stem);
             for seed in 0..request.seeds {
                 let id = format!("{}-{arm}-{seed}-{}", stem(&from.save), String::from(mode));
                 runs.push(PlannedRun {

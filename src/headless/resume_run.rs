@@ -21,8 +21,8 @@ use crate::headless::path_collision::{PathCollision, same_path};
 use crate::headless::prepared_run::{PrepareError, PreparedRun, default_out};
 use crate::headless::run_outputs::{OutputStart, RunOutputs};
 use crate::learner::Strategy;
-use crate::session::{BranchOrigin, RunProvenance};
 use crate::session::save::SAVE_FORMAT_VERSION;
+use crate::session::{BranchOrigin, RunProvenance};
 use crate::session::{DriverSettings, OperatorScript, Restored, SaveWriter};
 
 /// What a resumed run is made from.
@@ -157,7 +157,10 @@ pub fn prepare_resume(run: ResumeRun<'_>) -> Result<PreparedRun, PrepareError> {
         session.reseed_learner(seed);
     }
     let provenance = RunProvenance {
-        operator_script: run.operator.as_ref().map(|(_, path)| path.display().to_string()),
+        operator_script: run
+            .operator
+            .as_ref()
+            .map(|(_, path)| path.display().to_string()),
         branched_from: branch.as_ref().map(|_| BranchOrigin {
             save: run.save.display().to_string(),
             episodes: done,
