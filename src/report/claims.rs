@@ -200,7 +200,7 @@ fn claim_3(arms: &Arms<'_>) -> ClaimCheck {
             let p = welch_below(&b, &a);
             parts.push(ClaimPart {
                 text: format!(
-                    "{space}: sgim-pb {} against sgim-acts {} (sgim-acts lower: {})",
+                    "{space}, at least as good: sgim-pb {} against sgim-acts {} (test that sgim-acts is lower: {})",
                     spread(&a),
                     spread(&b),
                     p_text(p)
@@ -211,7 +211,7 @@ fn claim_3(arms: &Arms<'_>) -> ClaimCheck {
             let ratio = ma.max(mb) / ma.min(mb);
             parts.push(ClaimPart {
                 text: format!(
-                    "{space}: sgim-pb {} and sgim-acts {} are similar (ratio {ratio:.2}; differ: {})",
+                    "{space}, similar: sgim-pb {} against sgim-acts {}, ratio {ratio:.2} (at most {SIMILAR_RATIO}; test that they differ: {})",
                     spread(&a),
                     spread(&b),
                     p_text(welch_differ(&a, &b))
@@ -224,6 +224,9 @@ fn claim_3(arms: &Arms<'_>) -> ClaimCheck {
     // exactly, a learner can reach a space often at few distinct points.
     let mut notes = Vec::new();
     for learner in [pb, acts] {
+        if learner.runs.iter().all(|r| r.episode_counts.is_none()) {
+            continue;
+        }
         let per_space: Vec<String> = spaces
             .iter()
             .enumerate()
