@@ -157,14 +157,15 @@ impl PlannedRun {
     }
 
     /// A rough cost, to start the longest runs first so the last ones to finish are short
-    /// (measured on the embedded YuMi: sgim-pb about twice sgim-acts; nn evaluations
-    /// are cheap, exec ones re-execute 200 points per space).
+    /// (measured on the embedded YuMi, 25,000 episodes: sgim-pb 8.5 s, sgim-acts 6.7 s,
+    /// sagg-riac 1.7 s, random-policy 1.4 s; nn evaluations are cheap, exec ones
+    /// re-execute 200 points per space).
     pub fn cost(&self) -> f64 {
         let per_episode = match self.algorithm {
             Algorithm::SgimPb => 4.0,
-            Algorithm::SgimActs => 2.0,
-            Algorithm::SaggRiac => 1.5,
-            Algorithm::RandomPolicy | Algorithm::GoalBabbling => 1.0,
+            Algorithm::SgimActs => 3.2,
+            Algorithm::SaggRiac => 0.8,
+            Algorithm::RandomPolicy | Algorithm::GoalBabbling => 0.7,
             Algorithm::Teachers => 0.0,
         };
         let mode = match self.mode {
