@@ -295,3 +295,23 @@ fn the_report_says_each_verdict_with_its_numbers_and_the_findings() {
         "{text}"
     );
 }
+
+#[test]
+fn the_same_run_with_different_results_in_two_folders_is_refused_naming_both() {
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b) = (dir.path().join("a"), dir.path().join("b"));
+    let first = Run::new("sgim-pb", 0, [0.04, 0.02, 0.03, 0.03, 0.04, 0.04]).write(&a);
+    let second = Run::new("sgim-pb", 0, [0.05, 0.02, 0.03, 0.03, 0.04, 0.04]).write(&b);
+    let error = ExperimentReport::build(&[a.clone(), b.clone()])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        error.contains(first.to_str().unwrap()) && error.contains(second.to_str().unwrap()),
+        "{error}"
+    );
+    assert!(error.contains("hold the same run (hand_made sgim-pb seed 0 nn)"), "{error}");
+    // The same results twice are one run.
+    let again = Run::new("sgim-pb", 0, [0.05, 0.02, 0.03, 0.03, 0.04, 0.04]).write(&a.join("copy"));
+    let report = ExperimentReport::build(&[b, again]).unwrap();
+    assert_eq!(report.runs.arms[0].runs.len(), 1);
+}

@@ -1,8 +1,12 @@
 //! `sgim report`: merges run folders gathered from anywhere into the paper's figures and
 //! a Markdown report with the final errors, the timing and the paper's claims checked.
 
+pub mod choice_claims;
+pub mod choice_figures;
 pub mod claim_check;
 pub mod claims;
+pub mod error_claims;
+pub mod error_figures;
 pub mod experiment_report;
 pub mod findings;
 pub mod report_error;
