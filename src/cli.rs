@@ -170,7 +170,7 @@ pub struct ExperimentArgs {
     /// instead of starting from scenarios; the arms are its `--operator` scripts and the
     /// arm "alone" without one, each on every seed, `--episodes` more episodes (to the
     /// saved budget when omitted).
-    #[arg(long, value_name = "SAVE", conflicts_with_all = ["scenarios", "algorithms", "no_teachers"])]
+    #[arg(long, value_name = "SAVE", conflicts_with_all = ["scenarios", "algorithms"])]
     pub from: Option<PathBuf>,
     /// With `--from`: an operator script, one arm each (repeat the option).
     #[arg(long, value_name = "SCRIPT", requires = "from")]

@@ -309,7 +309,10 @@ fn the_same_run_with_different_results_in_two_folders_is_refused_naming_both() {
         error.contains(first.to_str().unwrap()) && error.contains(second.to_str().unwrap()),
         "{error}"
     );
-    assert!(error.contains("hold the same run (hand_made sgim-pb seed 0 nn)"), "{error}");
+    assert!(
+        error.contains("hold the same run (hand_made sgim-pb seed 0 nn)"),
+        "{error}"
+    );
     // The same results twice are one run.
     let again = Run::new("sgim-pb", 0, [0.05, 0.02, 0.03, 0.03, 0.04, 0.04]).write(&a.join("copy"));
     let report = ExperimentReport::build(&[b, again]).unwrap();
