@@ -42,8 +42,10 @@ fn record(folder: &Path, name: &str) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(folder.join(name)).unwrap()).unwrap()
 }
 
-fn statuses(record: &serde_json::Value) -> BTreeMap<String, String> {
-    record["runs"]
+/// The statuses of the last invocation's runs in a record log.
+fn statuses(log: &serde_json::Value) -> BTreeMap<String, String> {
+    let sessions = log["sessions"].as_array().unwrap();
+    sessions.last().unwrap()["runs"]
         .as_array()
         .unwrap()
         .iter()
@@ -209,11 +211,11 @@ fn a_killed_experiment_resumes_without_redoing_finished_runs() {
 
     let again = sgim(&args);
     assert!(again.status.success(), "{}", text(&again.stderr));
-    let statuses = statuses(&record(&out, "experiment.json"));
-    assert_eq!(statuses.len(), 9);
+    let second = statuses(&record(&out, "experiment.json"));
+    assert_eq!(second.len(), 9);
     for folder in &finished {
         let id = folder.file_name().unwrap().to_str().unwrap();
-        assert_eq!(statuses[id], "skipped", "{id} was run again");
+        assert_eq!(second[id], "skipped", "{id} was run again");
         assert_eq!(
             std::fs::read(folder.join("summary.json")).unwrap(),
             before[folder],
@@ -221,12 +223,15 @@ fn a_killed_experiment_resumes_without_redoing_finished_runs() {
         );
     }
     assert_eq!(
-        statuses.values().filter(|s| *s == "ran").count(),
+        second.values().filter(|s| *s == "ran").count(),
         9 - finished.len()
     );
-    // Now complete: a third time runs nothing.
+    // Now complete: a third time runs nothing, and its record follows the second's.
     let third = sgim(&args);
     assert!(third.status.success());
+    let log = record(&out, "experiment.json");
+    assert_eq!(log["sessions"].as_array().unwrap().len(), 2);
+    assert!(statuses(&log).values().all(|s| s == "skipped"));
     assert!(
         text(&third.stdout).contains("0 ran, 9 already complete"),
         "{}",
@@ -381,6 +386,54 @@ fn a_report_refuses_what_is_not_runs() {
     assert!(!output.status.success());
     let stderr = text(&output.stderr);
     assert!(stderr.contains("broken/summary.json"), "{stderr}");
+    // A record that is not one is named, not skipped.
+    let with_record = dir.path().join("with-record");
+    let ran = sgim(&[
+        "experiment",
+        "--algorithms",
+        "random-policy",
+        "--seeds",
+        "1",
+        "--episodes",
+        "50",
+        "--no-teachers",
+        "--out",
+        path(&with_record),
+    ]);
+    assert!(ran.status.success(), "{}", text(&ran.stderr));
+    std::fs::write(with_record.join("experiment.json"), "[1, 2").unwrap();
+    let output = sgim(&[
+        "report",
+        path(&with_record),
+        "--out",
+        path(&dir.path().join("r")),
+    ]);
+    assert!(!output.status.success());
+    let stderr = text(&output.stderr);
+    assert!(stderr.contains("with-record/experiment.json"), "{stderr}");
+    // And an experiment does not write over it.
+    let again = sgim(&[
+        "experiment",
+        "--algorithms",
+        "random-policy",
+        "--seeds",
+        "1",
+        "--episodes",
+        "50",
+        "--no-teachers",
+        "--out",
+        path(&with_record),
+    ]);
+    assert!(!again.status.success());
+    assert!(
+        text(&again.stderr).contains("not an experiment record"),
+        "{}",
+        text(&again.stderr)
+    );
+    assert_eq!(
+        std::fs::read(with_record.join("experiment.json")).unwrap(),
+        b"[1, 2"
+    );
 }
 
 #[test]

@@ -1,6 +1,7 @@
 //! What an experiment did, run by run: `experiment.json` in its folder (or
 //! `experiment-shard-K-of-N.json` for a slice, so slices gathered into one folder keep
-//! each its own record).
+//! each its own record). The file is a log: each invocation (the first, a resume after a
+//! kill, another mode added to the same folder) appends its record, so none is lost.
 
 use std::path::{Path, PathBuf};
 
@@ -78,10 +79,17 @@ impl ExperimentRecord {
         folder.join(shard.map_or_else(|| RECORD_FILE.to_string(), Shard::record_name))
     }
 
-    /// Writes the record into the experiment's folder.
+    /// Appends the record to the log in the experiment's folder. A log that cannot be
+    /// read is refused, naming it, rather than overwritten.
     pub fn write(&self, folder: &Path, shard: Option<Shard>) -> Result<PathBuf, ExperimentError> {
         let path = Self::path(folder, shard);
-        let text = serde_json::to_string_pretty(self).map_err(|source| ExperimentError::Io {
+        let mut log = if path.exists() {
+            ExperimentLog::read(&path)?
+        } else {
+            ExperimentLog::default()
+        };
+        log.sessions.push(self.clone());
+        let text = serde_json::to_string_pretty(&log).map_err(|source| ExperimentError::Io {
             path: path.clone(),
             source: source.into(),
         })?;
@@ -90,5 +98,29 @@ impl ExperimentRecord {
             source,
         })?;
         Ok(path)
+    }
+}
+
+/// An experiment record file: every invocation's record, oldest first.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ExperimentLog {
+    /// The records.
+    pub sessions: Vec<ExperimentRecord>,
+}
+
+impl ExperimentLog {
+    /// Reads a record file.
+    pub fn read(path: &Path) -> Result<Self, ExperimentError> {
+        let text = std::fs::read_to_string(path).map_err(|source| ExperimentError::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        serde_json::from_str(&text).map_err(|error| ExperimentError::Io {
+            path: path.to_path_buf(),
+            source: std::io::Error::new(
+                std::io::ErrorKind::InvalidData,
+                format!("not an experiment record: {error}"),
+            ),
+        })
     }
 }

@@ -5,7 +5,7 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use crate::experiment::ExperimentRecord;
+use crate::experiment::{ExperimentLog, ExperimentRecord};
 use crate::learner::algorithm::ALGORITHMS;
 use crate::report::report_error::ReportError;
 use crate::report::run_record::RunRecord;
@@ -94,7 +94,13 @@ impl RunCollection {
                 folders: names.join(", "),
             });
         }
-        records.sort_by(|a, b| a.shard.cmp(&b.shard));
+        // By slice, then as written: the order the folders were given in does not matter.
+        records.sort_by_cached_key(|r| {
+            (
+                r.shard.clone(),
+                serde_json::to_string(r).unwrap_or_default(),
+            )
+        });
         records.dedup();
         Ok(Self {
             arms: arms_of(runs.into_values().collect()),
@@ -160,11 +166,12 @@ fn search(
         } else if name.starts_with("experiment") && name.ends_with(".json") {
             let text = std::fs::read_to_string(&entry)
                 .map_err(|source| ReportError::io(&entry, source))?;
-            let record = serde_json::from_str(&text).map_err(|error| ReportError::Invalid {
-                path: entry.clone(),
-                message: error.to_string(),
-            })?;
-            records.push(record);
+            let log: ExperimentLog =
+                serde_json::from_str(&text).map_err(|error| ReportError::Invalid {
+                    path: entry.clone(),
+                    message: error.to_string(),
+                })?;
+            records.extend(log.sessions);
         }
     }
     Ok(())
