@@ -535,6 +535,12 @@ pub(crate) fn report(args: crate::cli::ReportArgs) -> Result<()> {
         None => Findings::default(),
     };
     let report = ExperimentReport::build(&args.folders)?;
+    for folder in &report.runs.unfinished {
+        sgim::warning::warn(format_args!(
+            "sgim: {}: left out, unfinished (no summary.json)",
+            folder.display()
+        ));
+    }
     let files = report.write(&args.out, &findings)?;
     let runs: usize = report.runs.arms.iter().map(|a| a.runs.len()).sum();
     say!(

@@ -179,11 +179,22 @@ fn a_killed_experiment_resumes_without_redoing_finished_runs() {
         .stderr(Stdio::null())
         .spawn()
         .unwrap();
-    // The longest runs go first (sgim-pb), one at a time: kill once the first is done.
-    let first = out.join("yumi_sgim_pb-sgim-pb-0-nn").join("summary.json");
-    let second = out.join("yumi_sgim_pb-sgim-pb-1-nn").join("summary.json");
+    // One run at a time: kill once a run is done and the next has begun writing.
     let started = Instant::now();
-    while !first.exists() && !second.exists() {
+    loop {
+        // Both seen in the same look at the folder.
+        let (mut done, mut begun) = (false, false);
+        for entry in std::fs::read_dir(&out).into_iter().flatten() {
+            let folder = entry.unwrap().path();
+            if folder.join("summary.json").exists() {
+                done = true;
+            } else if folder.join("episodes.csv").exists() {
+                begun = true;
+            }
+        }
+        if done && begun {
+            break;
+        }
         assert!(
             started.elapsed() < Duration::from_secs(120),
             "no run finished"
@@ -208,6 +219,21 @@ fn a_killed_experiment_resumes_without_redoing_finished_runs() {
         .map(|p| (p.clone(), std::fs::read(p.join("summary.json")).unwrap()))
         .collect();
     assert!(!out.join("experiment.json").exists());
+    // A report made now leaves out the run the kill interrupted, and says so.
+    let early = sgim(&[
+        "report",
+        path(&out),
+        "--out",
+        path(&dir.path().join("early")),
+    ]);
+    assert!(early.status.success(), "{}", text(&early.stderr));
+    assert!(
+        text(&early.stderr).contains("left out, unfinished (no summary.json)"),
+        "{}",
+        text(&early.stderr)
+    );
+    let early = std::fs::read_to_string(dir.path().join("early/report.md")).unwrap();
+    assert!(early.contains("1 unfinished run folders"), "{early}");
 
     let again = sgim(&args);
     assert!(again.status.success(), "{}", text(&again.stderr));

@@ -58,6 +58,14 @@ impl ExperimentReport {
             self.runs.arms.len(),
             env!("CARGO_PKG_VERSION")
         );
+        if !self.runs.unfinished.is_empty() {
+            let _ = writeln!(
+                text,
+                "{} unfinished run folders (CSVs but no `summary.json`: in progress, or killed) \
+                 are left out.\n",
+                self.runs.unfinished.len()
+            );
+        }
         self.errors_table(&mut text);
         let _ = writeln!(text, "## Figures\n");
         for figure in figures {

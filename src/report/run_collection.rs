@@ -46,6 +46,9 @@ pub struct RunCollection {
     pub arms: Vec<Arm>,
     /// The records of the experiments (and shards) whose folders were given, by shard.
     pub records: Vec<ExperimentRecord>,
+    /// Folders that hold a run's growing CSVs but no summary: runs in progress, or killed
+    /// (left out of the report).
+    pub unfinished: Vec<PathBuf>,
 }
 
 impl RunCollection {
@@ -55,6 +58,7 @@ impl RunCollection {
     pub fn gather(folders: &[PathBuf]) -> Result<Self, ReportError> {
         let mut runs: BTreeMap<(String, String, String, u64, String), RunRecord> = BTreeMap::new();
         let mut records = Vec::new();
+        let mut unfinished = Vec::new();
         for folder in folders {
             if !folder.is_dir() {
                 return Err(ReportError::io(
@@ -63,7 +67,7 @@ impl RunCollection {
                 ));
             }
             let mut found = Vec::new();
-            search(folder, 2, &mut found, &mut records)?;
+            search(folder, 2, &mut found, &mut records, &mut unfinished)?;
             for run_folder in found {
                 let run = RunRecord::read(&run_folder)?;
                 let key = (
@@ -102,9 +106,12 @@ impl RunCollection {
             )
         });
         records.dedup();
+        unfinished.sort();
+        unfinished.dedup();
         Ok(Self {
             arms: arms_of(runs.into_values().collect()),
             records,
+            unfinished,
         })
     }
 
@@ -146,9 +153,14 @@ fn search(
     depth: usize,
     runs: &mut Vec<PathBuf>,
     records: &mut Vec<ExperimentRecord>,
+    unfinished: &mut Vec<PathBuf>,
 ) -> Result<(), ReportError> {
     if RunRecord::is_run_folder(folder) {
         runs.push(folder.to_path_buf());
+        return Ok(());
+    }
+    if folder.join("episodes.csv").is_file() || folder.join("eval.csv").is_file() {
+        unfinished.push(folder.to_path_buf());
         return Ok(());
     }
     let mut entries: Vec<PathBuf> = std::fs::read_dir(folder)
@@ -162,7 +174,7 @@ fn search(
             .map(|n| n.to_string_lossy().into_owned())
             .unwrap_or_default();
         if entry.is_dir() && depth > 0 {
-            search(&entry, depth - 1, runs, records)?;
+            search(&entry, depth - 1, runs, records, unfinished)?;
         } else if name.starts_with("experiment") && name.ends_with(".json") {
             let text = std::fs::read_to_string(&entry)
                 .map_err(|source| ReportError::io(&entry, source))?;
