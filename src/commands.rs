@@ -161,15 +161,16 @@ pub(crate) fn experiment(args: ExperimentArgs) -> Result<std::process::ExitCode>
     );
     let record = run_experiment(&runs, jobs, args.shard.map(|s| s.to_string()), true);
     let path = record.write(&args.out, args.shard)?;
-    let failed = record.count(false, false, true);
+    let tally = record.tally();
     say!(
-        "{} runs{}: {} ran, {} already complete, {failed} failed; {:.1} s wall, {:.1} s of runs, {jobs} at a time",
+        "{} runs{}: {} ran, {} already complete, {} failed; {:.1} s wall, {:.1} s of runs, {jobs} at a time",
         record.runs.len(),
         args.shard
             .map(|s| format!(" (shard {s})"))
             .unwrap_or_default(),
-        record.count(true, false, false),
-        record.count(false, true, false),
+        tally.ran,
+        tally.skipped,
+        tally.failed,
         record.wall_seconds,
         record.run_seconds(),
     );
@@ -178,7 +179,7 @@ pub(crate) fn experiment(args: ExperimentArgs) -> Result<std::process::ExitCode>
         path.display(),
         args.out.display()
     );
-    Ok(if failed > 0 {
+    Ok(if tally.failed > 0 {
         std::process::ExitCode::FAILURE
     } else {
         std::process::ExitCode::SUCCESS

@@ -54,8 +54,6 @@ pub struct BranchRequest {
 /// reference last.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ExperimentPlan {
-    /// The experiment's folder.
-    pub out: PathBuf,
     /// Every run.
     pub runs: Vec<PlannedRun>,
 }
@@ -133,11 +131,11 @@ impl ExperimentPlan {
                 )?);
             }
         }
-        Self::checked(request, runs)
+        Self::checked(runs)
     }
 
     /// Refuses two runs in one folder.
-    fn checked(request: &PlanRequest, runs: Vec<PlannedRun>) -> Result<Self, ExperimentError> {
+    fn checked(runs: Vec<PlannedRun>) -> Result<Self, ExperimentError> {
         let mut folders = BTreeSet::new();
         for run in &runs {
             if !folders.insert(run.folder.clone()) {
@@ -146,10 +144,7 @@ impl ExperimentPlan {
                 });
             }
         }
-        Ok(Self {
-            out: request.out.clone(),
-            runs,
-        })
+        Ok(Self { runs })
     }
 
     /// Every arm (no script, then each script) x seed as a branch of one save: each run
@@ -179,15 +174,7 @@ impl ExperimentPlan {
             Some(more) => header.episodes.saturating_add(more),
             None => header.budget,
         };
-        if episodes > crate::range::MAX_EPISODES {
-            return Err(ExperimentError::Option {
-                option: "--episodes",
-                message: format!(
-                    "{episodes} episodes: a run may have at most {}",
-                    crate::range::MAX_EPISODES
-                ),
-            });
-        }
+        check_episodes(episodes)?;
         let stem = |path: &std::path::Path| {
             path.file_stem().map_or_else(
                 || "branch".to_string(),
@@ -220,7 +207,7 @@ impl ExperimentPlan {
                 });
             }
         }
-        Self::checked(request, runs)
+        Self::checked(runs)
     }
 
     /// The runs of one slice (every run without a shard), in plan order.
@@ -232,6 +219,20 @@ impl ExperimentPlan {
             .map(|(_, run)| run.clone())
             .collect()
     }
+}
+
+/// Refuses a run longer than any run may be, before the experiment starts.
+fn check_episodes(episodes: usize) -> Result<(), ExperimentError> {
+    if episodes > crate::range::MAX_EPISODES {
+        return Err(ExperimentError::Option {
+            option: "--episodes",
+            message: format!(
+                "{episodes} episodes: a run may have at most {}",
+                crate::range::MAX_EPISODES
+            ),
+        });
+    }
+    Ok(())
 }
 
 /// One run, its scenario checked with its changes made.
@@ -252,16 +253,7 @@ fn plan_run(
     };
     let mut changed = scenario.clone();
     changes.apply(&mut changed)?;
-    if changed.episodes > crate::range::MAX_EPISODES {
-        return Err(ExperimentError::Option {
-            option: "--episodes",
-            message: format!(
-                "{} episodes: a run may have at most {}",
-                changed.episodes,
-                crate::range::MAX_EPISODES
-            ),
-        });
-    }
+    check_episodes(changed.episodes)?;
     let id = format!(
         "{}-{}-{seed}-{}",
         scenario.name,

@@ -43,6 +43,17 @@ pub struct RunResult {
     pub seconds: f64,
 }
 
+/// An experiment's runs counted by how they ended.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct RunTally {
+    /// Ran to their budget.
+    pub ran: usize,
+    /// Already complete.
+    pub skipped: usize,
+    /// Failed.
+    pub failed: usize,
+}
+
 /// What an experiment (or one slice of it) did.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ExperimentRecord {
@@ -57,16 +68,17 @@ pub struct ExperimentRecord {
 }
 
 impl ExperimentRecord {
-    /// How many runs ended so.
-    pub fn count(&self, ran: bool, skipped: bool, failed: bool) -> usize {
-        self.runs
-            .iter()
-            .filter(|r| match r.outcome {
-                RunOutcome::Ran { .. } => ran,
-                RunOutcome::Skipped => skipped,
-                RunOutcome::Failed { .. } => failed,
-            })
-            .count()
+    /// How many runs ran, were already complete, failed.
+    pub fn tally(&self) -> RunTally {
+        let mut tally = RunTally::default();
+        for run in &self.runs {
+            match run.outcome {
+                RunOutcome::Ran { .. } => tally.ran += 1,
+                RunOutcome::Skipped => tally.skipped += 1,
+                RunOutcome::Failed { .. } => tally.failed += 1,
+            }
+        }
+        tally
     }
 
     /// The seconds of the runs made here, summed: the experiment's CPU time, about.

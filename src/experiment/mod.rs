@@ -11,7 +11,7 @@ pub mod shard;
 
 pub use experiment_error::ExperimentError;
 pub use experiment_plan::{BranchRequest, ExperimentPlan, PlanRequest};
-pub use experiment_record::{ExperimentLog, ExperimentRecord, RunOutcome, RunResult};
+pub use experiment_record::{ExperimentLog, ExperimentRecord, RunOutcome, RunResult, RunTally};
 pub use experiment_runner::run_experiment;
 pub use planned_run::{PlannedRun, RunSource};
 pub use shard::Shard;

@@ -1,7 +1,7 @@
 //! One run of an experiment: where it comes from, where it writes, the `sgim run` command
 //! that makes it on another machine, and whether a folder already holds it complete.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use crate::headless::run_summary::RunSummary;
 use crate::learner::Algorithm;
@@ -117,9 +117,9 @@ impl PlannedRun {
         })
     }
 
-    /// Whether `folder` holds this run complete (its summary says so).
-    pub fn is_complete_in(&self, folder: &Path) -> bool {
-        let Ok(text) = std::fs::read_to_string(folder.join(SUMMARY_FILE)) else {
+    /// Whether its folder holds it complete (its summary says so).
+    pub fn is_complete(&self) -> bool {
+        let Ok(text) = std::fs::read_to_string(self.folder.join(SUMMARY_FILE)) else {
             return false;
         };
         let Ok(summary) = serde_json::from_str::<RunSummary>(&text) else {
@@ -149,11 +149,6 @@ impl PlannedRun {
             && summary.algorithm == self.algorithm.name()
             && summary.eval_mode == String::from(self.mode)
             && (self.algorithm == Algorithm::Teachers || summary.episodes == self.episodes)
-    }
-
-    /// Whether its own folder holds it complete.
-    pub fn is_complete(&self) -> bool {
-        self.is_complete_in(&self.folder)
     }
 
     /// A rough cost, to start the longest runs first so the last ones to finish are short

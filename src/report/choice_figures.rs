@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use crate::headless::figures::{Band, BandStyle, BarValue, YAxis, band_figure, grouped_bar_figure};
+use crate::headless::figures::{Band, BarValue, YAxis, band_figure, grouped_bar_figure};
 use crate::report::report_error::ReportError;
 use crate::report::report_figures::{FigureFile, band_point, bar, drawn};
 use crate::report::run_collection::Arm;
@@ -125,9 +125,8 @@ fn goal_spaces_figure(
     let bands: Vec<Band> = spaces
         .iter()
         .enumerate()
-        .map(|(s, name)| Band {
-            label: name.clone(),
-            points: (0..windows)
+        .map(|(s, name)| {
+            let points = (0..windows)
                 .filter_map(|w| {
                     let shares: Vec<f64> = pb
                         .runs
@@ -137,8 +136,8 @@ fn goal_spaces_figure(
                         .collect();
                     band_point(((w + 1) * GOAL_WINDOW) as f64, &shares)
                 })
-                .collect(),
-            style: BandStyle::Normal,
+                .collect();
+            Band::new(name.clone(), points)
         })
         .collect();
     let file = "fig6_goal_spaces.svg".to_string();

@@ -11,8 +11,6 @@ use crate::report::statistics::{ALPHA, Spread};
 pub const BARELY: f64 = 0.01;
 /// Two mean errors are "similar" when the larger is at most this times the smaller.
 pub const SIMILAR_RATIO: f64 = 1.25;
-/// The error of a space never reached (SPEC 2.7).
-pub(crate) const UNREACHED: f64 = 5.0;
 
 pub(crate) const CLAIM_1: &str = "random-policy and sagg-riac end with higher errors than the SGIM learners, and do not (or barely) reach Omega1-Omega4";
 pub(crate) const CLAIM_2: &str = "sgim-pb and sgim-acts end below the teachers reference";

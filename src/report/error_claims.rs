@@ -1,9 +1,10 @@
 //! Claims 1 to 3: the final errors of the learners against each other and the teachers.
 
+use crate::eval::UNREACHED_ERROR;
 use crate::report::claim_check::{ClaimCheck, ClaimPart};
 use crate::report::claims::{
-    Arms, BARELY, CLAIM_1, CLAIM_2, CLAIM_3, SIMILAR_RATIO, UNREACHED, mean, missing, p_text,
-    space_names, spread,
+    Arms, BARELY, CLAIM_1, CLAIM_2, CLAIM_3, SIMILAR_RATIO, mean, missing, p_text, space_names,
+    spread,
 };
 use crate::report::statistics::{ALPHA, below_reference, welch_below, welch_differ};
 
@@ -49,7 +50,7 @@ pub(crate) fn claim_1(arms: &Arms<'_>) -> ClaimCheck {
                 .map(|run| match &run.episode_counts {
                     Some(counts) => counts.reached[index] as f64 / counts.episodes.max(1) as f64,
                     // Without episodes.csv only "never reached" is known.
-                    None if run.final_error(space) == Some(UNREACHED) => 0.0,
+                    None if run.final_error(space) == Some(UNREACHED_ERROR) => 0.0,
                     None => 1.0,
                 })
                 .collect();

@@ -5,7 +5,7 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use crate::headless::figures::{Band, BandStyle, YAxis, band_figure, band_panels_figure};
+use crate::headless::figures::{Band, YAxis, band_figure, band_panels_figure};
 use crate::report::report_error::ReportError;
 use crate::report::report_figures::{FigureFile, band_point, drawn};
 use crate::report::run_collection::{Arm, RunCollection};
@@ -28,14 +28,13 @@ fn error_band(arm: &Arm, space: Option<usize>) -> Band {
             }
         }
     }
-    Band {
-        label: format!("{} ({} seeds)", arm.label, arm.runs.len()),
-        points: by_episode
+    Band::new(
+        format!("{} ({} seeds)", arm.label, arm.runs.len()),
+        by_episode
             .iter()
             .filter_map(|(episode, values)| band_point(*episode as f64, values))
             .collect(),
-        style: BandStyle::Normal,
-    }
+    )
 }
 
 /// The teachers' final error as a flat line over the learners' episodes.
@@ -51,14 +50,13 @@ fn reference_band(teachers: &Arm, space: Option<usize>, last: f64) -> Band {
             }
         })
         .collect();
-    Band {
-        label: "teachers (reference)".to_string(),
-        points: [0.0, last]
+    Band::reference(
+        "teachers (reference)",
+        [0.0, last]
             .iter()
             .filter_map(|x| band_point(*x, &values))
             .collect(),
-        style: BandStyle::Reference,
-    }
+    )
 }
 
 /// Figs. 4 and 5 for the arms evaluated in `mode` (none without a learner).

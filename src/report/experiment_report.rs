@@ -182,14 +182,15 @@ impl ExperimentReport {
                  |---|---|---|---|---|---|---|"
             );
             for record in &self.runs.records {
+                let tally = record.tally();
                 let _ = writeln!(
                     text,
                     "| {} | {} | {} | {} | {} | {:.1} | {:.1} |",
                     record.shard.as_deref().unwrap_or("whole"),
                     record.jobs,
-                    record.count(true, false, false),
-                    record.count(false, true, false),
-                    record.count(false, false, true),
+                    tally.ran,
+                    tally.skipped,
+                    tally.failed,
                     record.wall_seconds,
                     record.run_seconds()
                 );

@@ -32,11 +32,6 @@ impl Arm {
             .filter_map(|r| r.final_error(space))
             .collect()
     }
-
-    /// The seeds, in order.
-    pub fn seeds(&self) -> Vec<u64> {
-        self.runs.iter().map(|r| r.summary.run_seed()).collect()
-    }
 }
 
 /// Every run found, and the experiments' records.
