@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::sgim;
+use common::{ok, sgim};
 
 use std::collections::BTreeMap;
 use std::fs::File;
@@ -19,15 +19,6 @@ use std::process::{Command, Output, Stdio};
 const K: usize = 100;
 /// Episodes after it.
 const MORE: &str = "100";
-
-fn ok(output: Output) -> Output {
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    output
-}
 
 fn refused(output: Output) -> String {
     assert!(!output.status.success(), "accepted");

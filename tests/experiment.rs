@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use common::sgim;
+use common::{ok, sgim};
 
 fn text(bytes: &[u8]) -> String {
     String::from_utf8_lossy(bytes).into_owned()
@@ -76,8 +76,7 @@ fn the_shards_of_a_plan_hold_every_run_exactly_once() {
             path(&out),
         ];
         args.extend_from_slice(extra);
-        let output = sgim(&args);
-        assert!(output.status.success(), "{}", text(&output.stderr));
+        let output = ok(sgim(&args));
         text(&output.stdout)
             .lines()
             .map(str::to_string)
@@ -136,13 +135,13 @@ fn a_plan_line_makes_the_same_run_as_the_experiment() {
     let line = text(&plan.stdout);
     let words = shlex::split(line.trim()).unwrap();
     assert_eq!(words[0], "sgim");
-    let by_plan = sgim(&words[1..].iter().map(String::as_str).collect::<Vec<_>>());
-    assert!(by_plan.status.success(), "{}", text(&by_plan.stderr));
+    ok(sgim(
+        &words[1..].iter().map(String::as_str).collect::<Vec<_>>(),
+    ));
     let folder = out.join("yumi_sgim_pb-sgim-pb-0-nn");
     let planned_files = files(&folder);
     std::fs::remove_dir_all(&folder).unwrap();
-    let ran = sgim(&args);
-    assert!(ran.status.success(), "{}", text(&ran.stderr));
+    ok(sgim(&args));
     let experiment_files = files(&folder);
     for name in [
         "episodes.csv",
@@ -220,13 +219,12 @@ fn a_killed_experiment_resumes_without_redoing_finished_runs() {
         .collect();
     assert!(!out.join("experiment.json").exists());
     // A report made now leaves out the run the kill interrupted, and says so.
-    let early = sgim(&[
+    let early = ok(sgim(&[
         "report",
         path(&out),
         "--out",
         path(&dir.path().join("early")),
-    ]);
-    assert!(early.status.success(), "{}", text(&early.stderr));
+    ]));
     assert!(
         text(&early.stderr).contains("left out, unfinished (no summary.json)"),
         "{}",
@@ -235,8 +233,7 @@ fn a_killed_experiment_resumes_without_redoing_finished_runs() {
     let early = std::fs::read_to_string(dir.path().join("early/report.md")).unwrap();
     assert!(early.contains("1 unfinished run folders"), "{early}");
 
-    let again = sgim(&args);
-    assert!(again.status.success(), "{}", text(&again.stderr));
+    ok(sgim(&args));
     let second = statuses(&record(&out, "experiment.json"));
     assert_eq!(second.len(), 9);
     for folder in &finished {
@@ -338,7 +335,7 @@ fn a_report_over_two_shards_equals_the_report_over_one_folder() {
         dir.path().join("c"),
     );
     for (shard, out) in [("1/2", &a), ("2/2", &b)] {
-        let output = sgim(&[
+        ok(sgim(&[
             "experiment",
             "--seeds",
             "2",
@@ -350,8 +347,7 @@ fn a_report_over_two_shards_equals_the_report_over_one_folder() {
             shard,
             "--out",
             path(out),
-        ]);
-        assert!(output.status.success(), "{}", text(&output.stderr));
+        ]));
     }
     std::fs::create_dir_all(&merged).unwrap();
     for (from, bytes) in files(&a).into_iter().chain(files(&b)) {
@@ -364,13 +360,10 @@ fn a_report_over_two_shards_equals_the_report_over_one_folder() {
         dir.path().join("r2"),
         dir.path().join("r3"),
     );
-    let one = sgim(&["report", path(&a), path(&b), "--out", path(&r1)]);
-    assert!(one.status.success(), "{}", text(&one.stderr));
-    let two = sgim(&["report", path(&merged), "--out", path(&r2)]);
-    assert!(two.status.success(), "{}", text(&two.stderr));
+    ok(sgim(&["report", path(&a), path(&b), "--out", path(&r1)]));
+    ok(sgim(&["report", path(&merged), "--out", path(&r2)]));
     // The order the folders are given in does not matter either.
-    let three = sgim(&["report", path(&b), path(&a), "--out", path(&r3)]);
-    assert!(three.status.success(), "{}", text(&three.stderr));
+    ok(sgim(&["report", path(&b), path(&a), "--out", path(&r3)]));
     let (f1, f2, f3) = (files(&r1), files(&r2), files(&r3));
     assert_eq!(f1, f2);
     assert_eq!(f1, f3);
@@ -383,8 +376,13 @@ fn a_report_over_two_shards_equals_the_report_over_one_folder() {
         "{report}"
     );
     // The same shard twice is the same runs, counted once.
-    let twice = sgim(&["report", path(&a), path(&merged), "--out", path(&r3)]);
-    assert!(twice.status.success(), "{}", text(&twice.stderr));
+    ok(sgim(&[
+        "report",
+        path(&a),
+        path(&merged),
+        "--out",
+        path(&r3),
+    ]));
     assert_eq!(files(&r3), f1);
 }
 
@@ -414,7 +412,7 @@ fn a_report_refuses_what_is_not_runs() {
     assert!(stderr.contains("broken/summary.json"), "{stderr}");
     // A record that is not one is named, not skipped.
     let with_record = dir.path().join("with-record");
-    let ran = sgim(&[
+    ok(sgim(&[
         "experiment",
         "--algorithms",
         "random-policy",
@@ -425,8 +423,7 @@ fn a_report_refuses_what_is_not_runs() {
         "--no-teachers",
         "--out",
         path(&with_record),
-    ]);
-    assert!(ran.status.success(), "{}", text(&ran.stderr));
+    ]));
     std::fs::write(with_record.join("experiment.json"), "[1, 2").unwrap();
     let output = sgim(&[
         "report",
@@ -466,7 +463,7 @@ fn a_report_refuses_what_is_not_runs() {
 fn an_experiment_from_a_save_runs_every_arm_on_every_seed_and_leaves_the_save_alone() {
     let dir = tempfile::tempdir().unwrap();
     let base = dir.path().join("base.save");
-    let made = sgim(&[
+    ok(sgim(&[
         "run",
         "--episodes",
         "300",
@@ -474,8 +471,7 @@ fn an_experiment_from_a_save_runs_every_arm_on_every_seed_and_leaves_the_save_al
         path(&base),
         "--out",
         path(&dir.path().join("base")),
-    ]);
-    assert!(made.status.success(), "{}", text(&made.stderr));
+    ]));
     let script = dir.path().join("teach.ron");
     std::fs::write(
         &script,
@@ -512,8 +508,7 @@ fn an_experiment_from_a_save_runs_every_arm_on_every_seed_and_leaves_the_save_al
         "{plan}"
     );
 
-    let ran = sgim(&args);
-    assert!(ran.status.success(), "{}", text(&ran.stderr));
+    ok(sgim(&args));
     assert_eq!(
         std::fs::read(&base).unwrap(),
         before,
@@ -558,8 +553,7 @@ fn an_experiment_from_a_save_runs_every_arm_on_every_seed_and_leaves_the_save_al
 
     // The report keeps the arms apart.
     let report_dir = dir.path().join("report");
-    let report = sgim(&["report", path(&out), "--out", path(&report_dir)]);
-    assert!(report.status.success(), "{}", text(&report.stderr));
+    ok(sgim(&["report", path(&out), "--out", path(&report_dir)]));
     let report = std::fs::read_to_string(report_dir.join("report.md")).unwrap();
     assert!(
         report.contains("| sgim-pb from base | nn | 2 |"),

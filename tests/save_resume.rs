@@ -5,23 +5,14 @@
 
 mod common;
 
-use common::{save_parts, sgim};
+use common::{ok, save_parts, sgim};
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 use sgim::learner::{InverseRule, OperatorAnswer};
 use sgim::session::{Scenario, Session, SessionStep, load, read_header, save};
-
-fn ok(output: Output) -> Output {
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    output
-}
 
 fn read(path: &Path) -> String {
     std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))

@@ -17,6 +17,16 @@ pub fn sgim(args: &[&str]) -> Output {
         .expect("sgim runs")
 }
 
+/// `output`, once it is known to have succeeded (its stderr is the failure's message).
+pub fn ok(output: Output) -> Output {
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    output
+}
+
 /// Plain Euclidean distance.
 pub fn distance(a: &[Real], b: &[Real]) -> Real {
     a.iter()
