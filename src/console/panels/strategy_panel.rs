@@ -41,7 +41,7 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model, focused: bool) {
                         .copied()
                         .unwrap_or(0)
                 })
-                .map(|n| Cell::from(format!("{n}"))),
+                .map(|n| Cell::from(compact(n))),
         );
         Row::new(cells)
     });
@@ -60,6 +60,20 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model, focused: bool) {
     frame.render_widget(table, area);
 }
 
+/// An episode count in at most three characters, so that the four-wide columns (no
+/// spacing: the panel has no width to spare) always keep a blank between neighbours:
+/// `317`, `11k` for 11,016, `.5M`, `12M`. Long runs reach five-digit counts, which written
+/// out ran into the next column (`11016466` for 11,016 and 6,466).
+fn compact(n: usize) -> String {
+    match n {
+        0..1_000 => n.to_string(),
+        1_000..99_500 => format!("{}k", (n + 500) / 1_000),
+        99_500..950_000 => format!(".{}M", (n + 50_000) / 100_000),
+        950_000..99_500_000 => format!("{}M", (n + 500_000) / 1_000_000),
+        _ => "1e8".to_string(),
+    }
+}
+
 /// A strategy's name made short enough for the table (`mimic:PolicyTeacher1` as
 /// `mimic:PT1`, `imitate:ProceduralTeacher3` as `imitate:ProcT3`).
 fn short(name: &str) -> String {
@@ -69,4 +83,29 @@ fn short(name: &str) -> String {
         .replace("operator-policy", "op point.")
         .replace("procedure", "procedures")
         .replace("policy", "policies")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::compact;
+
+    #[test]
+    fn counts_fit_three_characters_so_columns_never_touch() {
+        assert_eq!(compact(0), "0");
+        assert_eq!(compact(317), "317");
+        assert_eq!(compact(999), "999");
+        assert_eq!(compact(1_000), "1k");
+        assert_eq!(compact(11_016), "11k");
+        assert_eq!(compact(6_466), "6k");
+        assert_eq!(compact(99_499), "99k");
+        assert_eq!(compact(99_500), ".1M");
+        assert_eq!(compact(500_000), ".5M");
+        assert_eq!(compact(949_999), ".9M");
+        assert_eq!(compact(950_000), "1M");
+        assert_eq!(compact(12_345_678), "12M");
+        assert_eq!(compact(100_000_000), "1e8");
+        for n in (0..100_000_001).step_by(997) {
+            assert!(compact(n).chars().count() <= 3, "{n}: {}", compact(n));
+        }
+    }
 }
