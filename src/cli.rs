@@ -6,7 +6,7 @@ use clap::{Parser, Subcommand};
 use sgim::bench::all_bench;
 
 use sgim::experiment::Shard;
-use sgim::learner::Algorithm;
+use sgim::learner::{Algorithm, UnknownAlgorithmError};
 use sgim::session::EvaluationMode;
 
 /// sgim: a simulated YuMi arm that learns to act on an interactive table from its own
@@ -306,7 +306,7 @@ impl From<EvalModeArg> for EvaluationMode {
 }
 
 /// An algorithm's name, as scenarios write it.
-pub fn parse_algorithm(name: &str) -> Result<Algorithm, String> {
+pub fn parse_algorithm(name: &str) -> Result<Algorithm, UnknownAlgorithmError> {
     Algorithm::try_from(name.to_string())
 }
 

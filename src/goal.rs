@@ -11,6 +11,5 @@ use crate::math::Real;
 pub struct Goal {
     /// Index of the outcome space.
     pub space: usize,
-    /// The point.
     pub point: Vec<Real>,
 }

@@ -7,15 +7,15 @@
 use std::fmt;
 
 use serde::Serialize;
-use thiserror::Error;
 
+use crate::bench::all_bench_error::AllBenchError;
 use crate::bench::bench_figure::BenchFigure;
 #[cfg(feature = "tui")]
-use crate::bench::console_bench::{ConsoleBenchError, ConsoleBenchReport, bench_console};
+use crate::bench::console_bench::{ConsoleBenchReport, bench_console};
 use crate::bench::learner_bench::{LearnerBenchReport, bench_learner_session};
 use crate::bench::save_bench::{SaveBenchReport, bench_save};
 use crate::bench::world_bench::{WorldBenchReport, bench_world};
-use crate::session::{SaveError, Scenario, ScenarioError, SessionError};
+use crate::session::Scenario;
 
 /// Random primitives of the world benchmark, by default.
 pub const DEFAULT_PRIMITIVES: usize = 20_000;
@@ -34,7 +34,6 @@ pub struct BenchSizes {
     pub episodes: Option<usize>,
     /// Random primitives of the world benchmark.
     pub primitives: usize,
-    /// Their seed.
     pub world_seed: u64,
     /// Episodes per timed segment of the learner benchmark.
     pub segment: usize,
@@ -63,27 +62,6 @@ pub struct AllBenchReport {
     /// `sgim bench console`.
     #[cfg(feature = "tui")]
     pub console: ConsoleBenchReport,
-}
-
-/// A benchmark that cannot run.
-#[derive(Debug, Error)]
-pub enum AllBenchError {
-    /// The scenario's world (the world benchmark needs an arm before a table).
-    #[error(transparent)]
-    Scenario(#[from] ScenarioError),
-    /// The session.
-    #[error(transparent)]
-    Session(#[from] SessionError),
-    /// Saving the learner's session, or the save benchmark.
-    #[error(transparent)]
-    Save(#[from] SaveError),
-    /// The temporary folder of the save.
-    #[error("cannot make a temporary folder for the save benchmark: {0}")]
-    Scratch(std::io::Error),
-    /// The console benchmark.
-    #[cfg(feature = "tui")]
-    #[error(transparent)]
-    Console(#[from] ConsoleBenchError),
 }
 
 /// Runs every benchmark on `scenario`, calling `starting` with each one's name before it.

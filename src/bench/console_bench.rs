@@ -8,16 +8,16 @@ use std::time::{Duration, Instant};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use serde::Serialize;
-use thiserror::Error;
 
+use crate::bench::console_bench_error::ConsoleBenchError;
 use crate::console::app::{Input, LoopSettings, LoopTimes, ui_loop};
-use crate::console::model::{Key, Message, Model};
+use crate::console::message::{Key, Message};
+use crate::console::model::Model;
 use crate::console::worker::{Worker, spawn};
-use crate::headless::output_error::OutputError;
-use crate::headless::run_outputs::OutputStart;
 use crate::math::Real;
-use crate::session::driver::{Driver, DriverSettings, Progress};
-use crate::session::{Scenario, Session, SessionError};
+use crate::run::driver::{Driver, DriverSettings, Progress};
+use crate::run::run_outputs::OutputStart;
+use crate::session::{Scenario, Session};
 
 /// The figures (the `--json` keys).
 #[derive(Clone, Debug, Serialize)]
@@ -42,20 +42,6 @@ pub struct ConsoleBenchReport {
     pub keys: usize,
     /// 99th percentile milliseconds from a key's arrival to the end of the frame showing it.
     pub key_to_frame_ms_p99: Real,
-}
-
-/// A benchmark that cannot run.
-#[derive(Debug, Error)]
-pub enum ConsoleBenchError {
-    /// The session.
-    #[error(transparent)]
-    Session(#[from] SessionError),
-    /// The scratch run folders.
-    #[error(transparent)]
-    Output(#[from] OutputError),
-    /// The scratch folder or the worker thread.
-    #[error("{0}")]
-    Io(#[from] std::io::Error),
 }
 
 /// A key every 100 ms, alternating between two that only change the view (Tab, `l`).

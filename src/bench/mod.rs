@@ -1,10 +1,15 @@
 //! Benchmarks run by `sgim bench ...`: fixed seeded workloads whose figures go into
 //! `docs/performance.md`.
+//!
+//! May import: every layer below it, the console included (its benchmark drives the real UI
+//! loop on a test backend). Never `experiment` or `report`.
 
 pub mod all_bench;
+pub mod all_bench_error;
 pub mod bench_figure;
 #[cfg(feature = "tui")]
 pub mod console_bench;
+pub mod console_bench_error;
 pub mod learner_bench;
 pub mod save_bench;
 pub mod world_bench;

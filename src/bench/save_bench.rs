@@ -11,8 +11,8 @@ use std::time::Instant;
 use serde::Serialize;
 
 use crate::math::Real;
-use crate::session::atomic_write::{WriteTarget, write_atomically};
-use crate::session::legacy_save::legacy_text;
+use crate::session::save::atomic_write::{WriteTarget, write_atomically};
+use crate::session::save::legacy_save::legacy_text;
 use crate::session::save::{load, save_bytes};
 use crate::session::{SaveError, SaveWriter, WriteError};
 

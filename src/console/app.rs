@@ -9,7 +9,8 @@ use ratatui::Terminal;
 use ratatui::backend::Backend;
 
 use crate::console::command::Command;
-use crate::console::model::{Message, Model};
+use crate::console::message::Message;
+use crate::console::model::Model;
 use crate::console::snapshot::RunState;
 use crate::console::terminal::{TerminalGuard, next_message};
 use crate::console::view;
@@ -110,7 +111,7 @@ where
     let mut last_draw = Instant::now() - frame;
     let mut last_tick = Instant::now();
     let mut keys_waiting: Vec<Instant> = Vec::new();
-    // For the terminal-hygiene test (tests/console_terminal.rs): the UI thread panics
+    // For the terminal-hygiene test (tests/it/console_terminal.rs): the UI thread panics
     // after this many milliseconds, and the terminal must come back in cooked mode.
     let panic_at = std::env::var(PANIC_AFTER_VARIABLE)
         .ok()
@@ -133,9 +134,9 @@ where
         let now = Instant::now();
         let elapsed = now.duration_since(last_tick).as_secs_f64();
         last_tick = now;
-        let countdown = model.countdown;
+        let countdown = model.countdown.left();
         send(handle, model.update(Message::Tick(elapsed)));
-        if model.countdown.map(|c| c.ceil()) != countdown.map(|c| c.ceil()) {
+        if model.countdown.left().map(|c| c.ceil()) != countdown.map(|c| c.ceil()) {
             dirty = true;
         }
         if model.exit || (settings.exit_when_finished && model.snapshot.state == RunState::Finished)
@@ -148,9 +149,11 @@ where
         }
         if dirty && last_draw.elapsed() >= frame {
             let started = Instant::now();
+            let mut map_area = None;
             terminal
-                .draw(|f| view::draw(f, model))
+                .draw(|f| map_area = view::draw(f, model))
                 .map_err(|e| std::io::Error::other(e.to_string()))?;
+            model.map_area = map_area;
             let done = Instant::now();
             times
                 .frames_ms

@@ -59,7 +59,6 @@ impl std::fmt::Display for Speed {
 /// What the interest panel shows.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ViewSelection {
-    /// The space.
     pub space: usize,
     /// One strategy's trees, or the best over strategies.
     pub filter: StrategyFilter,

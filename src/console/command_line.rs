@@ -4,11 +4,11 @@
 
 use std::path::PathBuf;
 
-use thiserror::Error;
-
 use crate::console::command::Speed;
+use crate::console::command_line_error::CommandLineError;
 use crate::math::Real;
 use crate::session::{AnswerRule, OperatorAction, ScriptAnswer};
+use crate::teacher::{ProceduralTeacherId, UnknownTeacherError};
 
 /// A typed command.
 #[derive(Clone, Debug, PartialEq)]
@@ -21,25 +21,6 @@ pub enum TypedCommand {
     Speed(Speed),
     /// Quit (after confirmation when episodes are unsaved).
     Quit,
-}
-
-/// A command line that cannot be read.
-#[derive(Clone, Debug, PartialEq, Eq, Error)]
-pub enum CommandLineError {
-    /// Nothing typed.
-    #[error("type a command: inject, answer, decline, rule, save, load, budget, speed, quit")]
-    Empty,
-    /// An unknown command.
-    #[error("no command `{0}`: inject, answer, decline, rule, save, load, budget, speed, quit")]
-    Unknown(String),
-    /// A word where something else was expected.
-    #[error("{command}: {message}")]
-    Bad {
-        /// The command.
-        command: String,
-        /// What is wrong.
-        message: String,
-    },
 }
 
 fn bad(command: &str, message: impl Into<String>) -> CommandLineError {
@@ -69,7 +50,9 @@ pub fn parse_command(line: &str) -> Result<TypedCommand, CommandLineError> {
             ["ask"] => Ok(TypedCommand::Act(OperatorAction::Rule(AnswerRule::Ask))),
             ["decline"] => Ok(TypedCommand::Act(OperatorAction::Rule(AnswerRule::Decline))),
             ["teacher", name] => Ok(TypedCommand::Act(OperatorAction::Rule(
-                AnswerRule::Teacher(teacher_name(name)),
+                AnswerRule::Teacher(
+                    teacher(name).map_err(|unknown| bad(command, unknown.to_string()))?,
+                ),
             ))),
             _ => Err(bad(
                 command,
@@ -124,13 +107,12 @@ fn none_after(
     }
 }
 
-/// `1`..`4` stand for `ProceduralTeacher1`..`4`; other names are kept as typed (the rule's
-/// check names the teachers).
-fn teacher_name(name: &str) -> String {
-    match name {
-        "1" | "2" | "3" | "4" => format!("ProceduralTeacher{name}"),
-        other => other.to_string(),
-    }
+/// `1`..`4` stand for `ProceduralTeacher1`..`4`, which may also be typed whole.
+fn teacher(name: &str) -> Result<ProceduralTeacherId, UnknownTeacherError> {
+    name.parse::<usize>()
+        .ok()
+        .and_then(ProceduralTeacherId::new)
+        .map_or_else(|| name.parse(), Ok)
 }
 
 /// `procedure SPACE X Y [| SPACE X Y ...]` or `pointing X Y [X Y ...]`.
@@ -225,7 +207,7 @@ mod tests {
         assert_eq!(
             parse_command(":rule teacher 3"),
             Ok(TypedCommand::Act(OperatorAction::Rule(
-                AnswerRule::Teacher("ProceduralTeacher3".into())
+                AnswerRule::Teacher(ProceduralTeacherId::new(3).unwrap())
             )))
         );
         assert_eq!(

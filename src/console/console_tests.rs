@@ -8,13 +8,16 @@ use ratatui::buffer::Buffer;
 
 use crate::console::command::Command;
 use crate::console::form::FormPurpose;
-use crate::console::model::{Confirm, Key, Message, Mode, Model, PathPurpose};
+use crate::console::message::{Key, Message};
+use crate::console::mode::{Confirm, Mode, PathPurpose};
+use crate::console::model::Model;
 use crate::console::panels::palette::{HEAT_TOP, WAITING};
 use crate::console::snapshot::{RunState, Snapshot};
 use crate::console::view;
 use crate::console::worker::{Worker, WorkerEvent};
-use crate::headless::run_outputs::OutputStart;
-use crate::session::{Driver, DriverSettings, OperatorAction, Scenario, Session};
+use crate::run::run_outputs::OutputStart;
+use crate::run::{Driver, DriverSettings};
+use crate::session::{OperatorAction, Scenario, Session};
 
 fn operator_scenario(episodes: usize) -> Scenario {
     let mut scenario = Scenario::embedded_default();
@@ -97,7 +100,9 @@ fn model_of(snapshot: Snapshot) -> Model {
 
 fn render(model: &mut Model, width: u16, height: u16) -> Buffer {
     let mut terminal = Terminal::new(TestBackend::new(width, height)).unwrap();
-    terminal.draw(|f| view::draw(f, model)).unwrap();
+    let mut map_area = None;
+    terminal.draw(|f| map_area = view::draw(f, model)).unwrap();
+    model.map_area = map_area;
     terminal.backend().buffer().clone()
 }
 
@@ -260,7 +265,11 @@ fn every_size_from_1x1_to_200x60_draws_without_panic() {
             terminal
                 .resize(ratatui::layout::Rect::new(0, 0, width, height))
                 .unwrap();
-            terminal.draw(|f| view::draw(f, &mut model)).unwrap();
+            terminal
+                .draw(|f| {
+                    view::draw(f, &model);
+                })
+                .unwrap();
         }
     }
 }
@@ -365,16 +374,16 @@ fn a_new_request_at_the_same_episode_gets_its_own_countdown() {
     let snapshot = worker.snapshot();
     let timeout = snapshot.timeout_s;
     let mut model = model_of(snapshot.clone());
-    assert_eq!(model.countdown, Some(timeout));
+    assert_eq!(model.countdown.left(), Some(timeout));
     let _ = model.update(Message::Tick(10.0));
-    assert_eq!(model.countdown, Some(timeout - 10.0));
+    assert_eq!(model.countdown.left(), Some(timeout - 10.0));
     // The same request again keeps its time left.
     let _ = model.update(Message::Snapshot(Box::new(snapshot.clone())));
-    assert_eq!(model.countdown, Some(timeout - 10.0));
+    assert_eq!(model.countdown.left(), Some(timeout - 10.0));
     // A decline adds no episode: the next request opens at the same count, with a new goal.
     let mut next = snapshot;
     let view = next.request.as_mut().unwrap();
     view.request.goal.point[0] += 0.01;
     let _ = model.update(Message::Snapshot(Box::new(next)));
-    assert_eq!(model.countdown, Some(timeout));
+    assert_eq!(model.countdown.left(), Some(timeout));
 }

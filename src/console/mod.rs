@@ -3,11 +3,23 @@
 //! procedures and pointings, changes the request rule, saves and loads. The learner runs
 //! on a worker thread that owns the session's driver; the UI thread draws snapshots and
 //! sends commands, applied between episodes and journaled.
+//!
+//! May import: `run` and everything below it (the worker steps the same driver headless
+//! runs do). Never `headless`, `bench`, `experiment` or `report`. The only folder, with the
+//! binary, that uses ratatui or crossterm (feature `tui`).
 
 pub mod app;
 pub mod command;
 pub mod command_line;
+pub mod command_line_error;
+pub mod countdown;
+pub mod event_wording;
 pub mod form;
+mod form_keys;
+pub mod keymap;
+pub mod map_hit;
+pub mod message;
+pub mod mode;
 pub mod model;
 pub mod panels;
 pub mod snapshot;
@@ -17,7 +29,9 @@ pub mod worker;
 
 pub use app::{ConsoleExit, run};
 pub use command::{Command, Speed, ViewSelection};
-pub use model::{Key, Message, Model, MouseKind};
+pub use message::{Key, Message, MouseKind};
+pub use mode::{Confirm, Mode, Panel, PathPurpose};
+pub use model::Model;
 pub use snapshot::{RunState, Snapshot};
 pub use worker::{Loader, Worker, WorkerEvent};
 

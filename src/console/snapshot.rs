@@ -44,10 +44,23 @@ impl RunState {
 /// The table as the map draws it (the YuMi world only).
 #[derive(Clone, Debug, PartialEq)]
 pub struct MapGeometry {
-    /// The table.
     pub table: Table,
     /// The robot's base in table coordinates.
     pub base: TablePoint,
+}
+
+impl MapGeometry {
+    /// The map's bounds in table coordinates: the table and the robot's base, with a margin.
+    pub fn bounds(&self) -> ([Real; 2], [Real; 2]) {
+        let [hx, hy] = self.table.half_extents();
+        let margin = 0.05;
+        let lower = [
+            (-hx).min(self.base[0]) - margin,
+            (-hy).min(self.base[1]) - margin,
+        ];
+        let upper = [hx.max(self.base[0]) + margin, hy.max(self.base[1]) + margin];
+        (lower, upper)
+    }
 }
 
 /// One evaluation, for the errors chart.
@@ -68,7 +81,6 @@ pub struct Snapshot {
     pub scenario: String,
     /// Algorithm name.
     pub algorithm: String,
-    /// Seed.
     pub seed: u64,
     /// What the worker does.
     pub state: RunState,
@@ -78,7 +90,6 @@ pub struct Snapshot {
     pub speed: Option<Speed>,
     /// Episodes in the memory.
     pub episodes: usize,
-    /// The budget.
     pub budget: usize,
     /// Episodes per second over the last seconds of running.
     pub episodes_per_second: Real,

@@ -16,7 +16,7 @@ use crossterm::terminal::{
 use ratatui::Terminal;
 use ratatui::backend::CrosstermBackend;
 
-use crate::console::model::{Key, Message, MouseKind};
+use crate::console::message::{Key, Message, MouseKind};
 
 /// The name of the worker's thread, by which the panic hook tells it from the UI's.
 pub const WORKER_THREAD: &str = "sgim-worker";

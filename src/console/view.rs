@@ -1,13 +1,14 @@
 //! The console's screen: the full layout from 140 x 40 (made for 160 x 50), a reduced one
 //! from 80 x 24 (the map and one switchable panel), and below that a message with the size
-//! needed. Drawing reads the model and records only where the map went.
+//! needed. Drawing reads the model and returns only where the map went.
 
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::{Color, Style};
 use ratatui::widgets::{Block, Paragraph, Wrap};
 
-use crate::console::model::{Mode, Model, Panel};
+use crate::console::mode::{Mode, Panel};
+use crate::console::model::Model;
 use crate::console::panels::palette::ERROR;
 use crate::console::panels::{
     error_chart, event_log, help_screen, interest_map, key_line, request_prompt, status_line,
@@ -19,13 +20,13 @@ pub const MIN_SIZE: (u16, u16) = (80, 24);
 /// The smallest terminal of the full layout.
 pub const FULL_SIZE: (u16, u16) = (140, 40);
 
-/// Draws the whole screen.
-pub fn draw(frame: &mut Frame, model: &mut Model) {
+/// Draws the whole screen from the model, which it never changes; returns where the table
+/// map's inner area went (none when it was not drawn), for mouse hit-testing.
+pub fn draw(frame: &mut Frame, model: &Model) -> Option<Rect> {
     let area = frame.area();
     if area.width < MIN_SIZE.0 || area.height < MIN_SIZE.1 {
-        model.map_area = None;
         too_small(frame, area);
-        return;
+        return None;
     }
     let [status, body, message, keys] = Layout::vertical([
         Constraint::Length(1),
@@ -35,11 +36,11 @@ pub fn draw(frame: &mut Frame, model: &mut Model) {
     ])
     .areas(area);
     status_line::draw(frame, status, model);
-    if area.width >= FULL_SIZE.0 && area.height >= FULL_SIZE.1 {
-        full(frame, body, model);
+    let map_area = if area.width >= FULL_SIZE.0 && area.height >= FULL_SIZE.1 {
+        full(frame, body, model)
     } else {
-        reduced(frame, body, model);
-    }
+        reduced(frame, body, model)
+    };
     key_line::draw(frame, message, keys, model);
     if let Some(panic) = model.snapshot.panic.clone() {
         let text = format!("the learner stopped: {panic}\nthe last save is kept; q quits");
@@ -56,9 +57,10 @@ pub fn draw(frame: &mut Frame, model: &mut Model) {
     if model.mode == Mode::Help {
         help_screen::draw(frame, body);
     }
+    map_area
 }
 
-fn full(frame: &mut Frame, body: Rect, model: &mut Model) {
+fn full(frame: &mut Frame, body: Rect, model: &Model) -> Option<Rect> {
     let [top, bottom] =
         Layout::vertical([Constraint::Percentage(64), Constraint::Percentage(36)]).areas(body);
     let [map, interest, strategies] = Layout::horizontal([
@@ -70,7 +72,7 @@ fn full(frame: &mut Frame, body: Rect, model: &mut Model) {
     let [errors, log] =
         Layout::horizontal([Constraint::Percentage(60), Constraint::Percentage(40)]).areas(bottom);
     let panel = model.panel;
-    table_map::draw(frame, map, model, false);
+    let map_area = table_map::draw(frame, map, model, false);
     interest_map::draw(frame, interest, model, panel == Panel::Interest);
     strategy_panel::draw(frame, strategies, model, panel == Panel::Strategies);
     if request_prompt::shown(model) {
@@ -79,9 +81,10 @@ fn full(frame: &mut Frame, body: Rect, model: &mut Model) {
         error_chart::draw(frame, errors, model, panel == Panel::Errors);
     }
     event_log::draw(frame, log, model, panel == Panel::Log);
+    map_area
 }
 
-fn reduced(frame: &mut Frame, body: Rect, model: &mut Model) {
+fn reduced(frame: &mut Frame, body: Rect, model: &Model) -> Option<Rect> {
     let prompt = request_prompt::shown(model);
     let [main, strip] = Layout::vertical([
         Constraint::Min(1),
@@ -90,7 +93,7 @@ fn reduced(frame: &mut Frame, body: Rect, model: &mut Model) {
     .areas(body);
     let [map, side] =
         Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)]).areas(main);
-    table_map::draw(frame, map, model, false);
+    let map_area = table_map::draw(frame, map, model, false);
     match model.panel {
         Panel::Interest => interest_map::draw(frame, side, model, true),
         Panel::Strategies => strategy_panel::draw(frame, side, model, true),
@@ -100,6 +103,7 @@ fn reduced(frame: &mut Frame, body: Rect, model: &mut Model) {
     if prompt {
         request_prompt::draw(frame, strip, model, true);
     }
+    map_area
 }
 
 fn too_small(frame: &mut Frame, area: Rect) {

@@ -14,10 +14,10 @@ use std::time::{Duration, Instant};
 
 use crate::console::command::{Command, Speed, ViewSelection};
 use crate::console::snapshot::{ErrorPoint, MapGeometry, RunState, Snapshot};
-use crate::headless::run_summary::RunSummary;
 use crate::math::Real;
+use crate::run::driver::{Driver, Progress};
+use crate::run::run_summary::RunSummary;
 use crate::session::answer_preview::AnswerPreview;
-use crate::session::driver::{Driver, Progress};
 use crate::session::interest_view::InterestView;
 use crate::session::{OperatorAction, SessionEvent};
 use crate::world::World;
@@ -348,6 +348,30 @@ impl Worker {
         }
     }
 
+    /// The share of each strategy (by column) among the recent episodes.
+    fn recent_shares(&self, strategies: usize) -> Vec<Real> {
+        let mut shares = vec![0.0; strategies];
+        for column in &self.recent {
+            if let Some(share) = shares.get_mut(*column) {
+                *share += 1.0;
+            }
+        }
+        let total = self.recent.len().max(1) as Real;
+        shares.iter_mut().for_each(|s| *s /= total);
+        shares
+    }
+
+    /// The recent pace; none after a second without an episode (paused, waiting).
+    fn episodes_per_second(&self) -> Real {
+        match (self.rate.front(), self.rate.back()) {
+            (_, Some((t1, _))) if t1.elapsed() > Duration::from_secs(1) => 0.0,
+            (Some((t0, n0)), Some((t1, n1))) if t1 > t0 => {
+                (n1 - n0) as Real / t1.duration_since(*t0).as_secs_f64()
+            }
+            _ => 0.0,
+        }
+    }
+
     /// A copy of the state for drawing.
     pub fn snapshot(&self) -> Snapshot {
         let Some(driver) = &self.driver else {
@@ -365,22 +389,8 @@ impl Worker {
             .iter()
             .map(|s| learner.strategy_name(*s))
             .collect();
-        let mut shares = vec![0.0; strategies.len()];
-        for column in &self.recent {
-            if let Some(share) = shares.get_mut(*column) {
-                *share += 1.0;
-            }
-        }
-        let total = self.recent.len().max(1) as Real;
-        shares.iter_mut().for_each(|s| *s /= total);
-        let episodes_per_second = match (self.rate.front(), self.rate.back()) {
-            // Nothing for a second (paused, waiting): no pace to show.
-            (_, Some((t1, _))) if t1.elapsed() > Duration::from_secs(1) => 0.0,
-            (Some((t0, n0)), Some((t1, n1))) if t1 > t0 => {
-                (n1 - n0) as Real / t1.duration_since(*t0).as_secs_f64()
-            }
-            _ => 0.0,
-        };
+        let shares = self.recent_shares(strategies.len());
+        let episodes_per_second = self.episodes_per_second();
         let state = match self.state {
             RunState::Running if self.paused => RunState::Paused,
             RunState::Running if session.evaluation_due() => RunState::Evaluating,
@@ -451,7 +461,6 @@ pub struct WorkerHandle {
     pub events: Receiver<WorkerEvent>,
     /// The latest snapshot (taken by the UI; the worker replaces it).
     pub snapshot: Arc<Mutex<Option<Snapshot>>>,
-    /// The thread.
     pub thread: JoinHandle<()>,
 }
 

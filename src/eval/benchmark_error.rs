@@ -32,15 +32,12 @@ pub enum BenchmarkError {
     /// The file could not be opened or read.
     #[error("{file}: cannot read the benchmark: {source}")]
     Read {
-        /// The file.
         file: String,
-        /// Why.
         source: std::io::Error,
     },
     /// The CSV reader refused the file (for example text that is not UTF-8).
     #[error("{file}:{line}: not a CSV benchmark: {message}")]
     Csv {
-        /// The file.
         file: String,
         /// 1-based line.
         line: u64,
@@ -49,28 +46,20 @@ pub enum BenchmarkError {
     },
     /// The file holds nothing, not even a header.
     #[error("{file}:1: the file is empty; a benchmark starts with the header `space,x0,x1,...`")]
-    Empty {
-        /// The file.
-        file: String,
-    },
+    Empty { file: String },
     /// The first line is not the header `space,x0,x1,...`.
     #[error("{file}:1: {message}; a benchmark starts with the header `space,x0,x1,...`")]
     Header {
-        /// The file.
         file: String,
         /// What is wrong with it.
         message: String,
     },
     /// A header and no point.
     #[error("{file}:2: the header is followed by no point; add one row per point")]
-    NoRows {
-        /// The file.
-        file: String,
-    },
+    NoRows { file: String },
     /// A row names a space the world does not have.
     #[error("{file}:{line}: unknown space `{name}`; the spaces are {known}")]
     UnknownSpace {
-        /// The file.
         file: String,
         /// 1-based line.
         line: u64,
@@ -85,7 +74,6 @@ pub enum BenchmarkError {
          leave only the extra columns empty"
     )]
     WrongArity {
-        /// The file.
         file: String,
         /// 1-based line.
         line: u64,
@@ -99,7 +87,6 @@ pub enum BenchmarkError {
     /// A value that is not a finite number.
     #[error("{file}:{line}: column {column}: `{value}` is not a number")]
     NotANumber {
-        /// The file.
         file: String,
         /// 1-based line.
         line: u64,
@@ -114,7 +101,6 @@ pub enum BenchmarkError {
          whose bounds there are [{lower}, {upper}]"
     )]
     OutOfBounds {
-        /// The file.
         file: String,
         /// 1-based line.
         line: u64,
@@ -122,7 +108,6 @@ pub enum BenchmarkError {
         space: String,
         /// Name of the column (`x0`, `x1`, ...).
         column: String,
-        /// The value.
         value: f64,
         /// Lower bound of that dimension.
         lower: f64,

@@ -1,6 +1,9 @@
 //! Evaluation of a learner (SPEC 2.7): the benchmark points, the error of the memory on them
 //! (by nearest reached outcome, or by re-executing the inverse model), and the sizes of the
 //! policies the inverse model chooses.
+//!
+//! May import: `learner`, `teacher`, `world` and below. Never `session` or above: a
+//! benchmark is judged by the learner's memory and the world, whoever runs it.
 
 pub mod benchmark;
 pub mod benchmark_csv;

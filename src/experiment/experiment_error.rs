@@ -33,16 +33,12 @@ pub enum ExperimentError {
     },
     /// Two runs would share a folder.
     #[error("two runs would write into {}: give the scenarios different names", folder.display())]
-    SameFolder {
-        /// The folder.
-        folder: PathBuf,
-    },
+    SameFolder { folder: PathBuf },
     /// The experiment folder or its record cannot be written.
     #[error("{}: {source}", path.display())]
     Io {
         /// The file or folder.
         path: PathBuf,
-        /// Why.
         source: std::io::Error,
     },
 }

@@ -50,7 +50,6 @@ pub struct RunTally {
     pub ran: usize,
     /// Already complete.
     pub skipped: usize,
-    /// Failed.
     pub failed: usize,
 }
 

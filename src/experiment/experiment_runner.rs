@@ -11,10 +11,11 @@ use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::experiment::experiment_record::{ExperimentRecord, RunOutcome, RunResult};
 use crate::experiment::planned_run::{PlannedRun, RunSource, SUMMARY_FILE};
-use crate::headless::prepared_run::{NewRun, prepare_new};
-use crate::headless::resume_run::{ResumeRun, prepare_resume};
+use crate::experiment::planned_run_error::PlannedRunError;
 use crate::headless::run::run_observed;
 use crate::learner::Algorithm;
+use crate::run::prepared_run::{NewRun, prepare_new};
+use crate::run::resume_run::{ResumeRun, prepare_resume};
 use crate::session::{OperatorScript, Scenario, SessionEvent};
 use crate::warning::error_chain;
 
@@ -106,7 +107,9 @@ fn execute_caught(run: &PlannedRun, bar: &ProgressBar) -> RunResult {
     let started = Instant::now();
     let outcome = match catch_unwind(AssertUnwindSafe(|| execute(run, bar))) {
         Ok(Ok(episodes)) => RunOutcome::Ran { episodes },
-        Ok(Err(message)) => RunOutcome::Failed { message },
+        Ok(Err(failure)) => RunOutcome::Failed {
+            message: error_chain(&failure),
+        },
         Err(panic) => RunOutcome::Failed {
             message: format!(
                 "it panicked: {}",
@@ -126,17 +129,17 @@ fn execute_caught(run: &PlannedRun, bar: &ProgressBar) -> RunResult {
 }
 
 /// Makes one run into its folder, as the `sgim` command of its plan line would.
-fn execute(run: &PlannedRun, bar: &ProgressBar) -> Result<usize, String> {
+fn execute(run: &PlannedRun, bar: &ProgressBar) -> Result<usize, PlannedRunError> {
     // A summary left by an earlier, different run of this name would make the folder
     // look complete should this one be interrupted.
     remove_if_there(&run.folder.join(SUMMARY_FILE))?;
     let prepared = match &run.source {
         RunSource::Scenario { path, changes } => {
             let mut scenario = match path {
-                Some(path) => Scenario::from_file(path).map_err(|e| error_chain(&e))?,
+                Some(path) => Scenario::from_file(path)?,
                 None => Scenario::embedded_default(),
             };
-            changes.apply(&mut scenario).map_err(|e| error_chain(&e))?;
+            changes.apply(&mut scenario)?;
             prepare_new(NewRun {
                 scenario,
                 scenario_path: path.as_deref(),
@@ -157,7 +160,7 @@ fn execute(run: &PlannedRun, bar: &ProgressBar) -> Result<usize, String> {
             // this run's own, and it starts again.
             remove_if_there(&run.save)?;
             let script = match operator {
-                Some(path) => Some(OperatorScript::from_file(path).map_err(|e| error_chain(&e))?),
+                Some(path) => Some(OperatorScript::from_file(path)?),
                 None => None,
             };
             prepare_resume(ResumeRun {
@@ -170,8 +173,7 @@ fn execute(run: &PlannedRun, bar: &ProgressBar) -> Result<usize, String> {
                 ..ResumeRun::of(from)
             })
         }
-    }
-    .map_err(|e| error_chain(&e))?;
+    }?;
     let counted = counts_episodes(run);
     let (_, summary) = run_observed(
         prepared.session,
@@ -184,15 +186,17 @@ fn execute(run: &PlannedRun, bar: &ProgressBar) -> Result<usize, String> {
             }),
             _ => {}
         },
-    )
-    .map_err(|e| error_chain(&e))?;
+    )?;
     Ok(summary.episodes)
 }
 
-fn remove_if_there(path: &std::path::Path) -> Result<(), String> {
+fn remove_if_there(path: &std::path::Path) -> Result<(), PlannedRunError> {
     match std::fs::remove_file(path) {
-        Err(error) if error.kind() != std::io::ErrorKind::NotFound => {
-            Err(format!("{}: {error}", path.display()))
+        Err(source) if source.kind() != std::io::ErrorKind::NotFound => {
+            Err(PlannedRunError::Remove {
+                path: path.to_path_buf(),
+                source,
+            })
         }
         _ => Ok(()),
     }

@@ -3,9 +3,10 @@
 
 use std::path::PathBuf;
 
-use crate::headless::run_summary::RunSummary;
 use crate::learner::Algorithm;
-use crate::session::{BranchOrigin, EvaluationMode, ScenarioChanges};
+use crate::run::BranchOrigin;
+use crate::run::run_summary::RunSummary;
+use crate::session::{EvaluationMode, ScenarioChanges};
 
 /// The name of a run's summary, written last: a run whose summary reads back with the
 /// planned algorithm, seed, mode and episodes is complete.
@@ -42,9 +43,7 @@ pub struct PlannedRun {
     pub id: String,
     /// What it starts from.
     pub source: RunSource,
-    /// Its algorithm.
     pub algorithm: Algorithm,
-    /// Its seed.
     pub seed: u64,
     /// Its evaluation mode.
     pub mode: EvaluationMode,

@@ -4,6 +4,8 @@
 use std::fmt;
 use std::str::FromStr;
 
+use crate::experiment::shard_error::ShardError;
+
 /// The K-th (from 1) of N slices.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Shard {
@@ -28,10 +30,10 @@ impl Shard {
 }
 
 impl FromStr for Shard {
-    type Err = String;
+    type Err = ShardError;
 
-    fn from_str(text: &str) -> Result<Self, String> {
-        let bad = || format!("`{text}` is not a shard: write K/N with 1 <= K <= N, e.g. 2/4");
+    fn from_str(text: &str) -> Result<Self, ShardError> {
+        let bad = || ShardError(text.to_string());
         let (k, n) = text.split_once('/').ok_or_else(bad)?;
         let index: usize = k.trim().parse().map_err(|_| bad())?;
         let count: usize = n.trim().parse().map_err(|_| bad())?;
@@ -57,7 +59,10 @@ mod tests {
         assert_eq!("2/4".parse(), Ok(Shard { index: 2, count: 4 }));
         for bad in ["0/4", "5/4", "1/0", "2", "a/b", "1/2/3", ""] {
             let error = bad.parse::<Shard>().unwrap_err();
-            assert!(error.contains("is not a shard"), "{bad}: {error}");
+            assert!(
+                error.to_string().contains("is not a shard"),
+                "{bad}: {error}"
+            );
         }
     }
 

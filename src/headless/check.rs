@@ -8,6 +8,7 @@ use crate::math::Real;
 use crate::session::{Scenario, ScenarioError, WorldSettings};
 use crate::world::kinematics::pose_at;
 use crate::world::reachability::{Reachability, sweep};
+use crate::world::table::Table;
 use crate::world::{AnyWorld, World, YumiWorld};
 
 /// Grid points per side of the reachability sweep.
@@ -129,12 +130,47 @@ fn hulls_line(arm: &crate::world::arm::ArmModel) -> String {
     }
 }
 
+/// The table's size and where it stands in the base frame.
+fn table_line(table: &Table) -> String {
+    let [hx, hy] = table.half_extents();
+    let [cx, cy] = table.centre;
+    format!(
+        "table: {:.2} m wide x {:.2} m deep, centre ({cx:.3}, {cy:.3}) in the base frame, x in [{:.3}, {:.3}], y in [{:.3}, {:.3}]",
+        table.width,
+        table.depth,
+        cx - hy,
+        cx + hy,
+        cy - hx,
+        cy + hx
+    )
+}
+
+/// The disks' radius and start positions.
+fn objects_line(table: &Table) -> String {
+    format!(
+        "objects: radius {:.3} m; object 1 at ({:.3}, {:.3}), object 2 at ({:.3}, {:.3}) (table coordinates); diagonal {:.4} m",
+        table.object_radius,
+        table.object_starts[0][0],
+        table.object_starts[0][1],
+        table.object_starts[1][0],
+        table.object_starts[1][1],
+        table.diagonal()
+    )
+}
+
+/// The movement primitives' constants.
+fn dmp_line(world: &YumiWorld) -> String {
+    let dmp = world.dmp();
+    format!(
+        "dmp: K {}, D {}, alpha_s {}, tau {} s, {} steps of {} s",
+        dmp.stiffness, dmp.damping, dmp.alpha_s, dmp.tau, dmp.steps, dmp.dt
+    )
+}
+
 fn check_yumi(header: String, scenario: &Scenario, world: &YumiWorld) -> CheckReport {
     let arm = world.arm();
     let table = world.table();
     let start = pose_at(arm, world.start_posture());
-    let [hx, hy] = table.half_extents();
-    let [cx, cy] = table.centre;
     let mut lines = vec![
         header,
         format!(
@@ -155,33 +191,9 @@ fn check_yumi(header: String, scenario: &Scenario, world: &YumiWorld) -> CheckRe
         ),
         hulls_line(arm),
         pairs_line(world),
-        format!(
-            "table: {:.2} m wide x {:.2} m deep, centre ({cx:.3}, {cy:.3}) in the base frame, x in [{:.3}, {:.3}], y in [{:.3}, {:.3}]",
-            table.width,
-            table.depth,
-            cx - hy,
-            cx + hy,
-            cy - hx,
-            cy + hx
-        ),
-        format!(
-            "objects: radius {:.3} m; object 1 at ({:.3}, {:.3}), object 2 at ({:.3}, {:.3}) (table coordinates); diagonal {:.4} m",
-            table.object_radius,
-            table.object_starts[0][0],
-            table.object_starts[0][1],
-            table.object_starts[1][0],
-            table.object_starts[1][1],
-            table.diagonal()
-        ),
-        format!(
-            "dmp: K {}, D {}, alpha_s {}, tau {} s, {} steps of {} s",
-            world.dmp().stiffness,
-            world.dmp().damping,
-            world.dmp().alpha_s,
-            world.dmp().tau,
-            world.dmp().steps,
-            world.dmp().dt
-        ),
+        table_line(table),
+        objects_line(table),
+        dmp_line(world),
     ];
     lines.push(spaces_line(world));
     let reachability = sweep(world, REACHABILITY_GRID);

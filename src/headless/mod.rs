@@ -1,19 +1,13 @@
-//! Commands that run without the console and print to standard output.
+//! The commands that run without the console and print to standard output: a run stepped
+//! to its budget behind a progress bar (`sgim run`, `sgim resume` and a branch), the world
+//! check (`sgim check`) and the table placement search.
+//!
+//! May import: `run` and everything below it. Never `console`, `bench`, `experiment` or
+//! `report`.
 
-pub mod branch;
 pub mod check;
-pub mod figures;
-pub mod output_error;
-pub mod path_collision;
-pub mod prepared_run;
-pub mod resume_run;
 pub mod run;
-pub mod run_outputs;
-pub mod run_summary;
-pub mod strategy_choices;
 pub mod table_placement_report;
 
-pub use branch::{Branch, BranchError};
 pub use check::{CheckReport, check};
-pub use path_collision::PathCollision;
 pub use table_placement_report::{TablePlacementReport, place_table};

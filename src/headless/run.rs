@@ -5,9 +5,9 @@
 
 use indicatif::{ProgressBar, ProgressStyle};
 
-use crate::headless::output_error::OutputError;
-use crate::headless::run_summary::RunSummary;
-use crate::session::driver::{Driver, DriverSettings, Progress};
+use crate::run::driver::{Driver, DriverSettings, Progress};
+use crate::run::output_error::OutputError;
+use crate::run::run_summary::RunSummary;
 use crate::session::{SaveWriter, Session, SessionEvent};
 
 /// Runs `session` to its budget (or the script's `Stop`) under `settings`, saving through

@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::learner::strategy::Strategy;
+use crate::learner::unknown_algorithm_error::UnknownAlgorithmError;
 
 /// A learning algorithm. Scenarios write it as its name in a string (`"sgim-pb"`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -36,18 +37,15 @@ pub const ALGORITHMS: [Algorithm; 6] = [
 ];
 
 impl TryFrom<String> for Algorithm {
-    type Error = String;
+    type Error = UnknownAlgorithmError;
 
-    fn try_from(name: String) -> Result<Self, String> {
+    fn try_from(name: String) -> Result<Self, Self::Error> {
         ALGORITHMS
             .into_iter()
             .find(|a| a.name() == name)
-            .ok_or_else(|| {
-                let names: Vec<&str> = ALGORITHMS.iter().map(|a| a.name()).collect();
-                format!(
-                    "unknown algorithm `{name}`; expected one of {}",
-                    names.join(", ")
-                )
+            .ok_or_else(|| UnknownAlgorithmError {
+                name,
+                expected: ALGORITHMS.map(|a| a.name()).join(", "),
             })
     }
 }

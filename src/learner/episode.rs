@@ -11,7 +11,6 @@ use crate::world::{ComplexPolicy, Outcome};
 /// An episode's goal and how the learner chose it (with its strategy).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct EpisodeGoal {
-    /// The goal.
     pub goal: Goal,
     /// How the (space, strategy, goal) was drawn: uniformly or by interest (SPEC 2.5).
     /// Goal babbling's uniform goals are `Uniform`; an operator answer keeps its request's.

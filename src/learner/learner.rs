@@ -9,11 +9,12 @@ use serde::{Deserialize, Serialize};
 
 use crate::goal::Goal;
 use crate::learner::algorithm::Algorithm;
+use crate::learner::answer_error::AnswerError;
 use crate::learner::episode::{Episode, EpisodeGoal};
 use crate::learner::interest::{ChoiceMode, InterestModel};
 use crate::learner::inverse_rule::InverseRule;
 use crate::learner::memory::Memory;
-use crate::learner::operator_request::{AnswerError, OperatorAnswer, OperatorRequest};
+use crate::learner::operator_request::{OperatorAnswer, OperatorRequest};
 use crate::learner::strategy::Strategy;
 use crate::math::Real;
 use crate::procedure::Procedure;

@@ -1,6 +1,6 @@
 //! A learner state as a save holds it: plain data, read before anything is checked or
 //! indexed. A [`crate::learner::LearnerState`] is built from it only once the save's
-//! checks passed ([`crate::session::save_check`]), because building the indices of a
+//! checks passed ([`crate::session::save::save_check`]), because building the indices of a
 //! memory trusts every outcome (its dimensions, its finite coordinates).
 
 use rand_chacha::ChaCha8Rng;

@@ -1,7 +1,11 @@
 //! The learner: episodic memory, the inverse model, procedures, strategies and the interest
 //! model that chooses what to practise next.
+//!
+//! May import: `teacher` (what a teacher gives is part of a strategy), `world`, `procedure`,
+//! `goal`, `space` and the leaves. Never `eval`, `session` or above.
 
 pub mod algorithm;
+pub mod answer_error;
 pub mod episode;
 pub mod exploration;
 pub mod interest;
@@ -15,14 +19,17 @@ pub mod operator_request;
 pub mod outcome_index;
 pub mod regression;
 pub mod strategy;
+pub mod unknown_algorithm_error;
 
 pub use crate::goal::Goal;
 pub use crate::procedure::{Procedure, ProcedureStep};
 pub use algorithm::Algorithm;
+pub use answer_error::AnswerError;
 pub use episode::{Episode, EpisodeGoal};
 pub use inverse_rule::InverseRule;
 pub use learner::{Learner, LearnerSettings, LearnerState, LearnerStep};
 pub use learner_record::{LearnerRecord, MemoryRecord};
 pub use memory::Memory;
-pub use operator_request::{AnswerError, OperatorAnswer, OperatorRequest};
+pub use operator_request::{OperatorAnswer, OperatorRequest};
 pub use strategy::Strategy;
+pub use unknown_algorithm_error::UnknownAlgorithmError;

@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::math::Real;
+use crate::teacher::ProceduralTeacherId;
 
 /// How an episode builds its policy.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
@@ -49,7 +50,10 @@ impl Strategy {
                 Some(name) => format!("mimic:{name}"),
                 None => format!("mimic:{i}"),
             },
-            Self::Imitation(i) => format!("imitate:ProceduralTeacher{}", i + 1),
+            Self::Imitation(i) => match ProceduralTeacherId::new(i + 1) {
+                Some(teacher) => format!("imitate:{teacher}"),
+                None => format!("imitate:{i}"),
+            },
             Self::OperatorProcedure => "operator-procedure".into(),
             Self::OperatorPolicy => "operator-policy".into(),
             Self::RandomPolicy => "random".into(),

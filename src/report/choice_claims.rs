@@ -6,6 +6,7 @@ use std::collections::BTreeMap;
 use crate::report::claim_check::{ClaimCheck, ClaimPart};
 use crate::report::claims::{CLAIM_4, CLAIM_5, mean, space_names};
 use crate::report::run_collection::Arm;
+use crate::teacher::ProceduralTeacherId;
 
 /// Per run, per space, per strategy: (all draws, interest-driven draws).
 type Draws = BTreeMap<String, BTreeMap<String, (f64, f64)>>;
@@ -52,18 +53,35 @@ pub(crate) fn claim_4(pb: Option<&Arm>) -> ClaimCheck {
         );
     }
     let runs = draws(pb);
-    let any = |_: &str| true;
-    let autonomous = |s: &str| s == "policy" || s == "procedure";
-    let share =
-        |f: &dyn Fn(&Draws) -> f64| -> f64 { mean(&runs.iter().map(f).collect::<Vec<_>>()) };
+    let mut parts = goal_share_parts(&runs, &spaces);
+    parts.extend(exploration_parts(&runs, &spaces));
+    parts.push(relevant_teacher_part(&runs, &spaces));
+    ClaimCheck::of(4, CLAIM_4, parts, Vec::new())
+}
+
+/// The mean over runs of `figure`.
+fn mean_over(runs: &[Draws], figure: impl Fn(&Draws) -> f64) -> f64 {
+    mean(&runs.iter().map(figure).collect::<Vec<_>>())
+}
+
+fn any(_: &str) -> bool {
+    true
+}
+
+fn autonomous(strategy: &str) -> bool {
+    strategy == "policy" || strategy == "procedure"
+}
+
+/// Most goals are in the two highest spaces, and most of those are explored autonomously.
+fn goal_share_parts(runs: &[Draws], spaces: &[String]) -> Vec<ClaimPart> {
     let all = |d: &Draws| spaces.iter().map(|s| total(d, s, any, false)).sum::<f64>();
     let high = |d: &Draws| total(d, &spaces[3], any, false) + total(d, &spaces[4], any, false);
-    let on_high = share(&|d| high(d) / all(d).max(1.0));
-    let auto_high = share(&|d| {
+    let on_high = mean_over(runs, |d| high(d) / all(d).max(1.0));
+    let auto_high = mean_over(runs, |d| {
         (total(d, &spaces[3], autonomous, false) + total(d, &spaces[4], autonomous, false))
             / high(d).max(1.0)
     });
-    let mut parts = vec![
+    vec![
         ClaimPart {
             text: format!(
                 "episodes aiming at {} or {}: {:.1}% of those with a goal",
@@ -80,18 +98,24 @@ pub(crate) fn claim_4(pb: Option<&Arm>) -> ClaimCheck {
             ),
             holds: auto_high > 0.5,
         },
-    ];
+    ]
+}
+
+/// Procedures over policies on the two highest spaces, policies over procedures on the
+/// lowest.
+fn exploration_parts(runs: &[Draws], spaces: &[String]) -> Vec<ClaimPart> {
+    let mut parts = Vec::new();
     for space in &spaces[3..] {
-        let procedure = share(&|d| total(d, space, |s| s == "procedure", false));
-        let policy = share(&|d| total(d, space, |s| s == "policy", false));
+        let procedure = mean_over(runs, |d| total(d, space, |s| s == "procedure", false));
+        let policy = mean_over(runs, |d| total(d, space, |s| s == "policy", false));
         parts.push(ClaimPart {
             text: format!("{space}: procedure exploration {procedure:.0} episodes, policy exploration {policy:.0} (means)"),
             holds: procedure > policy,
         });
     }
     let policy_based = |s: &str| s == "policy" || s.starts_with("mimic:");
-    let policies = share(&|d| total(d, &spaces[0], policy_based, false));
-    let procedures = share(&|d| total(d, &spaces[0], |s| s == "procedure", false));
+    let policies = mean_over(runs, |d| total(d, &spaces[0], policy_based, false));
+    let procedures = mean_over(runs, |d| total(d, &spaces[0], |s| s == "procedure", false));
     parts.push(ClaimPart {
         text: format!(
             "{}: policy exploration and mimicry {policies:.0} episodes, procedure exploration {procedures:.0} (means)",
@@ -99,16 +123,20 @@ pub(crate) fn claim_4(pb: Option<&Arm>) -> ClaimCheck {
         ),
         holds: policies > procedures,
     });
+    parts
+}
+
+/// In every space, the teacher the interest chooses most is the one whose rule serves it.
+fn relevant_teacher_part(runs: &[Draws], spaces: &[String]) -> ClaimPart {
     let mut chosen = Vec::new();
     let mut relevant_everywhere = true;
     for (index, space) in spaces.iter().enumerate() {
-        let relevant = if index == 0 {
-            "mimic:PolicyTeacher0".to_string()
-        } else {
-            format!("imitate:ProceduralTeacher{index}")
+        let relevant = match ProceduralTeacherId::for_space(index) {
+            Some(teacher) => format!("imitate:{teacher}"),
+            None => "mimic:PolicyTeacher0".to_string(),
         };
         let mut teachers: BTreeMap<String, f64> = BTreeMap::new();
-        for d in &runs {
+        for d in runs {
             if let Some(strategies) = d.get(space) {
                 for (name, (_, by_interest)) in strategies {
                     if name.starts_with("mimic:") || name.starts_with("imitate:") {
@@ -130,14 +158,13 @@ pub(crate) fn claim_4(pb: Option<&Arm>) -> ClaimCheck {
             100.0 * teachers.get(&relevant).copied().unwrap_or(0.0) / interest_total.max(1.0)
         ));
     }
-    parts.push(ClaimPart {
+    ClaimPart {
         text: format!(
             "the teacher chosen most by interest is the relevant one in every space: {}",
             chosen.join("; ")
         ),
         holds: relevant_everywhere,
-    });
-    ClaimCheck::of(4, CLAIM_4, parts, Vec::new())
+    }
 }
 
 pub(crate) fn claim_5(pb: Option<&Arm>) -> ClaimCheck {

@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use crate::headless::figures::{Band, BarValue, YAxis, band_figure, grouped_bar_figure};
+use crate::figures::{Band, BarValue, YAxis, band_figure, grouped_bar_figure};
 use crate::report::report_error::ReportError;
 use crate::report::report_figures::{FigureFile, band_point, bar, drawn};
 use crate::report::run_collection::Arm;

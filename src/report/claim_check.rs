@@ -57,7 +57,6 @@ pub struct ClaimCheck {
     pub claim: &'static str,
     /// How it fares.
     pub verdict: Verdict,
-    /// Its parts.
     pub parts: Vec<ClaimPart>,
     /// Why it cannot be checked, or figures that explain a difference (diagnostics).
     pub notes: Vec<String>,

@@ -5,7 +5,7 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use crate::headless::figures::{Band, YAxis, band_figure, band_panels_figure};
+use crate::figures::{Band, YAxis, band_figure, band_panels_figure};
 use crate::report::report_error::ReportError;
 use crate::report::report_figures::{FigureFile, band_point, drawn};
 use crate::report::run_collection::{Arm, RunCollection};

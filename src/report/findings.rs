@@ -6,6 +6,7 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
+use crate::report::findings_error::FindingsError;
 use crate::report::report_error::ReportError;
 
 /// The findings, by claim number.
@@ -20,14 +21,14 @@ impl Findings {
     /// heading is ignored (a title, say), any other `## ` heading is refused.
     pub fn read(path: &Path) -> Result<Self, ReportError> {
         let text = std::fs::read_to_string(path).map_err(|source| ReportError::io(path, source))?;
-        Self::parse(&text).map_err(|message| ReportError::Invalid {
+        Self::parse(&text).map_err(|error| ReportError::Invalid {
             path: path.to_path_buf(),
-            message,
+            message: error.to_string(),
         })
     }
 
     /// Parses findings text; the error says the line.
-    pub fn parse(text: &str) -> Result<Self, String> {
+    pub fn parse(text: &str) -> Result<Self, FindingsError> {
         let mut by_claim: BTreeMap<usize, String> = BTreeMap::new();
         let mut current: Option<usize> = None;
         for (line_number, line) in text.lines().enumerate() {
@@ -37,18 +38,15 @@ impl Findings {
                     .strip_prefix("Claim ")
                     .and_then(|n| n.trim().parse::<usize>().ok())
                     .filter(|n| (1..=5).contains(n))
-                    .ok_or_else(|| {
-                        format!(
-                            "line {}: heading `{}`: expected `## Claim 1` to `## Claim 5`",
-                            line_number + 1,
-                            line.trim()
-                        )
+                    .ok_or_else(|| FindingsError::Heading {
+                        line: line_number + 1,
+                        heading: line.trim().to_string(),
                     })?;
                 if by_claim.contains_key(&number) {
-                    return Err(format!(
-                        "line {}: claim {number} has a second section",
-                        line_number + 1
-                    ));
+                    return Err(FindingsError::Repeated {
+                        line: line_number + 1,
+                        claim: number,
+                    });
                 }
                 by_claim.insert(number, String::new());
                 current = Some(number);
@@ -84,14 +82,18 @@ mod tests {
 
     #[test]
     fn a_wrong_heading_names_its_line() {
-        let error = Findings::parse("## Claim 3\nx\n## Claim 9\n").unwrap_err();
+        let error = Findings::parse("## Claim 3\nx\n## Claim 9\n")
+            .unwrap_err()
+            .to_string();
         assert_eq!(
             error,
             "line 3: heading `## Claim 9`: expected `## Claim 1` to `## Claim 5`"
         );
-        let error = Findings::parse("## Clam 1\n").unwrap_err();
+        let error = Findings::parse("## Clam 1\n").unwrap_err().to_string();
         assert!(error.starts_with("line 1:"), "{error}");
-        let error = Findings::parse("## Claim 1\nx\n## Claim 1\ny\n").unwrap_err();
+        let error = Findings::parse("## Claim 1\nx\n## Claim 1\ny\n")
+            .unwrap_err()
+            .to_string();
         assert_eq!(error, "line 3: claim 1 has a second section");
     }
 }

@@ -1,5 +1,8 @@
 //! `sgim report`: merges run folders gathered from anywhere into the paper's figures and
 //! a Markdown report with the final errors, the timing and the paper's claims checked.
+//!
+//! May import: every layer (the top of the library): `experiment` for its records, `run`
+//! for the run summaries, `figures` to draw.
 
 pub mod choice_claims;
 pub mod choice_figures;
@@ -9,6 +12,7 @@ pub mod error_claims;
 pub mod error_figures;
 pub mod experiment_report;
 pub mod findings;
+pub mod findings_error;
 pub mod report_error;
 pub mod report_figures;
 pub mod run_collection;

@@ -10,9 +10,7 @@ pub enum ReportError {
     /// A file or folder cannot be read or written.
     #[error("{}: {source}", path.display())]
     Io {
-        /// The path.
         path: PathBuf,
-        /// Why.
         source: std::io::Error,
     },
     /// A run's file is not what a run writes.
@@ -36,7 +34,6 @@ pub enum ReportError {
         second.display()
     )]
     Conflict {
-        /// The run.
         run: String,
         /// One folder.
         first: PathBuf,

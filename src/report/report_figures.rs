@@ -2,11 +2,11 @@
 //! algorithm, the teachers' line) and Fig. 5 (per space) in `error_figures.rs`, Fig. 6
 //! (SGIM-PB's strategies per goal space, and its goal spaces over time) and Fig. 7
 //! (policy sizes chosen by L per space) in `choice_figures.rs`; each a mean over seeds
-//! with its spread. These files turn runs into series; `headless::figures` draws them.
+//! with its spread. These files turn runs into series; `figures` draws them.
 
 use std::path::Path;
 
-use crate::headless::figures::{BandPoint, BarValue, FigureError};
+use crate::figures::{BandPoint, BarValue, FigureError};
 use crate::report::choice_figures::draw_choice_figures;
 use crate::report::error_figures::draw_error_figures;
 use crate::report::report_error::ReportError;

@@ -8,8 +8,8 @@ use std::path::{Path, PathBuf};
 
 use serde::de::DeserializeOwned;
 
-use crate::headless::run_summary::RunSummary;
 use crate::report::report_error::ReportError;
+use crate::run::run_summary::RunSummary;
 
 /// Episodes per window of the goal spaces over time (Fig. 6, right).
 pub const GOAL_WINDOW: usize = 1_000;
@@ -41,9 +41,7 @@ pub struct EpisodeCounts {
 /// A finished run.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RunRecord {
-    /// Its folder.
     pub folder: PathBuf,
-    /// Its summary.
     pub summary: RunSummary,
     /// Its space names, in order (from `eval.csv`'s header).
     pub spaces: Vec<String>,
@@ -69,7 +67,6 @@ struct SizeRow {
 pub struct Choice {
     /// The goal space.
     pub space: String,
-    /// The strategy.
     pub strategy: String,
     /// Episodes whose goal was drawn uniformly.
     pub uniform: usize,

@@ -12,7 +12,6 @@ pub const ALPHA: f64 = 0.05;
 pub struct Spread {
     /// Seeds.
     pub n: usize,
-    /// Mean.
     pub mean: f64,
     /// Sample standard deviation (0 for one seed).
     pub std: f64,

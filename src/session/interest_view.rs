@@ -33,7 +33,6 @@ pub struct LeafView {
 /// The leaves of a space on two of its dimensions.
 #[derive(Clone, Debug, PartialEq)]
 pub struct InterestView {
-    /// The space.
     pub space: usize,
     /// The two dimensions shown.
     pub dims: [usize; 2],

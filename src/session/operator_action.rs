@@ -5,6 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::math::Real;
+use crate::teacher::ProceduralTeacherId;
 
 /// An answer or an injection as the operator gives it: space names and table points, not
 /// yet resolved against a world.
@@ -24,8 +25,9 @@ pub enum AnswerRule {
     /// Every request is declined.
     #[default]
     Decline,
-    /// The named procedural teacher's rule (`ProceduralTeacher1` ... `4`) answers.
-    Teacher(String),
+    /// This procedural teacher's rule answers (written `Teacher("ProceduralTeacher1")`
+    /// ... `4`; any other name is refused when the script is read).
+    Teacher(ProceduralTeacherId),
     /// These answers in order, then declines.
     Fixed(Vec<ScriptAnswer>),
     /// Requests wait for the person at the console ("ask me"). A headless run has no one to

@@ -48,12 +48,9 @@ impl OperatorScript {
     }
 
     /// What the script holds that no world could use, checked when it loads so that a run
-    /// never meets it half-way: an unknown procedural teacher, an empty procedure or
+    /// never meets it half-way: an empty procedure or
     /// pointing, a number that is not finite.
     fn problem(&self) -> Option<(String, String)> {
-        if let Some(message) = rule_problem(&self.answer) {
-            return Some(("answer".to_string(), message));
-        }
         let fixed = match &self.answer {
             AnswerRule::Fixed(answers) => answers.as_slice(),
             _ => &[],
@@ -81,9 +78,6 @@ impl OperatorScript {
             .iter()
             .enumerate()
             .find_map(|(i, a)| match &a.action {
-                OperatorAction::Rule(rule) => {
-                    rule_problem(rule).map(|message| (format!("actions[{i}].Rule"), message))
-                }
                 OperatorAction::Budget(0) => Some((
                     format!("actions[{i}].Budget"),
                     "a budget of 0 episodes: give the total the run should reach".to_string(),
@@ -152,12 +146,9 @@ impl OperatorScript {
     ) -> Result<OperatorAnswer, ScriptAnswerError> {
         match &self.answer {
             AnswerRule::Decline | AnswerRule::Ask => Ok(OperatorAnswer::Decline),
-            AnswerRule::Teacher(name) => {
+            AnswerRule::Teacher(id) => {
                 let yumi = world.yumi().ok_or(ScriptAnswerError::NeedsTable)?;
-                let teacher = ProceduralTeacher::all(yumi.table())
-                    .into_iter()
-                    .find(|t| &t.name == name)
-                    .ok_or_else(|| ScriptAnswerError::UnknownTeacher(name.clone()))?;
+                let teacher = ProceduralTeacher::all(yumi.table()).swap_remove(id.index());
                 Ok(OperatorAnswer::Procedure(teacher.procedure(&request.goal)))
             }
             AnswerRule::Fixed(answers) => {
@@ -215,27 +206,6 @@ pub fn to_answer(
                 .map(OperatorAnswer::Policy)
                 .ok_or(ScriptAnswerError::Unreachable)
         }
-    }
-}
-
-/// The procedural teachers an answer rule may name (SPEC 2.4).
-pub const PROCEDURAL_TEACHERS: [&str; 4] = [
-    "ProceduralTeacher1",
-    "ProceduralTeacher2",
-    "ProceduralTeacher3",
-    "ProceduralTeacher4",
-];
-
-/// What makes a rule unusable in any world, if anything: a teacher that does not exist.
-pub(crate) fn rule_problem(rule: &AnswerRule) -> Option<String> {
-    match rule {
-        AnswerRule::Teacher(name) if !PROCEDURAL_TEACHERS.contains(&name.as_str()) => {
-            Some(format!(
-                "no procedural teacher is named {name:?}; the teachers are {}",
-                PROCEDURAL_TEACHERS.join(", ")
-            ))
-        }
-        _ => None,
     }
 }
 

@@ -28,7 +28,6 @@ pub struct RegionView {
 /// An open request, explained.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RequestView {
-    /// The request.
     pub request: OperatorRequest,
     /// Episodes in the memory when it opened.
     pub episode: usize,

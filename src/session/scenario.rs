@@ -8,6 +8,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::learner::{Algorithm, LearnerSettings};
 use crate::session::scenario_error::ScenarioError;
+use crate::session::unknown_evaluation_mode_error::UnknownEvaluationModeError;
 use crate::session::yumi_settings::{SettingsProblem, YumiSettings};
 use crate::world::planar_arm::{PlanarArm, PlanarArmSettings};
 use crate::world::{AnyWorld, YumiWorld};
@@ -39,15 +40,13 @@ pub enum EvaluationMode {
 }
 
 impl TryFrom<String> for EvaluationMode {
-    type Error = String;
+    type Error = UnknownEvaluationModeError;
 
-    fn try_from(name: String) -> Result<Self, String> {
+    fn try_from(name: String) -> Result<Self, Self::Error> {
         match name.as_str() {
             "nn" => Ok(Self::Nn),
             "exec" => Ok(Self::Exec),
-            _ => Err(format!(
-                "unknown evaluation mode `{name}`; expected nn or exec"
-            )),
+            _ => Err(UnknownEvaluationModeError(name)),
         }
     }
 }
@@ -100,9 +99,7 @@ impl Default for WorldSettings {
 pub struct Scenario {
     /// Short name, used for run folders.
     pub name: String,
-    /// The world.
     pub world: WorldSettings,
-    /// The algorithm.
     pub algorithm: Algorithm,
     /// The seed of the learner's random generator.
     pub seed: u64,
@@ -195,9 +192,9 @@ impl Scenario {
         let world = match &self.world {
             WorldSettings::Arm(settings) => settings.problem(),
             WorldSettings::PlanarArm(settings) => {
-                settings.problem().map(|message| SettingsProblem {
+                settings.problem().map(|problem| SettingsProblem {
                     field: "world".to_string(),
-                    message,
+                    message: problem.to_string(),
                 })
             }
         };
@@ -254,11 +251,11 @@ impl Scenario {
             WorldSettings::Arm(settings) => AnyWorld::Yumi(Box::new(settings.build(&self.source)?)),
             WorldSettings::PlanarArm(settings) => {
                 let arm =
-                    PlanarArm::new(settings.clone()).map_err(|message| ScenarioError::Invalid {
+                    PlanarArm::new(settings.clone()).map_err(|problem| ScenarioError::Invalid {
                         file: self.source.clone(),
                         position: None,
                         field: "world".to_string(),
-                        message,
+                        message: problem.to_string(),
                     })?;
                 AnyWorld::PlanarArm(arm)
             }

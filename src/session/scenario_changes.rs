@@ -10,7 +10,6 @@ use crate::session::{EvaluationMode, Scenario, ScenarioError};
 /// Changes to a scenario; `None` keeps the scenario's value.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct ScenarioChanges {
-    /// The algorithm (`--algorithm`).
     pub algorithm: Option<Algorithm>,
     /// The episode budget (`--episodes`).
     pub episodes: Option<usize>,

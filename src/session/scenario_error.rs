@@ -3,8 +3,8 @@
 
 use thiserror::Error;
 
-use crate::world::urdf::UrdfError;
-use crate::world::yumi_world::WorldError;
+use crate::world::urdf_error::UrdfError;
+use crate::world::world_error::WorldError;
 
 impl ScenarioError {
     /// Reads a RON file's text, naming it if it cannot: `(file name, text)`.
@@ -33,15 +33,12 @@ pub enum ScenarioError {
     /// The file could not be read.
     #[error("{file}: cannot read the scenario: {source}")]
     Read {
-        /// The file.
         file: String,
-        /// Why.
         source: std::io::Error,
     },
     /// RON syntax, an unknown field, or an out-of-range value.
     #[error("{file}:{line}:{column}: {message}")]
     Parse {
-        /// The file.
         file: String,
         /// 1-based line.
         line: usize,
@@ -53,7 +50,6 @@ pub enum ScenarioError {
     /// Values that are each in range but do not fit together.
     #[error("{file}{position}: {field}: {message}", position = position.map(|(l, c)| format!(":{l}:{c}")).unwrap_or_default())]
     Invalid {
-        /// The file.
         file: String,
         /// Line and column of the field, when it is written in the file.
         position: Option<(usize, usize)>,

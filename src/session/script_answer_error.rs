@@ -43,7 +43,4 @@ pub enum ScriptAnswerError {
     /// Pointing and teachers need the YuMi table.
     #[error("pointing and procedural teachers need the YuMi world's table")]
     NeedsTable,
-    /// A teacher named by a script does not exist.
-    #[error("no procedural teacher named `{0}` (ProceduralTeacher1 to ProceduralTeacher4)")]
-    UnknownTeacher(String),
 }

@@ -1,19 +1,14 @@
 //! A session: a scenario's world, learner, teachers and evaluation schedule, stepped by
 //! its caller (the console between frames, headless runs in a loop, tests directly).
 
-use thiserror::Error;
-
 use crate::eval::benchmark::Benchmark;
-use crate::eval::benchmark_error::BenchmarkError;
 use crate::eval::evaluation::{Evaluation, evaluate_execution, evaluate_nearest};
 use crate::learner::{
     AnswerError, Learner, LearnerState, LearnerStep, OperatorAnswer, OperatorRequest,
 };
 use crate::session::scenario::{EvaluationMode, Scenario, WorldSettings};
-use crate::session::scenario_error::ScenarioError;
-use crate::teacher::{
-    DemoFolder, DemoFolderError, DemoSet, PolicyTeacher, ProceduralTeacher, embedded_demo_sets,
-};
+use crate::session::session_error::SessionError;
+use crate::teacher::{DemoFolder, DemoSet, PolicyTeacher, ProceduralTeacher, embedded_demo_sets};
 use crate::world::{AnyWorld, World};
 
 /// What one step of a session did (the driver turns these into
@@ -28,42 +23,6 @@ pub enum SessionStep {
     AwaitingOperator(OperatorRequest),
     /// The episode budget is spent (and the final evaluation made).
     Finished,
-}
-
-/// A session that cannot be set up.
-#[derive(Debug, Error)]
-pub enum SessionError {
-    /// The scenario or its world.
-    #[error(transparent)]
-    Scenario(#[from] ScenarioError),
-    /// The benchmark file.
-    #[error(transparent)]
-    Benchmark(#[from] BenchmarkError),
-    /// The embedded demonstrations (a build defect).
-    #[error("the embedded demonstrations cannot be read: {0}")]
-    Demonstrations(String),
-    /// The scenario's demonstration folder (`world.demos`) cannot be used.
-    #[error("{file}: world.demos: {problem}")]
-    DemoFolder {
-        /// The scenario file.
-        file: String,
-        /// What is wrong with the folder or one of its files (not a `source`, so that a
-        /// chain of errors prints it once).
-        problem: DemoFolderError,
-    },
-    /// The algorithm needs policy-teacher demonstrations, the scenario names its own arm
-    /// and no demonstration folder: the embedded sets were made for the embedded YuMi.
-    #[error(
-        "{file}: world.demos: {algorithm} needs policy-teacher demonstrations made for this scenario's arm (world.urdf {urdf}); generate them with `sgim demos --scenario {file} --out DIR` and set `demos: Some(\"DIR\")` in the scenario's world"
-    )]
-    DemosNeeded {
-        /// The scenario file.
-        file: String,
-        /// The algorithm's name.
-        algorithm: String,
-        /// The scenario's URDF.
-        urdf: String,
-    },
 }
 
 /// A running session.
@@ -258,7 +217,7 @@ fn teachers(
             let set = sets
                 .iter()
                 .find(|s| s.teacher == *name)
-                .ok_or_else(|| SessionError::Demonstrations(format!("no set for {name}")))?;
+                .ok_or_else(|| SessionError::MissingDemoSet(name.to_string()))?;
             policy_teachers.push(PolicyTeacher::new(set.clone()));
         }
     }

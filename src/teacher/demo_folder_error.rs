@@ -9,14 +9,10 @@ pub enum DemoFolderError {
     #[error(
         "{folder}: the demonstration folder does not exist; make it with `sgim demos --scenario FILE --out DIR`"
     )]
-    MissingFolder {
-        /// The folder.
-        folder: String,
-    },
+    MissingFolder { folder: String },
     /// A file cannot be read (missing, or not readable).
     #[error("{file}: cannot read the demonstrations: {cause}")]
     Read {
-        /// The file.
         file: String,
         /// Why (not a `source`, so that a chain of errors prints it once).
         cause: std::io::Error,
@@ -24,7 +20,6 @@ pub enum DemoFolderError {
     /// A file is not a demonstration set.
     #[error("{file}:{line}:{column}: not a demonstration set: {message}")]
     Parse {
-        /// The file.
         file: String,
         /// 1-based line.
         line: usize,
@@ -36,7 +31,6 @@ pub enum DemoFolderError {
     /// A file holds another teacher's set.
     #[error("{file}: holds the set of {found}; expected {expected}")]
     WrongTeacher {
-        /// The file.
         file: String,
         /// The teacher the file names.
         found: String,
@@ -45,16 +39,12 @@ pub enum DemoFolderError {
     },
     /// A set with no demonstration (a teacher could not answer).
     #[error("{file}: holds no demonstrations")]
-    Empty {
-        /// The file.
-        file: String,
-    },
+    Empty { file: String },
     /// A demonstration made for an arm with another number of joints.
     #[error(
         "{file}: demonstration {index} has a primitive of {found} parameters; this arm's primitives have {expected} (2 per joint): the set was made for another arm"
     )]
     WrongArm {
-        /// The file.
         file: String,
         /// The demonstration, 0-based.
         index: usize,
@@ -68,7 +58,6 @@ pub enum DemoFolderError {
         "{file}: demonstration {index} records {found} outcome spaces; the world has {expected}"
     )]
     WrongSpaces {
-        /// The file.
         file: String,
         /// The demonstration, 0-based.
         index: usize,

@@ -7,7 +7,6 @@ use crate::teacher::demo_targets::Aim;
 /// A candidate demonstration that could not be built.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Failure {
-    /// The teacher.
     pub teacher: String,
     /// The candidate's aims.
     pub aims: Vec<Aim>,

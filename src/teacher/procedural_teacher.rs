@@ -7,6 +7,7 @@ use std::f64::consts::PI;
 use crate::goal::Goal;
 use crate::math::Real;
 use crate::procedure::Procedure;
+use crate::teacher::procedural_teacher_id::ProceduralTeacherId;
 use crate::world::table::{Table, TablePoint};
 
 /// The four rules.
@@ -32,9 +33,10 @@ const OMEGA4: usize = 4;
 /// A procedural teacher of the YuMi table.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ProceduralTeacher {
+    /// Which of the four it is (its name: `ProceduralTeacher1` ...).
+    pub id: ProceduralTeacherId,
     /// Its name, e.g. `ProceduralTeacher1`.
     pub name: String,
-    /// Its rule.
     pub rule: ProceduralRule,
     table: Table,
 }
@@ -49,9 +51,10 @@ impl ProceduralTeacher {
             ProceduralRule::MakeSound,
         ]
         .into_iter()
-        .enumerate()
-        .map(|(i, rule)| Self {
-            name: format!("ProceduralTeacher{}", i + 1),
+        .zip(ProceduralTeacherId::all())
+        .map(|(rule, id)| Self {
+            id,
+            name: id.to_string(),
             rule,
             table: table.clone(),
         })

@@ -31,7 +31,6 @@ use crate::world::{ComplexPolicy, Primitive, YumiWorld};
 pub struct RefineBudget {
     /// Noise vectors.
     pub draws: usize,
-    /// Candidates.
     pub candidates: usize,
 }
 
@@ -66,9 +65,7 @@ const OFF_TARGET: Real = 1.0;
 /// plus their mean capped distance over [`CAP`] (lower is better).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Refined {
-    /// The primitive.
     pub primitive: Primitive,
-    /// Its cost.
     pub cost: Real,
 }
 

@@ -85,7 +85,6 @@ impl Default for SearchSettings {
 /// A primitive found by the search and where it touches.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Touch {
-    /// The primitive.
     pub primitive: Primitive,
     /// Where it touches the table, table coordinates.
     pub reached: TablePoint,

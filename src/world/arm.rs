@@ -36,7 +36,6 @@ pub enum ShapeGeometry {
         a: Point3,
         /// The other end.
         b: Point3,
-        /// Radius.
         radius: Real,
     },
     /// A box.
@@ -47,12 +46,7 @@ pub enum ShapeGeometry {
         half_extents: Vector3,
     },
     /// A ball.
-    Ball {
-        /// Centre.
-        centre: Point3,
-        /// Radius.
-        radius: Real,
-    },
+    Ball { centre: Point3, radius: Real },
     /// The convex hull of a collision mesh: its vertices (every one on the hull).
     Hull {
         /// The hull's vertices.

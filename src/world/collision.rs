@@ -177,6 +177,52 @@ pub struct CollisionModel {
     self_pairs: Vec<(usize, usize, Real)>,
 }
 
+/// Every static obstacle: the base shapes (the torso), the left arm mirrored at the start
+/// posture when the settings want it, and the scenario's boxes.
+fn gather_obstacles(
+    arm: &ArmModel,
+    start: &ArmPose,
+    settings: &CollisionSettings,
+    boxes: &[BoxObstacle],
+) -> Vec<Obstacle> {
+    let mut obstacles = Vec::new();
+    for base in &arm.base_shapes {
+        obstacles.push(static_obstacle(
+            "torso",
+            ObstacleKind::Torso,
+            &base.geometry,
+            &Isometry3::identity(),
+        ));
+    }
+    if settings.left_arm {
+        for shape in &arm.link_shapes {
+            let mirrored = mirror(&shape.geometry, &start.frames[shape.frame]);
+            obstacles.push(static_obstacle(
+                "left arm",
+                ObstacleKind::LeftArm,
+                &mirrored,
+                &Isometry3::identity(),
+            ));
+        }
+    }
+    for (index, obstacle) in boxes.iter().enumerate() {
+        let geometry = ShapeGeometry::Cuboid {
+            pose: Isometry3::translation(obstacle.centre.x, obstacle.centre.y, obstacle.centre.z),
+            half_extents: obstacle.half_extents,
+        };
+        obstacles.push(Obstacle {
+            name: format!("obstacle {}", index + 1),
+            kind: ObstacleKind::Scenario,
+            lower: obstacle.centre - obstacle.half_extents,
+            upper: obstacle.centre + obstacle.half_extents,
+            bounding: placed_static(&geometry, &Isometry3::identity()),
+            pose: Pose::from_translation(to_vector(&obstacle.centre)),
+            shape: Box::new(Cuboid::new(to_vector(&obstacle.half_extents))),
+        });
+    }
+    obstacles
+}
+
 impl CollisionModel {
     /// Gathers the arm's shapes, its base shapes (the torso), the left arm and the
     /// scenario's boxes, and decides which pairs to test from the start posture (module
@@ -188,45 +234,7 @@ impl CollisionModel {
         boxes: &[BoxObstacle],
     ) -> Result<Self, StartContact> {
         let start = pose_at(arm, start_posture);
-        let mut obstacles = Vec::new();
-        for base in &arm.base_shapes {
-            obstacles.push(static_obstacle(
-                "torso",
-                ObstacleKind::Torso,
-                &base.geometry,
-                &Isometry3::identity(),
-            ));
-        }
-        if settings.left_arm {
-            for shape in &arm.link_shapes {
-                let mirrored = mirror(&shape.geometry, &start.frames[shape.frame]);
-                obstacles.push(static_obstacle(
-                    "left arm",
-                    ObstacleKind::LeftArm,
-                    &mirrored,
-                    &Isometry3::identity(),
-                ));
-            }
-        }
-        for (index, obstacle) in boxes.iter().enumerate() {
-            let geometry = ShapeGeometry::Cuboid {
-                pose: Isometry3::translation(
-                    obstacle.centre.x,
-                    obstacle.centre.y,
-                    obstacle.centre.z,
-                ),
-                half_extents: obstacle.half_extents,
-            };
-            obstacles.push(Obstacle {
-                name: format!("obstacle {}", index + 1),
-                kind: ObstacleKind::Scenario,
-                lower: obstacle.centre - obstacle.half_extents,
-                upper: obstacle.centre + obstacle.half_extents,
-                bounding: placed_static(&geometry, &Isometry3::identity()),
-                pose: Pose::from_translation(to_vector(&obstacle.centre)),
-                shape: Box::new(Cuboid::new(to_vector(&obstacle.half_extents))),
-            });
-        }
+        let obstacles = gather_obstacles(arm, &start, settings, boxes);
         let mut shapes: Vec<MovingShape> = arm
             .link_shapes
             .iter()
@@ -376,6 +384,16 @@ impl CollisionModel {
                 }
             }
         }
+        self.first_self_contact(pose, scratch)
+    }
+
+    /// The first contact between two of the arm's own shapes, once `scratch` holds this
+    /// pose's rotations and bounding centres.
+    fn first_self_contact(
+        &self,
+        pose: &ArmPose,
+        scratch: &mut CollisionScratch,
+    ) -> Option<Contact> {
         for &(a, b, reach_squared) in &self.self_pairs {
             let (centre_a, centre_b) = (scratch.centres[a], scratch.centres[b]);
             if (centre_b - centre_a).norm_squared() > reach_squared {

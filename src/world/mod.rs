@@ -1,5 +1,9 @@
 //! The embedded world: the YuMi arm driven by DMPs, its collisions, and the interactive
 //! table with its two disks and its sound.
+//!
+//! May import: `space`, `range` and the leaves (`math`, `warning`, `input_file`). Never
+//! `teacher`, `learner` or above: the world executes policies and knows nothing of who
+//! chose them.
 
 pub mod any_world;
 pub mod arm;
@@ -8,12 +12,14 @@ pub mod dmp;
 pub mod environment;
 pub mod inverse_kinematics;
 pub mod kinematics;
+pub mod mesh_error;
 pub mod mesh_path;
 pub mod noise_key;
 pub mod obj_mesh;
 pub mod outcome;
 pub mod placement_search;
 pub mod planar_arm;
+pub mod planar_arm_error;
 pub mod policy;
 pub mod reachability;
 pub mod shape_bounds;
@@ -25,6 +31,8 @@ pub(crate) mod test_arm;
 pub mod touch_script;
 pub mod trace;
 pub mod urdf;
+pub mod urdf_error;
+pub mod world_error;
 pub mod yumi_world;
 
 pub use any_world::AnyWorld;

@@ -3,11 +3,11 @@
 use std::path::Path;
 
 use crate::math::{Point3, Real};
+use crate::world::mesh_error::MeshError;
 
 /// Every vertex of every model in the OBJ file at `path`, in the file's units.
-pub fn obj_vertices(path: &Path) -> Result<Vec<Point3>, String> {
-    let file = crate::input_file::open_regular(path, crate::input_file::MAX_MESH_BYTES)
-        .map_err(|error| error.to_string())?;
+pub fn obj_vertices(path: &Path) -> Result<Vec<Point3>, MeshError> {
+    let file = crate::input_file::open_regular(path, crate::input_file::MAX_MESH_BYTES)?;
     let mut reader = std::io::BufReader::new(file);
     let options = tobj::LoadOptions {
         triangulate: false,
@@ -18,7 +18,7 @@ pub fn obj_vertices(path: &Path) -> Result<Vec<Point3>, String> {
     let (models, _) = tobj::load_obj_buf(&mut reader, &options, |_| {
         Err(tobj::LoadError::GenericFailure)
     })
-    .map_err(|error| format!("not a readable OBJ: {error}"))?;
+    .map_err(|error| MeshError::NotObj(error.to_string()))?;
     Ok(models
         .iter()
         .flat_map(|model| model.mesh.positions.chunks_exact(3))

@@ -53,6 +53,7 @@ use serde::{Deserialize, Serialize};
 use crate::math::Real;
 use crate::space::OutcomeSpace;
 use crate::world::noise_key::{mix, splitmix64};
+use crate::world::planar_arm_error::PlanarArmError;
 use crate::world::{Cancellation, ComplexPolicy, Outcome, Primitive, World};
 
 /// Name of the planar arm's only outcome space.
@@ -103,33 +104,21 @@ impl Default for PlanarArmSettings {
 
 impl PlanarArmSettings {
     /// What is wrong with these settings, naming the field, or `None` if they are usable.
-    pub fn problem(&self) -> Option<String> {
+    pub fn problem(&self) -> Option<PlanarArmError> {
         if self.joints == 0 || self.joints > MAX_JOINTS {
-            return Some(format!(
-                "joints = {} must lie in 1..={MAX_JOINTS}",
-                self.joints
-            ));
+            return Some(PlanarArmError::Joints(self.joints));
         }
         if !(self.joint_limit.is_finite()
             && self.joint_limit > 0.0
             && self.joint_limit <= std::f64::consts::PI)
         {
-            return Some(format!(
-                "joint_limit = {} must lie in (0, pi] radians",
-                self.joint_limit
-            ));
+            return Some(PlanarArmError::JointLimit(self.joint_limit));
         }
         if !(self.length_ratio.is_finite() && self.length_ratio > 0.0) {
-            return Some(format!(
-                "length_ratio = {} must be finite and positive",
-                self.length_ratio
-            ));
+            return Some(PlanarArmError::LengthRatio(self.length_ratio));
         }
         if !(self.noise.is_finite() && self.noise >= 0.0) {
-            return Some(format!(
-                "noise = {} must be finite and non-negative",
-                self.noise
-            ));
+            return Some(PlanarArmError::Noise(self.noise));
         }
         None
     }
@@ -145,7 +134,7 @@ pub struct PlanarArm {
 
 impl PlanarArm {
     /// Builds the arm, or says what is wrong with `settings` (as `settings.problem()`).
-    pub fn new(settings: PlanarArmSettings) -> Result<Self, String> {
+    pub fn new(settings: PlanarArmSettings) -> Result<Self, PlanarArmError> {
         if let Some(problem) = settings.problem() {
             return Err(problem);
         }
@@ -374,7 +363,7 @@ mod tests {
             ),
         ];
         for (settings, field) in bad {
-            let problem = settings.problem().expect("should be refused");
+            let problem = settings.problem().expect("should be refused").to_string();
             assert!(problem.starts_with(field), "{problem}");
         }
         assert_eq!(

@@ -3,13 +3,12 @@
 use std::path::Path;
 
 use crate::math::{Point3, Real};
+use crate::world::mesh_error::MeshError;
 
 /// Every vertex of the STL file at `path`, in the file's units.
-pub fn stl_vertices(path: &Path) -> Result<Vec<Point3>, String> {
-    let mut file = crate::input_file::open_regular(path, crate::input_file::MAX_MESH_BYTES)
-        .map_err(|error| error.to_string())?;
-    let mesh =
-        stl_io::read_stl(&mut file).map_err(|error| format!("not a readable STL: {error}"))?;
+pub fn stl_vertices(path: &Path) -> Result<Vec<Point3>, MeshError> {
+    let mut file = crate::input_file::open_regular(path, crate::input_file::MAX_MESH_BYTES)?;
+    let mesh = stl_io::read_stl(&mut file).map_err(MeshError::NotStl)?;
     Ok(mesh
         .vertices
         .iter()

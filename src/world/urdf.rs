@@ -9,177 +9,22 @@
 use std::collections::HashMap;
 
 use nalgebra::{Translation3, Unit};
-use thiserror::Error;
 use urdf_rs::{Geometry, JointType};
 
 use crate::input_file::{MAX_TEXT_BYTES, read_text};
 use crate::math::{Isometry3, Point3, Real, UnitQuaternion, Vector3};
 use crate::world::arm::{ArmJoint, ArmModel, LinkShape, ShapeGeometry};
 use crate::world::collision::convex_hull;
+use crate::world::mesh_error::MeshError;
 use crate::world::mesh_path::MeshSearch;
 use crate::world::obj_mesh::obj_vertices;
 use crate::world::stl_mesh::stl_vertices;
+use crate::world::urdf_error::UrdfError;
 
 /// The embedded default arm: the right arm of an ABB YuMi.
 pub const EMBEDDED_YUMI_URDF: &str = include_str!("../../assets/yumi_right_arm.urdf");
 /// The name under which the embedded URDF is reported.
 pub const EMBEDDED_YUMI_SOURCE: &str = "embedded:assets/yumi_right_arm.urdf";
-
-/// A URDF that cannot be used, with the file it came from.
-#[derive(Debug, Error)]
-pub enum UrdfError {
-    /// The file could not be read.
-    #[error("{file}: cannot read the URDF: {source}")]
-    Read {
-        /// The file.
-        file: String,
-        /// Why.
-        source: std::io::Error,
-    },
-    /// The XML is not a URDF urdf-rs can read.
-    #[error("{file}: not a readable URDF: {message}")]
-    Malformed {
-        /// The file.
-        file: String,
-        /// The parser's message.
-        message: String,
-    },
-    /// The named tip link is not in the file.
-    #[error("{file}: no link named `{tip_link}` (the scenario's tip link); links are: {links}")]
-    MissingTipLink {
-        /// The file.
-        file: String,
-        /// The link asked for.
-        tip_link: String,
-        /// The links present.
-        links: String,
-    },
-    /// The joint chain does not connect the base to the tip link.
-    #[error(
-        "{file}: the joint chain from the base link `{root}` does not reach the tip link `{tip_link}`"
-    )]
-    ChainBroken {
-        /// The file.
-        file: String,
-        /// The base link found.
-        root: String,
-        /// The tip link.
-        tip_link: String,
-    },
-    /// Not exactly one root link.
-    #[error("{file}: expected one base link (a link no joint moves), found {found}")]
-    Roots {
-        /// The file.
-        file: String,
-        /// The roots found, comma separated (or `none`).
-        found: String,
-    },
-    /// A moving joint of the chain lacks usable limits.
-    #[error(
-        "{file}: joint `{joint}` lacks limits (lower {lower}, upper {upper}); give it <limit lower=\"..\" upper=\"..\"/> with lower < upper"
-    )]
-    MissingLimits {
-        /// The file.
-        file: String,
-        /// The joint.
-        joint: String,
-        /// Its lower limit as read.
-        lower: Real,
-        /// Its upper limit as read.
-        upper: Real,
-    },
-    /// A joint of the chain is neither revolute, continuous nor fixed.
-    #[error(
-        "{file}: joint `{joint}` is {kind:?}; the chain to the tip may hold revolute, continuous and fixed joints only"
-    )]
-    UnsupportedJoint {
-        /// The file.
-        file: String,
-        /// The joint.
-        joint: String,
-        /// Its type.
-        kind: JointType,
-    },
-    /// A mesh file that is not where the URDF says.
-    #[error("{file}: link `{link}`: mesh `{mesh}` not found (tried {tried}); {hint}")]
-    MeshNotFound {
-        /// The file.
-        file: String,
-        /// The link.
-        link: String,
-        /// The file name as the URDF gives it.
-        mesh: String,
-        /// The paths tried, comma separated (`nothing` when none could be formed).
-        tried: String,
-        /// How to fix it.
-        hint: String,
-    },
-    /// A mesh format the simulator does not read.
-    #[error(
-        "{file}: link `{link}`: mesh `{mesh}` is {format}; collision meshes must be STL or OBJ{advice}"
-    )]
-    MeshFormat {
-        /// The file.
-        file: String,
-        /// The link.
-        link: String,
-        /// The mesh file name.
-        mesh: String,
-        /// What it is (its extension).
-        format: String,
-        /// What to do (converting a Collada file, for one).
-        advice: String,
-    },
-    /// A mesh file that cannot be read, or whose vertices make no solid.
-    #[error("{file}: link `{link}`: mesh `{mesh}`: {reason}")]
-    MeshUnusable {
-        /// The file.
-        file: String,
-        /// The link.
-        link: String,
-        /// The mesh file (as resolved).
-        mesh: String,
-        /// Why.
-        reason: String,
-    },
-    /// A mesh scale that is not three finite non-zero numbers.
-    #[error("{file}: link `{link}`: mesh scale {scale:?} must be three finite, non-zero numbers")]
-    MeshScale {
-        /// The file.
-        file: String,
-        /// The link.
-        link: String,
-        /// The scale as read.
-        scale: [Real; 3],
-    },
-    /// A number that must be finite is not, or a size that must be positive is not.
-    #[error("{file}: {element}: {problem}")]
-    BadNumber {
-        /// The file.
-        file: String,
-        /// The joint or link and the attribute, e.g. `joint `j1` origin`.
-        element: String,
-        /// What is wrong, quoting the value.
-        problem: String,
-    },
-    /// Elements nested deeper than any robot description needs (the reader would exhaust
-    /// its stack).
-    #[error("{file}: elements nested {depth} deep; a URDF needs at most {MAX_XML_DEPTH}")]
-    TooDeep {
-        /// The file.
-        file: String,
-        /// The depth found (counting stops just past the limit).
-        depth: usize,
-    },
-    /// The chain to the tip has no moving joint.
-    #[error("{file}: the chain to `{tip_link}` has no revolute joint")]
-    NoJoints {
-        /// The file.
-        file: String,
-        /// The tip link.
-        tip_link: String,
-    },
-}
 
 /// What a scenario says about reading its URDF.
 #[derive(Clone, Debug, PartialEq)]
@@ -253,7 +98,36 @@ fn arm_from_text(
     search: &MeshSearch,
 ) -> Result<ArmModel, UrdfError> {
     let tip_link = options.tip_link.as_str();
-    let tip_offset = options.tip_offset;
+    let robot = parse_robot(text, file, tip_link)?;
+    let (root, chain) = chain_to_tip(&robot, file, tip_link)?;
+    let (joints, mut attachment) = chain_joints(&chain, root, file, options)?;
+    if joints.is_empty() {
+        return Err(UrdfError::NoJoints {
+            file: file.to_string(),
+            tip_link: tip_link.to_string(),
+        });
+    }
+    let (tip_frame, tip_fixed) = attachment[tip_link];
+    debug_assert_eq!(tip_frame, joints.len());
+    let tip_in_last_frame = tip_fixed * Point3::from(options.tip_offset);
+    attach_fixed_links(&robot, &mut attachment);
+    let (link_shapes, base_shapes) = collision_shapes(&robot, &attachment, file, search)?;
+    Ok(ArmModel {
+        source: file.to_string(),
+        joints,
+        tip_link: tip_link.to_string(),
+        tip_in_last_frame,
+        link_shapes,
+        base_shapes,
+    })
+}
+
+/// Where each link rigidly attached to a chain frame sits: (frame index, offset), frame 0
+/// being the base.
+type Attachment<'a> = HashMap<&'a str, (usize, Isometry3)>;
+
+/// The URDF read and its numbers checked, with the tip link among its links.
+fn parse_robot(text: &str, file: &str, tip_link: &str) -> Result<urdf_rs::Robot, UrdfError> {
     if let Some(depth) = nesting_beyond(text, MAX_XML_DEPTH) {
         return Err(UrdfError::TooDeep {
             file: file.to_string(),
@@ -264,17 +138,16 @@ fn arm_from_text(
         file: file.to_string(),
         message: error.to_string(),
     })?;
-    let file = file.to_string();
     if let Some((element, problem)) = number_problem(&robot) {
         return Err(UrdfError::BadNumber {
-            file,
+            file: file.to_string(),
             element,
             problem,
         });
     }
     if !robot.links.iter().any(|link| link.name == tip_link) {
         return Err(UrdfError::MissingTipLink {
-            file,
+            file: file.to_string(),
             tip_link: tip_link.to_string(),
             links: robot
                 .links
@@ -284,6 +157,16 @@ fn arm_from_text(
                 .join(", "),
         });
     }
+    Ok(robot)
+}
+
+/// The single root link and the joints from it down to the tip, in order; a second root,
+/// a cycle or a dangling parent is refused.
+fn chain_to_tip<'a>(
+    robot: &'a urdf_rs::Robot,
+    file: &str,
+    tip_link: &'a str,
+) -> Result<(&'a str, Vec<&'a urdf_rs::Joint>), UrdfError> {
     let joint_of_child: HashMap<&str, &urdf_rs::Joint> = robot
         .joints
         .iter()
@@ -295,44 +178,51 @@ fn arm_from_text(
         .map(|l| l.name.as_str())
         .filter(|name| !joint_of_child.contains_key(name))
         .collect();
-    if roots.len() != 1 {
+    let [root] = roots[..] else {
         let found = if roots.is_empty() {
             "none".to_string()
         } else {
             roots.join(", ")
         };
-        return Err(UrdfError::Roots { file, found });
-    }
-    let root = roots[0];
-
+        return Err(UrdfError::Roots {
+            file: file.to_string(),
+            found,
+        });
+    };
+    let broken = || UrdfError::ChainBroken {
+        file: file.to_string(),
+        root: root.to_string(),
+        tip_link: tip_link.to_string(),
+    };
     // Walk from the tip up to the base; a cycle or a dangling parent breaks the chain.
     let mut chain: Vec<&urdf_rs::Joint> = Vec::new();
     let mut link = tip_link;
     while link != root {
         let Some(joint) = joint_of_child.get(link) else {
-            return Err(UrdfError::ChainBroken {
-                file,
-                root: root.to_string(),
-                tip_link: tip_link.to_string(),
-            });
+            return Err(broken());
         };
         if chain.len() > robot.joints.len() {
-            return Err(UrdfError::ChainBroken {
-                file,
-                root: root.to_string(),
-                tip_link: tip_link.to_string(),
-            });
+            return Err(broken());
         }
         chain.push(joint);
         link = joint.parent.link.as_str();
     }
     chain.reverse();
+    Ok((root, chain))
+}
 
-    // Frame of every link rigidly attached to a chain frame: (frame index, offset).
-    let mut attachment: HashMap<&str, (usize, Isometry3)> = HashMap::new();
+/// The moving joints of the chain, and where each of its links sits (a fixed joint
+/// attaches its child to the frame before it).
+fn chain_joints<'a>(
+    chain: &[&'a urdf_rs::Joint],
+    root: &'a str,
+    file: &str,
+    options: &UrdfOptions,
+) -> Result<(Vec<ArmJoint>, Attachment<'a>), UrdfError> {
+    let mut attachment: Attachment<'a> = HashMap::new();
     attachment.insert(root, (0, Isometry3::identity()));
     let mut joints = Vec::new();
-    for joint in &chain {
+    for joint in chain {
         let (frame, offset) = attachment[joint.parent.link.as_str()];
         let origin = offset * pose_of(&joint.origin);
         match &joint.joint_type {
@@ -340,36 +230,7 @@ fn arm_from_text(
                 attachment.insert(joint.child.link.as_str(), (frame, origin));
             }
             JointType::Revolute | JointType::Continuous => {
-                let limit = &joint.limit;
-                // A continuous joint has no limits: it gets the scenario's range.
-                let (lower, upper) = if joint.joint_type == JointType::Continuous {
-                    (options.continuous_range[0], options.continuous_range[1])
-                } else {
-                    (limit.lower, limit.upper)
-                };
-                let usable = lower.is_finite() && upper.is_finite() && lower < upper;
-                if !usable {
-                    return Err(UrdfError::MissingLimits {
-                        file,
-                        joint: joint.name.clone(),
-                        lower,
-                        upper,
-                    });
-                }
-                let axis = Vector3::from(joint.axis.xyz.0);
-                joints.push(ArmJoint {
-                    name: joint.name.clone(),
-                    child_link: joint.child.link.clone(),
-                    origin,
-                    axis: Unit::new_normalize(axis),
-                    lower,
-                    upper,
-                    max_speed: if limit.velocity > 0.0 && limit.velocity.is_finite() {
-                        limit.velocity
-                    } else {
-                        Real::INFINITY
-                    },
-                });
+                joints.push(moving_joint(joint, origin, file, options)?);
                 attachment.insert(
                     joint.child.link.as_str(),
                     (joints.len(), Isometry3::identity()),
@@ -377,25 +238,57 @@ fn arm_from_text(
             }
             other => {
                 return Err(UrdfError::UnsupportedJoint {
-                    file,
+                    file: file.to_string(),
                     joint: joint.name.clone(),
                     kind: other.clone(),
                 });
             }
         }
     }
-    if joints.is_empty() {
-        return Err(UrdfError::NoJoints {
-            file,
-            tip_link: tip_link.to_string(),
+    Ok((joints, attachment))
+}
+
+/// A revolute or continuous joint of the chain, at `origin` in its parent's frame; its
+/// limits must be usable (a continuous joint has none: it gets the scenario's range).
+fn moving_joint(
+    joint: &urdf_rs::Joint,
+    origin: Isometry3,
+    file: &str,
+    options: &UrdfOptions,
+) -> Result<ArmJoint, UrdfError> {
+    let limit = &joint.limit;
+    let (lower, upper) = if joint.joint_type == JointType::Continuous {
+        (options.continuous_range[0], options.continuous_range[1])
+    } else {
+        (limit.lower, limit.upper)
+    };
+    if !(lower.is_finite() && upper.is_finite() && lower < upper) {
+        return Err(UrdfError::MissingLimits {
+            file: file.to_string(),
+            joint: joint.name.clone(),
+            lower,
+            upper,
         });
     }
-    let (tip_frame, tip_fixed) = attachment[tip_link];
-    debug_assert_eq!(tip_frame, joints.len());
-    let tip_in_last_frame = tip_fixed * Point3::from(tip_offset);
+    let axis = Vector3::from(joint.axis.xyz.0);
+    Ok(ArmJoint {
+        name: joint.name.clone(),
+        child_link: joint.child.link.clone(),
+        origin,
+        axis: Unit::new_normalize(axis),
+        lower,
+        upper,
+        max_speed: if limit.velocity > 0.0 && limit.velocity.is_finite() {
+            limit.velocity
+        } else {
+            Real::INFINITY
+        },
+    })
+}
 
-    // Links hanging off the chain by fixed joints (the hand) move with their chain frame;
-    // links behind other moving joints (fingers, the other arm) are not simulated.
+/// Links hanging off the chain by fixed joints (the hand) move with their chain frame;
+/// links behind other moving joints (fingers, the other arm) are not simulated.
+fn attach_fixed_links<'a>(robot: &'a urdf_rs::Robot, attachment: &mut Attachment<'a>) {
     let mut grew = true;
     while grew {
         grew = false;
@@ -410,7 +303,16 @@ fn arm_from_text(
             }
         }
     }
+}
 
+/// The collision shapes of every simulated link: those that move (frame 1 on) and those of
+/// the base (frame 0).
+fn collision_shapes(
+    robot: &urdf_rs::Robot,
+    attachment: &Attachment<'_>,
+    file: &str,
+    search: &MeshSearch,
+) -> Result<(Vec<LinkShape>, Vec<LinkShape>), UrdfError> {
     let mut link_shapes = Vec::new();
     let mut base_shapes = Vec::new();
     for link in &robot.links {
@@ -419,30 +321,10 @@ fn arm_from_text(
         };
         for collision in &link.collision {
             let pose = offset * pose_of(&collision.origin);
-            let geometry = match &collision.geometry {
-                Geometry::Capsule { radius, length } | Geometry::Cylinder { radius, length } => {
-                    ShapeGeometry::Capsule {
-                        a: pose * Point3::new(0.0, 0.0, -length / 2.0),
-                        b: pose * Point3::new(0.0, 0.0, length / 2.0),
-                        radius: *radius,
-                    }
-                }
-                Geometry::Box { size } => ShapeGeometry::Cuboid {
-                    pose,
-                    half_extents: Vector3::from(size.0) / 2.0,
-                },
-                Geometry::Sphere { radius } => ShapeGeometry::Ball {
-                    centre: pose * Point3::origin(),
-                    radius: *radius,
-                },
-                Geometry::Mesh { filename, scale } => {
-                    mesh_geometry(&file, &link.name, filename, scale.as_ref(), &pose, search)?
-                }
-            };
             let shape = LinkShape {
                 link: link.name.clone(),
                 frame,
-                geometry,
+                geometry: shape_geometry(&collision.geometry, &pose, file, &link.name, search)?,
             };
             if frame == 0 {
                 base_shapes.push(shape);
@@ -451,14 +333,36 @@ fn arm_from_text(
             }
         }
     }
+    Ok((link_shapes, base_shapes))
+}
 
-    Ok(ArmModel {
-        source: file,
-        joints,
-        tip_link: tip_link.to_string(),
-        tip_in_last_frame,
-        link_shapes,
-        base_shapes,
+/// One collision element's geometry, placed at `pose` in its frame.
+fn shape_geometry(
+    geometry: &Geometry,
+    pose: &Isometry3,
+    file: &str,
+    link: &str,
+    search: &MeshSearch,
+) -> Result<ShapeGeometry, UrdfError> {
+    Ok(match geometry {
+        Geometry::Capsule { radius, length } | Geometry::Cylinder { radius, length } => {
+            ShapeGeometry::Capsule {
+                a: pose * Point3::new(0.0, 0.0, -length / 2.0),
+                b: pose * Point3::new(0.0, 0.0, length / 2.0),
+                radius: *radius,
+            }
+        }
+        Geometry::Box { size } => ShapeGeometry::Cuboid {
+            pose: *pose,
+            half_extents: Vector3::from(size.0) / 2.0,
+        },
+        Geometry::Sphere { radius } => ShapeGeometry::Ball {
+            centre: pose * Point3::origin(),
+            radius: *radius,
+        },
+        Geometry::Mesh { filename, scale } => {
+            mesh_geometry(file, link, filename, scale.as_ref(), pose, search)?
+        }
     })
 }
 
@@ -582,7 +486,7 @@ fn mesh_geometry(
         .extension()
         .map(|e| e.to_string_lossy().to_ascii_lowercase())
         .unwrap_or_default();
-    let read: fn(&std::path::Path) -> Result<Vec<Point3>, String> = match extension.as_str() {
+    let read: fn(&std::path::Path) -> Result<Vec<Point3>, MeshError> = match extension.as_str() {
         "stl" => stl_vertices,
         "obj" => obj_vertices,
         other => {
@@ -628,7 +532,7 @@ fn mesh_geometry(
         mesh: path.display().to_string(),
         reason,
     };
-    let vertices = read(&path).map_err(unusable)?;
+    let vertices = read(&path).map_err(|error| unusable(error.to_string()))?;
     if let Some(bad) = vertices
         .iter()
         .find(|v| !v.coords.iter().all(|c| c.is_finite()))

@@ -3,8 +3,6 @@
 //! the interactive table; `execute` turns a complex policy into an outcome in the five
 //! spaces, with its robot time.
 
-use thiserror::Error;
-
 use crate::math::{Point3, Real};
 use crate::space::OutcomeSpace;
 use crate::world::arm::ArmModel;
@@ -16,61 +14,11 @@ use crate::world::kinematics::{ArmPose, forward_kinematics, pose_at};
 use crate::world::table::Table;
 use crate::world::table_state::{TableState, TouchEffect};
 use crate::world::trace::{ExecutionTrace, PrimitiveTrace, SurfaceTouch};
+use crate::world::world_error::WorldError;
 use crate::world::{Cancellation, ComplexPolicy, Outcome, Primitive, World};
 
 /// Names of the five outcome spaces, in [`Outcome::points`] order.
 pub const YUMI_SPACE_NAMES: [&str; 5] = ["omega0", "omega1", "omega2", "omega3", "omega4"];
-
-/// A world that cannot be built from its settings.
-#[derive(Debug, Error, PartialEq)]
-pub enum WorldError {
-    /// The start posture does not have one angle per joint.
-    #[error(
-        "start_posture_deg has {found} angles but the arm `{source_name}` has {expected} joints"
-    )]
-    StartPostureLength {
-        /// The URDF.
-        source_name: String,
-        /// Joints of the arm.
-        expected: usize,
-        /// Angles given.
-        found: usize,
-    },
-    /// A start angle lies outside its joint's limits.
-    #[error(
-        "start_posture: {joint} = {degrees:.2} degrees lies outside its limits [{lower:.2}, {upper:.2}] degrees"
-    )]
-    StartPostureOutOfLimits {
-        /// The joint.
-        joint: String,
-        /// The angle given.
-        degrees: Real,
-        /// Lower limit, degrees.
-        lower: Real,
-        /// Upper limit, degrees.
-        upper: Real,
-    },
-    /// The start posture already collides.
-    #[error(
-        "start_posture_deg: link {link} collides with the {with}; every policy would be cancelled"
-    )]
-    StartPostureCollides {
-        /// The link.
-        link: String,
-        /// What it hits.
-        with: String,
-    },
-    /// The start posture has the tip on or below the surface.
-    #[error(
-        "start_posture_deg: the tool tip is at z = {z:.4} m, on or below the work surface (surface_z = {surface_z} m)"
-    )]
-    StartTipOnSurface {
-        /// Tip height.
-        z: Real,
-        /// The surface's height.
-        surface_z: Real,
-    },
-}
 
 /// How close below the surface (metres) the bisected crossing must be: the recorded touch
 /// point is where the tip is, on the surface within this distance.

@@ -1,25 +1,15 @@
-//! The help screen (`?`): every key, the command line, the mouse.
+//! The help screen (`?`): every key (written from the keymap, so it says what the keys
+//! do), the form, the command line, the mouse.
 
 use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::text::Line;
 use ratatui::widgets::{Block, Clear, Paragraph, Wrap};
 
-/// The help text, one line per entry.
-pub const HELP: [&str; 30] = [
-    "space   pause / resume            .   one episode, then pause",
-    "+ -     speed steps (1/s ... 1000/s, max)",
-    "a       answer the open request   d   decline it (Ctrl-D too)",
-    "t       the form filled with the procedural teacher's suggestion",
-    "i       inject a procedure        p   inject a pointing policy",
-    "r       requests: ask me, a teacher's rule (1-4), decline all",
-    "s       save                      S   save as",
-    "o       load a save (asks before leaving unsaved episodes)",
-    "q       quit (asks when episodes are unsaved; a second q forces)",
-    "Tab     next panel                1-5 space of the interest map",
-    "[ ]     strategy of the interest map (best over strategies first)",
-    "< >     the two dimensions drawn  l   log scale of the errors",
-    "?       this help                 :   command line",
+use crate::console::keymap::help_lines;
+
+/// The help below the key lines: the form, the command line, the coordinates.
+pub const MORE_HELP: [&str; 17] = [
     "",
     "In the form: click the table map (or move the crosshair with the arrows",
     "and press space) to add a point tagged with its space (0-3; Omega3 takes",
@@ -39,10 +29,18 @@ pub const HELP: [&str; 30] = [
     "",
 ];
 
+/// The whole help, one line per entry: the keys, written from the keymap, then the rest.
+pub fn help_text() -> Vec<String> {
+    let mut lines = help_lines();
+    lines.extend(MORE_HELP.iter().map(|line| line.to_string()));
+    lines
+}
+
 /// Draws the help over `area`.
 pub fn draw(frame: &mut Frame, area: Rect) {
     let width = area.width.min(84);
-    let height = area.height.min(HELP.len() as u16 + 2);
+    let text = help_text();
+    let height = area.height.min(text.len() as u16 + 2);
     let popup = Rect {
         x: area.x + (area.width - width) / 2,
         y: area.y + (area.height - height) / 2,
@@ -50,7 +48,7 @@ pub fn draw(frame: &mut Frame, area: Rect) {
         height,
     };
     frame.render_widget(Clear, popup);
-    let lines: Vec<Line> = HELP.iter().map(|l| Line::from(*l)).collect();
+    let lines: Vec<Line> = text.into_iter().map(Line::from).collect();
     frame.render_widget(
         Paragraph::new(lines)
             .block(Block::bordered().title(" Help · Esc closes "))

@@ -6,7 +6,8 @@ use ratatui::style::{Color, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
-use crate::console::model::{Confirm, Mode, Model, PathPurpose};
+use crate::console::mode::{Confirm, Mode, PathPurpose};
+use crate::console::model::Model;
 use crate::console::panels::palette::ERROR;
 
 /// The keys of the normal mode, as the bottom row shows them.

@@ -1,5 +1,7 @@
 //! The console's panels, one file each; each draws from the model into an area and never
 //! panics on any size (areas too small for their content are left blank or cut).
+//!
+//! A panel reads the model and draws; it never changes it (`view::draw` takes `&Model`).
 
 pub mod error_chart;
 pub mod event_log;

@@ -9,11 +9,13 @@ use ratatui::style::{Color, Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph, Wrap};
 
-use crate::console::form::{FormKind, FormPurpose};
-use crate::console::model::{Mode, Model};
+use crate::console::form::{Form, FormKind, FormPurpose};
+use crate::console::mode::Mode;
+use crate::console::model::Model;
 use crate::console::panels::palette::{ERROR, WAITING};
 use crate::console::panels::point_text as format_point;
-use crate::session::ScriptAnswer;
+use crate::session::{RequestView, ScriptAnswer};
+use crate::space::OutcomeSpace;
 
 /// Whether the prompt has something to show.
 pub fn shown(model: &Model) -> bool {
@@ -23,143 +25,27 @@ pub fn shown(model: &Model) -> bool {
 /// Draws the prompt into `area`; `compact` keeps it to the essentials (the 80 x 24 strip).
 pub fn draw(frame: &mut Frame, area: Rect, model: &Model, compact: bool) {
     let s = &model.snapshot;
-    let mut lines: Vec<Line> = Vec::new();
     let title = match (&s.request, &model.mode) {
         (_, Mode::Form(form)) if form.purpose == FormPurpose::Inject => " Inject ".to_string(),
         (Some(request), _) => format!(" Request · {} ", request.strategy_name),
         _ => " Request ".to_string(),
     };
+    let mut lines: Vec<Line> = Vec::new();
     if let Some(request) = &s.request {
-        let goal = &request.request.goal;
-        let sound = if request.space_name == "omega4" {
-            let names = ["f", "l", "b"];
-            let parts: Vec<String> = goal
-                .point
-                .iter()
-                .zip(names)
-                .map(|(v, n)| format!("{n} {v:+.2}"))
-                .collect();
-            format!(" (sound {})", parts.join(", "))
-        } else {
-            String::new()
-        };
-        let countdown = model
-            .countdown
-            .map(|c| {
-                format!(
-                    "   {:.0} s left{}",
-                    c.max(0.0),
-                    if model.typing() {
-                        ", paused while you type"
-                    } else {
-                        ""
-                    }
-                )
-            })
-            .unwrap_or_default();
-        lines.push(Line::from(vec![
-            Span::styled(
-                format!(
-                    "goal {} in {}{sound}",
-                    format_point(&goal.point),
-                    request.space_name
-                ),
-                Style::default().fg(WAITING).add_modifier(Modifier::BOLD),
-            ),
-            Span::raw(countdown),
-        ]));
-        let region = request
-            .region
-            .as_ref()
-            .map(|r| {
-                let rank = r
-                    .rank
-                    .map_or("outside the top 10".to_string(), |k| format!("rank {k}"));
-                format!(
-                    "region {}..{} interest {:.4} {rank}",
-                    format_point(&r.lower),
-                    format_point(&r.upper),
-                    r.interest
-                )
-            })
-            .unwrap_or_else(|| "no region".to_string());
-        let nearest = request
-            .nearest_distance
-            .map_or("nothing reached there yet".to_string(), |d| {
-                format!("nearest reached {d:.3} away")
-            });
+        lines.push(goal_line(request, model));
         // In the 80 x 24 strip an open form needs the room for its steps and message.
         if !(compact && matches!(model.mode, Mode::Form(_))) {
-            lines.push(Line::from(format!(
-                "why: {:?} draw; {region}; {nearest}",
-                request.mode
-            )));
+            lines.push(Line::from(why_text(request)));
         }
         if !compact {
-            let suggestion = match &request.suggestion {
-                Some(ScriptAnswer::Procedure(steps)) => steps
-                    .iter()
-                    .map(|(n, p)| format!("{n} {}", format_point(p)))
-                    .collect::<Vec<_>>()
-                    .join(" | "),
-                Some(ScriptAnswer::Pointing(points)) => points
-                    .iter()
-                    .map(|p| format_point(p))
-                    .collect::<Vec<_>>()
-                    .join(", "),
-                _ => "none".to_string(),
-            };
             lines.push(Line::from(format!(
-                "teacher's suggestion (t): {suggestion}"
+                "teacher's suggestion (t): {}",
+                suggestion_text(request.suggestion.as_ref())
             )));
         }
     }
     match &model.mode {
-        Mode::Form(form) => {
-            let kind = match form.kind {
-                FormKind::Procedure => {
-                    let tag = s.spaces.get(form.tag).map_or("?", |sp| sp.name.as_str());
-                    format!("procedure · next point tagged {tag} (0-3)")
-                }
-                FormKind::Pointing => "pointing · touch points in order".to_string(),
-            };
-            let steps: Vec<String> = form
-                .steps
-                .iter()
-                .enumerate()
-                .map(|(i, (space, point))| {
-                    let name = s.spaces.get(*space).map_or("?", |sp| sp.name.as_str());
-                    match form.kind {
-                        FormKind::Procedure => format!("{}. {name} {}", i + 1, format_point(point)),
-                        FormKind::Pointing => format!("{}. {}", i + 1, format_point(point)),
-                    }
-                })
-                .collect();
-            let half = form
-                .half
-                .map(|h| format!(" + first disk {}, click the second", format_point(&h)))
-                .unwrap_or_default();
-            lines.push(Line::from(vec![
-                Span::styled(
-                    format!("{kind}: "),
-                    Style::default().add_modifier(Modifier::BOLD),
-                ),
-                Span::raw(if steps.is_empty() {
-                    "no point yet".to_string()
-                } else {
-                    steps.join("  ")
-                }),
-                Span::raw(half),
-            ]));
-            if let Some(error) = &form.error {
-                lines.push(Line::styled(error.clone(), Style::default().fg(ERROR)));
-            } else if let Some(preview) = &form.preview {
-                lines.push(Line::styled(
-                    preview.clone(),
-                    Style::default().fg(Color::LightGreen),
-                ));
-            }
-        }
+        Mode::Form(form) => lines.extend(form_lines(form, &s.spaces)),
         _ if s.request.is_some() => {
             lines.push(Line::styled(
                 "a answer · t fill with the teacher's suggestion · d decline",
@@ -175,4 +61,139 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model, compact: bool) {
         Paragraph::new(lines).block(block).wrap(Wrap { trim: true }),
         area,
     );
+}
+
+/// The goal (a sound's three values named) and the time left to answer.
+fn goal_line(request: &RequestView, model: &Model) -> Line<'static> {
+    let goal = &request.request.goal;
+    let sound = if request.space_name == "omega4" {
+        let names = ["f", "l", "b"];
+        let parts: Vec<String> = goal
+            .point
+            .iter()
+            .zip(names)
+            .map(|(v, n)| format!("{n} {v:+.2}"))
+            .collect();
+        format!(" (sound {})", parts.join(", "))
+    } else {
+        String::new()
+    };
+    let countdown = model
+        .countdown
+        .left()
+        .map(|c| {
+            format!(
+                "   {:.0} s left{}",
+                c.max(0.0),
+                if model.typing() {
+                    ", paused while you type"
+                } else {
+                    ""
+                }
+            )
+        })
+        .unwrap_or_default();
+    Line::from(vec![
+        Span::styled(
+            format!(
+                "goal {} in {}{sound}",
+                format_point(&goal.point),
+                request.space_name
+            ),
+            Style::default().fg(WAITING).add_modifier(Modifier::BOLD),
+        ),
+        Span::raw(countdown),
+    ])
+}
+
+/// Why the learner asks: how the goal was drawn, its region and the nearest reached
+/// outcome.
+fn why_text(request: &RequestView) -> String {
+    let region = request
+        .region
+        .as_ref()
+        .map(|r| {
+            let rank = r
+                .rank
+                .map_or("outside the top 10".to_string(), |k| format!("rank {k}"));
+            format!(
+                "region {}..{} interest {:.4} {rank}",
+                format_point(&r.lower),
+                format_point(&r.upper),
+                r.interest
+            )
+        })
+        .unwrap_or_else(|| "no region".to_string());
+    let nearest = request
+        .nearest_distance
+        .map_or("nothing reached there yet".to_string(), |d| {
+            format!("nearest reached {d:.3} away")
+        });
+    format!("why: {:?} draw; {region}; {nearest}", request.mode)
+}
+
+/// The procedural teacher's suggestion: a procedure's steps or a pointing's points.
+fn suggestion_text(suggestion: Option<&ScriptAnswer>) -> String {
+    match suggestion {
+        Some(ScriptAnswer::Procedure(steps)) => steps
+            .iter()
+            .map(|(n, p)| format!("{n} {}", format_point(p)))
+            .collect::<Vec<_>>()
+            .join(" | "),
+        Some(ScriptAnswer::Pointing(points)) => points
+            .iter()
+            .map(|p| format_point(p))
+            .collect::<Vec<_>>()
+            .join(", "),
+        _ => "none".to_string(),
+    }
+}
+
+/// The form: its kind and the next point's tag, the points entered, then the check's
+/// message or the preview.
+fn form_lines(form: &Form, spaces: &[OutcomeSpace]) -> Vec<Line<'static>> {
+    let kind = match form.kind {
+        FormKind::Procedure => {
+            let tag = spaces.get(form.tag).map_or("?", |sp| sp.name.as_str());
+            format!("procedure · next point tagged {tag} (0-3)")
+        }
+        FormKind::Pointing => "pointing · touch points in order".to_string(),
+    };
+    let steps: Vec<String> = form
+        .steps
+        .iter()
+        .enumerate()
+        .map(|(i, (space, point))| {
+            let name = spaces.get(*space).map_or("?", |sp| sp.name.as_str());
+            match form.kind {
+                FormKind::Procedure => format!("{}. {name} {}", i + 1, format_point(point)),
+                FormKind::Pointing => format!("{}. {}", i + 1, format_point(point)),
+            }
+        })
+        .collect();
+    let half = form
+        .half
+        .map(|h| format!(" + first disk {}, click the second", format_point(&h)))
+        .unwrap_or_default();
+    let mut lines = vec![Line::from(vec![
+        Span::styled(
+            format!("{kind}: "),
+            Style::default().add_modifier(Modifier::BOLD),
+        ),
+        Span::raw(if steps.is_empty() {
+            "no point yet".to_string()
+        } else {
+            steps.join("  ")
+        }),
+        Span::raw(half),
+    ])];
+    if let Some(error) = &form.error {
+        lines.push(Line::styled(error.clone(), Style::default().fg(ERROR)));
+    } else if let Some(preview) = &form.preview {
+        lines.push(Line::styled(
+            preview.clone(),
+            Style::default().fg(Color::LightGreen),
+        ));
+    }
+    lines
 }

@@ -42,7 +42,7 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model) {
         Some(ago) => format!(" | saved {} ago", duration(ago)),
         None => " | not saved yet".to_string(),
     };
-    let countdown = match (model.countdown, &s.request) {
+    let countdown = match (model.countdown.left(), &s.request) {
         (Some(left), Some(_)) => format!(
             " {:.0}s{}",
             left.max(0.0),

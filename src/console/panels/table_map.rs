@@ -1,7 +1,7 @@
 //! The table map, seen from above (braille canvas): the table, both disks where the last
 //! episode left them, its touches, the tip's path, the arm's links, the goal, the form's
 //! points and crosshair, and the pointer's table coordinates. The map's inner area is kept
-//! in the model so that a mouse cell can be turned into table metres.
+//! by the view so that a mouse cell can be turned into table metres.
 
 use ratatui::Frame;
 use ratatui::layout::Rect;
@@ -9,27 +9,20 @@ use ratatui::style::{Color, Style};
 use ratatui::symbols::Marker;
 use ratatui::text::Line as TextLine;
 use ratatui::widgets::Paragraph;
-use ratatui::widgets::canvas::{Canvas, Circle, Line, Rectangle};
+use ratatui::widgets::canvas::{Canvas, Circle, Context, Line, Rectangle};
 
-use crate::console::model::{Mode, Model};
+use crate::console::form::Form;
+use crate::console::mode::Mode;
+use crate::console::model::Model;
 use crate::console::panels::palette::{ARM, DISK_ONE, DISK_TWO, GOAL, TIP_PATH, TOUCH};
 use crate::console::snapshot::MapGeometry;
 use crate::math::Real;
+use crate::session::RequestView;
+use crate::session::episode_view::EpisodeView;
 
-/// The map's bounds in table coordinates: the table and the robot's base, with a margin.
-pub fn bounds(map: &MapGeometry) -> ([Real; 2], [Real; 2]) {
-    let [hx, hy] = map.table.half_extents();
-    let margin = 0.05;
-    let lower = [
-        (-hx).min(map.base[0]) - margin,
-        (-hy).min(map.base[1]) - margin,
-    ];
-    let upper = [hx.max(map.base[0]) + margin, hy.max(map.base[1]) + margin];
-    (lower, upper)
-}
-
-/// Draws the map into `area`; records its inner area in the model.
-pub fn draw(frame: &mut Frame, area: Rect, model: &mut Model, focused: bool) {
+/// Draws the map into `area`; returns its inner area (where the table is drawn), for the
+/// model to turn mouse cells into table metres.
+pub fn draw(frame: &mut Frame, area: Rect, model: &Model, focused: bool) -> Option<Rect> {
     let pointer = model
         .pointer
         .map(|[x, y]| format!(" pointer ({x:+.3}, {y:+.3}) m "))
@@ -37,115 +30,134 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &mut Model, focused: bool) {
     let block =
         super::titled("Table", focused).title_bottom(TextLine::from(pointer).right_aligned());
     let Some(map) = model.snapshot.map.clone() else {
-        model.map_area = None;
         frame.render_widget(Paragraph::new("this world has no table").block(block), area);
-        return;
+        return None;
     };
     let inner = block.inner(area);
-    model.map_area = (inner.width > 0 && inner.height > 0).then_some(inner);
-    let (lower, upper) = bounds(&map);
+    let drawn = (inner.width > 0 && inner.height > 0).then_some(inner);
+    let (lower, upper) = map.bounds();
     let marker = if model.ascii {
         Marker::Dot
     } else {
         Marker::Braille
     };
-    let model = &*model;
     let canvas = Canvas::default()
         .block(block)
         .marker(marker)
         .x_bounds([lower[0], upper[0]])
         .y_bounds([lower[1], upper[1]])
         .paint(move |ctx| {
-            let [hx, hy] = map.table.half_extents();
-            ctx.draw(&Rectangle {
-                x: -hx,
-                y: -hy,
-                width: 2.0 * hx,
-                height: 2.0 * hy,
-                color: Color::DarkGray,
-            });
-            ctx.print(
-                map.base[0],
-                map.base[1],
-                TextLine::styled("◼ base", Style::default().fg(ARM)),
-            );
-            let radius = map.table.object_radius;
+            paint_table(ctx, &map);
             let disks = model
                 .snapshot
                 .episode
                 .as_ref()
                 .map_or(map.table.object_starts, |e| e.disks);
             if let Some(episode) = &model.snapshot.episode {
-                polyline(ctx, &episode.tip_path, TIP_PATH);
-                ctx.layer();
-                polyline(ctx, &episode.arm, ARM);
-                for touch in &episode.touches {
-                    ctx.print(
-                        touch[0],
-                        touch[1],
-                        TextLine::styled("x", Style::default().fg(TOUCH)),
-                    );
-                }
+                paint_episode(ctx, episode);
             }
             ctx.layer();
             for (disk, color) in disks.iter().zip([DISK_ONE, DISK_TWO]) {
                 ctx.draw(&Circle {
                     x: disk[0],
                     y: disk[1],
-                    radius,
+                    radius: map.table.object_radius,
                     color,
                 });
             }
             if let Some(request) = &model.snapshot.request {
-                if let Some(placement) = &request.sound_placement {
-                    for (i, [x, y]) in placement.iter().enumerate() {
-                        ctx.print(
-                            *x,
-                            *y,
-                            TextLine::styled(format!("♪{}", i + 1), Style::default().fg(GOAL)),
-                        );
-                    }
-                }
-                let goal = &request.request.goal;
-                for (i, pair) in goal.point.chunks(2).enumerate() {
-                    if let ([x, y], true) = (pair, goal.space < 4) {
-                        let label = if goal.point.len() > 2 {
-                            format!("◎{}", i + 1)
-                        } else {
-                            "◎ goal".to_string()
-                        };
-                        ctx.print(*x, *y, TextLine::styled(label, Style::default().fg(GOAL)));
-                    }
-                }
+                paint_request(ctx, request);
             }
             if let Mode::Form(form) = &model.mode {
-                for (i, (_, point)) in form.steps.iter().enumerate() {
-                    for pair in point.chunks(2) {
-                        if let [x, y] = pair {
-                            ctx.print(
-                                *x,
-                                *y,
-                                TextLine::styled(format!("{}", i + 1), Style::default().fg(GOAL)),
-                            );
-                        }
-                    }
-                }
-                if let Some([x, y]) = form.half {
-                    ctx.print(x, y, TextLine::styled("½", Style::default().fg(GOAL)));
-                }
-                let [cx, cy] = form.crosshair;
-                ctx.print(
-                    cx,
-                    cy,
-                    TextLine::styled("+", Style::default().fg(Color::White)),
-                );
+                paint_form(ctx, form);
             }
         });
     frame.render_widget(canvas, area);
+    drawn
+}
+
+/// The table's outline and the robot's base.
+fn paint_table(ctx: &mut Context<'_>, map: &MapGeometry) {
+    let [hx, hy] = map.table.half_extents();
+    ctx.draw(&Rectangle {
+        x: -hx,
+        y: -hy,
+        width: 2.0 * hx,
+        height: 2.0 * hy,
+        color: Color::DarkGray,
+    });
+    ctx.print(
+        map.base[0],
+        map.base[1],
+        TextLine::styled("◼ base", Style::default().fg(ARM)),
+    );
+}
+
+/// The last episode: the tip's path, the arm seen from above, its touches.
+fn paint_episode(ctx: &mut Context<'_>, episode: &EpisodeView) {
+    polyline(ctx, &episode.tip_path, TIP_PATH);
+    ctx.layer();
+    polyline(ctx, &episode.arm, ARM);
+    for touch in &episode.touches {
+        ctx.print(
+            touch[0],
+            touch[1],
+            TextLine::styled("x", Style::default().fg(TOUCH)),
+        );
+    }
+}
+
+/// The open request's goal on the table (and where the teacher would put the disks for a
+/// sound).
+fn paint_request(ctx: &mut Context<'_>, request: &RequestView) {
+    if let Some(placement) = &request.sound_placement {
+        for (i, [x, y]) in placement.iter().enumerate() {
+            ctx.print(
+                *x,
+                *y,
+                TextLine::styled(format!("♪{}", i + 1), Style::default().fg(GOAL)),
+            );
+        }
+    }
+    let goal = &request.request.goal;
+    for (i, pair) in goal.point.chunks(2).enumerate() {
+        if let ([x, y], true) = (pair, goal.space < 4) {
+            let label = if goal.point.len() > 2 {
+                format!("◎{}", i + 1)
+            } else {
+                "◎ goal".to_string()
+            };
+            ctx.print(*x, *y, TextLine::styled(label, Style::default().fg(GOAL)));
+        }
+    }
+}
+
+/// The form's points, numbered, the first disk of an unfinished pair and the crosshair.
+fn paint_form(ctx: &mut Context<'_>, form: &Form) {
+    for (i, (_, point)) in form.steps.iter().enumerate() {
+        for pair in point.chunks(2) {
+            if let [x, y] = pair {
+                ctx.print(
+                    *x,
+                    *y,
+                    TextLine::styled(format!("{}", i + 1), Style::default().fg(GOAL)),
+                );
+            }
+        }
+    }
+    if let Some([x, y]) = form.half {
+        ctx.print(x, y, TextLine::styled("½", Style::default().fg(GOAL)));
+    }
+    let [cx, cy] = form.crosshair;
+    ctx.print(
+        cx,
+        cy,
+        TextLine::styled("+", Style::default().fg(Color::White)),
+    );
 }
 
 /// Lines through `points` in order.
-fn polyline(ctx: &mut ratatui::widgets::canvas::Context<'_>, points: &[[Real; 2]], color: Color) {
+fn polyline(ctx: &mut Context<'_>, points: &[[Real; 2]], color: Color) {
     for pair in points.windows(2) {
         ctx.draw(&Line {
             x1: pair[0][0],

@@ -42,7 +42,6 @@ impl ChoiceMode {
 pub struct Choice {
     /// The goal's space.
     pub space: usize,
-    /// The strategy.
     pub strategy: Strategy,
     /// The goal, in the space's own units.
     pub goal: Vec<Real>,

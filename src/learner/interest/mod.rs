@@ -1,4 +1,6 @@
 //! The interest model: where progress is being made, per space and strategy.
+//!
+//! May import: what the learner may; used only by the learner and the views of it.
 
 pub mod interest_model;
 pub mod region_tree;

@@ -1,0 +1,92 @@
+//! How the event log and the form say what happened: one sentence per session event and per
+//! preview, from the event alone and the names of the spaces. What the model does on an
+//! event (a message, the form's error) is the model's; the words are here.
+
+use crate::console::panels::point_text;
+use crate::session::answer_preview::AnswerPreview;
+use crate::session::{DeclinedBy, EpisodeReport, SessionEvent};
+use crate::space::OutcomeSpace;
+
+/// The log line of a session event.
+pub fn session_line(event: &SessionEvent, spaces: &[OutcomeSpace]) -> String {
+    match event {
+        SessionEvent::Episode(report) => episode_line(report, spaces),
+        SessionEvent::RequestOpened(view) => format!(
+            "request at episode {}: {} goal {} in {}",
+            view.episode,
+            view.strategy_name,
+            point_text(&view.request.goal.point),
+            view.space_name
+        ),
+        SessionEvent::Answered { episode } => format!("answered: episode {episode}"),
+        SessionEvent::Declined(DeclinedBy::Operator) => "declined".to_string(),
+        SessionEvent::Declined(DeclinedBy::Rule) => "declined by the rule".to_string(),
+        SessionEvent::Declined(DeclinedBy::Refused) => {
+            "the rule's answer was refused; declined".to_string()
+        }
+        SessionEvent::Injected { episode } => format!("injected: episode {episode}"),
+        SessionEvent::Evaluated(evaluation) => format!(
+            "evaluated at {}: global error {:.4}",
+            evaluation.episode, evaluation.global
+        ),
+        SessionEvent::Saved(report) => format!(
+            "saved {} ({} episodes)",
+            report.path.display(),
+            report.episodes
+        ),
+        SessionEvent::RuleChanged => "request rule changed".to_string(),
+        SessionEvent::BudgetChanged(budget) => format!("budget now {budget}"),
+        SessionEvent::Error(message) => format!("error: {message}"),
+        SessionEvent::Finished => "finished".to_string(),
+    }
+}
+
+/// An episode as the log tells it: its strategy, its size, what it reached and how far from
+/// its goal.
+fn episode_line(report: &EpisodeReport, spaces: &[OutcomeSpace]) -> String {
+    let reached: Vec<String> = report
+        .outcomes
+        .iter()
+        .enumerate()
+        .filter_map(|(i, point)| {
+            let name = spaces.get(i).map_or("?", |s| s.name.as_str());
+            point
+                .as_ref()
+                .map(|point| format!("{name} {}", point_text(point)))
+        })
+        .collect();
+    let distance = report
+        .goal_distance
+        .map(|d| format!(", {d:.3} from the goal"))
+        .unwrap_or_default();
+    format!(
+        "episode {} ({}, {} primitives): {}{distance}",
+        report.number,
+        report.strategy_name,
+        report.policy_size,
+        if reached.is_empty() {
+            "nothing reached".to_string()
+        } else {
+            reached.join(", ")
+        }
+    )
+}
+
+/// The form's line for a preview: the policy's size and, for a procedure, where each step
+/// was adapted to.
+pub fn preview_line(preview: &AnswerPreview) -> String {
+    let steps: Vec<String> = preview
+        .steps
+        .iter()
+        .map(|s| format!("{} (off by {:.3})", point_text(&s.adapted), s.distance))
+        .collect();
+    let adapted = if steps.is_empty() {
+        String::new()
+    } else {
+        format!("; adapted to {}", steps.join(" | "))
+    };
+    format!(
+        "policy of {} primitives{adapted}; Enter sends",
+        preview.policy_size
+    )
+}

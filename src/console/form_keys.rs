@@ -1,0 +1,160 @@
+//! The keys of the modes in which the operator types: the answer or injection form, the
+//! command line and a path. Each key is an action of its mode (`keymap.rs`); every entry is
+//! checked at once and the message shown beside it.
+
+use std::path::PathBuf;
+
+use crate::console::command::Command;
+use crate::console::command_line::{TypedCommand, parse_command};
+use crate::console::form::{Form, FormPurpose};
+use crate::console::keymap::{FORM_KEYS, FormAction, LineAction, action_of, line_action};
+use crate::console::message::Key;
+use crate::console::mode::{Mode, PathPurpose};
+use crate::console::model::Model;
+use crate::session::OperatorAction;
+use crate::session::answer_preview::validate;
+
+impl Model {
+    pub(super) fn form_key(&mut self, mut form: Form, key: Key, commands: &mut Vec<Command>) {
+        let answering = form.purpose == FormPurpose::Answer;
+        match action_of(FORM_KEYS, key) {
+            Some(FormAction::Close) => {
+                if answering {
+                    self.say("form closed; the request stays open (a answers, d declines)");
+                }
+                return;
+            }
+            Some(FormAction::Decline) if answering => {
+                commands.push(Command::Act(OperatorAction::Decline));
+                return;
+            }
+            Some(FormAction::Tag(space)) => form.set_tag(space),
+            Some(FormAction::ToggleKind) => form.toggle_kind(),
+            Some(FormAction::Suggestion) if answering => {
+                if let Some(answer) = self
+                    .snapshot
+                    .request
+                    .as_ref()
+                    .and_then(|r| r.suggestion.clone())
+                {
+                    form = Form::filled(FormPurpose::Answer, &answer, &self.snapshot.spaces);
+                }
+            }
+            Some(FormAction::AddPoint) => form.add_point(form.crosshair),
+            Some(FormAction::RemoveLast) => form.remove_last(),
+            Some(FormAction::MoveCrosshair(dx, dy)) => form.move_crosshair(dx, dy),
+            Some(FormAction::Submit) => {
+                if self.submit_form(&mut form, commands) {
+                    return;
+                }
+            }
+            // In a form, other keys are the form's: a `q` does not quit.
+            Some(FormAction::Decline | FormAction::Suggestion) | None => {}
+        }
+        self.mode = Mode::Form(form);
+    }
+
+    /// Enter in the form: a check, then a preview, then (Enter again) the answer sent.
+    /// True when it was sent and the form closes.
+    fn submit_form(&mut self, form: &mut Form, commands: &mut Vec<Command>) -> bool {
+        let answer = form.answer(&self.snapshot.spaces);
+        let table = self.snapshot.map.as_ref().map(|m| &m.table);
+        if let Err(error) = validate(&answer, &self.snapshot.spaces, table) {
+            form.error = Some(error.to_string());
+            form.preview = None;
+            false
+        } else if form.preview.is_some() {
+            let action = match form.purpose {
+                FormPurpose::Answer => OperatorAction::Answer(answer),
+                FormPurpose::Inject => OperatorAction::Inject(answer),
+            };
+            commands.push(Command::Act(action));
+            self.say("sent");
+            true
+        } else {
+            form.error = None;
+            commands.push(Command::Preview(answer));
+            false
+        }
+    }
+
+    pub(super) fn command_key(
+        &mut self,
+        mut text: String,
+        error: Option<String>,
+        key: Key,
+        commands: &mut Vec<Command>,
+    ) {
+        match line_action(key) {
+            Some(LineAction::Cancel) => return,
+            Some(LineAction::Submit) => {
+                match parse_command(&text) {
+                    Ok(typed) => self.typed(typed, commands),
+                    Err(problem) => {
+                        self.mode = Mode::CommandLine(text, Some(problem.to_string()));
+                    }
+                }
+                return;
+            }
+            Some(LineAction::Erase) if text.pop().is_none() => return,
+            Some(LineAction::Type(c)) => text.push(c),
+            Some(LineAction::Erase) | None => {}
+        }
+        let error = if key == Key::Enter { error } else { None };
+        self.mode = Mode::CommandLine(text, error);
+    }
+
+    fn typed(&mut self, typed: TypedCommand, commands: &mut Vec<Command>) {
+        match typed {
+            TypedCommand::Act(action) => {
+                if let OperatorAction::Inject(answer) | OperatorAction::Answer(answer) = &action {
+                    let table = self.snapshot.map.as_ref().map(|m| &m.table);
+                    if let Err(error) = validate(answer, &self.snapshot.spaces, table) {
+                        self.complain(error.to_string());
+                        return;
+                    }
+                }
+                commands.push(Command::Act(action));
+            }
+            TypedCommand::Load(path) => self.load(path, commands),
+            TypedCommand::Speed(speed) => {
+                self.speed = Some(speed);
+                commands.push(Command::Speed(speed));
+            }
+            TypedCommand::Quit => self.quit(commands, false),
+        }
+    }
+
+    pub(super) fn path_key(
+        &mut self,
+        purpose: PathPurpose,
+        mut text: String,
+        key: Key,
+        commands: &mut Vec<Command>,
+    ) {
+        match line_action(key) {
+            Some(LineAction::Cancel) => return,
+            Some(LineAction::Submit) if text.trim().is_empty() => {
+                self.mode = Mode::Path(purpose, text, Some("type a path".to_string()));
+                return;
+            }
+            Some(LineAction::Submit) => {
+                let path = text.trim().to_string();
+                match purpose {
+                    PathPurpose::SaveAs => {
+                        commands.push(Command::Act(OperatorAction::Save(Some(path))));
+                        self.say("saving");
+                    }
+                    PathPurpose::Load => self.load(PathBuf::from(path), commands),
+                }
+                return;
+            }
+            Some(LineAction::Erase) => {
+                text.pop();
+            }
+            Some(LineAction::Type(c)) => text.push(c),
+            None => {}
+        }
+        self.mode = Mode::Path(purpose, text, None);
+    }
+}

@@ -1,0 +1,580 @@
+//! The one driver of a session (issue 11): headless runs, `sgim bench` and the console's
+//! worker step it. It owns the session, the run's outputs (SPEC 5), its save writer
+//! (autosaves, saves on demand) and the operator's part: the script's timed actions and
+//! answer rule, the live operator's actions (journaled), the fallbacks when an answer is
+//! refused. It is stepped one unit at a time, so a caller can interleave anything between
+//! episodes; it never writes to the terminal (problems are [`SessionEvent::Error`]s).
+
+use std::collections::VecDeque;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use crate::learner::{AnswerError, OperatorAnswer};
+use crate::math::Real;
+use crate::range::MAX_EPISODES;
+use crate::run::action_error::ActionError;
+use crate::run::journal::Journal;
+use crate::run::output_error::OutputError;
+use crate::run::run_outputs::{OutputStart, RunOutputs};
+use crate::run::run_provenance::RunProvenance;
+use crate::run::run_summary::{RunSummary, write_run_summary};
+use crate::session::answer_preview::{AnswerPreview, preview};
+use crate::session::episode_view::EpisodeView;
+use crate::session::operator_action::{AnswerRule, OperatorAction, ScriptAnswer, TimedAction};
+use crate::session::operator_script::{OperatorScript, to_answer};
+use crate::session::request_view::RequestView;
+use crate::session::save::encoded_save::EncodedSave;
+use crate::session::save::save_writer::SaveWriter;
+use crate::session::script_answer_error::ScriptAnswerError;
+use crate::session::session::{Session, SessionStep};
+use crate::session::session_event::{DeclinedBy, EpisodeReport, SaveReport, SessionEvent};
+use crate::world::World;
+
+/// Where and how a driven session writes, and who takes the operator's part.
+#[derive(Clone, Debug)]
+pub struct DriverSettings {
+    /// The run's folder.
+    pub out: PathBuf,
+    /// Start the CSV files anew (with the session's history) or continue them from a
+    /// save's marks (a resumed run in its own folder).
+    pub start: OutputStart,
+    /// The operator's script (timed actions and the answer rule); without one, requests
+    /// are declined, unless `live`.
+    pub operator: Option<OperatorScript>,
+    /// A person answers: with the rule `Ask`, requests wait for [`Driver::apply`]; every
+    /// action applied is journaled into the run folder.
+    pub live: bool,
+    /// Save every how many episodes (0: only at the end), when the run has a save.
+    pub save_every: usize,
+    /// Save before the first episode, so the save matches this run's outputs from the
+    /// start (a new run over an older save of the same name).
+    pub save_at_start: bool,
+    /// The script's file and the save branched from, for `summary.json`.
+    pub provenance: RunProvenance,
+}
+
+/// What a step did.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Progress {
+    /// Something happened (an episode, an evaluation, an action, a request answered).
+    Ran,
+    /// A request waits for the live operator.
+    Waiting,
+    /// The budget is spent and evaluated, or the run was stopped.
+    Finished,
+}
+
+/// A session being driven.
+pub struct Driver {
+    session: Session,
+    outputs: RunOutputs,
+    save: Option<SaveWriter>,
+    out: PathBuf,
+    script: OperatorScript,
+    queue: VecDeque<TimedAction>,
+    journal: Option<Journal>,
+    live: bool,
+    save_every: usize,
+    save_seconds: Real,
+    started: Instant,
+    start_episodes: usize,
+    provenance: RunProvenance,
+    refused: usize,
+    announced: bool,
+    stopped: bool,
+}
+
+impl Driver {
+    /// Opens the run's outputs (writing the session's history into a fresh folder), starts
+    /// the journal of a live session, and saves at once when asked to.
+    pub fn new(
+        session: Session,
+        settings: DriverSettings,
+        save: Option<SaveWriter>,
+    ) -> Result<Self, OutputError> {
+        let spaces = session.world().spaces().to_vec();
+        let mut outputs = RunOutputs::open(&settings.out, &spaces, &settings.start)?;
+        let start_episodes = session.learner().memory().len();
+        if settings.start == OutputStart::Fresh {
+            for (number, episode) in session.learner().memory().episodes().iter().enumerate() {
+                outputs.episode(session.learner(), number, episode)?;
+            }
+            for evaluation in session.evaluations() {
+                outputs.evaluation(evaluation)?;
+            }
+        }
+        let script = settings.operator.unwrap_or_else(|| {
+            let rule = if settings.live {
+                AnswerRule::Ask
+            } else {
+                AnswerRule::Decline
+            };
+            OperatorScript::new(rule, Vec::new())
+        });
+        let mut actions = script.actions.clone();
+        // Stable: actions of one episode keep their order.
+        actions.sort_by_key(|a| a.episode);
+        let queue = actions
+            .into_iter()
+            .filter(|a| a.episode >= start_episodes)
+            .collect();
+        let journal = match (&settings.start, settings.live) {
+            (_, false) => None,
+            (OutputStart::Continue(_), true) => Some(Journal::resume(
+                &settings.out,
+                script.answer.clone(),
+                start_episodes,
+            )?),
+            (OutputStart::Fresh, true) => {
+                Some(Journal::start(&settings.out, script.answer.clone())?)
+            }
+        };
+        let mut driver = Self {
+            session,
+            outputs,
+            save,
+            out: settings.out,
+            script: OperatorScript::new(script.answer, Vec::new()),
+            queue,
+            journal,
+            live: settings.live,
+            save_every: settings.save_every,
+            save_seconds: 0.0,
+            started: Instant::now(),
+            start_episodes,
+            provenance: settings.provenance,
+            refused: 0,
+            announced: false,
+            stopped: false,
+        };
+        if settings.save_at_start && driver.save.is_some() {
+            driver.write_save(false)?;
+        }
+        Ok(driver)
+    }
+
+    /// One unit of work: a due evaluation, else the script's actions due now, else one
+    /// learner step (an episode, or a request the rule answers or the operator must).
+    pub fn step(&mut self, events: &mut Vec<SessionEvent>) -> Result<Progress, OutputError> {
+        if self.stopped {
+            return Ok(Progress::Finished);
+        }
+        if self.evaluate_if_due(events)? {
+            return Ok(Progress::Ran);
+        }
+        let done = self.episodes();
+        if done >= self.session.budget() {
+            return Ok(Progress::Finished);
+        }
+        self.drop_stale(done, events);
+        if self.run_scripted(done, events)? {
+            return Ok(Progress::Ran);
+        }
+        match self.session.step() {
+            SessionStep::Episode(number) => {
+                self.episode_done(number, events)?;
+                Ok(Progress::Ran)
+            }
+            SessionStep::Evaluation(evaluation) => {
+                self.outputs.evaluation(&evaluation)?;
+                self.outputs.flush()?;
+                events.push(SessionEvent::Evaluated(evaluation));
+                Ok(Progress::Ran)
+            }
+            SessionStep::Finished => Ok(Progress::Finished),
+            SessionStep::AwaitingOperator(request) => {
+                if !self.announced {
+                    self.announced = true;
+                    let view =
+                        RequestView::of(&request, self.session.learner(), self.session.world());
+                    events.push(SessionEvent::RequestOpened(view));
+                }
+                if self.run_scripted(done, events)? {
+                    return Ok(Progress::Ran);
+                }
+                if self.live && self.script.answer == AnswerRule::Ask {
+                    return Ok(Progress::Waiting);
+                }
+                self.answer_by_rule(events)?;
+                Ok(Progress::Ran)
+            }
+        }
+    }
+
+    /// Applies a live operator action between episodes (after a due evaluation, so an
+    /// action at a multiple of `every` never skips it) and journals it with the episode
+    /// count it was applied at. A refused action changes nothing.
+    pub fn apply(
+        &mut self,
+        action: OperatorAction,
+        events: &mut Vec<SessionEvent>,
+    ) -> Result<(), ActionError> {
+        if self.stopped {
+            return Err(ActionError::Stopped);
+        }
+        self.evaluate_if_due(events)?;
+        // A save is journaled as a save into the run's own file: a replay must not write
+        // over the file the console saved to.
+        let journaled = match &action {
+            OperatorAction::Save(_) => OperatorAction::Save(None),
+            other => other.clone(),
+        };
+        let timed = TimedAction {
+            episode: self.episodes(),
+            while_asking: self.session.learner().state.pending.is_some() && !action.answers(),
+            action: journaled,
+        };
+        self.perform(action, DeclinedBy::Operator, events)?;
+        if let Some(journal) = &mut self.journal {
+            journal.record(timed)?;
+        }
+        Ok(())
+    }
+
+    /// Ends the run: the last evaluation (a stopped run still ends on one), the final save,
+    /// the end-of-run files (figures, `policy_sizes.csv`, `summary.json`).
+    pub fn finish(mut self) -> Result<(Session, RunSummary), OutputError> {
+        let done = self.episodes();
+        if self.session.evaluations().last().map(|e| e.episode) != Some(done) {
+            let evaluation = self.session.evaluate();
+            self.outputs.evaluation(&evaluation)?;
+            self.session.push_evaluation(evaluation);
+        }
+        self.outputs.flush()?;
+        if self.save.is_some() {
+            self.write_save(false)?;
+        }
+        if let Some(save) = &mut self.save {
+            save.finish()?;
+        }
+        let seconds = self.started.elapsed().as_secs_f64();
+        let summary = write_run_summary(
+            &self.session,
+            self.outputs.folder(),
+            self.start_episodes,
+            (seconds, self.save_seconds),
+            &self.provenance,
+        )?;
+        Ok((self.session, summary))
+    }
+
+    /// The session.
+    pub fn session(&self) -> &Session {
+        &self.session
+    }
+
+    /// Episodes in the memory.
+    pub fn episodes(&self) -> usize {
+        self.session.learner().memory().len()
+    }
+
+    /// The open request, explained, if one waits.
+    pub fn pending_request(&self) -> Option<RequestView> {
+        let request = self.session.learner().state.pending.as_ref()?;
+        Some(RequestView::of(
+            request,
+            self.session.learner(),
+            self.session.world(),
+        ))
+    }
+
+    /// What `answer` would do now, without executing it.
+    pub fn preview(&self, answer: &ScriptAnswer) -> Result<AnswerPreview, ScriptAnswerError> {
+        preview(answer, self.session.learner(), self.session.world())
+    }
+
+    /// Episode `number` replayed for drawing (the YuMi world only).
+    pub fn episode_view(&self, number: usize) -> Option<EpisodeView> {
+        let yumi = self.session.world().yumi()?;
+        EpisodeView::of(number, self.session.learner(), yumi)
+    }
+
+    /// The answer rule.
+    pub fn rule(&self) -> &AnswerRule {
+        &self.script.answer
+    }
+
+    /// The save file, if the session has one.
+    pub fn save_path(&self) -> Option<&Path> {
+        self.save.as_ref().map(|s| s.path())
+    }
+
+    /// The run's folder.
+    pub fn out(&self) -> &Path {
+        &self.out
+    }
+
+    /// The journal, in a live session.
+    pub fn journal(&self) -> Option<&Journal> {
+        self.journal.as_ref()
+    }
+
+    /// Whether the run was stopped.
+    pub fn stopped(&self) -> bool {
+        self.stopped
+    }
+
+    /// Answers refused by the learner (and declined instead) so far.
+    pub fn refused(&self) -> usize {
+        self.refused
+    }
+
+    fn evaluate_if_due(&mut self, events: &mut Vec<SessionEvent>) -> Result<bool, OutputError> {
+        if !self.session.evaluation_due() {
+            return Ok(false);
+        }
+        let evaluation = self.session.evaluate();
+        self.session.push_evaluation(evaluation.clone());
+        self.outputs.evaluation(&evaluation)?;
+        self.outputs.flush()?;
+        events.push(SessionEvent::Evaluated(evaluation));
+        Ok(true)
+    }
+
+    /// Drops scripted actions whose episode has passed (an answer whose request never
+    /// opened: the script no longer matches the run), saying so.
+    fn drop_stale(&mut self, done: usize, events: &mut Vec<SessionEvent>) {
+        while let Some(front) = self.queue.front().filter(|a| a.episode < done) {
+            events.push(SessionEvent::Error(format!(
+                "operator script, episode {}: {:?} found no request to answer there; dropped",
+                front.episode, front.action
+            )));
+            self.queue.pop_front();
+        }
+    }
+
+    /// Applies the script's actions due at `done`, in order, up to the first that waits
+    /// for a request not yet open; whether any was applied.
+    fn run_scripted(
+        &mut self,
+        done: usize,
+        events: &mut Vec<SessionEvent>,
+    ) -> Result<bool, OutputError> {
+        let mut any = false;
+        while let Some(front) = self.queue.front() {
+            let pending = self.session.learner().state.pending.is_some();
+            if front.episode != done || (front.waits_for_request() && !pending) {
+                break;
+            }
+            let Some(timed) = self.queue.pop_front() else {
+                break;
+            };
+            any = true;
+            let answers = timed.action.answers();
+            if let Some(journal) = &mut self.journal {
+                journal.record(timed.clone())?;
+            }
+            match self.perform(timed.action, DeclinedBy::Operator, events) {
+                Ok(()) => {}
+                Err(ActionError::Output(error)) => return Err(error),
+                Err(error) => {
+                    events.push(SessionEvent::Error(format!(
+                        "operator script, episode {done}: {error}"
+                    )));
+                    if answers {
+                        self.decline(DeclinedBy::Refused, events);
+                    }
+                }
+            }
+            if self.stopped || self.episodes() != done {
+                break;
+            }
+        }
+        Ok(any)
+    }
+
+    fn perform(
+        &mut self,
+        action: OperatorAction,
+        declined_by: DeclinedBy,
+        events: &mut Vec<SessionEvent>,
+    ) -> Result<(), ActionError> {
+        match action {
+            OperatorAction::Inject(answer) => {
+                let answer = to_answer(&answer, self.session.world())?;
+                if answer == OperatorAnswer::Decline {
+                    return Err(AnswerError::Empty.into());
+                }
+                let number = self.session.inject(answer)?;
+                events.push(SessionEvent::Injected { episode: number });
+                self.episode_done(number, events)?;
+            }
+            OperatorAction::Answer(ScriptAnswer::Decline) | OperatorAction::Decline => {
+                if self.session.learner().state.pending.is_none() {
+                    return Err(AnswerError::NothingPending.into());
+                }
+                self.decline(declined_by, events);
+            }
+            OperatorAction::Answer(answer) => {
+                if self.session.learner().state.pending.is_none() {
+                    return Err(AnswerError::NothingPending.into());
+                }
+                let answer = to_answer(&answer, self.session.world())?;
+                let answered = self.session.answer(answer)?;
+                self.announced = false;
+                if let Some(number) = answered {
+                    events.push(SessionEvent::Answered { episode: number });
+                    self.episode_done(number, events)?;
+                }
+            }
+            OperatorAction::Save(None) => {
+                if self.save.is_none() {
+                    return Err(ActionError::NoSaveFile);
+                }
+                self.write_save(false)?;
+                self.push_saved(false, events);
+            }
+            OperatorAction::Save(Some(path)) => {
+                let writer = SaveWriter::open(Path::new(&path))?;
+                let previous = self.save.replace(writer);
+                if let Err(error) = self.write_save(false) {
+                    self.save = previous;
+                    return Err(error.into());
+                }
+                if let Some(mut previous) = previous {
+                    previous.finish()?;
+                }
+                self.push_saved(false, events);
+            }
+            OperatorAction::Stop => {
+                self.stopped = true;
+                events.push(SessionEvent::Finished);
+            }
+            OperatorAction::Rule(rule) => {
+                self.script = OperatorScript::new(rule, Vec::new());
+                events.push(SessionEvent::RuleChanged);
+            }
+            OperatorAction::Budget(asked) => {
+                let done = self.episodes();
+                if asked < done || asked > MAX_EPISODES {
+                    return Err(ActionError::Budget { asked, done });
+                }
+                self.session.set_budget(asked);
+                events.push(SessionEvent::BudgetChanged(asked));
+            }
+        }
+        Ok(())
+    }
+
+    /// The rule answers the open request; an answer the learner refuses is declined.
+    fn answer_by_rule(&mut self, events: &mut Vec<SessionEvent>) -> Result<(), OutputError> {
+        let Some(request) = self.session.learner().state.pending.clone() else {
+            return Ok(());
+        };
+        let answered = self
+            .script
+            .answer(&request, self.session.world())
+            .and_then(|answer| self.session.answer(answer).map_err(ScriptAnswerError::from));
+        match answered {
+            Ok(Some(number)) => {
+                self.announced = false;
+                events.push(SessionEvent::Answered { episode: number });
+                self.episode_done(number, events)?;
+            }
+            Ok(None) => {
+                self.announced = false;
+                events.push(SessionEvent::Declined(DeclinedBy::Rule));
+            }
+            Err(error) => {
+                if self.refused == 0 {
+                    events.push(SessionEvent::Error(format!(
+                        "operator rule: answer refused ({error}); declining"
+                    )));
+                }
+                self.decline(DeclinedBy::Refused, events);
+            }
+        }
+        Ok(())
+    }
+
+    fn decline(&mut self, by: DeclinedBy, events: &mut Vec<SessionEvent>) {
+        if by == DeclinedBy::Refused {
+            self.refused += 1;
+        }
+        // Declining an open request cannot be refused; were it, the next step would ask
+        // again and be declined again.
+        let _ = self.session.answer(OperatorAnswer::Decline);
+        self.announced = false;
+        events.push(SessionEvent::Declined(by));
+    }
+
+    fn episode_done(
+        &mut self,
+        number: usize,
+        events: &mut Vec<SessionEvent>,
+    ) -> Result<(), OutputError> {
+        let learner = self.session.learner();
+        let Some(episode) = learner.memory().episodes().get(number) else {
+            return Ok(());
+        };
+        self.outputs.episode(learner, number, episode)?;
+        let spaces = self.session.world().spaces();
+        let goal = episode.goal.as_ref();
+        let goal_distance = goal.and_then(|g| {
+            let reached = episode.outcome.point(g.goal.space)?;
+            Some(spaces.get(g.goal.space)?.distance(&g.goal.point, reached))
+        });
+        let region = goal.and_then(|g| {
+            let tree = learner
+                .state
+                .interest
+                .tree(g.goal.space, episode.strategy)?;
+            Some(tree.leaf_at(&spaces.get(g.goal.space)?.normalise(&g.goal.point)))
+        });
+        events.push(SessionEvent::Episode(EpisodeReport {
+            number,
+            strategy: episode.strategy,
+            strategy_name: learner.strategy_name(episode.strategy),
+            goal: goal.map(|g| g.goal.clone()),
+            choice: goal.map(|g| g.choice),
+            region,
+            outcomes: episode.outcome.points.clone(),
+            goal_distance,
+            policy_size: episode.policy.len(),
+            duration_s: episode.outcome.duration_s,
+            operator_made: episode.operator_made,
+            cancelled: episode.outcome.cancelled.is_some(),
+        }));
+        let every = self.save_every;
+        if every > 0 && (number + 1).is_multiple_of(every) && self.save.is_some() {
+            self.write_save(true)?;
+            self.push_saved(true, events);
+        }
+        Ok(())
+    }
+
+    fn push_saved(&self, behind: bool, events: &mut Vec<SessionEvent>) {
+        if let Some(save) = &self.save {
+            events.push(SessionEvent::Saved(SaveReport {
+                path: save.path().to_path_buf(),
+                episodes: self.episodes(),
+                seconds: self.save_seconds,
+                behind,
+            }));
+        }
+    }
+
+    /// Writes a save recording where the outputs stand, `behind` (an autosave: encoded
+    /// here, written on the writer's thread) or at once.
+    fn write_save(&mut self, behind: bool) -> Result<(), OutputError> {
+        let Some(writer) = self.save.as_mut() else {
+            return Ok(());
+        };
+        let saving = Instant::now();
+        let marks = self.outputs.marks()?;
+        let file = writer.path().display().to_string();
+        let episodes = writer.take_episodes()?;
+        let save = EncodedSave::of(&self.session, Some(&self.out), &marks, &file, episodes)?;
+        if behind {
+            writer.write_behind(save)?;
+        } else {
+            writer.write_encoded(save)?;
+        }
+        self.save_seconds += saving.elapsed().as_secs_f64();
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+#[path = "driver_tests.rs"]
+mod tests;

@@ -1,0 +1,92 @@
+//! The operator journal of a console session (SPEC 3): every action applied, with the
+//! episode count it was applied at, in the operator-script format, rewritten atomically
+//! after each action, so `sgim run SCENARIO --operator operator_journal.ron` replays the
+//! session exactly, even one that crashed.
+
+use std::path::{Path, PathBuf};
+
+use crate::run::output_error::OutputError;
+use crate::session::operator_action::{AnswerRule, TimedAction};
+use crate::session::operator_script::OperatorScript;
+use crate::session::save::atomic_write::{WriteTarget, write_atomically};
+
+/// The journal's file name in the run folder.
+pub const JOURNAL_FILE: &str = "operator_journal.ron";
+
+/// A journal being written.
+#[derive(Clone, Debug)]
+pub struct Journal {
+    path: PathBuf,
+    script: OperatorScript,
+}
+
+impl Journal {
+    /// A journal in `folder` starting from `rule`, written at once (so a session that
+    /// journals nothing still leaves its replayable script).
+    pub fn start(folder: &Path, rule: AnswerRule) -> Result<Self, OutputError> {
+        let journal = Self {
+            path: folder.join(JOURNAL_FILE),
+            script: OperatorScript::new(rule, Vec::new()),
+        };
+        journal.write()?;
+        Ok(journal)
+    }
+
+    /// The journal of a run resumed in its own folder: the one already there, cut back to
+    /// the actions at or before `episodes` (those after belong to a future the save never
+    /// saw), so it still replays the whole run; a fresh one when there is none to read.
+    pub fn resume(folder: &Path, rule: AnswerRule, episodes: usize) -> Result<Self, OutputError> {
+        let path = folder.join(JOURNAL_FILE);
+        let script = match OperatorScript::from_file(&path) {
+            Ok(script) => {
+                let actions = script
+                    .actions
+                    .into_iter()
+                    .filter(|a| a.episode <= episodes)
+                    .collect();
+                OperatorScript::new(script.answer, actions)
+            }
+            Err(_) => return Self::start(folder, rule),
+        };
+        let journal = Self { path, script };
+        journal.write()?;
+        Ok(journal)
+    }
+
+    /// The journal's file.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// What it holds so far.
+    pub fn script(&self) -> &OperatorScript {
+        &self.script
+    }
+
+    /// Appends an action and rewrites the file.
+    pub fn record(&mut self, action: TimedAction) -> Result<(), OutputError> {
+        self.script.actions.push(action);
+        self.write()
+    }
+
+    fn write(&self) -> Result<(), OutputError> {
+        let text = ron::ser::to_string_pretty(&self.script, ron::ser::PrettyConfig::default())
+            .map_err(|error| OutputError::Io {
+                path: self.path.display().to_string(),
+                source: std::io::Error::other(error),
+            })?;
+        let body = format!(
+            "// The operator journal of a console session: replay it with\n// `sgim run SCENARIO --operator {JOURNAL_FILE}`.\n{text}\n"
+        );
+        let target = WriteTarget::check(&self.path).map_err(|source| OutputError::Write {
+            path: self.path.display().to_string(),
+            source,
+        })?;
+        write_atomically(&target, &[body.as_bytes()], false)
+            .map(drop)
+            .map_err(|source| OutputError::Write {
+                path: self.path.display().to_string(),
+                source,
+            })
+    }
+}

@@ -1,0 +1,45 @@
+//! Why a run's outputs cannot be written; the I/O or CSV error is the source, so the
+//! message says its cause once.
+
+use thiserror::Error;
+
+/// A run's outputs cannot be written.
+#[derive(Debug, Error)]
+pub enum OutputError {
+    /// A file or folder (the I/O error, its source, says why).
+    #[error("{path}")]
+    Io {
+        path: String,
+        source: std::io::Error,
+    },
+    /// A CSV record.
+    #[error("{path}")]
+    Csv { path: String, source: csv::Error },
+    /// A file written atomically (the operator journal).
+    #[error("{path}: {source}")]
+    Write {
+        path: String,
+        source: crate::session::WriteError,
+    },
+    /// A figure.
+    #[error("{0}")]
+    Figure(String),
+    /// The output folder given is a file.
+    #[error("{path}: is a file; --out names the run's folder")]
+    NotAFolder { path: String },
+    /// A growing output is shorter than the save recorded: it was cut or replaced.
+    #[error(
+        "{path}: {length} bytes, fewer than the {mark} the save recorded; resume into another folder with --out"
+    )]
+    Behind {
+        /// The file.
+        path: String,
+        /// Its length now.
+        length: u64,
+        /// The length recorded.
+        mark: u64,
+    },
+    /// An autosave.
+    #[error(transparent)]
+    Save(#[from] crate::session::SaveError),
+}

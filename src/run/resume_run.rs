@@ -1,0 +1,229 @@
+//! The continuation of a save, made ready before its first episode, for `sgim resume` and
+//! the console: a plain resume, which writes the save itself and (by default) its run
+//! folder, or a [`Branch`] into a new save and folder, which only reads the save.
+//!
+//! An operator script applies to the continued run from the save's episode count on. The
+//! resumed learner keeps the strategies it was made with: `sgim run --operator` gives a new
+//! learner the operator strategies, but adding them at a resume would make another learner
+//! (its interest model holds one region tree per space and strategy, and its choices would
+//! change), and a "what if" branch would then differ from its sibling by more than its
+//! teaching. So for a learner made without them a script that answers requests, which such
+//! a learner never makes, is refused; injections, saves, `Stop` and `Budget` need no
+//! request and are kept. Timed actions before the save's episode count are skipped (the
+//! run never reaches them; [`Resumed::skipped_actions`] counts them, for one warning), and
+//! `Fixed` answers start again from the first: the save does not record how many the
+//! earlier run used.
+
+use std::path::{Path, PathBuf};
+
+use crate::run::branch::Branch;
+
+use crate::learner::Strategy;
+use crate::run::branch_error::BranchError;
+use crate::run::path_collision::{PathCollision, same_path};
+use crate::run::prepare_error::PrepareError;
+use crate::run::prepared_run::{PreparedRun, default_out};
+use crate::run::run_outputs::{OutputStart, RunOutputs};
+use crate::run::{BranchOrigin, DriverSettings, RunProvenance};
+use crate::session::save::SAVE_FORMAT_VERSION;
+use crate::session::{OperatorScript, OutputMarks, Restored, SaveWriter, Session};
+
+/// What a resumed run is made from.
+pub struct ResumeRun<'a> {
+    /// The save to continue.
+    pub save: &'a Path,
+    /// A branch's new save (`--save NEW`); naming `save` itself is a plain resume.
+    pub branch: Option<PathBuf>,
+    /// Episodes past the save (to the saved budget when omitted).
+    pub more: Option<usize>,
+    /// The run folder: the save's own when omitted, or for a branch `runs/<stem of NEW>`.
+    pub out: Option<PathBuf>,
+    /// Autosave every N episodes (the scenario's when omitted).
+    pub save_every: Option<usize>,
+    /// The operator's script and its file.
+    pub operator: Option<(OperatorScript, &'a Path)>,
+    /// A branch's new random generator ([`crate::learner::Learner::reseed`]).
+    pub seed: Option<u64>,
+    /// A person at the console answers requests.
+    pub live: bool,
+}
+
+impl<'a> ResumeRun<'a> {
+    /// A plain headless resume of `save` to its budget, in its own folder.
+    pub fn of(save: &'a Path) -> Self {
+        Self {
+            save,
+            branch: None,
+            more: None,
+            out: None,
+            save_every: None,
+            operator: None,
+            seed: None,
+            live: false,
+        }
+    }
+}
+
+/// What a resumed run started from.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Resumed {
+    /// Episodes in the save.
+    pub episodes: usize,
+    /// The save's format version (older ones are converted by the first save).
+    pub format_version: u32,
+    /// Whether the run folder's CSVs are continued (else written anew).
+    pub continued: bool,
+    /// The branch, when the run continues into a new save.
+    pub branch: Option<Branch>,
+    /// The script's timed actions before the save's episode count, skipped.
+    pub skipped_actions: usize,
+}
+
+/// Prepares the continuation of a save. A plain resume continues into the save and its run
+/// folder (or `out`): in its own folder the CSVs are cut back to where the save recorded
+/// them and continued; elsewhere, or when they are gone or shorter, written anew. A branch
+/// writes its new save (at once, so that it exists from the start) and its CSVs anew.
+pub fn prepare_resume(run: ResumeRun<'_>) -> Result<PreparedRun, PrepareError> {
+    let Restored {
+        mut session,
+        run_folder,
+        outputs,
+        format_version,
+    } = crate::session::load(run.save)?;
+    let done = session.learner().memory().len();
+    if let Some(more) = run.more {
+        let budget = done
+            .checked_add(more)
+            .filter(|b| *b <= crate::range::MAX_EPISODES)
+            .ok_or(PrepareError::TooMany { more, done })?;
+        session.set_budget(budget);
+    }
+    let own = run_folder.unwrap_or_else(|| default_out(session.scenario()));
+    let branch = match &run.branch {
+        Some(new) => Branch::plan(run.save, new, run.out.clone(), &own)?,
+        None => None,
+    };
+    if let (Some(seed), None) = (run.seed, &branch) {
+        return Err(BranchError::SeedWithoutBranch {
+            seed,
+            save: run.save.display().to_string(),
+        }
+        .into());
+    }
+    let (save_path, out, start) = destination(&run, branch.as_ref(), own, outputs);
+    let skipped_actions = check_script(&run, &session, branch.as_ref(), done)?;
+    check_paths(&run, &session, branch.is_some(), &save_path, &out)?;
+    let save_every = run.save_every.unwrap_or(session.scenario().autosave_every);
+    // Only the save written into is opened (and locked): a branch leaves the original be.
+    let writer = SaveWriter::open(&save_path)?;
+    if let Some(seed) = run.seed {
+        session.reseed_learner(seed);
+    }
+    let provenance = RunProvenance {
+        operator_script: run
+            .operator
+            .as_ref()
+            .map(|(_, path)| path.display().to_string()),
+        branched_from: branch.as_ref().map(|_| BranchOrigin {
+            save: run.save.display().to_string(),
+            episodes: done,
+            seed: run.seed,
+        }),
+    };
+    let converted = format_version < SAVE_FORMAT_VERSION;
+    let continued = matches!(start, OutputStart::Continue(_));
+    Ok(PreparedRun {
+        session,
+        settings: DriverSettings {
+            out,
+            start,
+            operator: run.operator.map(|(script, _)| script),
+            live: run.live,
+            save_every,
+            save_at_start: converted || branch.is_some(),
+            provenance,
+        },
+        writer,
+        resumed: Some(Resumed {
+            episodes: done,
+            format_version,
+            continued,
+            branch,
+            skipped_actions,
+        }),
+    })
+}
+
+/// Where the resumed run writes: a branch into its new save and folder, from scratch; a
+/// plain resume into the save itself and its folder, continuing the outputs where the save
+/// left them when they are still there.
+fn destination(
+    run: &ResumeRun<'_>,
+    branch: Option<&Branch>,
+    own: PathBuf,
+    outputs: Option<OutputMarks>,
+) -> (PathBuf, PathBuf, OutputStart) {
+    match branch {
+        Some(branch) => (branch.save.clone(), branch.out.clone(), OutputStart::Fresh),
+        None => {
+            let out = run.out.clone().unwrap_or_else(|| own.clone());
+            let start = match outputs {
+                Some(marks) if same_path(&out, &own) && RunOutputs::can_continue(&out, &marks) => {
+                    OutputStart::Continue(marks)
+                }
+                _ => OutputStart::Fresh,
+            };
+            (run.save.to_path_buf(), out, start)
+        }
+    }
+}
+
+/// The operator's script checked against the saved learner (a script that answers needs
+/// the operator strategies) and the branch; how many of its actions fall before the save.
+fn check_script(
+    run: &ResumeRun<'_>,
+    session: &Session,
+    branch: Option<&Branch>,
+    done: usize,
+) -> Result<usize, PrepareError> {
+    let Some((script, path)) = &run.operator else {
+        return Ok(0);
+    };
+    let asks = session
+        .learner()
+        .strategies()
+        .contains(&Strategy::OperatorProcedure);
+    if let (false, Some(field)) = (asks, script.request_use()) {
+        return Err(PrepareError::NoOperatorStrategies {
+            script: path.display().to_string(),
+            field,
+            save: run.save.display().to_string(),
+        });
+    }
+    if let Some(branch) = branch {
+        branch.check_script(script, path)?;
+    }
+    Ok(script.actions_before(done))
+}
+
+/// The save and the run folder written into must not be one of the run's inputs.
+fn check_paths(
+    run: &ResumeRun<'_>,
+    session: &Session,
+    branching: bool,
+    save_path: &Path,
+    out: &Path,
+) -> Result<(), PrepareError> {
+    let mut inputs: Vec<(&'static str, &Path)> = Vec::new();
+    if let Some(path) = &session.scenario().evaluation.benchmark {
+        inputs.push(("the benchmark", path));
+    }
+    if let Some((_, path)) = &run.operator {
+        inputs.push(("the operator script", path));
+    }
+    if branching {
+        inputs.push(("the save branched from", run.save));
+    }
+    PathCollision::check(save_path, &inputs, out)?;
+    Ok(())
+}

@@ -1,0 +1,47 @@
+//! The save format (SPEC 4): everything needed to continue a session exactly. Format 3 is a
+//! RON header a person can read, then a postcard body, framed by lengths and checksums
+//! (`save_frame`), checked field by field against the world that would run it
+//! (`save_check` and its `*_check` parts) and written atomically under a lock
+//! (`save_writer`, `atomic_write`). Format 2 (all RON) is still read (`legacy_save`).
+//!
+//! May import: the session (the state it encodes), `learner`, `eval` and below. Never `run`
+//! or a front end: who writes a save is the caller's business, what a save is is ours.
+
+pub mod atomic_write;
+pub mod body_error;
+pub mod checksum;
+pub mod encoded_save;
+mod field_check;
+mod history_check;
+mod interest_check;
+pub mod legacy_save;
+mod memory_check;
+pub mod output_marks;
+pub mod postcard_body;
+pub mod save_check;
+pub mod save_check_error;
+pub mod save_error;
+pub mod save_file;
+pub mod save_frame;
+pub mod save_header;
+pub mod save_io;
+pub mod save_record;
+pub mod save_world;
+pub mod save_worlds;
+pub mod save_writer;
+pub mod write_error;
+
+pub use encoded_save::{EncodedSave, SAVE_FORMAT_VERSION};
+pub use output_marks::OutputMarks;
+pub use save_check_error::SaveCheckError;
+pub use save_error::SaveError;
+pub use save_header::SaveHeader;
+pub use save_io::{
+    Restored, SaveSummary, inspect, inspect_with, load, read_header, read_unchecked, save,
+    save_bytes,
+};
+pub use save_record::SaveRecord;
+pub use save_world::SaveWorld;
+pub use save_worlds::SaveWorlds;
+pub use save_writer::SaveWriter;
+pub use write_error::WriteError;

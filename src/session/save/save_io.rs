@@ -1,0 +1,245 @@
+//! Saves (SPEC 4): everything needed to continue a session exactly. Format 3: a RON header
+//! a person can read, then a postcard body, checked by length and checksums
+//! ([`crate::session::save::save_frame`]); written atomically, under a lock, by a
+//! [`SaveWriter`]. Format 2 (all RON) is still read. The indices are rebuilt from the
+//! episodes on load.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use serde::Serialize;
+
+use crate::session::save::encoded_save::{EncodedSave, map_paths};
+use crate::session::save::legacy_save::{LEGACY_FORMAT_VERSION, parse_legacy};
+use crate::session::save::output_marks::OutputMarks;
+use crate::session::save::postcard_body::{EncodedEpisodes, decode};
+use crate::session::save::save_check::{check_save, check_settings};
+use crate::session::save::save_error::SaveError;
+use crate::session::save::save_file::read_save_file;
+use crate::session::save::save_frame::unframe;
+use crate::session::save::save_header::SaveHeader;
+use crate::session::save::save_record::SaveRecord;
+use crate::session::save::save_world::SaveWorld;
+use crate::session::save::save_worlds::SaveWorlds;
+use crate::session::save::save_writer::SaveWriter;
+use crate::session::session::Session;
+
+use crate::session::save::encoded_save::SAVE_FORMAT_VERSION;
+use crate::session::save::save_header::last_errors;
+
+/// A loaded save: the restored session and what the run that wrote it recorded.
+pub struct Restored {
+    /// The session, ready to step.
+    pub session: Session,
+    /// The run folder recorded in the save, if it came from a headless run.
+    pub run_folder: Option<PathBuf>,
+    /// Where the run's outputs stood at the save (format 3 only).
+    pub outputs: Option<OutputMarks>,
+    /// The format version read.
+    pub format_version: u32,
+}
+
+/// What `sgim inspect` shows.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SaveSummary {
+    /// The format version of the file.
+    pub format_version: u32,
+    /// Scenario name.
+    pub scenario: String,
+    /// Algorithm name.
+    pub algorithm: String,
+    pub seed: u64,
+    /// Episodes in memory.
+    pub episodes: usize,
+    /// The episode budget.
+    pub budget: usize,
+    /// Names of the spaces reached.
+    pub spaces_reached: Vec<String>,
+    /// The last evaluation's errors, `global` and per space.
+    pub last_errors: BTreeMap<String, f64>,
+    /// Episodes per strategy.
+    pub strategy_counts: BTreeMap<String, usize>,
+    /// Whether an operator request is open.
+    pub pending_request: bool,
+    /// The run folder recorded.
+    pub run_folder: Option<PathBuf>,
+}
+
+/// The bytes of a format-3 save of `session`. Paths in it are made absolute, so the save
+/// resumes from any working folder.
+pub fn save_bytes(
+    session: &Session,
+    run_folder: Option<&Path>,
+    outputs: &OutputMarks,
+    file: &str,
+) -> Result<Vec<u8>, SaveError> {
+    EncodedSave::of(
+        session,
+        run_folder,
+        outputs,
+        file,
+        EncodedEpisodes::default(),
+    )?
+    .into_bytes()
+}
+
+/// Saves a session to `path` once (checked, locked, atomic); on failure the previous file
+/// is untouched. A headless run keeps one [`SaveWriter`] instead.
+pub fn save(session: &Session, path: &Path, run_folder: Option<&Path>) -> Result<(), SaveError> {
+    let mut writer = SaveWriter::open(path)?;
+    let bytes = save_bytes(
+        session,
+        run_folder,
+        &OutputMarks::default(),
+        &path.display().to_string(),
+    )?;
+    writer.write(&bytes)
+}
+
+/// Loads a save of either format, checks it against the world of its scenario and
+/// restores its session.
+pub fn load(path: &Path) -> Result<Restored, SaveError> {
+    let file = path.display().to_string();
+    let mut save = read(path)?;
+    save.scenario.source = file.clone();
+    check_settings(&save.scenario, &file)?;
+    let session = Session::new(save.scenario.clone()).map_err(|source| SaveError::Scenario {
+        file: file.clone(),
+        source: Box::new(source),
+    })?;
+    check_save(&save, &SaveWorld::of(&session), &file)?;
+    let state = save.state.into_state(save.scenario.learner.inverse);
+    Ok(Restored {
+        session: session.with_restored(state, save.evaluations, save.budget),
+        run_folder: save.run_folder,
+        outputs: save.outputs,
+        format_version: save.format_version,
+    })
+}
+
+/// Reads a save of either format without checking its content against a world: for tools
+/// and tests that examine or edit a save as plain data. Use [`load`] to run it.
+pub fn read_unchecked(path: &Path) -> Result<SaveRecord, SaveError> {
+    read(path)
+}
+
+/// The header of a format-3 save, checked (the body's checksum too).
+pub fn read_header(path: &Path) -> Result<SaveHeader, SaveError> {
+    let file = path.display().to_string();
+    let (bytes, version) = read_save_file(path)?;
+    match version {
+        SAVE_FORMAT_VERSION => Ok(unframe(&bytes, &file)?.0),
+        found => Err(SaveError::NotASave {
+            file,
+            reason: format!("format {found} has no header; it is all RON"),
+        }),
+    }
+}
+
+/// Summarises a save without restoring it (checked as [`load`] checks it).
+pub fn inspect(path: &Path) -> Result<SaveSummary, SaveError> {
+    inspect_with(path, &mut SaveWorlds::default())
+}
+
+/// [`inspect`], checking against worlds kept in `worlds` from earlier saves of the same
+/// scenario.
+pub fn inspect_with(path: &Path, worlds: &mut SaveWorlds) -> Result<SaveSummary, SaveError> {
+    let file = path.display().to_string();
+    let mut save = read(path)?;
+    save.scenario.source = file.clone();
+    check_settings(&save.scenario, &file)?;
+    let world = worlds
+        .of(&save.scenario)
+        .map_err(|source| SaveError::Scenario {
+            file: file.clone(),
+            source: Box::new(source),
+        })?;
+    check_save(&save, &world, &file)?;
+    let state = save.state.into_state(save.scenario.learner.inverse);
+    let memory = &state.memory;
+    let spaces = memory.spaces();
+    let algorithm = save.scenario.algorithm;
+    let mut strategy_counts = BTreeMap::new();
+    for episode in memory.episodes() {
+        *strategy_counts
+            .entry(episode.strategy.label(algorithm.policy_teacher_names()))
+            .or_insert(0) += 1;
+    }
+    Ok(SaveSummary {
+        format_version: save.format_version,
+        scenario: save.scenario.name.clone(),
+        algorithm: algorithm.name().to_string(),
+        seed: save.scenario.seed,
+        episodes: memory.len(),
+        budget: save.budget,
+        spaces_reached: (0..spaces.len())
+            .filter(|&s| memory.reached(s))
+            .map(|s| spaces[s].name.clone())
+            .collect(),
+        last_errors: last_errors(spaces, &save.evaluations),
+        strategy_counts,
+        pending_request: state.pending.is_some(),
+        run_folder: save.run_folder,
+    })
+}
+
+/// Reads and checks a save of either format; relative paths in it are taken from the
+/// save's own folder.
+fn read(path: &Path) -> Result<SaveRecord, SaveError> {
+    let file = path.display().to_string();
+    let (bytes, version) = read_save_file(path)?;
+    let mut save = match version {
+        SAVE_FORMAT_VERSION => {
+            let (header, body) = unframe(&bytes, &file)?;
+            let body = decode(body).map_err(|error| SaveError::Damaged {
+                file: file.clone(),
+                reason: format!("the body does not decode: {error}"),
+            })?;
+            if body.state.memory.episodes.len() != header.episodes {
+                return Err(SaveError::Damaged {
+                    file,
+                    reason: format!(
+                        "the header says {} episodes, the body holds {}",
+                        header.episodes,
+                        body.state.memory.episodes.len()
+                    ),
+                });
+            }
+            SaveRecord {
+                format_version: SAVE_FORMAT_VERSION,
+                scenario: header.scenario,
+                budget: header.budget,
+                run_folder: header.run_folder,
+                outputs: Some(header.outputs),
+                evaluations: body.evaluations,
+                state: body.state,
+            }
+        }
+        _ => {
+            let legacy = parse_legacy(&bytes, &file)?;
+            SaveRecord {
+                format_version: LEGACY_FORMAT_VERSION,
+                scenario: legacy.scenario,
+                budget: legacy.budget,
+                run_folder: legacy.run_folder,
+                outputs: None,
+                evaluations: legacy.evaluations,
+                state: legacy.state,
+            }
+        }
+    };
+    let folder = match path.parent() {
+        Some(parent) if !parent.as_os_str().is_empty() => parent.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let from_folder = |p: &Path| {
+        if p.is_relative() {
+            folder.join(p)
+        } else {
+            p.to_path_buf()
+        }
+    };
+    save.scenario = map_paths(&save.scenario, from_folder);
+    save.run_folder = save.run_folder.as_deref().map(from_folder);
+    Ok(save)
+}

@@ -1,0 +1,28 @@
+//! A save as read from either format, before any check: the scenario and the learner
+//! state as plain data. [`crate::session::save::load`] checks it against its world
+//! ([`crate::session::save::save_check`]) before it builds anything from it.
+
+use std::path::PathBuf;
+
+use crate::eval::evaluation::Evaluation;
+use crate::learner::LearnerRecord;
+use crate::session::save::output_marks::OutputMarks;
+use crate::session::scenario::Scenario;
+
+/// What either save format holds, as read.
+#[derive(Clone, Debug)]
+pub struct SaveRecord {
+    /// The format version read.
+    pub format_version: u32,
+    pub scenario: Scenario,
+    /// The episode budget.
+    pub budget: usize,
+    /// The run folder recorded.
+    pub run_folder: Option<PathBuf>,
+    /// Where the run's outputs stood (format 3 only).
+    pub outputs: Option<OutputMarks>,
+    /// Every evaluation.
+    pub evaluations: Vec<Evaluation>,
+    /// The learner state, not checked.
+    pub state: LearnerRecord,
+}

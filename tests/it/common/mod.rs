@@ -1,0 +1,101 @@
+//! Helpers shared by the integration tests.
+#![allow(dead_code)]
+
+pub mod mesh_fixtures;
+
+use std::process::{Command, Output};
+
+use sgim::math::Real;
+
+/// Runs the `sgim` binary from the repository root.
+pub fn sgim(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_sgim"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("sgim runs")
+}
+
+/// `output`, once it is known to have succeeded (its stderr is the failure's message).
+pub fn ok(output: Output) -> Output {
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    output
+}
+
+/// Plain Euclidean distance.
+pub fn distance(a: &[Real], b: &[Real]) -> Real {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).powi(2))
+        .sum::<Real>()
+        .sqrt()
+}
+
+/// The separator line of a format-3 save, up to its checksum.
+pub const SEPARATOR: &str = "\n// sgim save body follows: postcard, header crc32 0x";
+
+/// A format-3 save split into its header text (with its last newline) and its body.
+pub fn save_parts(bytes: &[u8]) -> (String, Vec<u8>) {
+    let at = bytes
+        .windows(SEPARATOR.len())
+        .position(|w| w == SEPARATOR.as_bytes())
+        .expect("a format-3 save");
+    let header = String::from_utf8(bytes[..at + 1].to_vec()).expect("a text header");
+    let body = bytes[at + SEPARATOR.len() + 9..].to_vec();
+    (header, body)
+}
+
+/// A format-3 save made of `header` and `body`, its header checksum computed anew (what a
+/// careful hand edit of the header would do).
+pub fn reframe(header: &str, body: &[u8]) -> Vec<u8> {
+    let crc = sgim::session::save::checksum::crc32(header.as_bytes());
+    let mut bytes = header.as_bytes().to_vec();
+    bytes.extend_from_slice(format!("{}{crc:08x}\n", &SEPARATOR[1..]).as_bytes());
+    bytes.extend_from_slice(body);
+    bytes
+}
+
+/// The working folder of the tests, the package root, as a string.
+pub fn root() -> &'static str {
+    env!("CARGO_MANIFEST_DIR")
+}
+
+/// A refusal of a save by `sgim inspect` and `sgim resume`: non-zero exit, one line that
+/// names the file and holds every `expected` part, no panic, the file untouched.
+pub fn assert_refused(file: &std::path::Path, expected: &[&str]) {
+    let before = std::fs::read(file).ok();
+    let out = tempfile::tempdir().unwrap();
+    for command in ["inspect", "resume"] {
+        let mut args = vec![command, file.to_str().unwrap()];
+        if command == "resume" {
+            args.extend(["--out", out.path().to_str().unwrap()]);
+        }
+        let output = sgim(&args);
+        assert!(
+            !output.status.success(),
+            "{command} accepted {}",
+            file.display()
+        );
+        let message = String::from_utf8_lossy(&output.stderr);
+        assert!(message.contains(&file.display().to_string()), "{message}");
+        for part in expected {
+            assert!(
+                message.contains(part),
+                "{command} {}: expected `{part}` in: {message}",
+                file.display()
+            );
+        }
+        assert!(!message.contains("panicked"), "{message}");
+        assert_eq!(message.lines().count(), 1, "one line: {message}");
+    }
+    assert_eq!(
+        std::fs::read(file).ok(),
+        before,
+        "{} was changed",
+        file.display()
+    );
+}

@@ -1,0 +1,478 @@
+//! The console end to end in a real terminal, through tmux: answering by keys, injecting
+//! by the command line, saving, quitting, and what the run leaves behind; resizing
+//! mid-run; the terminal given back in cooked mode after a panic; and the refusal to open
+//! without a terminal. Every session runs on a tmux server of its own (`-L`, no user
+//! configuration), writes only into a temporary folder, and is killed when its test ends,
+//! also when it fails.
+// The console is the `tui` feature; without it (`--no-default-features`) there is none.
+#![cfg(feature = "tui")]
+
+use std::path::Path;
+use std::process::{Command, Output};
+use std::time::{Duration, Instant};
+
+const SGIM: &str = env!("CARGO_BIN_EXE_sgim");
+const SCENARIO: &str = "scenarios/yumi_operator.ron";
+/// How long a screen may take to show what is waited for; generous, the machine is shared.
+const DEADLINE: Duration = Duration::from_secs(30);
+const POLL: Duration = Duration::from_millis(100);
+
+/// A detached tmux session running one shell command, killed (with its server) on drop.
+struct TmuxSession {
+    server: String,
+    name: String,
+}
+
+impl TmuxSession {
+    /// Starts `command` in a `width` x `height` terminal, in the package's folder.
+    fn start(suffix: &str, width: u16, height: u16, command: &str) -> Self {
+        let name = format!("sgim-console-{}-{suffix}", std::process::id());
+        let session = Self {
+            server: name.clone(),
+            name,
+        };
+        let output = session.tmux(&[
+            "new-session",
+            "-d",
+            "-s",
+            &session.name,
+            "-x",
+            &width.to_string(),
+            "-y",
+            &height.to_string(),
+            "-c",
+            env!("CARGO_MANIFEST_DIR"),
+            command,
+        ]);
+        assert!(
+            output.status.success(),
+            "tmux could not start `{command}`: {}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+        session
+    }
+
+    fn tmux(&self, args: &[&str]) -> Output {
+        Command::new("tmux")
+            .args(["-L", &self.server, "-f", "/dev/null"])
+            .args(args)
+            .output()
+            .expect("tmux is installed (.ci/run installs it)")
+    }
+
+    /// The visible screen as text.
+    fn screen(&self) -> String {
+        let output = self.tmux(&["capture-pane", "-p", "-t", &self.name]);
+        String::from_utf8_lossy(&output.stdout).into_owned()
+    }
+
+    /// Sends tmux key names (`Enter`, `Escape`, `q`, ...).
+    fn keys(&self, keys: &[&str]) {
+        let mut args = vec!["send-keys", "-t", &self.name];
+        args.extend_from_slice(keys);
+        assert!(self.tmux(&args).status.success(), "tmux send-keys {keys:?}");
+    }
+
+    /// Types `text` as it is, one character after the other.
+    fn type_text(&self, text: &str) {
+        assert!(
+            self.tmux(&["send-keys", "-t", &self.name, "-l", text])
+                .status
+                .success(),
+            "tmux send-keys -l {text:?}"
+        );
+    }
+
+    /// Types a command line (`:` included) and runs it.
+    fn command_line(&self, line: &str) {
+        self.keys(&[":"]);
+        self.wait_for(&format!("`:` prompt before {line:?}"), |s| {
+            s.contains("Enter run")
+        });
+        self.type_text(line);
+        self.keys(&["Enter"]);
+    }
+
+    /// A tmux format of the pane (`#{alternate_on}`, `#{window_width}`, ...).
+    fn format(&self, format: &str) -> String {
+        let output = self.tmux(&["display-message", "-p", "-t", &self.name, format]);
+        String::from_utf8_lossy(&output.stdout).trim().to_string()
+    }
+
+    fn resize(&self, width: u16, height: u16) {
+        let output = self.tmux(&[
+            "resize-window",
+            "-t",
+            &self.name,
+            "-x",
+            &width.to_string(),
+            "-y",
+            &height.to_string(),
+        ]);
+        assert!(
+            output.status.success(),
+            "tmux resize-window to {width} x {height}: {}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+    }
+
+    /// Polls the screen until `done` holds, and returns it; fails with the last screen.
+    fn wait_for(&self, what: &str, done: impl Fn(&str) -> bool) -> String {
+        let deadline = Instant::now() + DEADLINE;
+        loop {
+            let screen = self.screen();
+            if done(&screen) {
+                return screen;
+            }
+            assert!(
+                Instant::now() < deadline,
+                "waited {DEADLINE:?} for {what}; the screen:\n{screen}"
+            );
+            std::thread::sleep(POLL);
+        }
+    }
+
+    /// Polls the screen until it shows `text`.
+    fn wait_for_text(&self, text: &str) -> String {
+        self.wait_for(&format!("{text:?}"), |s| s.contains(text))
+    }
+
+    /// Quits the console (confirming when it asks) and waits for the shell's line after it.
+    fn quit(&self) -> String {
+        self.keys(&["q"]);
+        let deadline = Instant::now() + DEADLINE;
+        let mut confirmed = false;
+        loop {
+            let screen = self.screen();
+            if screen.contains(AFTER_CONSOLE) {
+                return screen;
+            }
+            if !confirmed && screen.contains("y / n") {
+                self.keys(&["y"]);
+                confirmed = true;
+            }
+            assert!(
+                Instant::now() < deadline,
+                "the console did not close within {DEADLINE:?}; the screen:\n{screen}"
+            );
+            std::thread::sleep(POLL);
+        }
+    }
+
+    /// Asserts the terminal is the shell's again: main screen, no mouse reporting.
+    fn assert_terminal_given_back(&self) {
+        assert_eq!(
+            self.format("#{alternate_on}"),
+            "0",
+            "still on the alternate screen"
+        );
+        assert_eq!(
+            self.format("#{mouse_any_flag}"),
+            "0",
+            "mouse still captured"
+        );
+    }
+}
+
+impl Drop for TmuxSession {
+    fn drop(&mut self) {
+        // The server leaves its socket file behind when killed.
+        let socket = self.format("#{socket_path}");
+        let _ = self.tmux(&["kill-session", "-t", &self.name]);
+        let _ = self.tmux(&["kill-server"]);
+        if !socket.is_empty() {
+            let _ = std::fs::remove_file(socket);
+        }
+    }
+}
+
+/// What the shell prints once the console has exited, with its exit code.
+const AFTER_CONSOLE: &str = "shell after the console: exit";
+
+/// A shell command opening the console on the operator scenario with its run folder and
+/// save in `dir`, then reporting the exit code and keeping the pane open.
+fn console_command(dir: &Path, prefix: &str) -> String {
+    format!(
+        "{prefix}{SGIM} console {SCENARIO} --out '{}' --save '{}'; echo \"{AFTER_CONSOLE} $?\"; sleep 600",
+        dir.join("run").display(),
+        dir.join("console.save").display()
+    )
+}
+
+fn status_line(screen: &str) -> &str {
+    screen.lines().next().unwrap_or("")
+}
+
+fn assert_no_panic(screen: &str) {
+    assert!(
+        !screen.contains("panicked"),
+        "a panic on the screen:\n{screen}"
+    );
+}
+
+/// `(name, count)` of the `strategies:` line of `sgim inspect`.
+fn strategy_counts(inspection: &str) -> Vec<(String, usize)> {
+    let line = inspection
+        .lines()
+        .find_map(|l| l.strip_prefix("strategies: "))
+        .unwrap_or_else(|| panic!("no strategies line in:\n{inspection}"));
+    line.split(", ")
+        .filter(|entry| !entry.trim().is_empty())
+        .map(|entry| {
+            let (name, count) = entry.rsplit_once(' ').expect("`name count`");
+            (name.to_string(), count.parse().expect("a count"))
+        })
+        .collect()
+}
+
+#[test]
+#[allow(clippy::too_many_lines)] // one session in a real terminal, key by key
+fn an_operator_answers_injects_saves_and_quits_and_the_journal_replays_the_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let saved = dir.path().join("second.save");
+    let console = TmuxSession::start("operator", 160, 50, &console_command(dir.path(), ""));
+
+    console.wait_for("a request to the operator", |s| {
+        status_line(s).contains("WAITING") && s.contains("Request · operator-")
+    });
+
+    // The teacher's suggestion, as a pointing policy, previewed, then sent.
+    console.keys(&["t"]);
+    let form = console.wait_for("the answer form", |s| {
+        s.contains("procedure · next point") || s.contains("pointing · touch points")
+    });
+    if !form.contains("pointing · touch points") {
+        console.keys(&["p"]);
+        console.wait_for_text("pointing · touch points");
+    }
+    console.keys(&["Enter"]);
+    let preview = console.wait_for_text("Enter sends");
+    assert!(preview.contains("policy of "), "no policy size:\n{preview}");
+    console.keys(&["Enter"]);
+    console.wait_for_text("answered: episode");
+
+    console.command_line("inject pointing -0.12 0 0.1 0.1");
+    console.wait_for_text("injected: episode");
+    // A procedure's steps must be in spaces already reached: the pointing just reached
+    // omega1 (omega2 would be refused, "omega2 was never reached").
+    console.command_line("inject procedure omega1 0.1 0.1 | omega0 -0.1 -0.05");
+    console.wait_for("a second injection", |s| {
+        s.matches("injected: episode").count() == 2
+    });
+
+    console.command_line(&format!("save {}", saved.display()));
+    let screen = console.wait_for_text(&format!("saved {}", saved.display()));
+    assert_no_panic(&screen);
+
+    let closed = console.quit();
+    assert!(
+        closed.contains("console closed; outputs in"),
+        "no closing line:\n{closed}"
+    );
+    assert!(
+        closed.contains(&format!("{AFTER_CONSOLE} 0")),
+        "the console did not exit with 0:\n{closed}"
+    );
+    console.assert_terminal_given_back();
+
+    // The save shows the operator's episodes: the answer and the injection.
+    let inspect = Command::new(SGIM)
+        .arg("inspect")
+        .arg(&saved)
+        .output()
+        .unwrap();
+    assert!(inspect.status.success(), "sgim inspect failed: {inspect:?}");
+    let inspection = String::from_utf8_lossy(&inspect.stdout).into_owned();
+    assert!(
+        inspection.contains("scenario yumi_operator (sgim-pb)"),
+        "{inspection}"
+    );
+    let counts = strategy_counts(&inspection);
+    let operator: usize = counts
+        .iter()
+        .filter(|(name, _)| name.starts_with("operator-"))
+        .map(|(_, count)| count)
+        .sum();
+    assert!(
+        operator >= 3,
+        "the answer and the two injections are not all counted:\n{inspection}"
+    );
+    assert!(
+        counts.iter().any(|(name, _)| name == "operator-policy"),
+        "no injected pointing policy:\n{inspection}"
+    );
+
+    // The run folder, with the journal of what the operator did.
+    let run = dir.path().join("run");
+    for file in [
+        "episodes.csv",
+        "eval.csv",
+        "summary.json",
+        "evaluation.svg",
+        "strategies.svg",
+        "console.log",
+        "operator_journal.ron",
+    ] {
+        assert!(run.join(file).is_file(), "no {file} in the run folder");
+    }
+    let journal = std::fs::read_to_string(run.join("operator_journal.ron")).unwrap();
+    assert!(journal.contains("Answer(Pointing("), "{journal}");
+    assert!(journal.contains("Inject(Pointing("), "{journal}");
+    assert!(journal.contains("Inject(Procedure("), "{journal}");
+
+    // Headless, the journal replays the console's episodes exactly.
+    let episodes = std::fs::read(run.join("episodes.csv")).unwrap();
+    let count = episodes.iter().filter(|b| **b == b'\n').count() - 1;
+    let replay = dir.path().join("replay");
+    let output = Command::new(SGIM)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(["run", SCENARIO, "--operator"])
+        .arg(run.join("operator_journal.ron"))
+        .args(["--episodes", &count.to_string(), "--out"])
+        .arg(&replay)
+        .arg("--save")
+        .arg(dir.path().join("replay.save"))
+        .output()
+        .unwrap();
+    assert!(output.status.success(), "the replay failed: {output:?}");
+    let replayed = std::fs::read(replay.join("episodes.csv")).unwrap();
+    assert!(
+        replayed == episodes,
+        "the replay's episodes.csv differs from the console's:\n{}\n---\n{}",
+        String::from_utf8_lossy(&episodes),
+        String::from_utf8_lossy(&replayed)
+    );
+}
+
+#[test]
+fn a_click_on_the_table_map_adds_a_point_and_esc_keeps_the_request_open() {
+    let dir = tempfile::tempdir().unwrap();
+    let console = TmuxSession::start("mouse", 160, 50, &console_command(dir.path(), ""));
+    console.wait_for("a request to the operator", |s| {
+        status_line(s).contains("WAITING") && s.contains("Request · operator-")
+    });
+    console.keys(&["a"]);
+    console.wait_for_text("paused while you type");
+    // The table map fills the top left at 160 x 50: a left click (SGR mouse reports, as
+    // the terminal sends them with the console's mouse capture on) in its middle.
+    console.type_text("\u{1b}[<0;30;15M\u{1b}[<0;30;15m");
+    let clicked = console.wait_for_text("1. omega0 (");
+    assert!(
+        clicked.contains("pointer ("),
+        "no pointer coordinates:\n{clicked}"
+    );
+    console.keys(&["BSpace"]);
+    console.wait_for("the point removed", |s| !s.contains("1. omega0 ("));
+    // The keyboard's crosshair adds a point too.
+    console.keys(&["Right", "Space"]);
+    console.wait_for_text("1. omega0 (");
+    console.keys(&["Escape"]);
+    let closed = console.wait_for("the form closed", |s| !s.contains("1. omega0 ("));
+    assert!(
+        status_line(&closed).contains("WAITING") && closed.contains("Request · operator-"),
+        "Esc did not keep the request open:\n{closed}"
+    );
+    console.quit();
+    console.assert_terminal_given_back();
+}
+
+#[test]
+fn resizing_mid_run_redraws_the_reduced_layout_then_the_too_small_message() {
+    let dir = tempfile::tempdir().unwrap();
+    let console = TmuxSession::start("resize", 160, 50, &console_command(dir.path(), ""));
+    let drawn = |s: &str| status_line(s).contains("yumi_operator · sgim-pb · seed 0");
+    console.wait_for("the full layout", |s| {
+        drawn(s) && s.contains("Strategies ·")
+    });
+
+    console.resize(80, 24);
+    let reduced = console.wait_for("the reduced layout at 80 x 24", |s| {
+        drawn(s) && s.contains("Table") && s.lines().all(|l| l.chars().count() <= 80)
+    });
+    assert_no_panic(&reduced);
+    assert_eq!(console.format("#{window_width}x#{window_height}"), "80x24");
+
+    console.resize(60, 20);
+    let small = console.wait_for_text("sgim needs a terminal of at least 80 x 24");
+    assert!(small.contains("this one is 60 x"), "{small}");
+    assert_no_panic(&small);
+
+    console.resize(160, 50);
+    let full = console.wait_for("the full layout again", |s| {
+        drawn(s) && s.contains("Strategies ·")
+    });
+    assert_no_panic(&full);
+
+    let closed = console.quit();
+    assert!(
+        closed.contains(&format!("{AFTER_CONSOLE} 0")),
+        "the console did not exit with 0:\n{closed}"
+    );
+    console.assert_terminal_given_back();
+}
+
+/// `SGIM_CONSOLE_PANIC_AFTER_MS=N` makes the console's UI thread panic after N ms; the
+/// panic hook must give the terminal back in cooked mode before the message is printed.
+#[test]
+fn a_panic_in_the_console_leaves_the_terminal_in_cooked_mode() {
+    let dir = tempfile::tempdir().unwrap();
+    let modes = dir.path().join("stty.txt");
+    let command = format!(
+        "SGIM_CONSOLE_PANIC_AFTER_MS=2000 {SGIM} console {SCENARIO} --out '{}' --save '{}'; rc=$?; stty -a > '{}'; echo \"{AFTER_CONSOLE} $rc\"; sleep 600",
+        dir.path().join("run").display(),
+        dir.path().join("console.save").display(),
+        modes.display()
+    );
+    let console = TmuxSession::start("panic", 160, 50, &command);
+    let screen = console.wait_for_text(AFTER_CONSOLE);
+    assert!(
+        screen.contains("panicked"),
+        "no panic message on the main screen:\n{screen}"
+    );
+    assert!(
+        !screen.contains(&format!("{AFTER_CONSOLE} 0")),
+        "the console exited with 0 after a panic:\n{screen}"
+    );
+    console.assert_terminal_given_back();
+    let modes = std::fs::read_to_string(&modes).unwrap();
+    let flags: Vec<&str> = modes.split_whitespace().collect();
+    for flag in ["icanon", "echo"] {
+        assert!(
+            flags.contains(&flag),
+            "`{flag}` is not set after the panic (raw mode left on):\n{modes}"
+        );
+    }
+}
+
+#[test]
+fn without_a_terminal_the_console_points_to_sgim_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = dir.path().join("run");
+    let save = dir.path().join("console.save");
+    let mut console = Command::new(SGIM);
+    console
+        .args(["console", SCENARIO, "--out"])
+        .arg(&run)
+        .arg("--save")
+        .arg(&save);
+    // `sgim` alone opens the console on the embedded default scenario.
+    for mut sgim in [console, Command::new(SGIM)] {
+        let output = sgim
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(2), "{sgim:?}: {stderr}");
+        assert!(stderr.contains("sgim run"), "{sgim:?}: {stderr}");
+        assert!(
+            output.stdout.is_empty(),
+            "{sgim:?} wrote on standard output"
+        );
+    }
+    assert!(
+        !run.exists() && !save.exists(),
+        "the refused console wrote files"
+    );
+}

@@ -1,0 +1,271 @@
+//! The console's worker, driven by operator actions at fixed episodes the way a person
+//! would (answers, declines, an injection, a rule change), gives the same run as
+//! `sgim run --operator` with the journal it wrote; and a console save resumed in the
+//! console continues exactly.
+// The console is the `tui` feature; without it (`--no-default-features`) there is none.
+#![cfg(feature = "tui")]
+
+use std::path::Path;
+use std::process::Command as Process;
+use std::time::Duration;
+
+use sgim::console::{Command, Worker};
+use sgim::run::Driver;
+use sgim::run::prepared_run::{NewRun, PreparedRun, ResumeRun, prepare_new, prepare_resume};
+use sgim::session::{AnswerRule, OperatorAction, Scenario, ScriptAnswer};
+
+const EPISODES: usize = 240;
+
+/// The operator scenario, shortened, written where both runs read it.
+fn scenario_file(dir: &Path) -> std::path::PathBuf {
+    let text = read(&Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/yumi_operator.ron"))
+        .replace(
+            "episodes: 25000,",
+            &format!("episodes: {EPISODES}, evaluation: (every: 60),"),
+        );
+    let path = dir.join("operator.ron");
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+fn worker_of(prepared: PreparedRun) -> Worker {
+    let driver = Driver::new(prepared.session, prepared.settings, Some(prepared.writer)).unwrap();
+    Worker::new(driver, Box::new(|_| Err("no loading here".to_string())))
+}
+
+fn new_worker(scenario: &Path, out: &Path, save: &Path) -> Worker {
+    let prepared = prepare_new(NewRun {
+        scenario: Scenario::from_file(scenario).unwrap(),
+        scenario_path: Some(scenario),
+        operator: None,
+        out: Some(out.to_path_buf()),
+        save: Some(save.to_path_buf()),
+        save_every: Some(0),
+        live: true,
+    })
+    .unwrap();
+    worker_of(prepared)
+}
+
+/// The person: injects a pointing at episode 30, switches to ProceduralTeacher2's rule at
+/// 120 and back to asking at 160, answers requests opened at an even episode count with
+/// the teacher's suggestion and declines the others; stops at `until` episodes.
+fn operate(worker: &mut Worker, until: usize) {
+    let mut events = Vec::new();
+    let mut done_at = std::collections::BTreeSet::new();
+    loop {
+        let driver = worker.driver().unwrap();
+        let episodes = driver.episodes();
+        if episodes >= until || worker.snapshot().state == sgim::console::RunState::Finished {
+            return;
+        }
+        let once = |at: usize| episodes == at && !done_at.contains(&at);
+        let action = if once(30) {
+            Some(OperatorAction::Inject(ScriptAnswer::Pointing(vec![
+                [-0.12, 0.0],
+                [0.1, 0.1],
+            ])))
+        } else if once(120) {
+            Some(OperatorAction::Rule(AnswerRule::Teacher(
+                "ProceduralTeacher2".parse().unwrap(),
+            )))
+        } else if once(160) {
+            Some(OperatorAction::Rule(AnswerRule::Ask))
+        } else if let Some(request) = driver.pending_request() {
+            // An answer the learner refuses (a space not reached yet) leaves the request
+            // open, as in the console; the person then declines.
+            let refused = events
+                .iter()
+                .any(|e| matches!(e, sgim::console::WorkerEvent::Refused(_)));
+            events.clear();
+            Some(match (&request.suggestion, request.episode % 2, refused) {
+                (Some(answer), 0, false) => OperatorAction::Answer(answer.clone()),
+                _ => OperatorAction::Decline,
+            })
+        } else {
+            None
+        };
+        match action {
+            Some(action) => {
+                if matches!(action, OperatorAction::Inject(_) | OperatorAction::Rule(_)) {
+                    done_at.insert(episodes);
+                }
+                worker.handle(Command::Act(action), &mut events);
+            }
+            None => {
+                // One episode at a time, so every action lands at its episode.
+                worker.handle(Command::StepOnce, &mut events);
+                worker.work(Duration::from_secs(5), &mut events);
+                events.clear();
+            }
+        }
+    }
+}
+
+fn finish(worker: &mut Worker) {
+    let mut events = Vec::new();
+    worker.handle(Command::Quit, &mut events);
+    assert!(worker.ended());
+}
+
+fn sgim(args: &[&str]) {
+    let output = Process::new(env!("CARGO_BIN_EXE_sgim"))
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "sgim {args:?}: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+}
+
+/// `sgim run SCENARIO --operator FOLDER/operator_journal.ron` into `dir/replay`; the
+/// replay's folder.
+fn replay_journal(scenario: &Path, folder: &Path, dir: &Path) -> std::path::PathBuf {
+    let replay = dir.join("replay");
+    sgim(&[
+        "run",
+        scenario.to_str().unwrap(),
+        "--operator",
+        folder.join("operator_journal.ron").to_str().unwrap(),
+        "--out",
+        replay.to_str().unwrap(),
+        "--save",
+        dir.join("replay.save").to_str().unwrap(),
+    ]);
+    replay
+}
+
+fn read(path: &Path) -> String {
+    std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+#[test]
+fn a_console_session_and_the_replay_of_its_journal_are_the_same_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = scenario_file(dir.path());
+    let console = dir.path().join("console");
+    let mut worker = new_worker(&scenario, &console, &dir.path().join("console.save"));
+    operate(&mut worker, usize::MAX);
+    finish(&mut worker);
+    let journal = read(&console.join("operator_journal.ron"));
+    assert!(journal.contains("Inject(Pointing("), "{journal}");
+    assert!(journal.contains("Answer("), "{journal}");
+    assert!(journal.contains("Decline"), "{journal}");
+    assert!(
+        journal.contains("Rule(Teacher(\"ProceduralTeacher2\"))"),
+        "{journal}"
+    );
+
+    let replay = replay_journal(&scenario, &console, dir.path());
+    for file in [
+        "episodes.csv",
+        "eval.csv",
+        "strategy_choices.csv",
+        "policy_sizes.csv",
+    ] {
+        assert_eq!(
+            read(&console.join(file)),
+            read(&replay.join(file)),
+            "{file} differs"
+        );
+    }
+    let episodes = read(&console.join("episodes.csv"));
+    assert_eq!(episodes.lines().count(), EPISODES + 1);
+    assert!(
+        episodes.contains(",operator-procedure,"),
+        "the operator answered some requests"
+    );
+
+    let a = sgim::session::load(&dir.path().join("console.save"))
+        .unwrap()
+        .session;
+    let b = sgim::session::load(&dir.path().join("replay.save"))
+        .unwrap()
+        .session;
+    assert_eq!(
+        a.learner().memory().episodes(),
+        b.learner().memory().episodes()
+    );
+    assert_eq!(a.learner().state.rng, b.learner().state.rng);
+    assert_eq!(a.learner().state.interest, b.learner().state.interest);
+    assert_eq!(a.learner().state.pending, b.learner().state.pending);
+    assert_eq!(a.evaluations(), b.evaluations());
+}
+
+#[test]
+fn a_console_save_resumed_in_the_console_continues_exactly() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = scenario_file(dir.path());
+    let whole = dir.path().join("whole");
+    let mut worker = new_worker(&scenario, &whole, &dir.path().join("whole.save"));
+    operate(&mut worker, usize::MAX);
+    finish(&mut worker);
+
+    let parts = dir.path().join("parts");
+    let save = dir.path().join("parts.save");
+    let mut worker = new_worker(&scenario, &parts, &save);
+    operate(&mut worker, 100);
+    let mut events = Vec::new();
+    worker.handle(Command::Act(OperatorAction::Save(None)), &mut events);
+    drop(worker);
+    let mut worker = worker_of(
+        prepare_resume(ResumeRun {
+            live: true,
+            ..ResumeRun::of(&save)
+        })
+        .unwrap(),
+    );
+    assert_eq!(worker.driver().unwrap().episodes(), 100);
+    operate(&mut worker, usize::MAX);
+    finish(&mut worker);
+    assert_eq!(
+        read(&whole.join("episodes.csv")),
+        read(&parts.join("episodes.csv"))
+    );
+    assert_eq!(read(&whole.join("eval.csv")), read(&parts.join("eval.csv")));
+    // The resumed session continued the journal (with the save the person made at 100),
+    // so replaying it gives the whole run again.
+    let journal = read(&parts.join("operator_journal.ron"));
+    assert!(journal.contains("Save(None)"), "{journal}");
+    let replay = replay_journal(&scenario, &parts, dir.path());
+    assert_eq!(
+        read(&whole.join("episodes.csv")),
+        read(&replay.join("episodes.csv"))
+    );
+}
+
+#[test]
+fn the_console_benchmark_reports_its_keys() {
+    let output = Process::new(env!("CARGO_BIN_EXE_sgim"))
+        .args(["bench", "console", "--episodes", "300", "--json"])
+        .current_dir(tempfile::tempdir().unwrap().path())
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let report: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    for key in [
+        "headless_episodes_per_second",
+        "console_episodes_per_second",
+        "ratio",
+        "frame_ms_p50",
+        "frame_ms_p99",
+    ] {
+        assert!(
+            report[key].as_f64().is_some_and(|v| v > 0.0),
+            "{key}: {report}"
+        );
+    }
+    // A short run may end before the first key (one every 100 ms).
+    assert!(
+        report["key_to_frame_ms_p99"]
+            .as_f64()
+            .is_some_and(|v| v >= 0.0)
+    );
+    assert_eq!(report["episodes"], 300);
+}

@@ -1,0 +1,32 @@
+//! The integration tests, one binary (one link of the library instead of one per file):
+//! each module drives the binary or the library the way a user does, in temporary
+//! folders. `common` is the only place that runs the binary.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // tests assert with them
+
+mod branch;
+mod broken_corpus;
+mod broken_inputs;
+mod broken_saves;
+mod cli;
+mod common;
+mod console_terminal;
+mod console_worker;
+mod demos;
+mod experiment;
+mod fuzz_loaders;
+mod interest_on_competence;
+mod invalid_saves;
+mod layers;
+mod own_arm;
+mod partial_benchmark;
+mod report_claims;
+mod run;
+mod save_resume;
+mod save_safety;
+mod scenario_demos;
+mod table_placement;
+mod teachers_in_the_world;
+mod terminal;
+mod ur5_example;
+mod world_execution;
+mod world_properties;
