@@ -11,7 +11,7 @@ use common::{ok, sgim};
 use std::collections::BTreeMap;
 use std::fs::File;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::process::{Output, Stdio};
 
 /// Episodes before the branch point (a multiple of quick.ron's evaluation period, so the
 /// save's last evaluation is one the straight run makes too).
@@ -166,8 +166,7 @@ fn branching_leaves_the_save_and_its_run_folder_byte_for_byte_unchanged() {
     let locked = File::open(runs.path("split.save")).unwrap();
     locked.try_lock().unwrap();
     let spawn = |name: &str| {
-        Command::new(env!("CARGO_BIN_EXE_sgim"))
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
+        common::command()
             .args(["resume", arg(&runs.path("split.save")), "--save"])
             .arg(runs.path(&format!("{name}.save")))
             .arg("--out")

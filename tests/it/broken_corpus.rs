@@ -6,6 +6,8 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use crate::common;
+
 fn corpus(kind: &str) -> Vec<PathBuf> {
     let folder = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("tests/fixtures/broken")
@@ -31,12 +33,7 @@ fn expected(path: &Path) -> String {
 }
 
 fn refused(scenario: &Path, named: &Path, expect: &str) {
-    let output = Command::new(env!("CARGO_BIN_EXE_sgim"))
-        .arg("check")
-        .arg(scenario)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .unwrap();
+    let output = common::sgim(&["check", scenario.to_str().unwrap()]);
     refused_with(output, named, expect);
 }
 
@@ -87,19 +84,10 @@ fn every_broken_urdf_is_refused_with_its_message() {
 fn every_broken_operator_script_is_refused_before_the_run_starts() {
     let files = corpus("operator");
     assert!(files.len() >= 5);
-    let dir = tempfile::tempdir().unwrap();
+    let run = common::RunFolder::new();
     for path in files {
-        let out = dir.path().join("run");
-        let output = Command::new(env!("CARGO_BIN_EXE_sgim"))
-            .args(["run", "--operator"])
-            .arg(&path)
-            .arg("--out")
-            .arg(&out)
-            .arg("--save")
-            .arg(dir.path().join("run.save"))
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .output()
-            .unwrap();
+        let out = &run.out;
+        let output = run.run(["--operator", path.to_str().unwrap()]);
         refused_with(output, &path, &expected(&path));
         assert!(
             !out.join("episodes.csv").exists(),
@@ -117,7 +105,7 @@ fn a_closed_standard_error_loses_the_message_but_never_panics() {
         .arg("-c")
         .arg(format!(
             "{:?} check {:?} 2>&-; echo \"exit $?\"",
-            env!("CARGO_BIN_EXE_sgim"),
+            common::SGIM,
             scenario
         ))
         .output()

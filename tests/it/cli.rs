@@ -254,10 +254,9 @@ fn bench_world_shares_are_fixed_by_the_seed() {
 #[test]
 fn a_reader_that_stops_early_does_not_make_sgim_panic() {
     use std::io::{BufRead, BufReader};
-    use std::process::{Command, Stdio};
-    let mut child = Command::new(env!("CARGO_BIN_EXE_sgim"))
+    use std::process::Stdio;
+    let mut child = common::command()
         .args(["check"])
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()

@@ -11,7 +11,7 @@ use std::path::Path;
 use std::process::{Command, Output};
 use std::time::{Duration, Instant};
 
-const SGIM: &str = env!("CARGO_BIN_EXE_sgim");
+use crate::common::{self, SGIM};
 const SCENARIO: &str = "scenarios/yumi_operator.ron";
 /// How long a screen may take to show what is waited for; generous, the machine is shared.
 const DEADLINE: Duration = Duration::from_secs(30);
@@ -276,11 +276,7 @@ fn an_operator_answers_injects_saves_and_quits_and_the_journal_replays_the_run()
     console.assert_terminal_given_back();
 
     // The save shows the operator's episodes: the answer and the injection.
-    let inspect = Command::new(SGIM)
-        .arg("inspect")
-        .arg(&saved)
-        .output()
-        .unwrap();
+    let inspect = common::sgim(&["inspect", saved.to_str().unwrap()]);
     assert!(inspect.status.success(), "sgim inspect failed: {inspect:?}");
     let inspection = String::from_utf8_lossy(&inspect.stdout).into_owned();
     assert!(
@@ -324,8 +320,7 @@ fn an_operator_answers_injects_saves_and_quits_and_the_journal_replays_the_run()
     let episodes = std::fs::read(run.join("episodes.csv")).unwrap();
     let count = episodes.iter().filter(|b| **b == b'\n').count() - 1;
     let replay = dir.path().join("replay");
-    let output = Command::new(SGIM)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
+    let output = common::command()
         .args(["run", SCENARIO, "--operator"])
         .arg(run.join("operator_journal.ron"))
         .args(["--episodes", &count.to_string(), "--out"])
@@ -449,16 +444,15 @@ fn without_a_terminal_the_console_points_to_sgim_run() {
     let dir = tempfile::tempdir().unwrap();
     let run = dir.path().join("run");
     let save = dir.path().join("console.save");
-    let mut console = Command::new(SGIM);
+    let mut console = common::command();
     console
         .args(["console", SCENARIO, "--out"])
         .arg(&run)
         .arg("--save")
         .arg(&save);
     // `sgim` alone opens the console on the embedded default scenario.
-    for mut sgim in [console, Command::new(SGIM)] {
+    for mut sgim in [console, common::command()] {
         let output = sgim
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
             .stdout(std::process::Stdio::piped())
             .stderr(std::process::Stdio::piped())
             .output()

@@ -5,8 +5,8 @@
 // The console is the `tui` feature; without it (`--no-default-features`) there is none.
 #![cfg(feature = "tui")]
 
+use crate::common;
 use std::path::Path;
-use std::process::Command as Process;
 use std::time::Duration;
 
 use sgim::console::{Command, Worker};
@@ -108,23 +108,11 @@ fn finish(worker: &mut Worker) {
     assert!(worker.ended());
 }
 
-fn sgim(args: &[&str]) {
-    let output = Process::new(env!("CARGO_BIN_EXE_sgim"))
-        .args(args)
-        .output()
-        .unwrap();
-    assert!(
-        output.status.success(),
-        "sgim {args:?}: {}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-}
-
 /// `sgim run SCENARIO --operator FOLDER/operator_journal.ron` into `dir/replay`; the
 /// replay's folder.
 fn replay_journal(scenario: &Path, folder: &Path, dir: &Path) -> std::path::PathBuf {
     let replay = dir.join("replay");
-    sgim(&[
+    common::ok(common::sgim(&[
         "run",
         scenario.to_str().unwrap(),
         "--operator",
@@ -133,7 +121,7 @@ fn replay_journal(scenario: &Path, folder: &Path, dir: &Path) -> std::path::Path
         replay.to_str().unwrap(),
         "--save",
         dir.join("replay.save").to_str().unwrap(),
-    ]);
+    ]));
     replay
 }
 
@@ -238,15 +226,12 @@ fn a_console_save_resumed_in_the_console_continues_exactly() {
 
 #[test]
 fn the_console_benchmark_reports_its_keys() {
-    let output = Process::new(env!("CARGO_BIN_EXE_sgim"))
-        .args(["bench", "console", "--episodes", "300", "--json"])
-        .current_dir(tempfile::tempdir().unwrap().path())
-        .output()
-        .unwrap();
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
+    let output = common::ok(
+        common::command()
+            .args(["bench", "console", "--episodes", "300", "--json"])
+            .current_dir(tempfile::tempdir().unwrap().path())
+            .output()
+            .unwrap(),
     );
     let report: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
     for key in [

@@ -6,7 +6,6 @@ use crate::common;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 use common::{ok, sgim};
@@ -172,12 +171,7 @@ fn a_killed_experiment_resumes_without_redoing_finished_runs() {
         "--out",
         path(&out),
     ];
-    let mut child = Command::new(env!("CARGO_BIN_EXE_sgim"))
-        .args(args)
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
+    let mut child = common::spawn_quiet(args);
     // One run at a time: kill once a run is done and the next has begun writing.
     let started = Instant::now();
     loop {

@@ -116,7 +116,7 @@ fn package_names_resolve_through_ros_package_path_in_the_binary() {
     let urdf = mesh_yumi(dir.path());
     let scenario = scenario_file(dir.path(), &urdf, "");
     let run = |ros: Option<&Path>| {
-        let mut command = std::process::Command::new(env!("CARGO_BIN_EXE_sgim"));
+        let mut command = common::command();
         command
             .arg("check")
             .arg(&scenario)
@@ -186,7 +186,7 @@ fn refusal_with(edit: impl Fn(String) -> String, files: &[(&str, &[u8])]) -> Str
     let text = edit(std::fs::read_to_string(&urdf).unwrap());
     std::fs::write(&urdf, text).unwrap();
     let scenario = scenario_file(dir.path(), &urdf, "package_paths: [\"packages\"]");
-    let output = std::process::Command::new(env!("CARGO_BIN_EXE_sgim"))
+    let output = common::command()
         .arg("check")
         .arg(&scenario)
         .env_remove("ROS_PACKAGE_PATH")
@@ -276,22 +276,17 @@ fn an_unreadable_mesh_is_refused_with_the_readers_reason() {
 /// Runs `scenario` headless for `episodes` episodes into a temporary folder and returns,
 /// per outcome space, how many episodes reached it.
 fn reached_per_space(scenario: &Path, episodes: usize) -> Vec<usize> {
-    let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("run");
-    let output = std::process::Command::new(env!("CARGO_BIN_EXE_sgim"))
-        .arg("run")
-        .arg(scenario)
-        .args(["--episodes", &episodes.to_string(), "--out"])
-        .arg(&out)
-        .arg("--save")
-        .arg(dir.path().join("run.save"))
+    let run = common::RunFolder::new();
+    let out = &run.out;
+    common::ok(
+        run.run_command([
+            scenario.to_str().unwrap(),
+            "--episodes",
+            &episodes.to_string(),
+        ])
         .env_remove("ROS_PACKAGE_PATH")
         .output()
-        .unwrap();
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
+        .unwrap(),
     );
     let text = std::fs::read_to_string(out.join("episodes.csv")).unwrap();
     let mut lines = text.lines();

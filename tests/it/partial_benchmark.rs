@@ -1,7 +1,7 @@
 //! A benchmark that lacks a space's rows: that space is not evaluated, written empty in
 //! `eval.csv`, `null` in `summary.json` and `n/a` on screen, never an error of 0.
 
-use std::process::Command;
+use crate::common::{RunFolder, ok, sgim};
 
 #[test]
 fn a_space_without_benchmark_points_is_not_evaluated_rather_than_perfect() {
@@ -13,23 +13,15 @@ fn a_space_without_benchmark_points_is_not_evaluated_rather_than_perfect() {
         "space,x0,x1\nomega0,0.1,-0.05\nomega1,-0.2,0.15\n",
     )
     .unwrap();
-    let out = dir.path().join("run");
-    let output = Command::new(env!("CARGO_BIN_EXE_sgim"))
-        .args([
-            "run",
-            "scenarios/quick.ron",
-            "--episodes",
-            "100",
-            "--benchmark",
-        ])
-        .arg(&benchmark)
-        .arg("--out")
-        .arg(&out)
-        .arg("--save")
-        .arg(dir.path().join("run.save"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .unwrap();
+    let run = RunFolder::new();
+    let out = &run.out;
+    let output = run.run([
+        "scenarios/quick.ron",
+        "--episodes",
+        "100",
+        "--benchmark",
+        benchmark.to_str().unwrap(),
+    ]);
     let stdout = String::from_utf8_lossy(&output.stdout);
     assert!(
         output.status.success(),
@@ -63,16 +55,10 @@ fn a_space_without_benchmark_points_is_not_evaluated_rather_than_perfect() {
     assert!(errors["omega2"].is_null(), "{errors}");
     assert!(errors["omega0"].is_number(), "{errors}");
     // A save holding spaces not evaluated passes its checks and resumes.
-    let resumed = Command::new(env!("CARGO_BIN_EXE_sgim"))
-        .args(["resume"])
-        .arg(dir.path().join("run.save"))
-        .args(["--episodes", "20"])
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .unwrap();
-    assert!(
-        resumed.status.success(),
-        "{}",
-        String::from_utf8_lossy(&resumed.stderr)
-    );
+    ok(sgim(&[
+        "resume",
+        run.save.to_str().unwrap(),
+        "--episodes",
+        "20",
+    ]));
 }

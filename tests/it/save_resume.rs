@@ -7,7 +7,7 @@ use crate::common;
 use common::{ok, save_parts, sgim};
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::process::Stdio;
 use std::time::{Duration, Instant};
 
 use sgim::learner::{InverseRule, OperatorAnswer};
@@ -178,7 +178,7 @@ fn killing_the_process_while_it_autosaves_always_leaves_a_loadable_save() {
     let out = dir.path().join("run");
     let mut kills = 0;
     for round in 0..8u64 {
-        let mut child = Command::new(env!("CARGO_BIN_EXE_sgim"))
+        let mut child = common::command()
             .args([
                 "run",
                 "scenarios/quick.ron",
@@ -252,13 +252,7 @@ fn first_fields(text: &str) -> Vec<usize> {
 
 /// Spawns `sgim` with `args` from the package root, quietly.
 fn spawn(args: &[String]) -> std::process::Child {
-    Command::new(env!("CARGO_BIN_EXE_sgim"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap()
+    common::spawn_quiet(args)
 }
 
 /// Waits until `path` exists (the run's first save, made before its first episode).

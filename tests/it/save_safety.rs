@@ -11,7 +11,7 @@ use std::ffi::CString;
 use std::os::unix::ffi::OsStrExt;
 use std::os::unix::fs::{FileTypeExt, PermissionsExt};
 use std::path::Path;
-use std::process::{Command, Output, Stdio};
+use std::process::{Output, Stdio};
 use std::time::{Duration, Instant};
 
 use sgim::session::read_header;
@@ -69,7 +69,7 @@ fn a_fifo_is_neither_written_nor_read_as_a_save() {
     );
     // Reading it would wait for a writer for ever: refused at once instead.
     let started = Instant::now();
-    let mut child = Command::new(env!("CARGO_BIN_EXE_sgim"))
+    let mut child = common::command()
         .args(["inspect", fifo.to_str().unwrap()])
         .stdout(Stdio::null())
         .stderr(Stdio::piped())
@@ -298,18 +298,20 @@ fn a_save_onto_the_runs_own_inputs_or_outputs_is_refused_before_any_work() {
 fn a_second_process_writing_the_same_save_is_refused_at_once() {
     let dir = tempfile::tempdir().unwrap();
     let save = dir.path().join("shared.save");
-    let mut first = Command::new(env!("CARGO_BIN_EXE_sgim"))
-        .args(["run", "scenarios/quick.ron", "--episodes", "10000000"])
-        .args(["--eval-every", "1000000", "--save-every", "0"])
-        .arg("--save")
-        .arg(&save)
-        .arg("--out")
-        .arg(dir.path().join("first"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
+    let mut first = common::spawn_quiet([
+        "run",
+        "scenarios/quick.ron",
+        "--episodes",
+        "10000000",
+        "--eval-every",
+        "1000000",
+        "--save-every",
+        "0",
+        "--save",
+        save.to_str().unwrap(),
+        "--out",
+        dir.path().join("first").to_str().unwrap(),
+    ]);
     // The first run saves before its first episode and holds the lock from then on.
     let started = Instant::now();
     while !save.exists() {
@@ -388,15 +390,12 @@ fn relative_paths_in_a_save_are_taken_from_the_saves_own_folder() {
         "{text}"
     );
     std::fs::write(&save, reframe(&text, &body)).unwrap();
-    let resumed = Command::new(env!("CARGO_BIN_EXE_sgim"))
-        .args(["resume", save.to_str().unwrap(), "--episodes", "10"])
-        .current_dir("/")
-        .output()
-        .unwrap();
-    assert!(
-        resumed.status.success(),
-        "{}",
-        String::from_utf8_lossy(&resumed.stderr)
+    let resumed = common::ok(
+        common::command()
+            .args(["resume", save.to_str().unwrap(), "--episodes", "10"])
+            .current_dir("/")
+            .output()
+            .unwrap(),
     );
     assert!(
         String::from_utf8_lossy(&resumed.stdout).contains("(appended)"),

@@ -18,7 +18,7 @@ fn a_run_in_a_terminal_shows_its_progress_bar() {
     let session = format!("sgim-test-{}", std::process::id());
     let command = format!(
         "{} run scenarios/yumi_sagg_riac.ron --episodes 200000 --eval-every 100000 --save-every 0 --save {} --out {}; sleep 30",
-        env!("CARGO_BIN_EXE_sgim"),
+        crate::common::SGIM,
         dir.path().join("s.ron").display(),
         dir.path().join("run").display()
     );

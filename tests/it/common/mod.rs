@@ -3,17 +3,103 @@
 
 pub mod mesh_fixtures;
 
-use std::process::{Command, Output};
+use std::ffi::OsStr;
+use std::path::PathBuf;
+use std::process::{Child, Command, Output, Stdio};
 
 use sgim::math::Real;
 
+/// The `sgim` binary.
+pub const SGIM: &str = env!("CARGO_BIN_EXE_sgim");
+
+/// The `sgim` binary as a command run from the package root, for a test to add its
+/// arguments, environment and pipes. Every test that runs the binary starts here.
+pub fn command() -> Command {
+    let mut command = Command::new(SGIM);
+    command.current_dir(env!("CARGO_MANIFEST_DIR"));
+    command
+}
+
 /// Runs the `sgim` binary from the repository root.
 pub fn sgim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_sgim"))
+    sgim_with(args)
+}
+
+/// Runs `sgim` with any arguments (paths among them) from the repository root.
+pub fn sgim_with<I, S>(args: I) -> Output
+where
+    I: IntoIterator<Item = S>,
+    S: AsRef<OsStr>,
+{
+    command().args(args).output().expect("sgim runs")
+}
+
+/// Starts `sgim` from the repository root with its output thrown away: a process for the
+/// test to kill or wait for.
+pub fn spawn_quiet<I, S>(args: I) -> Child
+where
+    I: IntoIterator<Item = S>,
+    S: AsRef<OsStr>,
+{
+    command()
         .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("sgim runs")
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("sgim starts")
+}
+
+/// A temporary folder for one headless run: its run folder `out` and its save `save`,
+/// both inside, so that nothing is written into the checkout.
+pub struct RunFolder {
+    /// The temporary folder (removed on drop).
+    pub dir: tempfile::TempDir,
+    /// `DIR/run`.
+    pub out: PathBuf,
+    /// `DIR/run.save`.
+    pub save: PathBuf,
+}
+
+impl RunFolder {
+    /// A fresh temporary folder.
+    pub fn new() -> Self {
+        let dir = tempfile::tempdir().expect("a temporary folder");
+        let out = dir.path().join("run");
+        let save = dir.path().join("run.save");
+        Self { dir, out, save }
+    }
+
+    /// `sgim run ARGS --out OUT --save SAVE`, as a command to adjust (environment, folder).
+    pub fn run_command<I, S>(&self, args: I) -> Command
+    where
+        I: IntoIterator<Item = S>,
+        S: AsRef<OsStr>,
+    {
+        let mut command = command();
+        command
+            .arg("run")
+            .args(args)
+            .arg("--out")
+            .arg(&self.out)
+            .arg("--save")
+            .arg(&self.save);
+        command
+    }
+
+    /// `sgim run ARGS --out OUT --save SAVE`, run to its end.
+    pub fn run<I, S>(&self, args: I) -> Output
+    where
+        I: IntoIterator<Item = S>,
+        S: AsRef<OsStr>,
+    {
+        self.run_command(args).output().expect("sgim runs")
+    }
+}
+
+impl Default for RunFolder {
+    fn default() -> Self {
+        Self::new()
+    }
 }
 
 /// `output`, once it is known to have succeeded (its stderr is the failure's message).
