@@ -17,9 +17,7 @@ use ratatui::Terminal;
 use ratatui::backend::CrosstermBackend;
 
 use crate::console::message::{Key, Message, MouseKind};
-
-/// The name of the worker's thread, by which the panic hook tells it from the UI's.
-pub const WORKER_THREAD: &str = "sgim-worker";
+use crate::console::worker::WORKER_THREAD;
 
 /// The terminal the console draws on.
 pub type ConsoleTerminal = Terminal<CrosstermBackend<Stdout>>;

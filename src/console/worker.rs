@@ -46,6 +46,10 @@ pub enum WorkerEvent {
     Panicked(String),
 }
 
+/// The name of the worker's thread, by which the terminal's panic hook tells it from the
+/// UI's.
+pub const WORKER_THREAD: &str = "sgim-worker";
+
 /// Builds the driver of a save the operator loads.
 pub type Loader = Box<dyn Fn(&Path) -> Result<Driver, String> + Send>;
 
@@ -487,7 +491,7 @@ pub fn spawn(worker: Worker, frame: Duration) -> std::io::Result<WorkerHandle> {
         }
     };
     let thread = std::thread::Builder::new()
-        .name(crate::console::terminal::WORKER_THREAD.to_string())
+        .name(WORKER_THREAD.to_string())
         .spawn(body)?;
     Ok(WorkerHandle {
         commands,

@@ -4,7 +4,7 @@
 use std::collections::BTreeMap;
 
 use crate::report::claim_check::{ClaimCheck, ClaimPart};
-use crate::report::claims::{CLAIM_4, CLAIM_5, mean, space_names};
+use crate::report::claim_support::{CLAIM_4, CLAIM_5, mean, space_names};
 use crate::report::run_collection::Arm;
 use crate::teacher::ProceduralTeacherId;
 

@@ -4,8 +4,8 @@
 use std::path::Path;
 
 use crate::figures::{Band, BarValue, YAxis, band_figure, grouped_bar_figure};
+use crate::report::figure_file::{FigureFile, band_point, bar, drawn};
 use crate::report::report_error::ReportError;
-use crate::report::report_figures::{FigureFile, band_point, bar, drawn};
 use crate::report::run_collection::Arm;
 use crate::report::run_record::{GOAL_WINDOW, RunRecord};
 

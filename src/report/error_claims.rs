@@ -2,7 +2,7 @@
 
 use crate::eval::UNREACHED_ERROR;
 use crate::report::claim_check::{ClaimCheck, ClaimPart};
-use crate::report::claims::{
+use crate::report::claim_support::{
     Arms, BARELY, CLAIM_1, CLAIM_2, CLAIM_3, SIMILAR_RATIO, mean, missing, p_text, space_names,
     spread,
 };

@@ -6,8 +6,8 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 use crate::figures::{Band, YAxis, band_figure, band_panels_figure};
+use crate::report::figure_file::{FigureFile, band_point, drawn};
 use crate::report::report_error::ReportError;
-use crate::report::report_figures::{FigureFile, band_point, drawn};
 use crate::report::run_collection::{Arm, RunCollection};
 
 /// An arm's error of `space` (`None`: global) over episodes, mean over the seeds that

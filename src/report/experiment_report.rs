@@ -8,9 +8,10 @@ use std::path::{Path, PathBuf};
 
 use crate::report::claim_check::{ClaimCheck, Verdict};
 use crate::report::claims::{check_claims, thresholds};
+use crate::report::figure_file::FigureFile;
 use crate::report::findings::Findings;
 use crate::report::report_error::ReportError;
-use crate::report::report_figures::{FigureFile, draw_figures};
+use crate::report::report_figures::draw_figures;
 use crate::report::run_collection::RunCollection;
 use crate::report::statistics::Spread;
 

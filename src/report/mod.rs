@@ -7,10 +7,12 @@
 pub mod choice_claims;
 pub mod choice_figures;
 pub mod claim_check;
+pub mod claim_support;
 pub mod claims;
 pub mod error_claims;
 pub mod error_figures;
 pub mod experiment_report;
+pub mod figure_file;
 pub mod findings;
 pub mod findings_error;
 pub mod report_error;

@@ -8,8 +8,8 @@
 use std::path::{Path, PathBuf};
 
 use crate::teacher::demo_folder_error::DemoFolderError;
-use crate::teacher::demo_generation::POLICY_TEACHERS;
 use crate::teacher::demo_set::DemoSet;
+use crate::teacher::policy_teacher::POLICY_TEACHERS;
 
 /// A scenario's demonstration folder (`world.demos`).
 #[derive(Clone, Debug, PartialEq)]

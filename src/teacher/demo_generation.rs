@@ -35,43 +35,22 @@ use crate::math::Real;
 pub use crate::teacher::demo_targets::Aim;
 use crate::teacher::demo_targets::{double_moves, moves, single_touches};
 use crate::teacher::generation_budget::GenerationBudget;
+pub use crate::teacher::generation_budget::{ATTEMPTS, MARGIN_REPETITIONS, PICK_STARTS};
 pub use crate::teacher::generation_report::{Failure, GenerationReport};
 use crate::teacher::policy_teacher::MIMICRY_NOISE;
+pub use crate::teacher::policy_teacher::{POLICY_TEACHERS, TeacherEntry};
 use crate::teacher::robust_touch::{TOUCH_WITHIN, refine};
 use crate::teacher::touch_search::{Touch, distance, search_touch, touch_of};
 use crate::teacher::{Demo, DemoSet};
 use crate::world::yumi_world::YUMI_SPACE_NAMES;
 use crate::world::{ComplexPolicy, World, YumiWorld};
 
-/// Noisy repetitions each built demonstration is tried with (SPEC 2.4's margin).
-pub const MARGIN_REPETITIONS: usize = 50;
 /// The share of noisy repetitions that must reach every space of its teacher for a
 /// demonstration to be kept; above the 70% the teacher must reach overall, since the
 /// figure is measured on 50 repetitions only.
 pub const MIMICRY_MARGIN: Real = 0.8;
-/// Searches whose solutions are refined for a pick, the most robust kept.
-pub const PICK_STARTS: usize = 8;
-/// Searches tried per aim before its candidate is given up.
-pub const ATTEMPTS: usize = 3;
 /// Share of an aim's tolerance at which its search stops early.
 const GOOD_ENOUGH: Real = 0.1;
-
-/// A policy teacher's name, its file under `assets/demos/`, its spaces and its number of
-/// demonstrations.
-pub type TeacherEntry = (&'static str, &'static str, &'static [&'static str], usize);
-
-/// The four policy teachers of SPEC 2.4.
-pub const POLICY_TEACHERS: [TeacherEntry; 4] = [
-    ("PolicyTeacher0", "policy_teacher_0.ron", &["omega0"], 11),
-    ("PolicyTeacher1", "policy_teacher_1.ron", &["omega1"], 10),
-    ("PolicyTeacher2", "policy_teacher_2.ron", &["omega2"], 8),
-    (
-        "PolicyTeacher34",
-        "policy_teacher_34.ron",
-        &["omega3", "omega4"],
-        73,
-    ),
-];
 
 /// The share of `repetitions` noisy repetitions of `policy` (mimicry's N(0, 0.02^2) in
 /// normalised units, SPEC 2.3) that reach every space of `wanted`.

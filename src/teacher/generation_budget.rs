@@ -8,9 +8,16 @@
 //! demonstrations per teacher, so that a scenario's sets are made in seconds: enough for
 //! a learner to run with, not for an experiment.
 
-use crate::teacher::demo_generation::{ATTEMPTS, MARGIN_REPETITIONS, PICK_STARTS, POLICY_TEACHERS};
+use crate::teacher::policy_teacher::POLICY_TEACHERS;
 use crate::teacher::robust_touch::{PICK_BUDGET, RefineBudget, TOUCH_BUDGET};
 use crate::teacher::touch_search::SearchSettings;
+
+/// Noisy repetitions each built demonstration is tried with (SPEC 2.4's margin).
+pub const MARGIN_REPETITIONS: usize = 50;
+/// Searches whose solutions are refined for a pick, the most robust kept.
+pub const PICK_STARTS: usize = 8;
+/// Searches tried per aim before its candidate is given up.
+pub const ATTEMPTS: usize = 3;
 
 /// The budget of a generation (see the module docs).
 #[derive(Clone, Copy, Debug, PartialEq)]

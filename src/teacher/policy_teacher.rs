@@ -8,6 +8,23 @@ use crate::math::Real;
 use crate::space::OutcomeSpace;
 use crate::teacher::demo_set::{Demo, DemoSet};
 
+/// A policy teacher's name, its file under `assets/demos/`, its spaces and its number of
+/// demonstrations.
+pub type TeacherEntry = (&'static str, &'static str, &'static [&'static str], usize);
+
+/// The four policy teachers of SPEC 2.4.
+pub const POLICY_TEACHERS: [TeacherEntry; 4] = [
+    ("PolicyTeacher0", "policy_teacher_0.ron", &["omega0"], 11),
+    ("PolicyTeacher1", "policy_teacher_1.ron", &["omega1"], 10),
+    ("PolicyTeacher2", "policy_teacher_2.ron", &["omega2"], 8),
+    (
+        "PolicyTeacher34",
+        "policy_teacher_34.ron",
+        &["omega3", "omega4"],
+        73,
+    ),
+];
+
 /// Noise of the repetition of a teacher's demonstration (mimicry), normalised units.
 pub const MIMICRY_NOISE: Real = 0.02;
 

@@ -106,7 +106,10 @@ impl PlanarArmSettings {
     /// What is wrong with these settings, naming the field, or `None` if they are usable.
     pub fn problem(&self) -> Option<PlanarArmError> {
         if self.joints == 0 || self.joints > MAX_JOINTS {
-            return Some(PlanarArmError::Joints(self.joints));
+            return Some(PlanarArmError::Joints {
+                joints: self.joints,
+                max: MAX_JOINTS,
+            });
         }
         if !(self.joint_limit.is_finite()
             && self.joint_limit > 0.0

@@ -4,14 +4,18 @@
 use thiserror::Error;
 
 use crate::math::Real;
-use crate::world::planar_arm::MAX_JOINTS;
 
 /// A planar arm setting outside its range.
 #[derive(Clone, Debug, PartialEq, Error)]
 pub enum PlanarArmError {
     /// No joints, or more than the arm may have.
-    #[error("joints = {0} must lie in 1..={MAX_JOINTS}")]
-    Joints(usize),
+    #[error("joints = {joints} must lie in 1..={max}")]
+    Joints {
+        /// The joints given.
+        joints: usize,
+        /// The most an arm may have.
+        max: usize,
+    },
     /// A joint limit that is not an angle in (0, pi].
     #[error("joint_limit = {0} must lie in (0, pi] radians")]
     JointLimit(Real),

@@ -132,6 +132,7 @@ fn parse_robot(text: &str, file: &str, tip_link: &str) -> Result<urdf_rs::Robot,
         return Err(UrdfError::TooDeep {
             file: file.to_string(),
             depth,
+            limit: MAX_XML_DEPTH,
         });
     }
     let robot = urdf_rs::read_from_string(text).map_err(|error| UrdfError::Malformed {

@@ -2,7 +2,6 @@
 //! and what to change.
 
 use crate::math::Real;
-use crate::world::urdf::MAX_XML_DEPTH;
 use thiserror::Error;
 use urdf_rs::JointType;
 
@@ -124,11 +123,13 @@ pub enum UrdfError {
     },
     /// Elements nested deeper than any robot description needs (the reader would exhaust
     /// its stack).
-    #[error("{file}: elements nested {depth} deep; a URDF needs at most {MAX_XML_DEPTH}")]
+    #[error("{file}: elements nested {depth} deep; a URDF needs at most {limit}")]
     TooDeep {
         file: String,
         /// The depth found (counting stops just past the limit).
         depth: usize,
+        /// The deepest nesting read.
+        limit: usize,
     },
     /// The chain to the tip has no moving joint.
     #[error("{file}: the chain to `{tip_link}` has no revolute joint")]
