@@ -1,5 +1,6 @@
 //! Why `sgim bench` with no target stops.
 
+#[cfg(feature = "tui")]
 use crate::bench::console_bench_error::ConsoleBenchError;
 use crate::session::{SaveError, ScenarioError, SessionError};
 use thiserror::Error;

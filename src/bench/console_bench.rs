@@ -11,6 +11,7 @@ use serde::Serialize;
 
 use crate::bench::console_bench_error::ConsoleBenchError;
 use crate::console::app::{Input, LoopSettings, LoopTimes, ui_loop};
+use crate::console::load_error::LoadError;
 use crate::console::message::{Key, Message};
 use crate::console::model::Model;
 use crate::console::worker::{Worker, spawn};
@@ -107,7 +108,7 @@ pub fn bench_console(
     let frame = Duration::from_secs(1) / crate::console::app::FRAMES_PER_SECOND;
     let worker = Worker::new(
         console,
-        Box::new(|_| Err("no loading in the benchmark".into())),
+        Box::new(|_| Err(LoadError::Unavailable("no loading in the benchmark"))),
     );
     let started = Instant::now();
     let handle = spawn(worker, frame)?;

@@ -65,10 +65,12 @@ fn open_console(args: crate::cli::ConsoleArgs) -> Result<std::process::ExitCode>
         let prepared = prepare_resume(ResumeRun {
             live: true,
             ..ResumeRun::of(path)
-        })
-        .map_err(|e| e.to_string())?;
-        Driver::new(prepared.session, prepared.settings, Some(prepared.writer))
-            .map_err(|e| e.to_string())
+        })?;
+        Ok(Driver::new(
+            prepared.session,
+            prepared.settings,
+            Some(prepared.writer),
+        )?)
     });
     // Nothing may write over the screen: warnings go to the run folder's log.
     let log = out.join("console.log");

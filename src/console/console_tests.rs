@@ -8,6 +8,7 @@ use ratatui::buffer::Buffer;
 
 use crate::console::command::Command;
 use crate::console::form::FormPurpose;
+use crate::console::load_error::LoadError;
 use crate::console::message::{Key, Message};
 use crate::console::mode::{Confirm, Mode, PathPurpose};
 use crate::console::model::Model;
@@ -43,7 +44,7 @@ fn worker(scenario: Scenario, folder: &std::path::Path) -> Worker {
     let driver = Driver::new(session, settings, Some(save)).unwrap();
     Worker::new(
         driver,
-        Box::new(|_| Err("no loading in this test".to_string())),
+        Box::new(|_| Err(LoadError::Unavailable("no loading in this test"))),
     )
 }
 

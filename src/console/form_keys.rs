@@ -6,13 +6,13 @@ use std::path::PathBuf;
 
 use crate::console::command::Command;
 use crate::console::command_line::{TypedCommand, parse_command};
-use crate::console::form::{Form, FormPurpose};
+use crate::console::form::{Form, FormKind, FormPurpose};
 use crate::console::keymap::{FORM_KEYS, FormAction, LineAction, action_of, line_action};
 use crate::console::message::Key;
 use crate::console::mode::{Mode, PathPurpose};
 use crate::console::model::Model;
-use crate::session::OperatorAction;
 use crate::session::answer_preview::validate;
+use crate::session::{OperatorAction, ScriptAnswer};
 
 impl Model {
     pub(super) fn form_key(&mut self, mut form: Form, key: Key, commands: &mut Vec<Command>) {
@@ -31,12 +31,7 @@ impl Model {
             Some(FormAction::Tag(space)) => form.set_tag(space),
             Some(FormAction::ToggleKind) => form.toggle_kind(),
             Some(FormAction::Suggestion) if answering => {
-                if let Some(answer) = self
-                    .snapshot
-                    .request
-                    .as_ref()
-                    .and_then(|r| r.suggestion.clone())
-                {
+                if let Some(answer) = self.suggestion_of_kind(form.kind) {
                     form = Form::filled(FormPurpose::Answer, &answer, &self.snapshot.spaces);
                 }
             }
@@ -52,6 +47,17 @@ impl Model {
             Some(FormAction::Decline | FormAction::Suggestion) | None => {}
         }
         self.mode = Mode::Form(form);
+    }
+
+    /// The teacher's suggestion for the open request in the form's kind (either kind
+    /// answers any request), else in the kind the request prefers.
+    fn suggestion_of_kind(&self, kind: FormKind) -> Option<ScriptAnswer> {
+        let request = self.snapshot.request.as_ref()?;
+        match (&request.previews, kind) {
+            (Some((procedure, _)), FormKind::Procedure) => Some(procedure.answer.clone()),
+            (Some((_, pointing)), FormKind::Pointing) => Some(pointing.answer.clone()),
+            (None, _) => request.suggestion.clone(),
+        }
     }
 
     /// Enter in the form: a check, then a preview, then (Enter again) the answer sent.

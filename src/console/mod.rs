@@ -17,6 +17,7 @@ pub mod event_wording;
 pub mod form;
 mod form_keys;
 pub mod keymap;
+pub mod load_error;
 pub mod map_hit;
 pub mod message;
 pub mod mode;

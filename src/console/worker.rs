@@ -13,6 +13,7 @@ use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use crate::console::command::{Command, Speed, ViewSelection};
+use crate::console::load_error::LoadError;
 use crate::console::snapshot::{ErrorPoint, MapGeometry, RunState, Snapshot};
 use crate::math::Real;
 use crate::run::driver::{Driver, Progress};
@@ -51,7 +52,7 @@ pub enum WorkerEvent {
 pub const WORKER_THREAD: &str = "sgim-worker";
 
 /// Builds the driver of a save the operator loads.
-pub type Loader = Box<dyn Fn(&Path) -> Result<Driver, String> + Send>;
+pub type Loader = Box<dyn Fn(&Path) -> Result<Driver, LoadError> + Send>;
 
 /// The worker's state.
 pub struct Worker {

@@ -23,7 +23,6 @@ pub enum PlannedRunError {
     /// A file left by an earlier attempt cannot be removed.
     #[error("{}: {source}", path.display())]
     Remove {
-        /// The file.
         path: PathBuf,
         source: std::io::Error,
     },

@@ -5,14 +5,14 @@
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use crate::goal::Goal;
 use crate::learner::algorithm::Algorithm;
 use crate::learner::answer_error::AnswerError;
 use crate::learner::episode::{Episode, EpisodeGoal};
 use crate::learner::interest::{ChoiceMode, InterestModel};
-use crate::learner::inverse_rule::InverseRule;
+pub use crate::learner::learner_settings::LearnerSettings;
 use crate::learner::memory::Memory;
 use crate::learner::operator_request::{OperatorAnswer, OperatorRequest};
 use crate::learner::strategy::Strategy;
@@ -21,36 +21,19 @@ use crate::procedure::Procedure;
 use crate::teacher::{PolicyTeacher, ProceduralTeacher};
 use crate::world::{ComplexPolicy, World, episode_noise_key};
 
+/// The operator strategy an answer of this kind is credited to.
+fn operator_strategy(answer: &OperatorAnswer) -> Strategy {
+    match answer {
+        OperatorAnswer::Procedure(_) => Strategy::OperatorProcedure,
+        _ => Strategy::OperatorPolicy,
+    }
+}
+
 /// The competence counted for a target in a space that holds no outcome (SPEC 2.5): the
 /// largest normalised distance, so a space's first outcome has novelty 1 and a goal in a
 /// space still unreached gains 0. Distances are capped at it, so progress stays in [-1, 1]
 /// even for an outcome outside its space's bounds.
 pub const UNREACHED_DISTANCE: Real = 1.0;
-
-/// Settings of the learner that scenarios may change.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct LearnerSettings {
-    /// Largest size of a random policy (the YuMi: 4; the planar arm: 1), at most
-    /// [`crate::range::MAX_RANDOM_PRIMITIVES`].
-    #[serde(deserialize_with = "crate::range::random_policy_size")]
-    pub max_random_primitives: usize,
-    /// Whether the operator strategies are offered.
-    pub operator: bool,
-    /// Which entries the inverse model compares: `WholeMemory` (the default, measured in
-    /// `docs/learner.md`) or `Nearest(k: 10)` (SPEC 2.1's rule).
-    pub inverse: InverseRule,
-}
-
-impl Default for LearnerSettings {
-    fn default() -> Self {
-        Self {
-            max_random_primitives: 4,
-            operator: false,
-            inverse: InverseRule::default(),
-        }
-    }
-}
 
 /// Everything of the learner that changes as it learns (what a save holds). Written as
 /// is; read back as a [`crate::learner::LearnerRecord`], checked, then built.
@@ -101,11 +84,12 @@ impl Learner {
         seed: u64,
     ) -> Self {
         let spaces = world.spaces().to_vec();
-        let strategies = algorithm.strategies(
+        let mut strategies = algorithm.strategies(
             policy_teachers.len(),
             procedural_teachers.len(),
             settings.operator,
         );
+        strategies.retain(|strategy| settings.has_teacher_of(algorithm, *strategy));
         let interest_strategies: &[Strategy] = if algorithm.is_interest_driven() {
             &strategies
         } else {
@@ -221,9 +205,12 @@ impl Learner {
                     .record(request.goal.space, request.strategy, unit, 0.0);
                 None
             }
+            // Credited to the operator strategy of the kind given, whichever the request
+            // preferred (SPEC 3): a pointing request answered by a procedure is procedure
+            // teaching.
             other => Some(self.run_operator(
                 world,
-                request.strategy,
+                operator_strategy(&other),
                 Some(request.episode_goal()),
                 other,
             )?),
@@ -277,11 +264,7 @@ impl Learner {
         world: &W,
         answer: OperatorAnswer,
     ) -> Result<usize, AnswerError> {
-        let strategy = match answer {
-            OperatorAnswer::Procedure(_) => Strategy::OperatorProcedure,
-            _ => Strategy::OperatorPolicy,
-        };
-        self.run_operator(world, strategy, None, answer)
+        self.run_operator(world, operator_strategy(&answer), None, answer)
     }
 
     fn run_operator<W: World>(

@@ -7,7 +7,7 @@ use rand_chacha::ChaCha8Rng;
 
 use super::*;
 use crate::learner::interest::InterestPoint;
-use crate::learner::{Episode, LearnerRecord, ProcedureStep};
+use crate::learner::{Episode, InverseRule, LearnerRecord, ProcedureStep};
 use crate::space::OutcomeSpace;
 use crate::world::planar_arm::{PlanarArm, PlanarArmSettings};
 use crate::world::{Outcome, Primitive};
@@ -21,6 +21,7 @@ fn learner(world: &PlanarArm, algorithm: Algorithm, operator: bool) -> Learner {
         max_random_primitives: 4,
         operator,
         inverse: InverseRule::default(),
+        teachers: None,
     };
     Learner::new(world, algorithm, settings, Vec::new(), Vec::new(), 11)
 }

@@ -14,6 +14,7 @@ pub mod inverse_rule;
 #[allow(clippy::module_inception)]
 pub mod learner;
 pub mod learner_record;
+pub mod learner_settings;
 pub mod memory;
 pub mod operator_request;
 pub mod outcome_index;
@@ -27,8 +28,9 @@ pub use algorithm::Algorithm;
 pub use answer_error::AnswerError;
 pub use episode::{Episode, EpisodeGoal};
 pub use inverse_rule::InverseRule;
-pub use learner::{Learner, LearnerSettings, LearnerState, LearnerStep};
+pub use learner::{Learner, LearnerState, LearnerStep};
 pub use learner_record::{LearnerRecord, MemoryRecord};
+pub use learner_settings::LearnerSettings;
 pub use memory::Memory;
 pub use operator_request::{OperatorAnswer, OperatorRequest};
 pub use strategy::Strategy;

@@ -16,7 +16,6 @@ pub enum ReportError {
     /// A run's file is not what a run writes.
     #[error("{}: {message}", path.display())]
     Invalid {
-        /// The file.
         path: PathBuf,
         /// What is wrong.
         message: String,

@@ -9,12 +9,14 @@ use std::collections::VecDeque;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
+use crate::learner::Strategy;
 use crate::learner::{AnswerError, OperatorAnswer};
 use crate::math::Real;
 use crate::range::MAX_EPISODES;
 use crate::run::action_error::ActionError;
 use crate::run::journal::Journal;
 use crate::run::output_error::OutputError;
+use crate::run::request_tally::RequestTally;
 use crate::run::run_outputs::{OutputStart, RunOutputs};
 use crate::run::run_provenance::RunProvenance;
 use crate::run::run_summary::{RunSummary, write_run_summary};
@@ -80,7 +82,11 @@ pub struct Driver {
     start_episodes: usize,
     provenance: RunProvenance,
     refused: usize,
-    announced: bool,
+    /// The open request, explained, once announced (previewed in a live session): made
+    /// once when it opens, not at every snapshot.
+    announced: Option<RequestView>,
+    /// Requests filed and answerable.
+    requests: RequestTally,
     stopped: bool,
 }
 
@@ -144,7 +150,8 @@ impl Driver {
             start_episodes,
             provenance: settings.provenance,
             refused: 0,
-            announced: false,
+            announced: None,
+            requests: RequestTally::default(),
             stopped: false,
         };
         if settings.save_at_start && driver.save.is_some() {
@@ -183,11 +190,16 @@ impl Driver {
             }
             SessionStep::Finished => Ok(Progress::Finished),
             SessionStep::AwaitingOperator(request) => {
-                if !self.announced {
-                    self.announced = true;
-                    let view =
-                        RequestView::of(&request, self.session.learner(), self.session.world());
-                    events.push(SessionEvent::RequestOpened(view));
+                if self.announced.is_none() {
+                    let (learner, world) = (self.session.learner(), self.session.world());
+                    let view = if self.live {
+                        RequestView::previewed(&request, learner, world)
+                    } else {
+                        RequestView::of(&request, learner, world)
+                    };
+                    self.requests.count(done, view.answerable);
+                    events.push(SessionEvent::RequestOpened(Box::new(view.clone())));
+                    self.announced = Some(view);
                 }
                 if self.run_scripted(done, events)? {
                     return Ok(Progress::Ran);
@@ -254,6 +266,11 @@ impl Driver {
             self.start_episodes,
             (seconds, self.save_seconds),
             &self.provenance,
+            self.session
+                .learner()
+                .strategies()
+                .contains(&Strategy::OperatorProcedure)
+                .then_some(&self.requests),
         )?;
         Ok((self.session, summary))
     }
@@ -271,11 +288,14 @@ impl Driver {
     /// The open request, explained, if one waits.
     pub fn pending_request(&self) -> Option<RequestView> {
         let request = self.session.learner().state.pending.as_ref()?;
-        Some(RequestView::of(
-            request,
-            self.session.learner(),
-            self.session.world(),
-        ))
+        match &self.announced {
+            Some(view) if view.request == *request => Some(view.clone()),
+            _ => Some(RequestView::of(
+                request,
+                self.session.learner(),
+                self.session.world(),
+            )),
+        }
     }
 
     /// What `answer` would do now, without executing it.
@@ -411,7 +431,7 @@ impl Driver {
                 }
                 let answer = to_answer(&answer, self.session.world())?;
                 let answered = self.session.answer(answer)?;
-                self.announced = false;
+                self.announced = None;
                 if let Some(number) = answered {
                     events.push(SessionEvent::Answered { episode: number });
                     self.episode_done(number, events)?;
@@ -467,12 +487,12 @@ impl Driver {
             .and_then(|answer| self.session.answer(answer).map_err(ScriptAnswerError::from));
         match answered {
             Ok(Some(number)) => {
-                self.announced = false;
+                self.announced = None;
                 events.push(SessionEvent::Answered { episode: number });
                 self.episode_done(number, events)?;
             }
             Ok(None) => {
-                self.announced = false;
+                self.announced = None;
                 events.push(SessionEvent::Declined(DeclinedBy::Rule));
             }
             Err(error) => {
@@ -494,7 +514,7 @@ impl Driver {
         // Declining an open request cannot be refused; were it, the next step would ask
         // again and be declined again.
         let _ = self.session.answer(OperatorAnswer::Decline);
-        self.announced = false;
+        self.announced = None;
         events.push(SessionEvent::Declined(by));
     }
 

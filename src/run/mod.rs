@@ -17,6 +17,7 @@ pub mod output_error;
 pub mod path_collision;
 pub mod prepare_error;
 pub mod prepared_run;
+pub mod request_tally;
 pub mod resume_run;
 pub mod run_outputs;
 pub mod run_provenance;

@@ -32,7 +32,6 @@ pub enum OutputError {
         "{path}: {length} bytes, fewer than the {mark} the save recorded; resume into another folder with --out"
     )]
     Behind {
-        /// The file.
         path: String,
         /// Its length now.
         length: u64,

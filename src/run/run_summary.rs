@@ -11,6 +11,7 @@ use crate::figures::{EvaluationRow, evaluation_figure, policy_size_figure, strat
 use crate::math::Real;
 use crate::run::RunProvenance;
 use crate::run::output_error::OutputError;
+use crate::run::request_tally::RequestTally;
 use crate::run::run_outputs::{write_policy_sizes, write_summary};
 use crate::run::strategy_choices::StrategyChoices;
 use crate::session::Session;
@@ -61,6 +62,15 @@ pub struct RunSummary {
     /// (absent in the summaries of earlier builds).
     #[serde(default, flatten)]
     pub provenance: RunProvenance,
+    /// Operator requests the learner filed (runs with the operator strategies only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub requests_filed: Option<usize>,
+    /// The share of them the teacher's suggestion could answer as it stood.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub answerable_share: Option<Real>,
+    /// The same from episode 1,000 on.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub answerable_share_after_1000: Option<Real>,
 }
 
 impl RunSummary {
@@ -82,6 +92,7 @@ pub fn write_run_summary(
     start_episodes: usize,
     (seconds, save_seconds): (Real, Real),
     provenance: &RunProvenance,
+    requests: Option<&RequestTally>,
 ) -> Result<RunSummary, OutputError> {
     let world = session.world();
     let spaces = world.spaces();
@@ -153,6 +164,9 @@ pub fn write_run_summary(
             object_radius: yumi.table().object_radius,
         }),
         provenance: provenance.clone(),
+        requests_filed: requests.map(|r| r.filed),
+        answerable_share: requests.and_then(RequestTally::share),
+        answerable_share_after_1000: requests.and_then(RequestTally::settled_share),
     };
     write_summary(folder, &summary)?;
     Ok(summary)

@@ -21,6 +21,7 @@ pub mod script_answer_error;
 pub mod session;
 pub mod session_error;
 pub mod session_event;
+pub mod suggestion_preview;
 pub mod unknown_evaluation_mode_error;
 pub mod yumi_settings;
 

@@ -6,9 +6,12 @@ use crate::learner::interest::ChoiceMode;
 use crate::learner::{Learner, OperatorRequest, Strategy};
 use crate::math::Real;
 use crate::session::operator_action::ScriptAnswer;
+use crate::session::suggestion_preview::{SuggestionPreview, suggestion_previews, touch_points};
 use crate::space::OutcomeSpace;
 use crate::teacher::ProceduralTeacher;
+use crate::teacher::decomposed_suggestion::decomposed_suggestion;
 use crate::world::table::TablePoint;
+use crate::world::touch_script::TouchScript;
 use crate::world::{AnyWorld, World};
 
 /// An interest region, in the space's own units.
@@ -48,6 +51,11 @@ pub struct RequestView {
     /// For a sound goal, where ProceduralTeacher4's rule would put the two disks (table
     /// coordinates), so the map can show it.
     pub sound_placement: Option<[TablePoint; 2]>,
+    /// Whether the teacher's answer in the kind preferred can be built now.
+    pub answerable: bool,
+    /// The teacher's answer as a procedure and as a pointing, previewed; made only by
+    /// [`RequestView::previewed`].
+    pub previews: Option<(SuggestionPreview, SuggestionPreview)>,
 }
 
 impl RequestView {
@@ -72,10 +80,39 @@ impl RequestView {
                 &request.goal.point,
             ),
             nearest_distance: memory.nearest_distance(space, &request.goal.point),
-            suggestion: suggestion(request, world),
+            suggestion: suggestion(request, learner, world),
             sound_placement: sound_placement(request, world),
+            answerable: answerable(request, learner, world),
+            previews: None,
         }
     }
+
+    /// The same, with the teacher's answer previewed in both kinds (each executed once in
+    /// the world: made when the request opens, not at every look).
+    pub fn previewed(request: &OperatorRequest, learner: &Learner, world: &AnyWorld) -> Self {
+        Self {
+            previews: suggestion_previews(request, learner, world),
+            ..Self::of(request, learner, world)
+        }
+    }
+}
+
+/// Whether the teacher's answer in the kind the request prefers can be built now: a
+/// procedure decomposed down to spaces reached and adapted to the known outcomes, or a
+/// pointing whose touch points the arm reaches.
+fn answerable(request: &OperatorRequest, learner: &Learner, world: &AnyWorld) -> bool {
+    let Some(yumi) = world.yumi() else {
+        return false;
+    };
+    let teachers = ProceduralTeacher::all(yumi.table());
+    let goal = &request.goal;
+    if request.strategy == Strategy::OperatorPolicy {
+        return TouchScript::through(yumi, &touch_points(&teachers, goal)).is_some();
+    }
+    let memory = learner.memory();
+    decomposed_suggestion(&teachers, goal, |space| memory.reached(space))
+        .and_then(|procedure| memory.adapt(&procedure))
+        .is_some()
 }
 
 fn region(
@@ -107,49 +144,32 @@ fn region(
     })
 }
 
-/// The procedural teacher's answer for the goal: ProceduralTeacherN serves space N; a
-/// touch goal (space 0) is answered by touching it. A pointing request gets the same touch
-/// points as a pointing.
-fn suggestion(request: &OperatorRequest, world: &AnyWorld) -> Option<ScriptAnswer> {
+/// The procedural teacher's answer for the goal in the kind the request prefers, cheap
+/// (nothing executed): the procedure decomposed down to the spaces reached when it can be
+/// built (the whole teacher's procedure otherwise, which the preview then refuses); for a
+/// pointing request, the touch points.
+fn suggestion(
+    request: &OperatorRequest,
+    learner: &Learner,
+    world: &AnyWorld,
+) -> Option<ScriptAnswer> {
     let yumi = world.yumi()?;
+    let teachers = ProceduralTeacher::all(yumi.table());
     let spaces = world.spaces();
     let goal = &request.goal;
-    let steps: Vec<(usize, Vec<Real>)> = if goal.space == 0 {
-        vec![(0, goal.point.clone())]
-    } else {
-        let teacher = ProceduralTeacher::all(yumi.table())
-            .into_iter()
-            .nth(goal.space - 1)?;
-        teacher
-            .procedure(goal)
+    if request.strategy == Strategy::OperatorPolicy {
+        return Some(ScriptAnswer::Pointing(touch_points(&teachers, goal)));
+    }
+    let memory = learner.memory();
+    let procedure = decomposed_suggestion(&teachers, goal, |space| memory.reached(space))
+        .or_else(|| decomposed_suggestion(&teachers, goal, |_| true))?;
+    Some(ScriptAnswer::Procedure(
+        procedure
             .0
             .into_iter()
-            .map(|step| (step.space, step.point))
-            .collect()
-    };
-    match request.strategy {
-        Strategy::OperatorPolicy => {
-            // A placement is a touch on the disk's start, then on its target.
-            let [one, two] = yumi.table().object_starts;
-            let mut points: Vec<[Real; 2]> = Vec::new();
-            for (space, point) in &steps {
-                match (space, point.as_slice()) {
-                    (0, [x, y]) => points.push([*x, *y]),
-                    (1, [x, y]) => points.extend([one, [*x, *y]]),
-                    (2, [x, y]) => points.extend([two, [*x, *y]]),
-                    (3, [x1, y1, x2, y2]) => points.extend([one, [*x1, *y1], two, [*x2, *y2]]),
-                    _ => return None,
-                }
-            }
-            Some(ScriptAnswer::Pointing(points))
-        }
-        _ => Some(ScriptAnswer::Procedure(
-            steps
-                .into_iter()
-                .filter_map(|(space, point)| Some((spaces.get(space)?.name.clone(), point)))
-                .collect(),
-        )),
-    }
+            .filter_map(|step| Some((spaces.get(step.space)?.name.clone(), step.point)))
+            .collect(),
+    ))
 }
 
 fn sound_placement(request: &OperatorRequest, world: &AnyWorld) -> Option<[TablePoint; 2]> {

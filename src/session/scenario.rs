@@ -10,6 +10,7 @@ use crate::learner::{Algorithm, LearnerSettings};
 use crate::session::scenario_error::ScenarioError;
 use crate::session::unknown_evaluation_mode_error::UnknownEvaluationModeError;
 use crate::session::yumi_settings::{SettingsProblem, YumiSettings};
+use crate::teacher::procedural_teacher_id::PROCEDURAL_TEACHER_COUNT;
 use crate::world::planar_arm::{PlanarArm, PlanarArmSettings};
 use crate::world::{AnyWorld, YumiWorld};
 
@@ -239,6 +240,17 @@ impl Scenario {
         if let Some(message) = self.learner.inverse.problem() {
             return Some(SettingsProblem {
                 field: "learner.inverse.k".to_string(),
+                message,
+            });
+        }
+        let procedural = if self.algorithm.uses_procedural_teachers() {
+            PROCEDURAL_TEACHER_COUNT
+        } else {
+            0
+        };
+        if let Some(message) = self.learner.unknown_teacher(self.algorithm, procedural) {
+            return Some(SettingsProblem {
+                field: "learner.teachers".to_string(),
                 message,
             });
         }

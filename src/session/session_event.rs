@@ -44,7 +44,6 @@ pub struct EpisodeReport {
 /// A save written.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SaveReport {
-    /// The file.
     pub path: PathBuf,
     /// Episodes it holds.
     pub episodes: usize,
@@ -71,7 +70,7 @@ pub enum SessionEvent {
     /// An episode ran.
     Episode(EpisodeReport),
     /// The learner asks the operator (sent once per request).
-    RequestOpened(RequestView),
+    RequestOpened(Box<RequestView>),
     /// The open request was answered; its episode follows as an `Episode`.
     Answered {
         /// The answer's episode.

@@ -5,6 +5,7 @@
 //! above: teachers answer the learner without knowing it.
 
 pub mod composition;
+pub mod decomposed_suggestion;
 pub mod demo_folder;
 pub mod demo_folder_error;
 pub mod demo_generation;

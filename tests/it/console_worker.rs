@@ -9,6 +9,7 @@ use crate::common;
 use std::path::Path;
 use std::time::Duration;
 
+use sgim::console::load_error::LoadError;
 use sgim::console::{Command, Worker};
 use sgim::run::Driver;
 use sgim::run::prepared_run::{NewRun, PreparedRun, ResumeRun, prepare_new, prepare_resume};
@@ -30,7 +31,10 @@ fn scenario_file(dir: &Path) -> std::path::PathBuf {
 
 fn worker_of(prepared: PreparedRun) -> Worker {
     let driver = Driver::new(prepared.session, prepared.settings, Some(prepared.writer)).unwrap();
-    Worker::new(driver, Box::new(|_| Err("no loading here".to_string())))
+    Worker::new(
+        driver,
+        Box::new(|_| Err(LoadError::Unavailable("no loading here"))),
+    )
 }
 
 fn new_worker(scenario: &Path, out: &Path, save: &Path) -> Worker {

@@ -26,6 +26,7 @@ mod save_safety;
 mod scenario_demos;
 mod table_placement;
 mod teachers_in_the_world;
+mod teaching;
 mod terminal;
 mod ur5_example;
 mod world_execution;

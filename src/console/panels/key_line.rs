@@ -75,3 +75,65 @@ fn typed(prompt: &str, text: &str, error: Option<&str>) -> Line<'static> {
     }
     Line::from(spans)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::console::keymap::{NORMAL_KEYS, NormalAction, action_of};
+    use crate::console::message::Key;
+
+    /// The bottom row's entries, as (keys, word): `+/- speed` is `+` and `-`.
+    fn entries(row: &str) -> Vec<(Vec<Key>, String)> {
+        let words: Vec<&str> = row.split_whitespace().collect();
+        words
+            .chunks(2)
+            .map(|pair| {
+                let keys = match pair[0] {
+                    "space" | "spc" => vec![Key::Char(' ')],
+                    "+-" => vec![Key::Char('+'), Key::Char('-')],
+                    keys => keys
+                        .split('/')
+                        .filter_map(|k| k.chars().next())
+                        .map(Key::Char)
+                        .collect(),
+                };
+                (keys, pair.get(1).copied().unwrap_or_default().to_string())
+            })
+            .collect()
+    }
+
+    #[test]
+    fn every_key_the_bottom_row_names_does_what_it_says() {
+        let meaning = |word: &str| -> Vec<NormalAction> {
+            match word {
+                "pause" => vec![NormalAction::TogglePause],
+                "step" => vec![NormalAction::StepOnce],
+                "speed" => vec![NormalAction::Faster, NormalAction::Slower],
+                "answer" => vec![NormalAction::Answer],
+                "decline" => vec![NormalAction::Decline],
+                "teacher" => vec![NormalAction::AnswerWithSuggestion],
+                "inject" => vec![NormalAction::InjectProcedure, NormalAction::InjectPointing],
+                "requests" => vec![NormalAction::CycleRule],
+                "save" => vec![NormalAction::Save, NormalAction::SaveAs],
+                "load" => vec![NormalAction::Load],
+                "quit" => vec![NormalAction::Quit],
+                "help" => vec![NormalAction::Help],
+                "command" => vec![NormalAction::CommandLine],
+                other => panic!("the bottom row says `{other}`, which no test knows"),
+            }
+        };
+        let long = KEYS.replace("save as", "save-as");
+        for row in [long.as_str(), KEYS_SHORT] {
+            for (keys, word) in entries(row) {
+                let word = if word == "save-as" { "save" } else { &word };
+                for key in keys {
+                    let action = action_of(NORMAL_KEYS, key);
+                    assert!(
+                        action.is_some_and(|a| meaning(word).contains(&a)),
+                        "`{word}` in the bottom row: {key:?} does {action:?}"
+                    );
+                }
+            }
+        }
+    }
+}

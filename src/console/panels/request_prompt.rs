@@ -14,6 +14,7 @@ use crate::console::mode::Mode;
 use crate::console::model::Model;
 use crate::console::panels::palette::{ERROR, WAITING};
 use crate::console::panels::point_text as format_point;
+use crate::session::suggestion_preview::SuggestionPreview;
 use crate::session::{RequestView, ScriptAnswer};
 use crate::space::OutcomeSpace;
 
@@ -42,6 +43,13 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model, compact: bool) {
                 "teacher's suggestion (t): {}",
                 suggestion_text(request.suggestion.as_ref())
             )));
+            if let Some((procedure, pointing)) = &request.previews {
+                lines.push(Line::from(format!(
+                    "as a procedure: {} · as a pointing: {} (p switches, t fills)",
+                    preview_text(procedure),
+                    preview_text(pointing)
+                )));
+            }
         }
     }
     match &model.mode {
@@ -130,6 +138,19 @@ fn why_text(request: &RequestView) -> String {
             format!("nearest reached {d:.3} away")
         });
     format!("why: {:?} draw; {region}; {nearest}", request.mode)
+}
+
+/// What one kind of the teacher's answer would do: its size and where it lands, or why it
+/// cannot be built.
+fn preview_text(preview: &SuggestionPreview) -> String {
+    match (preview.policy_size, preview.landing, &preview.problem) {
+        (Some(size), Some(landing), _) => {
+            format!("{size} primitives, lands {landing:.3} from the goal")
+        }
+        (Some(size), None, _) => format!("{size} primitives, reaches nothing in the goal's space"),
+        (None, _, Some(problem)) => format!("cannot be built: {problem}"),
+        (None, _, None) => "cannot be built".to_string(),
+    }
 }
 
 /// The procedural teacher's suggestion: a procedure's steps or a pointing's points.

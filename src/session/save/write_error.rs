@@ -13,10 +13,7 @@ pub enum WriteError {
     FolderMissing { folder: PathBuf },
     /// What should be the file's folder is something else.
     #[error("{} is not a folder", folder.display())]
-    NotAFolder {
-        /// The path.
-        folder: PathBuf,
-    },
+    NotAFolder { folder: PathBuf },
     /// The path names a folder, a FIFO, a device or a socket: never replaced.
     #[error("it is {kind}; sgim writes only regular files")]
     NotRegular {

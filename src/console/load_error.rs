@@ -1,0 +1,21 @@
+//! Why a save the operator asked to load cannot take the running session's place; the
+//! running session goes on.
+
+use thiserror::Error;
+
+use crate::run::output_error::OutputError;
+use crate::run::prepare_error::PrepareError;
+
+/// A save that cannot be loaded into the console.
+#[derive(Debug, Error)]
+pub enum LoadError {
+    /// The save, its scenario or its run folder cannot be used.
+    #[error(transparent)]
+    Prepare(#[from] PrepareError),
+    /// Its run's outputs cannot be opened.
+    #[error(transparent)]
+    Output(#[from] OutputError),
+    /// This console loads no saves (the benchmark's).
+    #[error("{0}")]
+    Unavailable(&'static str),
+}
