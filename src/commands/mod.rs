@@ -1,5 +1,8 @@
 //! The handlers of the binary's commands: clap has parsed the arguments; each handler calls
 //! the library and prints what it returns. One file per command or family of commands.
+//!
+//! May import: every module of the library (the binary stands above its layers, see
+//! `docs/architecture.md`) and `cli`.
 
 pub(crate) mod bench;
 pub(crate) mod check;

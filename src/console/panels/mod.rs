@@ -2,6 +2,9 @@
 //! panics on any size (areas too small for their content are left blank or cut).
 //!
 //! A panel reads the model and draws; it never changes it (`view::draw` takes `&Model`).
+//!
+//! May import: the console's model, snapshot and form, and the views `session` makes; never
+//! the worker or the terminal adapter (a panel draws what it is given).
 
 pub mod error_chart;
 pub mod event_log;
