@@ -61,6 +61,32 @@ pub struct RequestView {
 impl RequestView {
     /// Explains `request`, opened when the learner's memory held `episode` episodes.
     pub fn of(request: &OperatorRequest, learner: &Learner, world: &AnyWorld) -> Self {
+        let answerable = answerable(request, learner, world);
+        Self::explained(request, learner, world, answerable, None)
+    }
+
+    /// The same, with the teacher's answer previewed in both kinds (each executed once in
+    /// the world: made when the request opens, not at every look); whether it can be
+    /// answered is read from the previews instead of being worked out again.
+    pub fn previewed(request: &OperatorRequest, learner: &Learner, world: &AnyWorld) -> Self {
+        let previews = suggestion_previews(request, learner, world);
+        let answerable = previews.as_ref().is_some_and(|(procedure, pointing)| {
+            if request.strategy == Strategy::OperatorPolicy {
+                pointing.buildable()
+            } else {
+                procedure.buildable()
+            }
+        });
+        Self::explained(request, learner, world, answerable, previews)
+    }
+
+    fn explained(
+        request: &OperatorRequest,
+        learner: &Learner,
+        world: &AnyWorld,
+        answerable: bool,
+        previews: Option<(SuggestionPreview, SuggestionPreview)>,
+    ) -> Self {
         let spaces = world.spaces();
         let space = request.goal.space;
         let memory = learner.memory();
@@ -82,17 +108,8 @@ impl RequestView {
             nearest_distance: memory.nearest_distance(space, &request.goal.point),
             suggestion: suggestion(request, learner, world),
             sound_placement: sound_placement(request, world),
-            answerable: answerable(request, learner, world),
-            previews: None,
-        }
-    }
-
-    /// The same, with the teacher's answer previewed in both kinds (each executed once in
-    /// the world: made when the request opens, not at every look).
-    pub fn previewed(request: &OperatorRequest, learner: &Learner, world: &AnyWorld) -> Self {
-        Self {
-            previews: suggestion_previews(request, learner, world),
-            ..Self::of(request, learner, world)
+            answerable,
+            previews,
         }
     }
 }
