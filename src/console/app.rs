@@ -149,11 +149,12 @@ where
         }
         if dirty && last_draw.elapsed() >= frame {
             let started = Instant::now();
-            let mut map_area = None;
+            let mut drawn = view::Drawn::default();
             terminal
-                .draw(|f| map_area = view::draw(f, model))
+                .draw(|f| drawn = view::draw(f, model))
                 .map_err(|e| std::io::Error::other(e.to_string()))?;
-            model.map_area = map_area;
+            model.map_area = drawn.map;
+            model.inbox_area = drawn.inbox;
             let done = Instant::now();
             times
                 .frames_ms

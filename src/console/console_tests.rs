@@ -16,16 +16,25 @@ use crate::console::panels::palette::{HEAT_TOP, WAITING};
 use crate::console::snapshot::{RunState, Snapshot};
 use crate::console::view;
 use crate::console::worker::{Worker, WorkerEvent};
+use crate::learner::OperatorSettings;
 use crate::run::run_outputs::OutputStart;
 use crate::run::{Driver, DriverSettings};
 use crate::session::{OperatorAction, Scenario, Session};
 
+/// SGIM-PB with the operator's inbox.
 fn operator_scenario(episodes: usize) -> Scenario {
     let mut scenario = Scenario::embedded_default();
     scenario.name = "yumi_operator".to_string();
     scenario.learner.operator = true;
     scenario.episodes = episodes;
     scenario.evaluation.every = 50;
+    scenario
+}
+
+/// The same in the waiting protocol: each request stops the learner until answered.
+fn waiting_scenario(episodes: usize) -> Scenario {
+    let mut scenario = operator_scenario(episodes);
+    scenario.operator = OperatorSettings::wait();
     scenario
 }
 
@@ -75,7 +84,7 @@ fn run_until(
 /// A worker whose learner waits on its first request.
 fn worker_at_first_request() -> (Worker, tempfile::TempDir) {
     let dir = tempfile::tempdir().unwrap();
-    let mut worker = worker(operator_scenario(400), dir.path());
+    let mut worker = worker(waiting_scenario(400), dir.path());
     run_until(
         &mut worker,
         |w| w.driver().unwrap().pending_request().is_some(),
@@ -101,9 +110,10 @@ fn model_of(snapshot: Snapshot) -> Model {
 
 fn render(model: &mut Model, width: u16, height: u16) -> Buffer {
     let mut terminal = Terminal::new(TestBackend::new(width, height)).unwrap();
-    let mut map_area = None;
-    terminal.draw(|f| map_area = view::draw(f, model)).unwrap();
-    model.map_area = map_area;
+    let mut drawn = view::Drawn::default();
+    terminal.draw(|f| drawn = view::draw(f, model)).unwrap();
+    model.map_area = drawn.map;
+    model.inbox_area = drawn.inbox;
     terminal.backend().buffer().clone()
 }
 
@@ -128,8 +138,8 @@ fn screens(name: &str, model: &mut Model) {
     }
 }
 
-/// One session for every screen: 120 episodes of SGIM-PB with the operator, requests
-/// declined, then paused before the next request.
+/// One session for every screen: 120 episodes of SGIM-PB with the operator's inbox, no
+/// request answered.
 fn running_snapshot() -> (Snapshot, tempfile::TempDir) {
     let dir = tempfile::tempdir().unwrap();
     let mut worker = worker(operator_scenario(400), dir.path());
@@ -212,7 +222,7 @@ fn a_request_with_an_input_error_and_an_omega4_request() {
     );
     match &model.mode {
         Mode::Form(form) => {
-            assert_eq!(form.purpose, FormPurpose::Answer);
+            assert_eq!(form.purpose, FormPurpose::Answer(None));
             assert_eq!(form.error.as_deref(), Some("the answer is empty"));
         }
         other => panic!("the form closed: {other:?}"),
@@ -387,4 +397,53 @@ fn a_new_request_at_the_same_episode_gets_its_own_countdown() {
     view.request.goal.point[0] += 0.01;
     let _ = model.update(Message::Snapshot(Box::new(next)));
     assert_eq!(model.countdown.left(), Some(timeout));
+}
+
+#[test]
+fn the_inbox_panel_lists_requests_and_the_keys_and_clicks_act_on_the_chosen_one() {
+    let (snapshot, _dir) = running_snapshot();
+    assert!(
+        snapshot.inbox.len() >= 2,
+        "120 episodes file requests: {:?}",
+        snapshot.inbox.len()
+    );
+    let ids: Vec<usize> = snapshot.inbox.iter().filter_map(|r| r.id()).collect();
+    let mut model = model_of(snapshot.clone());
+    assert_eq!(model.chosen_request().and_then(|r| r.id()), Some(ids[0]));
+    let _ = model.update(Message::Key(Key::Down));
+    assert_eq!(model.chosen_request().and_then(|r| r.id()), Some(ids[1]));
+    screens("inbox_second_chosen", &mut model);
+    let _ = model.update(Message::Key(Key::Up));
+    let _ = model.update(Message::Key(Key::Up));
+    assert_eq!(
+        model.chosen_request().and_then(|r| r.id()),
+        ids.last().copied(),
+        "the choice wraps"
+    );
+    // A click on the list's second row chooses it.
+    let _ = render(&mut model, 160, 50);
+    let area = model.inbox_area.expect("the list was drawn");
+    let _ = model.update(Message::Mouse(
+        crate::console::message::MouseKind::Click,
+        area.x + 3,
+        area.y + 1,
+    ));
+    assert_eq!(model.chosen_request().and_then(|r| r.id()), Some(ids[1]));
+    // d dismisses the chosen request by its number; the learner never waited.
+    let commands = model.update(Message::Key(Key::Char('d')));
+    assert_eq!(
+        commands,
+        vec![Command::Act(OperatorAction::Dismiss(ids[1]))]
+    );
+    assert_ne!(snapshot.state, RunState::Waiting);
+    // t opens the form on the chosen request, filled with the suggestion landing nearer.
+    let _ = model.update(Message::Key(Key::Char('t')));
+    match &model.mode {
+        Mode::Form(form) => {
+            assert_eq!(form.purpose, FormPurpose::Answer(Some(ids[1])));
+            assert!(!form.steps.is_empty(), "filled with the suggestion");
+        }
+        other => panic!("no form: {other:?}"),
+    }
+    screens("inbox_form", &mut model);
 }

@@ -3,6 +3,7 @@
 //! event (a message, the form's error) is the model's; the words are here.
 
 use crate::console::panels::point_text;
+use crate::learner::Departure;
 use crate::session::answer_preview::AnswerPreview;
 use crate::session::{DeclinedBy, EpisodeReport, SessionEvent};
 use crate::space::OutcomeSpace;
@@ -18,6 +19,14 @@ pub fn session_line(event: &SessionEvent, spaces: &[OutcomeSpace]) -> String {
             point_text(&view.request.goal.point),
             view.space_name
         ),
+        SessionEvent::RequestFiled(view) => format!(
+            "request #{} filed: {} goal {} in {}",
+            view.id().unwrap_or_default(),
+            view.strategy_name,
+            point_text(&view.request.goal.point),
+            view.space_name
+        ),
+        SessionEvent::RequestLeft { id, departure } => departure_line(*id, *departure),
         SessionEvent::Answered { episode } => format!("answered: episode {episode}"),
         SessionEvent::Declined(DeclinedBy::Operator) => "declined".to_string(),
         SessionEvent::Declined(DeclinedBy::Rule) => "declined by the rule".to_string(),
@@ -38,6 +47,17 @@ pub fn session_line(event: &SessionEvent, spaces: &[OutcomeSpace]) -> String {
         SessionEvent::BudgetChanged(budget) => format!("budget now {budget}"),
         SessionEvent::Error(message) => format!("error: {message}"),
         SessionEvent::Finished => "finished".to_string(),
+    }
+}
+
+/// Why a request left the inbox, as the log says it.
+fn departure_line(id: usize, departure: Departure) -> String {
+    match departure {
+        Departure::Expired => format!("request #{id} expired unanswered"),
+        Departure::PushedOut => format!("request #{id} left the full inbox (ranked lowest)"),
+        Departure::Replaced(by) => format!("request #{id} replaced by #{by} (same region)"),
+        Departure::Answered => format!("request #{id} answered"),
+        Departure::Dismissed => format!("request #{id} dismissed"),
     }
 }
 

@@ -10,8 +10,9 @@ use crate::world::table::TablePoint;
 /// What the form sends.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum FormPurpose {
-    /// The answer to the open request.
-    Answer,
+    /// The answer to a request: the inbox's request of this number, or (the waiting
+    /// protocol) the open one.
+    Answer(Option<usize>),
     /// An injection, run as the next episode.
     Inject,
 }

@@ -14,9 +14,18 @@ use crate::console::model::Model;
 use crate::session::answer_preview::validate;
 use crate::session::{OperatorAction, ScriptAnswer};
 
+/// What declines the form's request: a dismissal of the inbox's request, or the waiting
+/// protocol's decline.
+pub(super) fn decline_action(purpose: FormPurpose) -> OperatorAction {
+    match purpose {
+        FormPurpose::Answer(Some(id)) => OperatorAction::Dismiss(id),
+        _ => OperatorAction::Decline,
+    }
+}
+
 impl Model {
     pub(super) fn form_key(&mut self, mut form: Form, key: Key, commands: &mut Vec<Command>) {
-        let answering = form.purpose == FormPurpose::Answer;
+        let answering = matches!(form.purpose, FormPurpose::Answer(_));
         match action_of(FORM_KEYS, key) {
             Some(FormAction::Close) => {
                 if answering {
@@ -25,14 +34,14 @@ impl Model {
                 return;
             }
             Some(FormAction::Decline) if answering => {
-                commands.push(Command::Act(OperatorAction::Decline));
+                commands.push(Command::Act(decline_action(form.purpose)));
                 return;
             }
             Some(FormAction::Tag(space)) => form.set_tag(space),
             Some(FormAction::ToggleKind) => form.toggle_kind(),
             Some(FormAction::Suggestion) if answering => {
-                if let Some(answer) = self.suggestion_of_kind(form.kind) {
-                    form = Form::filled(FormPurpose::Answer, &answer, &self.snapshot.spaces);
+                if let Some(answer) = self.suggestion_of_kind(form.purpose, form.kind) {
+                    form = Form::filled(form.purpose, &answer, &self.snapshot.spaces);
                 }
             }
             Some(FormAction::AddPoint) => form.add_point(form.crosshair),
@@ -49,10 +58,13 @@ impl Model {
         self.mode = Mode::Form(form);
     }
 
-    /// The teacher's suggestion for the open request in the form's kind (either kind
+    /// The teacher's suggestion for the form's request in the form's kind (either kind
     /// answers any request), else in the kind the request prefers.
-    fn suggestion_of_kind(&self, kind: FormKind) -> Option<ScriptAnswer> {
-        let request = self.snapshot.request.as_ref()?;
+    fn suggestion_of_kind(&self, purpose: FormPurpose, kind: FormKind) -> Option<ScriptAnswer> {
+        let FormPurpose::Answer(id) = purpose else {
+            return None;
+        };
+        let request = self.request_for(id)?;
         match (&request.previews, kind) {
             (Some((procedure, _)), FormKind::Procedure) => Some(procedure.answer.clone()),
             (Some((_, pointing)), FormKind::Pointing) => Some(pointing.answer.clone()),
@@ -71,7 +83,8 @@ impl Model {
             false
         } else if form.preview.is_some() {
             let action = match form.purpose {
-                FormPurpose::Answer => OperatorAction::Answer(answer),
+                FormPurpose::Answer(Some(id)) => OperatorAction::AnswerRequest(id, answer),
+                FormPurpose::Answer(None) => OperatorAction::Answer(answer),
                 FormPurpose::Inject => OperatorAction::Inject(answer),
             };
             commands.push(Command::Act(action));

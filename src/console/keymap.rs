@@ -20,8 +20,12 @@ pub enum NormalAction {
     Answer,
     /// Open the form filled with the procedural teacher's suggestion.
     AnswerWithSuggestion,
-    /// Decline the open request.
+    /// Decline the open request (dismiss the chosen one of the inbox).
     Decline,
+    /// Choose the next request of the inbox.
+    NextRequest,
+    /// Choose the previous request of the inbox.
+    PreviousRequest,
     /// Open the form for an injected procedure.
     InjectProcedure,
     /// Open the form for an injected pointing.
@@ -136,6 +140,8 @@ pub const NORMAL_KEYS: &[Binding<NormalAction>] = &[
     char_key('t', NormalAction::AnswerWithSuggestion),
     char_key('d', NormalAction::Decline),
     bind(Key::CtrlD, NormalAction::Decline),
+    bind(Key::Down, NormalAction::NextRequest),
+    bind(Key::Up, NormalAction::PreviousRequest),
     char_key('i', NormalAction::InjectProcedure),
     char_key('p', NormalAction::InjectPointing),
     char_key('r', NormalAction::CycleRule),
@@ -230,13 +236,20 @@ pub const NORMAL_HELP: &[&[HelpEntry]] = &[
         &[NormalAction::Faster, NormalAction::Slower],
         "speed steps (1/s ... 1000/s, max)",
     )],
+    &[entry(
+        &[NormalAction::PreviousRequest, NormalAction::NextRequest],
+        "choose a request of the inbox (or click it)",
+    )],
     &[
-        entry(&[NormalAction::Answer], "answer the open request"),
-        entry(&[NormalAction::Decline], "decline it (Ctrl-D too)"),
+        entry(&[NormalAction::Answer], "answer the chosen request"),
+        entry(
+            &[NormalAction::Decline],
+            "dismiss / decline it (Ctrl-D too)",
+        ),
     ],
     &[entry(
         &[NormalAction::AnswerWithSuggestion],
-        "the form filled with the procedural teacher's suggestion",
+        "the form filled with the teacher's suggestion (the kind landing nearer)",
     )],
     &[
         entry(&[NormalAction::InjectProcedure], "inject a procedure"),
@@ -409,6 +422,8 @@ mod tests {
                     .map(|word| match word {
                         "space" => Key::Char(' '),
                         "Tab" => Key::Tab,
+                        "Up" => Key::Up,
+                        "Down" => Key::Down,
                         one => Key::Char(one.chars().next().unwrap()),
                     })
                     .collect()

@@ -16,6 +16,7 @@ pub mod countdown;
 pub mod event_wording;
 pub mod form;
 mod form_keys;
+mod inbox_choice;
 pub mod keymap;
 pub mod load_error;
 pub mod map_hit;

@@ -14,6 +14,7 @@ use crate::console::command::{Command, Speed, ViewSelection};
 use crate::console::countdown::Countdown;
 use crate::console::event_wording::{preview_line, session_line};
 use crate::console::form::{Form, FormKind, FormPurpose};
+use crate::console::form_keys::decline_action;
 use crate::console::keymap::{
     CONFIRM_KEYS, ConfirmAction, HELP_CLOSE_KEYS, NORMAL_KEYS, NormalAction, action_of,
 };
@@ -25,7 +26,7 @@ use crate::console::worker::WorkerEvent;
 use crate::learner::Strategy;
 use crate::math::Real;
 use crate::session::interest_view::StrategyFilter;
-use crate::session::{AnswerRule, OperatorAction, SessionEvent};
+use crate::session::{AnswerRule, OperatorAction, RequestView, SessionEvent};
 use crate::teacher::ProceduralTeacherId;
 use crate::world::table::TablePoint;
 
@@ -68,6 +69,10 @@ pub struct Model {
     pub ascii: bool,
     /// Where the ended run's files are (said once the terminal is restored).
     pub closing: Option<String>,
+    /// The inbox request chosen with the arrows or the mouse (its number).
+    pub selected: Option<usize>,
+    /// Where the inbox's list was last drawn, for clicks.
+    pub inbox_area: Option<Rect>,
 }
 
 impl Model {
@@ -76,6 +81,8 @@ impl Model {
         Self {
             ascii,
             speed: Some(Speed::Max),
+            // Errors span 5 to 0.01: on a linear scale the later progress is flat.
+            log_scale: true,
             ..Self::default()
         }
     }
@@ -165,7 +172,7 @@ impl Model {
     }
 
     fn normal(&mut self, action: NormalAction, commands: &mut Vec<Command>) {
-        let request_open = self.snapshot.request.is_some();
+        let request_open = self.chosen_request().is_some();
         match action {
             NormalAction::TogglePause => {
                 self.paused = !self.paused;
@@ -184,8 +191,11 @@ impl Model {
                 self.complain("no request is open: the teacher's suggestion answers one")
             }
             NormalAction::Decline if request_open => {
-                commands.push(Command::Act(OperatorAction::Decline));
+                let id = self.chosen_request().and_then(RequestView::id);
+                commands.push(Command::Act(decline_action(FormPurpose::Answer(id))));
             }
+            NormalAction::NextRequest => self.select_request(1),
+            NormalAction::PreviousRequest => self.select_request(-1),
             NormalAction::Decline => self.complain("no request is open"),
             NormalAction::InjectProcedure => {
                 self.mode = Mode::Form(Form::new(FormPurpose::Inject, FormKind::Procedure));
@@ -278,27 +288,6 @@ impl Model {
         commands.push(Command::View(self.view));
     }
 
-    fn open_answer_form(&mut self, suggested: bool) {
-        let Some(request) = &self.snapshot.request else {
-            return;
-        };
-        let kind = match request.request.strategy {
-            Strategy::OperatorPolicy => FormKind::Pointing,
-            _ => FormKind::Procedure,
-        };
-        let form = match (&request.suggestion, suggested) {
-            (Some(answer), true) => {
-                Form::filled(FormPurpose::Answer, answer, &self.snapshot.spaces)
-            }
-            (None, true) => {
-                self.complain("no teacher's suggestion for this request");
-                Form::new(FormPurpose::Answer, kind)
-            }
-            _ => Form::new(FormPurpose::Answer, kind),
-        };
-        self.mode = Mode::Form(form);
-    }
-
     pub(super) fn load(&mut self, path: PathBuf, commands: &mut Vec<Command>) {
         if self.snapshot.unsaved > 0 {
             self.mode = Mode::Confirm(Confirm::Load(path));
@@ -330,6 +319,13 @@ impl Model {
             && let (Some(point), Mode::Form(form)) = (point, &mut self.mode)
         {
             form.add_point(point);
+        }
+        if kind == MouseKind::Click
+            && let Some(area) = self.inbox_area
+            && (area.x..area.x + area.width).contains(&column)
+            && (area.y..area.y + area.height).contains(&row)
+        {
+            self.select_row(usize::from(row - area.y));
         }
     }
 
@@ -411,7 +407,7 @@ fn next_rule(rule: &AnswerRule) -> AnswerRule {
     match rule {
         AnswerRule::Ask => first,
         AnswerRule::Teacher(id) => id.next().map_or(AnswerRule::Decline, AnswerRule::Teacher),
-        AnswerRule::Decline | AnswerRule::Fixed(_) => AnswerRule::Ask,
+        AnswerRule::Decline | AnswerRule::Fixed(_) | AnswerRule::Top { .. } => AnswerRule::Ask,
     }
 }
 
@@ -422,5 +418,6 @@ pub fn rule_label(rule: &AnswerRule) -> String {
         AnswerRule::Decline => "decline all".to_string(),
         AnswerRule::Teacher(id) => format!("rule {id}"),
         AnswerRule::Fixed(answers) => format!("{} fixed answers", answers.len()),
+        AnswerRule::Top { every, max } => format!("top every {every} (max {max})"),
     }
 }

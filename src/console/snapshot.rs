@@ -105,8 +105,10 @@ pub struct Snapshot {
     pub rule: AnswerRule,
     /// The scenario's operator timeout, seconds.
     pub timeout_s: Real,
-    /// The open request, explained.
+    /// The open request, explained (the waiting protocol).
     pub request: Option<RequestView>,
+    /// The inbox's requests, explained, best ranked first.
+    pub inbox: Vec<RequestView>,
     /// The last episode, replayed for the map.
     pub episode: Option<EpisodeView>,
     /// The table (YuMi world).

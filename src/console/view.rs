@@ -20,13 +20,23 @@ pub const MIN_SIZE: (u16, u16) = (80, 24);
 /// The smallest terminal of the full layout.
 pub const FULL_SIZE: (u16, u16) = (140, 40);
 
+/// Where the parts a mouse acts on went, for hit-testing.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Drawn {
+    /// The table map's inner area.
+    pub map: Option<Rect>,
+    /// The inbox's list.
+    pub inbox: Option<Rect>,
+}
+
 /// Draws the whole screen from the model, which it never changes; returns where the table
-/// map's inner area went (none when it was not drawn), for mouse hit-testing.
-pub fn draw(frame: &mut Frame, model: &Model) -> Option<Rect> {
+/// map's inner area and the inbox's list went (none when not drawn), for mouse
+/// hit-testing.
+pub fn draw(frame: &mut Frame, model: &Model) -> Drawn {
     let area = frame.area();
     if area.width < MIN_SIZE.0 || area.height < MIN_SIZE.1 {
         too_small(frame, area);
-        return None;
+        return Drawn::default();
     }
     let [status, body, message, keys] = Layout::vertical([
         Constraint::Length(1),
@@ -36,7 +46,7 @@ pub fn draw(frame: &mut Frame, model: &Model) -> Option<Rect> {
     ])
     .areas(area);
     status_line::draw(frame, status, model);
-    let map_area = if area.width >= FULL_SIZE.0 && area.height >= FULL_SIZE.1 {
+    let drawn = if area.width >= FULL_SIZE.0 && area.height >= FULL_SIZE.1 {
         full(frame, body, model)
     } else {
         reduced(frame, body, model)
@@ -57,10 +67,13 @@ pub fn draw(frame: &mut Frame, model: &Model) -> Option<Rect> {
     if model.mode == Mode::Help {
         help_screen::draw(frame, body);
     }
-    map_area
+    drawn
 }
 
-fn full(frame: &mut Frame, body: Rect, model: &Model) -> Option<Rect> {
+/// The full layout: the map, the interest map and the strategies above; the errors chart,
+/// the operator's panel (when the learner asks or a form is open) and the event log below,
+/// side by side, so the chart stays in sight while the operator answers.
+fn full(frame: &mut Frame, body: Rect, model: &Model) -> Drawn {
     let [top, bottom] =
         Layout::vertical([Constraint::Percentage(64), Constraint::Percentage(36)]).areas(body);
     let [map, interest, strategies] = Layout::horizontal([
@@ -69,26 +82,43 @@ fn full(frame: &mut Frame, body: Rect, model: &Model) -> Option<Rect> {
         Constraint::Percentage(28),
     ])
     .areas(top);
-    let [errors, log] =
-        Layout::horizontal([Constraint::Percentage(60), Constraint::Percentage(40)]).areas(bottom);
+    let prompt = request_prompt::shown(model);
+    let [errors, operator, log] = Layout::horizontal(if prompt {
+        [
+            Constraint::Percentage(38),
+            Constraint::Percentage(37),
+            Constraint::Percentage(25),
+        ]
+    } else {
+        [
+            Constraint::Percentage(60),
+            Constraint::Percentage(0),
+            Constraint::Percentage(40),
+        ]
+    })
+    .areas(bottom);
     let panel = model.panel;
     let map_area = table_map::draw(frame, map, model, false);
     interest_map::draw(frame, interest, model, panel == Panel::Interest);
     strategy_panel::draw(frame, strategies, model, panel == Panel::Strategies);
-    if request_prompt::shown(model) {
-        request_prompt::draw(frame, errors, model, false);
-    } else {
-        error_chart::draw(frame, errors, model, panel == Panel::Errors);
-    }
+    error_chart::draw(frame, errors, model, panel == Panel::Errors);
+    let inbox = prompt
+        .then(|| request_prompt::draw(frame, operator, model, false))
+        .flatten();
     event_log::draw(frame, log, model, panel == Panel::Log);
-    map_area
+    Drawn {
+        map: map_area,
+        inbox,
+    }
 }
 
-fn reduced(frame: &mut Frame, body: Rect, model: &Model) -> Option<Rect> {
+/// The reduced layout: the map and one switchable panel, the operator's panel as a strip
+/// below them.
+fn reduced(frame: &mut Frame, body: Rect, model: &Model) -> Drawn {
     let prompt = request_prompt::shown(model);
     let [main, strip] = Layout::vertical([
         Constraint::Min(1),
-        Constraint::Length(if prompt { 5 } else { 0 }),
+        Constraint::Length(if prompt { 7 } else { 0 }),
     ])
     .areas(body);
     let [map, side] =
@@ -100,10 +130,13 @@ fn reduced(frame: &mut Frame, body: Rect, model: &Model) -> Option<Rect> {
         Panel::Errors => error_chart::draw(frame, side, model, true),
         Panel::Log => event_log::draw(frame, side, model, true),
     }
-    if prompt {
-        request_prompt::draw(frame, strip, model, true);
+    let inbox = prompt
+        .then(|| request_prompt::draw(frame, strip, model, true))
+        .flatten();
+    Drawn {
+        map: map_area,
+        inbox,
     }
-    map_area
 }
 
 fn too_small(frame: &mut Frame, area: Rect) {

@@ -418,6 +418,7 @@ impl Worker {
             rule: driver.rule().clone(),
             timeout_s: scenario.operator_timeout_s,
             request: driver.pending_request(),
+            inbox: driver.inbox().to_vec(),
             episode: self.last_episode.and_then(|n| driver.episode_view(n)),
             map: session.world().yumi().map(|yumi| MapGeometry {
                 table: yumi.table().clone(),

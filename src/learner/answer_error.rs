@@ -8,6 +8,9 @@ pub enum AnswerError {
     /// No request is open.
     #[error("no request is waiting for an answer")]
     NothingPending,
+    /// The inbox holds no request of this number (answered, dismissed or expired).
+    #[error("request #{0} is not in the inbox (answered, dismissed or expired)")]
+    NoSuchRequest(usize),
     /// A step names a space the world does not have.
     #[error("step {step}: there is no outcome space number {space}")]
     UnknownSpace {

@@ -1,7 +1,8 @@
 //! The learner as a state machine the session steps (SPEC 2): each step chooses a goal and
 //! a strategy, builds a policy, executes it in the world, remembers the episode and updates
-//! the interest model; an operator strategy instead opens a request and waits for
-//! [`Learner::answer`].
+//! the interest model. An operator strategy files a request into the inbox and the episode
+//! runs at once with the best autonomous strategy for its goal (SPEC 3); in the waiting
+//! protocol (`operator.mode: Wait`) it opens a request and waits for [`Learner::answer`].
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -11,10 +12,14 @@ use crate::goal::Goal;
 use crate::learner::algorithm::Algorithm;
 use crate::learner::answer_error::AnswerError;
 use crate::learner::episode::{Episode, EpisodeGoal};
+use crate::learner::filed_request::FiledRequest;
+use crate::learner::inbox::Inbox;
+use crate::learner::inbox_event::{Departure, InboxEvent};
 use crate::learner::interest::{ChoiceMode, InterestModel};
 pub use crate::learner::learner_settings::LearnerSettings;
 use crate::learner::memory::Memory;
 use crate::learner::operator_request::{OperatorAnswer, OperatorRequest};
+use crate::learner::operator_settings::{OperatorMode, OperatorSettings};
 use crate::learner::strategy::Strategy;
 use crate::math::Real;
 use crate::procedure::Procedure;
@@ -45,8 +50,10 @@ pub struct LearnerState {
     pub interest: InterestModel,
     /// The one random generator of the learner.
     pub rng: ChaCha8Rng,
-    /// An operator request waiting for an answer.
+    /// An operator request waiting for an answer (the waiting protocol).
     pub pending: Option<OperatorRequest>,
+    /// The requests filed for the operator (the inbox protocol).
+    pub inbox: Inbox,
 }
 
 /// What one step did.
@@ -71,6 +78,10 @@ pub struct Learner {
     /// The run's seed, which keys each episode's execution noise with the episode's number;
     /// a save restores it with its scenario.
     seed: u64,
+    /// How the operator is asked.
+    operator: OperatorSettings,
+    /// What happened to the inbox since the caller last took it.
+    inbox_events: Vec<InboxEvent>,
 }
 
 impl Learner {
@@ -103,6 +114,7 @@ impl Learner {
             memory,
             rng: ChaCha8Rng::seed_from_u64(seed),
             pending: None,
+            inbox: Inbox::default(),
         };
         Self {
             state,
@@ -113,7 +125,30 @@ impl Learner {
             procedural_teachers,
             primitive_dims: world.primitive_dims(),
             seed,
+            operator: OperatorSettings::default(),
+            inbox_events: Vec::new(),
         }
+    }
+
+    /// The learner asking the operator as `settings` say (the inbox by default).
+    pub fn with_operator(mut self, settings: OperatorSettings) -> Self {
+        self.operator = settings;
+        self
+    }
+
+    /// How the operator is asked.
+    pub fn operator(&self) -> &OperatorSettings {
+        &self.operator
+    }
+
+    /// The open requests of the inbox, best ranked first.
+    pub fn inbox(&self) -> &[FiledRequest] {
+        self.state.inbox.requests()
+    }
+
+    /// What happened to the inbox since the last call (filings, departures), in order.
+    pub fn take_inbox_events(&mut self) -> Vec<InboxEvent> {
+        std::mem::take(&mut self.inbox_events)
     }
 
     /// The learner with a restored state (a save's).
@@ -160,7 +195,10 @@ impl Learner {
         strategy.label(self.algorithm.policy_teacher_names())
     }
 
-    /// One step: an episode, or an operator request (the same one until it is answered).
+    /// One step: an episode, or (the waiting protocol) an operator request, the same one
+    /// until it is answered. In the inbox protocol every step is an episode: requests past
+    /// their time expire first, and a drawn operator strategy files its request and the
+    /// episode runs with the best autonomous strategy for the goal.
     pub fn step<W: World>(&mut self, world: &W) -> LearnerStep {
         if let Some(request) = &self.state.pending {
             return LearnerStep::AwaitingOperator(request.clone());
@@ -168,7 +206,16 @@ impl Learner {
         if self.algorithm == Algorithm::Teachers {
             return LearnerStep::Episode(self.replay_next_demonstration(world));
         }
-        let (strategy, goal) = self.choose(world);
+        let inbox = self.operator.mode == OperatorMode::Inbox;
+        if inbox {
+            let episodes = self.state.memory.len();
+            self.state.inbox.expire(
+                episodes,
+                self.operator.expire_episodes,
+                &mut self.inbox_events,
+            );
+        }
+        let (mut strategy, goal) = self.choose(world);
         if let (Strategy::OperatorProcedure | Strategy::OperatorPolicy, Some(goal)) =
             (strategy, &goal)
         {
@@ -177,11 +224,115 @@ impl Learner {
                 goal: goal.goal.clone(),
                 choice: goal.choice,
             };
-            self.state.pending = Some(request.clone());
-            return LearnerStep::AwaitingOperator(request);
+            if !inbox {
+                self.state.pending = Some(request.clone());
+                return LearnerStep::AwaitingOperator(request);
+            }
+            strategy = self.file(world, request);
         }
         let (policy, procedure) = self.build(world, strategy, goal.as_ref().map(|g| &g.goal));
         LearnerStep::Episode(self.execute(world, strategy, goal, procedure, policy, false))
+    }
+
+    /// Files a request into the inbox; returns the autonomous strategy its episode runs
+    /// with: of policy and procedure exploration, the one whose region holding the goal
+    /// has the higher interest (policy exploration on a tie). That region ranks the
+    /// request.
+    fn file<W: World>(&mut self, world: &W, request: OperatorRequest) -> Strategy {
+        let space = request.goal.space;
+        let unit = world.spaces()[space].normalise(&request.goal.point);
+        let dims = unit.len();
+        let mut best = (
+            Strategy::PolicyExploration,
+            0.0,
+            vec![0.0; dims],
+            vec![1.0; dims],
+        );
+        let mut found = false;
+        for strategy in [Strategy::PolicyExploration, Strategy::ProcedureExploration] {
+            if !self.strategies.contains(&strategy) {
+                continue;
+            }
+            let Some(tree) = self.state.interest.tree(space, strategy) else {
+                continue;
+            };
+            let region = tree.region(tree.leaf_at(&unit));
+            if !found || region.interest() > best.1 {
+                best = (
+                    strategy,
+                    region.interest(),
+                    region.lower.clone(),
+                    region.upper.clone(),
+                );
+                found = true;
+            }
+        }
+        let (ran_as, interest, lower, upper) = best;
+        let filed = FiledRequest {
+            id: self.state.inbox.next_id(),
+            request,
+            filed_at: self.state.memory.len(),
+            ran_as,
+            unit,
+            interest,
+            lower,
+            upper,
+        };
+        self.state
+            .inbox
+            .file(filed, self.operator.inbox, &mut self.inbox_events);
+        ran_as
+    }
+
+    /// Answers the inbox's request `id`: the answer runs as the next episode toward its
+    /// goal, credited to the operator strategy of the kind given; a `Decline` dismisses
+    /// it. A bad answer is refused and the request stays.
+    pub fn answer_request<W: World>(
+        &mut self,
+        world: &W,
+        id: usize,
+        answer: OperatorAnswer,
+    ) -> Result<Option<usize>, AnswerError> {
+        let filed = self
+            .state
+            .inbox
+            .get(id)
+            .cloned()
+            .ok_or(AnswerError::NoSuchRequest(id))?;
+        if answer == OperatorAnswer::Decline {
+            self.dismiss(world, id)?;
+            return Ok(None);
+        }
+        let number = self.run_operator(
+            world,
+            operator_strategy(&answer),
+            Some(filed.request.episode_goal()),
+            answer,
+        )?;
+        if let Some(filed) = self.state.inbox.take(id) {
+            self.inbox_events
+                .push(InboxEvent::Left(filed, Departure::Answered));
+        }
+        Ok(Some(number))
+    }
+
+    /// Dismisses the inbox's request `id`: it leaves the inbox, and costs the operator
+    /// strategy it asked for the region's interest, like a decline (progress 0 recorded at
+    /// its goal).
+    pub fn dismiss<W: World>(&mut self, world: &W, id: usize) -> Result<(), AnswerError> {
+        let filed = self
+            .state
+            .inbox
+            .take(id)
+            .ok_or(AnswerError::NoSuchRequest(id))?;
+        let goal = &filed.request.goal;
+        let unit = world.spaces()[goal.space].normalise(&goal.point);
+        self.state
+            .interest
+            .record(goal.space, filed.request.strategy, unit, 0.0);
+        self.inbox_events
+            .push(InboxEvent::Left(filed, Departure::Dismissed));
+        Ok(())
     }
 
     /// Answers the open request. A procedure or policy runs as the episode and is recorded

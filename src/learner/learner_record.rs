@@ -7,6 +7,7 @@ use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use crate::learner::episode::Episode;
+use crate::learner::inbox::Inbox;
 use crate::learner::interest::InterestModel;
 use crate::learner::inverse_rule::InverseRule;
 use crate::learner::learner::LearnerState;
@@ -24,8 +25,11 @@ pub struct LearnerRecord {
     pub interest: InterestModel,
     /// The random generator (opaque: any state is a valid one).
     pub rng: ChaCha8Rng,
-    /// The operator request open at the save.
+    /// The operator request open at the save (the waiting protocol).
     pub pending: Option<OperatorRequest>,
+    /// The inbox at the save (empty in saves older than format 4).
+    #[serde(default)]
+    pub inbox: Inbox,
 }
 
 /// A memory as plain data, its indices not built.
@@ -51,6 +55,7 @@ impl LearnerRecord {
             interest: self.interest,
             rng: self.rng,
             pending: self.pending,
+            inbox: self.inbox,
         }
     }
 }

@@ -9,8 +9,7 @@ use std::collections::VecDeque;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use crate::learner::Strategy;
-use crate::learner::{AnswerError, OperatorAnswer};
+use crate::learner::{AnswerError, Departure, InboxEvent, OperatorAnswer, OperatorMode, Strategy};
 use crate::math::Real;
 use crate::range::MAX_EPISODES;
 use crate::run::action_error::ActionError;
@@ -30,7 +29,12 @@ use crate::session::save::save_writer::SaveWriter;
 use crate::session::script_answer_error::ScriptAnswerError;
 use crate::session::session::{Session, SessionStep};
 use crate::session::session_event::{DeclinedBy, EpisodeReport, SaveReport, SessionEvent};
+use crate::session::suggestion_preview::{SuggestionPreview, suggestion_previews};
 use crate::world::World;
+
+/// Replacements remembered for answers to follow (a person's form stays open for far fewer
+/// filings).
+const REPLACEMENTS_KEPT: usize = 4_096;
 
 /// Where and how a driven session writes, and who takes the operator's part.
 #[derive(Clone, Debug)]
@@ -87,6 +91,18 @@ pub struct Driver {
     announced: Option<RequestView>,
     /// Requests filed and answerable.
     requests: RequestTally,
+    /// The inbox's requests, explained (previewed in a live session) when filed, in the
+    /// inbox's order.
+    inbox_views: Vec<RequestView>,
+    /// Requests filed that a rule answering each request (`Teacher`, `Fixed`) answers next.
+    rule_queue: VecDeque<usize>,
+    /// The episode count at which the `Top` rule last looked at the inbox.
+    top_tried_at: Option<usize>,
+    /// Requests answered in the run (what `Top`'s `max` counts), the resumed part included.
+    answers_given: usize,
+    /// Which request replaced which (same region): an answer to a replaced request goes to
+    /// its replacement, so a person's answer typed while the inbox moved is not lost.
+    replaced_by: std::collections::BTreeMap<usize, usize>,
     stopped: bool,
 }
 
@@ -152,8 +168,22 @@ impl Driver {
             refused: 0,
             announced: None,
             requests: RequestTally::default(),
+            inbox_views: Vec::new(),
+            rule_queue: VecDeque::new(),
+            top_tried_at: None,
+            answers_given: 0,
+            replaced_by: std::collections::BTreeMap::new(),
             stopped: false,
         };
+        driver.answers_given = driver
+            .session
+            .learner()
+            .memory()
+            .episodes()
+            .iter()
+            .filter(|e| e.operator_made && e.goal.is_some())
+            .count();
+        driver.explain_inbox();
         if settings.save_at_start && driver.save.is_some() {
             driver.write_save(false)?;
         }
@@ -177,9 +207,16 @@ impl Driver {
         if self.run_scripted(done, events)? {
             return Ok(Progress::Ran);
         }
+        if self.inbox_mode() && self.answer_inbox_by_rule(done, events)? {
+            return Ok(Progress::Ran);
+        }
         match self.session.step() {
             SessionStep::Episode(number) => {
+                self.inbox_changed(events);
                 self.episode_done(number, events)?;
+                if self.inbox_mode() && self.has_operator() {
+                    self.requests.sample_inbox(self.session.inbox().len());
+                }
                 Ok(Progress::Ran)
             }
             SessionStep::Evaluation(evaluation) => {
@@ -266,11 +303,7 @@ impl Driver {
             self.start_episodes,
             (seconds, self.save_seconds),
             &self.provenance,
-            self.session
-                .learner()
-                .strategies()
-                .contains(&Strategy::OperatorProcedure)
-                .then_some(&self.requests),
+            self.has_operator().then_some(&self.requests),
         )?;
         Ok((self.session, summary))
     }
@@ -285,7 +318,12 @@ impl Driver {
         self.session.learner().memory().len()
     }
 
-    /// The open request, explained, if one waits.
+    /// The inbox's requests, explained, best ranked first.
+    pub fn inbox(&self) -> &[RequestView] {
+        &self.inbox_views
+    }
+
+    /// The open request, explained, if one waits (the waiting protocol).
     pub fn pending_request(&self) -> Option<RequestView> {
         let request = self.session.learner().state.pending.as_ref()?;
         match &self.announced {
@@ -371,9 +409,12 @@ impl Driver {
         events: &mut Vec<SessionEvent>,
     ) -> Result<bool, OutputError> {
         let mut any = false;
+        let inbox = self.inbox_mode();
         while let Some(front) = self.queue.front() {
             let pending = self.session.learner().state.pending.is_some();
-            if front.episode != done || (front.waits_for_request() && !pending) {
+            // In the inbox nothing waits: an answer applies at its episode to the request
+            // it names (or the top one).
+            if front.episode != done || (front.waits_for_request() && !pending && !inbox) {
                 break;
             }
             let Some(timed) = self.queue.pop_front() else {
@@ -419,6 +460,44 @@ impl Driver {
                 events.push(SessionEvent::Injected { episode: number });
                 self.episode_done(number, events)?;
             }
+            OperatorAction::Answer(ScriptAnswer::Decline) | OperatorAction::Decline
+                if self.inbox_mode() =>
+            {
+                let id = self.top_request().ok_or(AnswerError::NothingPending)?;
+                self.dismiss(id, events)?;
+            }
+            OperatorAction::Answer(answer) if self.inbox_mode() => {
+                let id = self.top_request().ok_or(AnswerError::NothingPending)?;
+                let answer = to_answer(&answer, self.session.world())?;
+                self.answer_request(id, answer, events)?;
+            }
+            OperatorAction::AnswerRequest(id, ScriptAnswer::Decline)
+            | OperatorAction::Dismiss(id) => {
+                self.dismiss(id, events)?;
+            }
+            OperatorAction::AnswerRequest(id, answer) => {
+                let answer = to_answer(&answer, self.session.world())?;
+                match self.open_request(id) {
+                    Some(open) => {
+                        if open != id {
+                            events.push(SessionEvent::Error(format!(
+                                "request #{id} was replaced by #{open} (same region): the answer goes to #{open}"
+                            )));
+                        }
+                        self.answer_request(open, answer, events)?;
+                    }
+                    // Gone for good (expired or pushed out): what the operator made still
+                    // runs, as an injection.
+                    None => {
+                        let number = self.session.inject(answer)?;
+                        events.push(SessionEvent::Error(format!(
+                            "request #{id} left the inbox before the answer arrived: it ran as an injection"
+                        )));
+                        events.push(SessionEvent::Injected { episode: number });
+                        self.episode_done(number, events)?;
+                    }
+                }
+            }
             OperatorAction::Answer(ScriptAnswer::Decline) | OperatorAction::Decline => {
                 if self.session.learner().state.pending.is_none() {
                     return Err(AnswerError::NothingPending.into());
@@ -433,6 +512,7 @@ impl Driver {
                 let answered = self.session.answer(answer)?;
                 self.announced = None;
                 if let Some(number) = answered {
+                    self.answers_given += 1;
                     events.push(SessionEvent::Answered { episode: number });
                     self.episode_done(number, events)?;
                 }
@@ -481,13 +561,19 @@ impl Driver {
         let Some(request) = self.session.learner().state.pending.clone() else {
             return Ok(());
         };
-        let answered = self
-            .script
-            .answer(&request, self.session.world())
-            .and_then(|answer| self.session.answer(answer).map_err(ScriptAnswerError::from));
+        let answer = match self.script.answer {
+            AnswerRule::Top { max, .. } => Ok(self
+                .nearer_suggestion(&request)
+                .filter(|_| self.answers_given < max)
+                .unwrap_or(OperatorAnswer::Decline)),
+            _ => self.script.answer(&request, self.session.world()),
+        };
+        let answered =
+            answer.and_then(|answer| self.session.answer(answer).map_err(ScriptAnswerError::from));
         match answered {
             Ok(Some(number)) => {
                 self.announced = None;
+                self.answers_given += 1;
                 events.push(SessionEvent::Answered { episode: number });
                 self.episode_done(number, events)?;
             }
@@ -505,6 +591,219 @@ impl Driver {
             }
         }
         Ok(())
+    }
+
+    /// Whether the learner asks through the inbox.
+    fn inbox_mode(&self) -> bool {
+        self.session.scenario().operator.mode == OperatorMode::Inbox
+    }
+
+    /// Whether the learner has the operator strategies.
+    fn has_operator(&self) -> bool {
+        self.session
+            .learner()
+            .strategies()
+            .contains(&Strategy::OperatorProcedure)
+    }
+
+    /// The open request answering for `id`: itself, or the request that replaced it (and
+    /// so on); `None` once the line ended in an expiry or a push-out.
+    fn open_request(&self, mut id: usize) -> Option<usize> {
+        let inbox = self.session.inbox();
+        for _ in 0..=self.replaced_by.len() {
+            if inbox.iter().any(|r| r.id == id) {
+                return Some(id);
+            }
+            id = *self.replaced_by.get(&id)?;
+        }
+        None
+    }
+
+    /// The inbox's best-ranked request.
+    fn top_request(&self) -> Option<usize> {
+        self.session.inbox().first().map(|r| r.id)
+    }
+
+    /// Explains every request of the inbox anew (a resumed inbox, whose views were not
+    /// kept).
+    fn explain_inbox(&mut self) {
+        let (learner, world) = (self.session.learner(), self.session.world());
+        self.inbox_views = self
+            .session
+            .inbox()
+            .iter()
+            .map(|filed| self.explained(filed, learner, world))
+            .collect();
+    }
+
+    fn explained(
+        &self,
+        filed: &crate::learner::FiledRequest,
+        learner: &crate::learner::Learner,
+        world: &crate::world::AnyWorld,
+    ) -> RequestView {
+        let view = if self.live {
+            RequestView::previewed(&filed.request, learner, world)
+        } else {
+            RequestView::of(&filed.request, learner, world)
+        };
+        view.in_inbox(filed)
+    }
+
+    /// Takes what happened to the inbox: explains the requests filed (counting them),
+    /// forgets those gone, and says both.
+    fn inbox_changed(&mut self, events: &mut Vec<SessionEvent>) {
+        let changes = self.session.take_inbox_events();
+        if changes.is_empty() {
+            return;
+        }
+        for change in changes {
+            match change {
+                InboxEvent::Filed(filed) => {
+                    let view = self.explained(&filed, self.session.learner(), self.session.world());
+                    self.requests.count(filed.filed_at, view.answerable);
+                    if self.script.answer.answers_each() {
+                        self.rule_queue.push_back(filed.id);
+                    }
+                    self.inbox_views.push(view.clone());
+                    events.push(SessionEvent::RequestFiled(Box::new(view)));
+                }
+                InboxEvent::Left(filed, departure) => {
+                    self.inbox_views.retain(|v| v.id() != Some(filed.id));
+                    if let Departure::Replaced(by) = departure {
+                        self.replaced_by.insert(filed.id, by);
+                        // The oldest replacements are long answered or gone: the map
+                        // stays small however long the run.
+                        while self.replaced_by.len() > REPLACEMENTS_KEPT {
+                            self.replaced_by.pop_first();
+                        }
+                    }
+                    if matches!(
+                        departure,
+                        Departure::Expired | Departure::PushedOut | Departure::Replaced(_)
+                    ) {
+                        self.requests.expired += 1;
+                    }
+                    events.push(SessionEvent::RequestLeft {
+                        id: filed.id,
+                        departure,
+                    });
+                }
+            }
+        }
+        let order: Vec<usize> = self.session.inbox().iter().map(|r| r.id).collect();
+        self.inbox_views
+            .sort_by_key(|v| v.id().and_then(|id| order.iter().position(|o| *o == id)));
+    }
+
+    /// Answers the inbox's request `id`; its episode runs now.
+    fn answer_request(
+        &mut self,
+        id: usize,
+        answer: OperatorAnswer,
+        events: &mut Vec<SessionEvent>,
+    ) -> Result<(), ActionError> {
+        let answered = self.session.answer_request(id, answer)?;
+        self.inbox_changed(events);
+        if let Some(number) = answered {
+            self.answers_given += 1;
+            events.push(SessionEvent::Answered { episode: number });
+            self.episode_done(number, events)?;
+        }
+        Ok(())
+    }
+
+    /// Dismisses the inbox's request `id`.
+    fn dismiss(&mut self, id: usize, events: &mut Vec<SessionEvent>) -> Result<(), ActionError> {
+        self.session.dismiss(id)?;
+        self.inbox_changed(events);
+        Ok(())
+    }
+
+    /// The rules' part in the inbox, before the learner's step: a rule answering each
+    /// request answers the next one filed; `Top` answers the best-ranked request it can
+    /// build at every multiple of its `every`. Whether an answer ran.
+    fn answer_inbox_by_rule(
+        &mut self,
+        done: usize,
+        events: &mut Vec<SessionEvent>,
+    ) -> Result<bool, OutputError> {
+        while let Some(id) = self.rule_queue.pop_front() {
+            let Some(filed) = self.session.inbox().iter().find(|r| r.id == id).cloned() else {
+                continue;
+            };
+            let answered = self
+                .script
+                .answer(&filed.request, self.session.world())
+                .map_err(ActionError::from)
+                .and_then(|answer| self.answer_request(id, answer, events));
+            self.rule_refused(answered, events)?;
+            return Ok(true);
+        }
+        let AnswerRule::Top { every, max } = self.script.answer else {
+            return Ok(false);
+        };
+        let due = done > 0 && done.is_multiple_of(every) && self.top_tried_at != Some(done);
+        if !due || self.answers_given >= max {
+            return Ok(false);
+        }
+        self.top_tried_at = Some(done);
+        let ranked: Vec<_> = self.session.inbox().to_vec();
+        for filed in ranked {
+            if let Some(answer) = self.nearer_suggestion(&filed.request) {
+                let answered = self.answer_request(filed.id, answer, events);
+                self.rule_refused(answered, events)?;
+                return Ok(true);
+            }
+        }
+        Ok(false)
+    }
+
+    /// An answer by rule that the learner refused is said once, and counted.
+    fn rule_refused(
+        &mut self,
+        answered: Result<(), ActionError>,
+        events: &mut Vec<SessionEvent>,
+    ) -> Result<(), OutputError> {
+        match answered {
+            Ok(()) => Ok(()),
+            Err(ActionError::Output(error)) => Err(error),
+            Err(error) => {
+                if self.refused == 0 {
+                    events.push(SessionEvent::Error(format!(
+                        "operator rule: answer refused ({error})"
+                    )));
+                }
+                self.refused += 1;
+                Ok(())
+            }
+        }
+    }
+
+    /// The procedural teacher's suggestion for `request`, in the kind whose preview lands
+    /// nearer the goal (the preferred kind when both land alike or neither reaches the
+    /// goal's space), made now against the learner as it stands; `None` when neither kind
+    /// can be built.
+    fn nearer_suggestion(
+        &self,
+        request: &crate::learner::OperatorRequest,
+    ) -> Option<OperatorAnswer> {
+        let (learner, world) = (self.session.learner(), self.session.world());
+        let (procedure, pointing) = suggestion_previews(request, learner, world)?;
+        let distance = |p: &SuggestionPreview| p.landing.unwrap_or(Real::INFINITY);
+        let pointing_first = request.strategy == Strategy::OperatorPolicy;
+        let chosen = match (procedure.buildable(), pointing.buildable()) {
+            (false, false) => return None,
+            (true, false) => procedure,
+            (false, true) => pointing,
+            (true, true) => match distance(&procedure).total_cmp(&distance(&pointing)) {
+                std::cmp::Ordering::Less => procedure,
+                std::cmp::Ordering::Greater => pointing,
+                std::cmp::Ordering::Equal if pointing_first => pointing,
+                std::cmp::Ordering::Equal => procedure,
+            },
+        };
+        to_answer(&chosen.answer, world).ok()
     }
 
     fn decline(&mut self, by: DeclinedBy, events: &mut Vec<SessionEvent>) {

@@ -1,6 +1,7 @@
 //! How many operator requests a run filed and how many of them the teacher's suggestion
-//! could answer as it stood (SPEC 3: the learner asks what can be answered). Early in a run
-//! little is reached, so the share is also counted from episode 1,000 on.
+//! could answer as it stood (SPEC 3: the learner asks what can be answered), how many left
+//! the inbox unanswered, and how full the inbox was. Early in a run little is reached, so
+//! the share is also counted from episode 1,000 on.
 
 use serde::{Deserialize, Serialize};
 
@@ -20,6 +21,12 @@ pub struct RequestTally {
     pub filed_settled: usize,
     /// Of which answerable.
     pub answerable_settled: usize,
+    /// Requests that left the inbox unanswered: expired, pushed out or replaced.
+    pub expired: usize,
+    /// Open requests summed over the episodes sampled, and the episodes sampled.
+    pub inbox_sum: u64,
+    /// Episodes the inbox's size was sampled at.
+    pub inbox_samples: u64,
 }
 
 impl RequestTally {
@@ -31,6 +38,17 @@ impl RequestTally {
             self.filed_settled += 1;
             self.answerable_settled += usize::from(answerable);
         }
+    }
+
+    /// Samples the inbox's size (once per episode).
+    pub fn sample_inbox(&mut self, open: usize) {
+        self.inbox_sum += open as u64;
+        self.inbox_samples += 1;
+    }
+
+    /// The inbox's mean size over the episodes sampled; `None` before any.
+    pub fn inbox_mean(&self) -> Option<Real> {
+        (self.inbox_samples > 0).then(|| self.inbox_sum as Real / self.inbox_samples as Real)
     }
 
     /// The share answerable over the run; `None` with no request.
@@ -62,5 +80,9 @@ mod tests {
         assert_eq!(tally.settled_share(), Some(0.5));
         tally.count(6_000, true);
         assert_eq!(tally.settled_share(), Some(2.0 / 3.0));
+        assert_eq!(tally.inbox_mean(), None);
+        tally.sample_inbox(2);
+        tally.sample_inbox(5);
+        assert_eq!(tally.inbox_mean(), Some(3.5));
     }
 }

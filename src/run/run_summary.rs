@@ -71,6 +71,12 @@ pub struct RunSummary {
     /// The same from episode 1,000 on.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub answerable_share_after_1000: Option<Real>,
+    /// Requests that left the inbox unanswered (expired, pushed out, replaced).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub requests_expired: Option<usize>,
+    /// The inbox's mean number of open requests over the run's episodes.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub inbox_mean: Option<Real>,
 }
 
 impl RunSummary {
@@ -167,6 +173,8 @@ pub fn write_run_summary(
         requests_filed: requests.map(|r| r.filed),
         answerable_share: requests.and_then(RequestTally::share),
         answerable_share_after_1000: requests.and_then(RequestTally::settled_share),
+        requests_expired: requests.map(|r| r.expired),
+        inbox_mean: requests.and_then(RequestTally::inbox_mean),
     };
     write_summary(folder, &summary)?;
     Ok(summary)

@@ -31,8 +31,28 @@ pub enum AnswerRule {
     /// These answers in order, then declines.
     Fixed(Vec<ScriptAnswer>),
     /// Requests wait for the person at the console ("ask me"). A headless run has no one to
-    /// ask: there a request without a timed answer is declined.
+    /// ask: there a request without a timed answer is declined (waiting protocol) or stays
+    /// in the inbox until it expires.
     Ask,
+    /// The stand-in operator of experiments: every `every` episodes, the top request of the
+    /// inbox is answered with the procedural teacher's suggestion, in the kind whose
+    /// preview lands nearer the goal (what a person reading the inbox would do), at most
+    /// `max` times in the run (every answer of the run counts, whoever gave it). In the
+    /// waiting protocol each request is answered so while the answers last, then declined.
+    Top {
+        /// Episodes between answers.
+        every: usize,
+        /// Answers at most.
+        max: usize,
+    },
+}
+
+impl AnswerRule {
+    /// Whether the rule answers requests as they come (the waiting protocol's rules, which
+    /// in the inbox answer each request as it is filed).
+    pub fn answers_each(&self) -> bool {
+        matches!(self, Self::Teacher(_) | Self::Fixed(_))
+    }
 }
 
 /// What the operator does.
@@ -40,10 +60,15 @@ pub enum AnswerRule {
 pub enum OperatorAction {
     /// Runs an answer as an injected episode.
     Inject(ScriptAnswer),
-    /// Answers the request open at this episode (a `Decline` answer declines it).
+    /// Answers the request open at this episode (a `Decline` answer declines it); in the
+    /// inbox, its top request.
     Answer(ScriptAnswer),
-    /// Declines the request open at this episode.
+    /// Declines the request open at this episode; in the inbox, dismisses its top request.
     Decline,
+    /// Answers the inbox's request of this number (a `Decline` answer dismisses it).
+    AnswerRequest(usize, ScriptAnswer),
+    /// Dismisses the inbox's request of this number.
+    Dismiss(usize),
     /// Saves now: into the run's save, or into this file, which becomes the run's save.
     Save(Option<String>),
     /// Ends the run there.
@@ -55,8 +80,8 @@ pub enum OperatorAction {
 }
 
 impl OperatorAction {
-    /// Whether the action answers a request, and so waits for one to be open at its
-    /// episode.
+    /// Whether the action answers the waiting protocol's request, and so waits for one to
+    /// be open at its episode.
     pub fn answers(&self) -> bool {
         matches!(self, Self::Answer(_) | Self::Decline)
     }

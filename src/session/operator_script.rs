@@ -68,6 +68,12 @@ impl OperatorScript {
                 OperatorAction::Answer(answer) => Some((format!("actions[{i}].Answer"), answer)),
                 _ => None,
             });
+        if let AnswerRule::Top { every: 0, .. } = self.answer {
+            return Some((
+                "answer.Top.every".to_string(),
+                "0 episodes: answer every 1 episode or more".to_string(),
+            ));
+        }
         if let Some(found) = answers
             .chain(injected)
             .find_map(|(field, answer)| answer_problem(answer).map(|message| (field, message)))
@@ -95,8 +101,12 @@ impl OperatorScript {
     /// a request waits, a later such rule), as its field: such a part can only take effect
     /// for a learner with the operator strategies, the only ones that ask.
     pub fn request_use(&self) -> Option<String> {
-        let answers =
-            |rule: &AnswerRule| matches!(rule, AnswerRule::Teacher(_) | AnswerRule::Fixed(_));
+        let answers = |rule: &AnswerRule| {
+            matches!(
+                rule,
+                AnswerRule::Teacher(_) | AnswerRule::Fixed(_) | AnswerRule::Top { .. }
+            )
+        };
         if answers(&self.answer) {
             return Some("answer".to_string());
         }
@@ -107,6 +117,8 @@ impl OperatorScript {
                 OperatorAction::Rule(rule) if answers(rule) => Some(format!("actions[{i}].Rule")),
                 OperatorAction::Answer(_) => Some(format!("actions[{i}].Answer")),
                 OperatorAction::Decline => Some(format!("actions[{i}].Decline")),
+                OperatorAction::AnswerRequest(..) => Some(format!("actions[{i}].AnswerRequest")),
+                OperatorAction::Dismiss(_) => Some(format!("actions[{i}].Dismiss")),
                 _ if timed.while_asking => Some(format!("actions[{i}].while_asking")),
                 _ => None,
             })
@@ -138,14 +150,18 @@ impl OperatorScript {
         }
     }
 
-    /// The answer to a request, by the rule (`Ask`, with no one to ask, declines).
+    /// The answer to a request, by the rule (`Ask`, with no one to ask, declines). `Top`
+    /// previews the suggestion against the learner, which the script does not see: the
+    /// driver answers by it, and here it declines.
     pub fn answer(
         &mut self,
         request: &OperatorRequest,
         world: &AnyWorld,
     ) -> Result<OperatorAnswer, ScriptAnswerError> {
         match &self.answer {
-            AnswerRule::Decline | AnswerRule::Ask => Ok(OperatorAnswer::Decline),
+            AnswerRule::Decline | AnswerRule::Ask | AnswerRule::Top { .. } => {
+                Ok(OperatorAnswer::Decline)
+            }
             AnswerRule::Teacher(id) => {
                 let yumi = world.yumi().ok_or(ScriptAnswerError::NeedsTable)?;
                 let teacher = ProceduralTeacher::all(yumi.table()).swap_remove(id.index());

@@ -3,7 +3,7 @@
 //! far the goal is from anything reached, and what the procedural teacher would answer.
 
 use crate::learner::interest::ChoiceMode;
-use crate::learner::{Learner, OperatorRequest, Strategy};
+use crate::learner::{FiledRequest, Learner, OperatorRequest, Strategy};
 use crate::math::Real;
 use crate::session::operator_action::ScriptAnswer;
 use crate::session::suggestion_preview::{SuggestionPreview, suggestion_previews, touch_points};
@@ -51,11 +51,14 @@ pub struct RequestView {
     /// For a sound goal, where ProceduralTeacher4's rule would put the two disks (table
     /// coordinates), so the map can show it.
     pub sound_placement: Option<[TablePoint; 2]>,
-    /// Whether the teacher's answer in the kind preferred can be built now.
+    /// Whether the teacher's answer can be built now, in either kind.
     pub answerable: bool,
     /// The teacher's answer as a procedure and as a pointing, previewed; made only by
     /// [`RequestView::previewed`].
     pub previews: Option<(SuggestionPreview, SuggestionPreview)>,
+    /// The request as the inbox holds it (number, age, rank); `None` in the waiting
+    /// protocol.
+    pub filed: Option<FiledRequest>,
 }
 
 impl RequestView {
@@ -70,13 +73,9 @@ impl RequestView {
     /// answered is read from the previews instead of being worked out again.
     pub fn previewed(request: &OperatorRequest, learner: &Learner, world: &AnyWorld) -> Self {
         let previews = suggestion_previews(request, learner, world);
-        let answerable = previews.as_ref().is_some_and(|(procedure, pointing)| {
-            if request.strategy == Strategy::OperatorPolicy {
-                pointing.buildable()
-            } else {
-                procedure.buildable()
-            }
-        });
+        let answerable = previews
+            .as_ref()
+            .is_some_and(|(procedure, pointing)| procedure.buildable() || pointing.buildable());
         Self::explained(request, learner, world, answerable, previews)
     }
 
@@ -110,26 +109,37 @@ impl RequestView {
             sound_placement: sound_placement(request, world),
             answerable,
             previews,
+            filed: None,
         }
+    }
+
+    /// The view of an inbox request.
+    pub fn in_inbox(mut self, filed: &FiledRequest) -> Self {
+        self.filed = Some(filed.clone());
+        self
+    }
+
+    /// The inbox number, if the request is in the inbox.
+    pub fn id(&self) -> Option<usize> {
+        self.filed.as_ref().map(|f| f.id)
     }
 }
 
-/// Whether the teacher's answer in the kind the request prefers can be built now: a
-/// procedure decomposed down to spaces reached and adapted to the known outcomes, or a
-/// pointing whose touch points the arm reaches.
+/// Whether the teacher's answer can be built now in either kind (any request takes
+/// either, SPEC 3): a procedure decomposed down to spaces reached and adapted to the known
+/// outcomes (tried first: it executes nothing), or a pointing whose touch points the arm
+/// reaches.
 fn answerable(request: &OperatorRequest, learner: &Learner, world: &AnyWorld) -> bool {
     let Some(yumi) = world.yumi() else {
         return false;
     };
     let teachers = ProceduralTeacher::all(yumi.table());
     let goal = &request.goal;
-    if request.strategy == Strategy::OperatorPolicy {
-        return TouchScript::through(yumi, &touch_points(&teachers, goal)).is_some();
-    }
     let memory = learner.memory();
     decomposed_suggestion(&teachers, goal, |space| memory.reached(space))
         .and_then(|procedure| memory.adapt(&procedure))
         .is_some()
+        || TouchScript::through(yumi, &touch_points(&teachers, goal)).is_some()
 }
 
 fn region(

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use ron::extensions::Extensions;
 use serde::{Deserialize, Serialize};
 
-use crate::learner::{Algorithm, LearnerSettings};
+use crate::learner::{Algorithm, LearnerSettings, OperatorSettings};
 use crate::session::scenario_error::ScenarioError;
 use crate::session::unknown_evaluation_mode_error::UnknownEvaluationModeError;
 use crate::session::yumi_settings::{SettingsProblem, YumiSettings};
@@ -112,6 +112,9 @@ pub struct Scenario {
     /// Seconds the console waits for the operator to answer a request before declining it
     /// (the countdown pauses while the operator types), SPEC 3.
     pub operator_timeout_s: f64,
+    /// How the learner asks the operator: `(mode: Inbox, inbox: 5, expire_episodes:
+    /// 2000)` by default, or `mode: Wait`, the scripted protocol (SPEC 3).
+    pub operator: OperatorSettings,
     /// Learner settings.
     pub learner: LearnerSettings,
     /// Evaluation settings.
@@ -131,6 +134,7 @@ impl Default for Scenario {
             episodes: 25_000,
             autosave_every: 1_000,
             operator_timeout_s: 60.0,
+            operator: OperatorSettings::default(),
             learner: LearnerSettings::default(),
             evaluation: EvaluationSettings::default(),
             source: String::new(),
@@ -236,6 +240,9 @@ impl Scenario {
                     self.operator_timeout_s
                 ),
             });
+        }
+        if let Some((field, message)) = self.operator.problem() {
+            return Some(SettingsProblem { field, message });
         }
         if let Some(message) = self.learner.inverse.problem() {
             return Some(SettingsProblem {

@@ -4,7 +4,8 @@
 use crate::eval::benchmark::Benchmark;
 use crate::eval::evaluation::{Evaluation, evaluate_execution, evaluate_nearest};
 use crate::learner::{
-    AnswerError, Learner, LearnerState, LearnerStep, OperatorAnswer, OperatorRequest,
+    AnswerError, FiledRequest, InboxEvent, Learner, LearnerState, LearnerStep, OperatorAnswer,
+    OperatorRequest,
 };
 use crate::session::scenario::{EvaluationMode, Scenario, WorldSettings};
 use crate::session::session_error::SessionError;
@@ -52,7 +53,8 @@ impl Session {
             policy_teachers,
             procedural_teachers,
             scenario.seed,
-        );
+        )
+        .with_operator(scenario.operator.clone());
         // The "teachers" reference replays every demonstration once, then stops.
         let budget = match learner.demonstration_count() {
             Some(count) => count,
@@ -146,6 +148,31 @@ impl Session {
     /// Answers the open operator request.
     pub fn answer(&mut self, answer: OperatorAnswer) -> Result<Option<usize>, AnswerError> {
         self.learner.answer(&self.world, answer)
+    }
+
+    /// Answers the inbox's request `id` (its episode's number; `None` for a `Decline`,
+    /// which dismisses it).
+    pub fn answer_request(
+        &mut self,
+        id: usize,
+        answer: OperatorAnswer,
+    ) -> Result<Option<usize>, AnswerError> {
+        self.learner.answer_request(&self.world, id, answer)
+    }
+
+    /// Dismisses the inbox's request `id`.
+    pub fn dismiss(&mut self, id: usize) -> Result<(), AnswerError> {
+        self.learner.dismiss(&self.world, id)
+    }
+
+    /// The inbox's open requests, best ranked first.
+    pub fn inbox(&self) -> &[FiledRequest] {
+        self.learner.inbox()
+    }
+
+    /// What happened to the inbox since the last call.
+    pub fn take_inbox_events(&mut self) -> Vec<InboxEvent> {
+        self.learner.take_inbox_events()
     }
 
     /// Runs an operator injection as the next episode.

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use crate::eval::evaluation::Evaluation;
 use crate::learner::interest::ChoiceMode;
-use crate::learner::{Goal, Strategy};
+use crate::learner::{Departure, Goal, Strategy};
 use crate::math::Real;
 use crate::session::request_view::RequestView;
 
@@ -69,8 +69,19 @@ pub enum DeclinedBy {
 pub enum SessionEvent {
     /// An episode ran.
     Episode(EpisodeReport),
-    /// The learner asks the operator (sent once per request).
+    /// The learner asks the operator and waits (the waiting protocol; sent once per
+    /// request).
     RequestOpened(Box<RequestView>),
+    /// The learner filed a request into the inbox (its episode ran at once and follows as
+    /// an `Episode`).
+    RequestFiled(Box<RequestView>),
+    /// A request left the inbox.
+    RequestLeft {
+        /// Its number.
+        id: usize,
+        /// Why.
+        departure: Departure,
+    },
     /// The open request was answered; its episode follows as an `Episode`.
     Answered {
         /// The answer's episode.

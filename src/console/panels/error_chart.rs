@@ -1,12 +1,12 @@
-//! The evaluation over episodes: the global error and one line per space, on a linear or
-//! a log scale (`l`; `Chart` has no log axis, so log10 of the errors is drawn, with labels
-//! of the errors themselves).
+//! The evaluation over episodes: the global error and one line per space, named in a
+//! legend, on a log scale (the errors span 5 to 0.01) or a linear one (`l`; `Chart` has no
+//! log axis, so log10 of the errors is drawn, with labels of the errors themselves).
 
 use ratatui::Frame;
-use ratatui::layout::Rect;
+use ratatui::layout::{Constraint, Rect};
 use ratatui::style::Style;
 use ratatui::symbols::Marker;
-use ratatui::widgets::{Axis, Chart, Dataset, GraphType, Paragraph};
+use ratatui::widgets::{Axis, Chart, Dataset, GraphType, LegendPosition, Paragraph};
 
 use crate::console::model::Model;
 use crate::console::panels::palette::SERIES;
@@ -68,9 +68,16 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model, focused: bool) {
         .filter(|e| e.is_finite())
         .fold(0.0_f64, f64::max)
         .max(1e-3);
+    let bottom = s
+        .errors
+        .iter()
+        .flat_map(|e| std::iter::once(e.global).chain(e.per_space.iter().copied()))
+        .filter(|e| e.is_finite() && *e > 0.0)
+        .fold(top, f64::min)
+        .max(LOG_FLOOR);
     let (y_bounds, y_labels) = if model.log_scale {
-        let high = top.log10().ceil().max(LOG_FLOOR.log10() + 1.0);
-        let low = LOG_FLOOR.log10();
+        let low = bottom.log10().floor();
+        let high = top.log10().ceil().max(low + 1.0);
         let labels = (low as i32..=high as i32)
             .map(|p| format!("1e{p}"))
             .collect::<Vec<_>>();
@@ -92,6 +99,9 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model, focused: bool) {
                 .bounds([0.0, last])
                 .labels(vec!["0".to_string(), format!("{}", last as u64)]),
         )
-        .y_axis(Axis::default().bounds(y_bounds).labels(y_labels));
+        .y_axis(Axis::default().bounds(y_bounds).labels(y_labels))
+        .legend_position(Some(LegendPosition::TopRight))
+        // The legend shows whenever the chart has room for it at all.
+        .hidden_legend_constraints((Constraint::Ratio(1, 2), Constraint::Ratio(3, 4)));
     frame.render_widget(chart, area);
 }

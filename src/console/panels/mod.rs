@@ -9,6 +9,7 @@
 pub mod error_chart;
 pub mod event_log;
 pub mod help_screen;
+pub mod inbox_list;
 pub mod interest_map;
 pub mod key_line;
 pub mod palette;

@@ -1,10 +1,11 @@
-//! The request prompt, docked over the errors chart (never over the map): the goal, why
-//! the learner asks, the teacher's suggestion, the countdown; with the form open, the
-//! steps entered, the tag of the next point, the check's message and the preview. It also
-//! shows the injection form when no request is open.
+//! The operator's panel, beside the errors chart (never over it, nor over the map): the
+//! inbox's list, then the chosen request (the goal, why the learner asks, the teacher's
+//! suggestion previewed in both kinds; in the waiting protocol the open request and its
+//! countdown); with the form open, the steps entered, the tag of the next point, the
+//! check's message and the preview. It also shows the injection form.
 
 use ratatui::Frame;
-use ratatui::layout::Rect;
+use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::{Color, Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph, Wrap};
@@ -12,27 +13,65 @@ use ratatui::widgets::{Block, Paragraph, Wrap};
 use crate::console::form::{Form, FormKind, FormPurpose};
 use crate::console::mode::Mode;
 use crate::console::model::Model;
+use crate::console::panels::inbox_list;
 use crate::console::panels::palette::{ERROR, WAITING};
 use crate::console::panels::point_text as format_point;
+use crate::learner::Strategy;
 use crate::session::suggestion_preview::SuggestionPreview;
 use crate::session::{RequestView, ScriptAnswer};
 use crate::space::OutcomeSpace;
 
-/// Whether the prompt has something to show.
+/// Whether the panel has something to show: the learner asks the operator, or a form is
+/// open.
 pub fn shown(model: &Model) -> bool {
-    model.snapshot.request.is_some() || matches!(model.mode, Mode::Form(_))
+    let s = &model.snapshot;
+    s.request.is_some()
+        || s.strategy_ids.contains(&Strategy::OperatorPolicy)
+        || matches!(model.mode, Mode::Form(_))
 }
 
-/// Draws the prompt into `area`; `compact` keeps it to the essentials (the 80 x 24 strip).
-pub fn draw(frame: &mut Frame, area: Rect, model: &Model, compact: bool) {
+/// Rows the inbox's list takes in a panel of `height` rows (inside its border).
+fn list_rows(model: &Model, height: u16, compact: bool) -> u16 {
+    let open = u16::try_from(model.snapshot.inbox.len()).unwrap_or(u16::MAX);
+    let most = if compact { 2 } else { height / 2 };
+    open.min(most)
+}
+
+/// Draws the panel into `area`; `compact` keeps it to the essentials (the 80 x 24 strip).
+/// Returns where the inbox's list went (for clicks), if it was drawn.
+pub fn draw(frame: &mut Frame, area: Rect, model: &Model, compact: bool) -> Option<Rect> {
     let s = &model.snapshot;
+    let inbox_mode = s.request.is_none() && s.strategy_ids.contains(&Strategy::OperatorPolicy);
     let title = match (&s.request, &model.mode) {
         (_, Mode::Form(form)) if form.purpose == FormPurpose::Inject => " Inject ".to_string(),
         (Some(request), _) => format!(" Request · {} ", request.strategy_name),
+        _ if inbox_mode => format!(" Inbox · {} open ", s.inbox.len()),
         _ => " Request ".to_string(),
     };
+    let block = Block::bordered()
+        .border_style(Style::default().fg(WAITING))
+        .title(title);
+    let inner = block.inner(area);
+    frame.render_widget(block, area);
+    let rows = if inbox_mode {
+        list_rows(model, inner.height, compact)
+    } else {
+        0
+    };
+    let [list, details] =
+        Layout::vertical([Constraint::Length(rows), Constraint::Min(0)]).areas(inner);
+    if rows > 0 {
+        inbox_list::draw(frame, list, model);
+    }
+    let chosen = model.chosen_request();
     let mut lines: Vec<Line> = Vec::new();
-    if let Some(request) = &s.request {
+    if inbox_mode && s.inbox.is_empty() {
+        lines.push(Line::styled(
+            "no request open: the learner files one when it asks, and keeps learning meanwhile",
+            Style::default().fg(Color::Gray),
+        ));
+    }
+    if let Some(request) = chosen {
         lines.push(goal_line(request, model));
         // In the 80 x 24 strip an open form needs the room for its steps and message.
         if !(compact && matches!(model.mode, Mode::Form(_))) {
@@ -60,15 +99,16 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model, compact: bool) {
                 Style::default().fg(Color::Gray),
             ));
         }
+        _ if chosen.is_some() => {
+            lines.push(Line::styled(
+                "Up/Down choose · a answer · t the suggestion · d dismiss",
+                Style::default().fg(Color::Gray),
+            ));
+        }
         _ => {}
     }
-    let block = Block::bordered()
-        .border_style(Style::default().fg(WAITING))
-        .title(title);
-    frame.render_widget(
-        Paragraph::new(lines).block(block).wrap(Wrap { trim: true }),
-        area,
-    );
+    frame.render_widget(Paragraph::new(lines).wrap(Wrap { trim: true }), details);
+    (rows > 0).then_some(list)
 }
 
 /// The goal (a sound's three values named) and the time left to answer.
@@ -137,7 +177,18 @@ fn why_text(request: &RequestView) -> String {
         .map_or("nothing reached there yet".to_string(), |d| {
             format!("nearest reached {d:.3} away")
         });
-    format!("why: {:?} draw; {region}; {nearest}", request.mode)
+    let ranked = request
+        .filed
+        .as_ref()
+        .map(|f| {
+            format!(
+                "ranked by interest {:.4} ({} exploration ran it); ",
+                f.interest,
+                f.ran_as.label(&[])
+            )
+        })
+        .unwrap_or_default();
+    format!("why: {ranked}{:?} draw; {region}; {nearest}", request.mode)
 }
 
 /// What one kind of the teacher's answer would do: its size and where it lands, or why it

@@ -10,6 +10,7 @@ use ratatui::widgets::Paragraph;
 use crate::console::model::{Model, rule_label};
 use crate::console::panels::palette::WAITING;
 use crate::console::snapshot::RunState;
+use crate::learner::Strategy;
 
 /// Draws the status line into `area` (one row).
 pub fn draw(frame: &mut Frame, area: Rect, model: &Model) {
@@ -50,6 +51,11 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model) {
         ),
         _ => String::new(),
     };
+    let inbox = if s.request.is_none() && s.strategy_ids.contains(&Strategy::OperatorPolicy) {
+        format!(" | inbox {}", s.inbox.len())
+    } else {
+        String::new()
+    };
     let line = Line::from(vec![
         Span::styled(
             format!(" {} · {} · seed {} ", s.scenario, s.algorithm, s.seed),
@@ -58,7 +64,7 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model) {
         Span::raw("| "),
         Span::styled(format!(" {}{speed} ", s.state.label()), state_style),
         Span::raw(format!(
-            " | ep {}/{} {bar} | {:.0} ep/s{eta}{saved} | requests: {}{countdown}",
+            " | ep {}/{} {bar} | {:.0} ep/s{eta}{saved}{inbox} | requests: {}{countdown}",
             group(s.episodes),
             group(s.budget),
             s.episodes_per_second,

@@ -65,7 +65,7 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model, focused: bool) -> Opti
                     color,
                 });
             }
-            if let Some(request) = &model.snapshot.request {
+            if let Some(request) = model.chosen_request() {
                 paint_request(ctx, request);
             }
             if let Mode::Form(form) = &model.mode {

@@ -17,8 +17,9 @@ use crate::session::save::save_record::SaveRecord;
 use crate::session::scenario::{Scenario, WorldSettings};
 use crate::session::session::Session;
 
-/// The format this build writes. Version 3: a RON header and a postcard body.
-pub const SAVE_FORMAT_VERSION: u32 = 3;
+/// The format this build writes. Version 3: a RON header and a postcard body; version 4
+/// adds the operator's inbox to the body (and reads 3, and 2, all RON).
+pub const SAVE_FORMAT_VERSION: u32 = 4;
 
 /// A session's header and postcard body: its state part and its episodes.
 pub struct EncodedSave {
@@ -51,6 +52,7 @@ impl EncodedSave {
                     interest: &learner.interest,
                     rng: &learner.rng,
                     pending: &learner.pending,
+                    inbox: &learner.inbox,
                 },
             },
             run_folder,
@@ -75,6 +77,7 @@ impl EncodedSave {
                     interest: &state.interest,
                     rng: &state.rng,
                     pending: &state.pending,
+                    inbox: &state.inbox,
                 },
             },
             record.run_folder.as_deref(),

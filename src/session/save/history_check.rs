@@ -1,5 +1,5 @@
-//! Checks of what a save holds beside the learner's memory: the open operator request is
-//! one this learner could have made, the evaluations are of this memory, in order, with a
+//! Checks of what a save holds beside the learner's memory: the open operator request and
+//! the inbox's requests are ones this learner could have made, the evaluations are of this memory, in order, with a
 //! finite error per evaluated space, and the budget is one a run may be asked for.
 
 use crate::eval::evaluation::Evaluation;
@@ -8,6 +8,7 @@ use crate::math::Real;
 use crate::range::MAX_EPISODES;
 use crate::session::save::field_check::FieldCheck;
 use crate::session::save::save_check_error::SaveCheckError;
+use crate::session::save::save_record::SaveRecord;
 
 /// The open request is an operator strategy's that this scenario asks, for a goal of one
 /// of its spaces.
@@ -40,6 +41,36 @@ pub(crate) fn check_pending(
         request.goal.space,
         &request.goal.point,
     )
+}
+
+/// The inbox is one this scenario's learner could have filed: each request passes the open
+/// request's checks, was filed at an episode of this memory, and the inbox keeps its rules
+/// (numbers, ranks, size).
+pub(crate) fn check_inbox(
+    check: &FieldCheck<'_>,
+    record: &SaveRecord,
+) -> Result<(), SaveCheckError> {
+    let inbox = &record.state.inbox;
+    let fault = |reason: String| {
+        Err(SaveCheckError::Inbox {
+            file: check.file.to_string(),
+            reason,
+        })
+    };
+    if let Some(reason) = inbox.problem(record.scenario.operator.inbox) {
+        return fault(reason);
+    }
+    let episodes = record.state.memory.episodes.len();
+    for filed in inbox.requests() {
+        if filed.filed_at > episodes {
+            return fault(format!(
+                "request {}: filed at episode {}, after the {episodes} the memory holds",
+                filed.id, filed.filed_at
+            ));
+        }
+        check_pending(check, &filed.request)?;
+    }
+    Ok(())
 }
 
 /// Evaluation `index` was made at an episode of this memory (`episodes` long), not before

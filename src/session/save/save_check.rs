@@ -10,7 +10,9 @@
 //! `history_check.rs`, made of the field checks of `field_check.rs`.
 
 use crate::session::save::field_check::FieldCheck;
-use crate::session::save::history_check::{check_budget, check_evaluation, check_pending};
+use crate::session::save::history_check::{
+    check_budget, check_evaluation, check_inbox, check_pending,
+};
 use crate::session::save::interest_check::check_interest;
 use crate::session::save::memory_check::{check_episode, check_spaces};
 use crate::session::save::save_check_error::SaveCheckError;
@@ -49,6 +51,7 @@ pub fn check_save(
     if let Some(request) = &record.state.pending {
         check_pending(&check, request)?;
     }
+    check_inbox(&check, record)?;
     let episodes = record.state.memory.episodes.len();
     let mut previous = 0;
     for (index, evaluation) in record.evaluations.iter().enumerate() {

@@ -115,6 +115,14 @@ pub enum SaveCheckError {
         /// The largest budget allowed ([`crate::range::MAX_EPISODES`]).
         most: usize,
     },
+    /// The inbox is not one a run could have left.
+    #[error("{file}: state.inbox: {reason}")]
+    Inbox {
+        /// The save.
+        file: String,
+        /// What is wrong.
+        reason: String,
+    },
     /// The open operator request is not one this learner could have made.
     #[error("{file}: state.pending: {reason}")]
     Pending {

@@ -1,7 +1,8 @@
-//! Saves (SPEC 4): everything needed to continue a session exactly. Format 3: a RON header
+//! Saves (SPEC 4): everything needed to continue a session exactly. Format 4: a RON header
 //! a person can read, then a postcard body, checked by length and checksums
 //! ([`crate::session::save::save_frame`]); written atomically, under a lock, by a
-//! [`SaveWriter`]. Format 2 (all RON) is still read. The indices are rebuilt from the
+//! [`SaveWriter`]. Format 3 (the same without the operator's inbox) and format 2 (all RON)
+//! are still read, and resume in the waiting protocol they were made in. The indices are rebuilt from the
 //! episodes on load.
 
 use std::collections::BTreeMap;
@@ -9,10 +10,11 @@ use std::path::{Path, PathBuf};
 
 use serde::Serialize;
 
+use crate::learner::OperatorSettings;
 use crate::session::save::encoded_save::{EncodedSave, map_paths};
 use crate::session::save::legacy_save::{LEGACY_FORMAT_VERSION, parse_legacy};
 use crate::session::save::output_marks::OutputMarks;
-use crate::session::save::postcard_body::{EncodedEpisodes, decode};
+use crate::session::save::postcard_body::{EncodedEpisodes, INBOX_FORMAT_VERSION, decode};
 use crate::session::save::save_check::{check_save, check_settings};
 use crate::session::save::save_error::SaveError;
 use crate::session::save::save_file::read_save_file;
@@ -22,6 +24,7 @@ use crate::session::save::save_record::SaveRecord;
 use crate::session::save::save_world::SaveWorld;
 use crate::session::save::save_worlds::SaveWorlds;
 use crate::session::save::save_writer::SaveWriter;
+use crate::session::scenario::Scenario;
 use crate::session::session::Session;
 
 use crate::session::save::encoded_save::SAVE_FORMAT_VERSION;
@@ -128,7 +131,7 @@ pub fn read_header(path: &Path) -> Result<SaveHeader, SaveError> {
     let file = path.display().to_string();
     let (bytes, version) = read_save_file(path)?;
     match version {
-        SAVE_FORMAT_VERSION => Ok(unframe(&bytes, &file)?.0),
+        FRAMED_FORMAT_VERSION..=SAVE_FORMAT_VERSION => Ok(unframe(&bytes, &file)?.0),
         found => Err(SaveError::NotASave {
             file,
             reason: format!("format {found} has no header; it is all RON"),
@@ -183,15 +186,27 @@ pub fn inspect_with(path: &Path, worlds: &mut SaveWorlds) -> Result<SaveSummary,
     })
 }
 
+/// The first format with a RON header and a binary body.
+const FRAMED_FORMAT_VERSION: u32 = 3;
+
+/// A save made before the inbox (format 2 or 3) was made in the waiting protocol, the only
+/// one there was: it resumes in it, so it continues exactly.
+fn older_protocol(mut scenario: Scenario, version: u32) -> Scenario {
+    if version < INBOX_FORMAT_VERSION {
+        scenario.operator = OperatorSettings::wait();
+    }
+    scenario
+}
+
 /// Reads and checks a save of either format; relative paths in it are taken from the
 /// save's own folder.
 fn read(path: &Path) -> Result<SaveRecord, SaveError> {
     let file = path.display().to_string();
     let (bytes, version) = read_save_file(path)?;
     let mut save = match version {
-        SAVE_FORMAT_VERSION => {
+        FRAMED_FORMAT_VERSION..=SAVE_FORMAT_VERSION => {
             let (header, body) = unframe(&bytes, &file)?;
-            let body = decode(body).map_err(|error| SaveError::Damaged {
+            let body = decode(body, version).map_err(|error| SaveError::Damaged {
                 file: file.clone(),
                 reason: format!("the body does not decode: {error}"),
             })?;
@@ -206,8 +221,8 @@ fn read(path: &Path) -> Result<SaveRecord, SaveError> {
                 });
             }
             SaveRecord {
-                format_version: SAVE_FORMAT_VERSION,
-                scenario: header.scenario,
+                format_version: version,
+                scenario: older_protocol(header.scenario, version),
                 budget: header.budget,
                 run_folder: header.run_folder,
                 outputs: Some(header.outputs),
@@ -219,7 +234,7 @@ fn read(path: &Path) -> Result<SaveRecord, SaveError> {
             let legacy = parse_legacy(&bytes, &file)?;
             SaveRecord {
                 format_version: LEGACY_FORMAT_VERSION,
-                scenario: legacy.scenario,
+                scenario: older_protocol(legacy.scenario, LEGACY_FORMAT_VERSION),
                 budget: legacy.budget,
                 run_folder: legacy.run_folder,
                 outputs: None,
