@@ -14,8 +14,9 @@ use sgim::session::EvaluationMode;
 #[derive(Debug, Parser)]
 #[command(name = "sgim", version, about, long_about = None)]
 pub struct Cli {
-    /// What to do; without a command, sgim opens the console on the embedded default
-    /// scenario (the YuMi arm and the table, SGIM-PB).
+    /// What to do; without a command, sgim opens the console on the embedded operator
+    /// scenario (the YuMi arm and the table, SGIM-PB with its teachers and the operator's
+    /// inbox).
     #[command(subcommand)]
     pub command: Option<Command>,
 }
@@ -44,8 +45,9 @@ pub enum Command {
         #[arg(long, requires = "mode")]
         json: bool,
     },
-    /// Open the operator's console on a scenario (the embedded default when omitted), or on
-    /// a save with --resume: watch the learner, answer its requests, teach, save, load.
+    /// Open the operator's console on a scenario (the embedded operator scenario when
+    /// omitted), or on a save with --resume: watch the learner, answer its requests from
+    /// the inbox, teach, save, load.
     Console(ConsoleArgs),
     /// Run a scenario headless to its episode budget and write its outputs (eval.csv,
     /// episodes.csv, policy_sizes.csv, strategy_choices.csv, summary.json, SVG figures).
@@ -109,7 +111,8 @@ pub enum Command {
 /// Arguments of `sgim console`.
 #[derive(Debug, Default, clap::Args)]
 pub struct ConsoleArgs {
-    /// Scenario file (RON); the embedded default when omitted.
+    /// Scenario file (RON); the embedded operator scenario (scenarios/yumi_operator.ron)
+    /// when omitted.
     #[arg(conflicts_with = "resume")]
     pub scenario: Option<PathBuf>,
     /// Continue a save instead (its scenario, its run folder).

@@ -7,7 +7,7 @@ use sgim::run::prepared_run::{NewRun, ResumeRun, prepare_new, prepare_resume};
 use sgim::session::OperatorScript;
 
 /// `sgim` and `sgim console`: opens the console on a new session of the scenario (the
-/// embedded default without one) or on a save. Without a terminal on standard output it
+/// embedded operator scenario without one) or on a save. Without a terminal on standard output it
 /// says so and points to `sgim run` (exit code 2).
 pub(crate) fn console(args: crate::cli::ConsoleArgs) -> Result<std::process::ExitCode> {
     use std::io::IsTerminal;
@@ -43,7 +43,12 @@ fn open_console(args: crate::cli::ConsoleArgs) -> Result<std::process::ExitCode>
             prepared
         }
         None => {
-            let mut scenario = load(args.scenario.as_deref())?;
+            // Without a scenario the console opens on the embedded operator scenario: a
+            // console is for teaching (`sgim run` keeps the paper's default).
+            let mut scenario = match args.scenario.as_deref() {
+                Some(_) => load(args.scenario.as_deref())?,
+                None => sgim::session::Scenario::embedded_operator()?,
+            };
             if operator.is_some() {
                 scenario.learner.operator = true;
             }

@@ -23,7 +23,7 @@ use crate::console::message::{Key, Message, MouseKind};
 use crate::console::mode::{Confirm, Mode, Panel, PathPurpose};
 use crate::console::snapshot::{RunState, Snapshot};
 use crate::console::worker::WorkerEvent;
-use crate::learner::Strategy;
+use crate::learner::{Departure, Strategy};
 use crate::math::Real;
 use crate::session::interest_view::StrategyFilter;
 use crate::session::{AnswerRule, OperatorAction, RequestView, SessionEvent};
@@ -394,8 +394,21 @@ impl Model {
             SessionEvent::Error(message) => self.complain(message.clone()),
             _ => {}
         }
-        let line = session_line(&event, &self.snapshot.spaces);
-        self.log_line(line);
+        // Filings and the inbox's own churn (a newer request for a region, a full inbox)
+        // happen every few episodes: the inbox panel shows them; the log keeps what the
+        // person did and what expired.
+        let churn = matches!(
+            event,
+            SessionEvent::RequestFiled(_)
+                | SessionEvent::RequestLeft {
+                    departure: Departure::Replaced(_) | Departure::PushedOut,
+                    ..
+                }
+        );
+        if !churn {
+            let line = session_line(&event, &self.snapshot.spaces);
+            self.log_line(line);
+        }
     }
 }
 

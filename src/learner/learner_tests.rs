@@ -7,7 +7,9 @@ use rand_chacha::ChaCha8Rng;
 
 use super::*;
 use crate::learner::interest::InterestPoint;
-use crate::learner::{Episode, InverseRule, LearnerRecord, ProcedureStep};
+use crate::learner::{
+    Departure, Episode, InboxEvent, InverseRule, LearnerRecord, OperatorSettings, ProcedureStep,
+};
 use crate::space::OutcomeSpace;
 use crate::world::planar_arm::{PlanarArm, PlanarArmSettings};
 use crate::world::{Outcome, Primitive};
@@ -141,7 +143,8 @@ fn local_procedure_exploration_regresses_the_procedure_of_a_linear_relation() {
 #[test]
 fn an_operator_request_waits_and_a_bad_answer_keeps_it_open() {
     let world = arm();
-    let mut learner = learner(&world, Algorithm::SaggRiac, true);
+    let mut learner =
+        learner(&world, Algorithm::SaggRiac, true).with_operator(OperatorSettings::wait());
     let request = loop {
         match learner.step(&world) {
             LearnerStep::AwaitingOperator(request) => break request,
@@ -188,7 +191,8 @@ fn an_operator_request_waits_and_a_bad_answer_keeps_it_open() {
 #[test]
 fn a_decline_records_no_progress_and_runs_nothing() {
     let world = arm();
-    let mut learner = learner(&world, Algorithm::SaggRiac, true);
+    let mut learner =
+        learner(&world, Algorithm::SaggRiac, true).with_operator(OperatorSettings::wait());
     let request = loop {
         if let LearnerStep::AwaitingOperator(request) = learner.step(&world) {
             break request;
@@ -497,4 +501,133 @@ proptest! {
             }
         }
     }
+}
+
+/// A learner with the inbox, stepped until its inbox holds `open` requests.
+fn learner_with_inbox(world: &PlanarArm, open: usize) -> Learner {
+    let mut learner = learner(world, Algorithm::SaggRiac, true);
+    for _ in 0..10_000 {
+        if learner.inbox().len() >= open {
+            return learner;
+        }
+        assert!(
+            matches!(learner.step(world), LearnerStep::Episode(_)),
+            "the inbox never waits"
+        );
+    }
+    panic!("the inbox never held {open} requests");
+}
+
+#[test]
+fn a_drawn_operator_strategy_files_a_request_and_the_episode_runs_autonomously_at_once() {
+    let world = arm();
+    let mut learner = learner(&world, Algorithm::SaggRiac, true);
+    let filed = loop {
+        let before = learner.memory().len();
+        let LearnerStep::Episode(number) = learner.step(&world) else {
+            panic!("the learner waited");
+        };
+        assert_eq!(number, before, "every step is one episode");
+        let events = learner.take_inbox_events();
+        if let Some(InboxEvent::Filed(filed)) = events.first() {
+            break filed.clone();
+        }
+    };
+    assert_eq!(filed.id, 1);
+    assert_eq!(filed.filed_at, learner.memory().len() - 1);
+    assert!(matches!(
+        filed.request.strategy,
+        Strategy::OperatorPolicy | Strategy::OperatorProcedure
+    ));
+    // The episode ran toward the request's goal with an autonomous strategy.
+    let episode = learner.memory().episodes().last().unwrap();
+    assert_eq!(episode.strategy, filed.ran_as);
+    assert_eq!(episode.strategy, Strategy::PolicyExploration);
+    assert_eq!(episode.goal, Some(filed.request.episode_goal()));
+    assert!(!episode.operator_made);
+    assert_eq!(learner.inbox(), std::slice::from_ref(&filed));
+    assert_eq!(learner.state.pending, None);
+}
+
+#[test]
+fn an_answer_by_number_runs_toward_its_goal_credited_to_the_kind_given() {
+    let world = arm();
+    let mut learner = learner_with_inbox(&world, 2);
+    let _ = learner.take_inbox_events();
+    let chosen = learner.inbox()[1].clone();
+    let policy = ComplexPolicy(vec![Primitive(vec![0.0; 7])]);
+    assert_eq!(
+        learner.answer_request(&world, 999, OperatorAnswer::Policy(policy.clone())),
+        Err(AnswerError::NoSuchRequest(999))
+    );
+    let number = learner
+        .answer_request(&world, chosen.id, OperatorAnswer::Policy(policy.clone()))
+        .unwrap()
+        .expect("an episode ran");
+    let episode = &learner.memory().episodes()[number];
+    assert_eq!(episode.strategy, Strategy::OperatorPolicy, "the kind given");
+    assert!(episode.operator_made);
+    assert_eq!(episode.goal, Some(chosen.request.episode_goal()));
+    assert!(learner.inbox().iter().all(|r| r.id != chosen.id));
+    assert_eq!(
+        learner.take_inbox_events(),
+        vec![InboxEvent::Left(chosen.clone(), Departure::Answered)]
+    );
+    // Its goal's progress went to the operator-policy tree of the goal's space.
+    let tree = learner
+        .state
+        .interest
+        .tree(0, Strategy::OperatorPolicy)
+        .unwrap();
+    assert!(tree.leaves().any(|(_, r)| !r.points.is_empty()));
+}
+
+#[test]
+fn a_dismissal_costs_the_operator_strategy_its_interest_and_an_expiry_costs_nothing() {
+    let world = arm();
+    let mut learner = learner_with_inbox(&world, 1);
+    let _ = learner.take_inbox_events();
+    let first = learner.inbox()[0].clone();
+    let strategy = first.request.strategy;
+    let points = |learner: &Learner| -> usize {
+        let tree = learner.state.interest.tree(0, strategy).unwrap();
+        tree.leaves().map(|(_, r)| r.points.len()).sum()
+    };
+    let before = points(&learner);
+    let episodes = learner.memory().len();
+    learner.dismiss(&world, first.id).unwrap();
+    assert_eq!(learner.memory().len(), episodes, "a dismissal runs nothing");
+    assert_eq!(
+        points(&learner),
+        before + 1,
+        "progress 0 recorded at its goal"
+    );
+    assert_eq!(
+        learner.dismiss(&world, first.id),
+        Err(AnswerError::NoSuchRequest(first.id))
+    );
+    // Requests expire after expire_episodes, and the trees do not change for it.
+    let mut learner = learner_with_inbox(&world, 1).with_operator(OperatorSettings {
+        expire_episodes: 3,
+        ..OperatorSettings::default()
+    });
+    let _ = learner.take_inbox_events();
+    let oldest = learner.inbox().last().unwrap().clone();
+    let trees = learner.state.interest.clone();
+    let mut expired = false;
+    for _ in 0..3 {
+        let _ = learner.step(&world);
+        expired |= learner
+            .take_inbox_events()
+            .iter()
+            .any(|e| *e == InboxEvent::Left(oldest.clone(), Departure::Expired));
+    }
+    assert!(expired, "the oldest request expired");
+    let operator_trees = |model: &crate::learner::interest::InterestModel| {
+        [Strategy::OperatorPolicy, Strategy::OperatorProcedure].map(|s| model.tree(0, s).cloned())
+    };
+    assert_eq!(
+        operator_trees(&learner.state.interest),
+        operator_trees(&trees)
+    );
 }

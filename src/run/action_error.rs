@@ -38,4 +38,8 @@ pub enum ActionError {
     /// The run was stopped.
     #[error("the run has stopped")]
     Stopped,
+    /// An answer or injection once the budget is spent (a replay of the journal would
+    /// never reach it).
+    #[error("the budget of {0} episodes is spent: raise it (:budget N) to teach on")]
+    BudgetSpent(usize),
 }

@@ -262,6 +262,16 @@ impl Driver {
             return Err(ActionError::Stopped);
         }
         self.evaluate_if_due(events)?;
+        let runs_an_episode = matches!(
+            action,
+            OperatorAction::Inject(_)
+                | OperatorAction::Answer(_)
+                | OperatorAction::AnswerRequest(..)
+        );
+        let budget = self.session.budget();
+        if runs_an_episode && self.episodes() >= budget {
+            return Err(ActionError::BudgetSpent(budget));
+        }
         // A save is journaled as a save into the run's own file: a replay must not write
         // over the file the console saved to.
         let journaled = match &action {
@@ -460,43 +470,17 @@ impl Driver {
                 events.push(SessionEvent::Injected { episode: number });
                 self.episode_done(number, events)?;
             }
-            OperatorAction::Answer(ScriptAnswer::Decline) | OperatorAction::Decline
+            OperatorAction::Answer(_)
+            | OperatorAction::Decline
+            | OperatorAction::AnswerRequest(..)
+            | OperatorAction::Dismiss(_)
                 if self.inbox_mode() =>
             {
-                let id = self.top_request().ok_or(AnswerError::NothingPending)?;
-                self.dismiss(id, events)?;
+                self.perform_in_inbox(action, events)?;
             }
-            OperatorAction::Answer(answer) if self.inbox_mode() => {
-                let id = self.top_request().ok_or(AnswerError::NothingPending)?;
-                let answer = to_answer(&answer, self.session.world())?;
-                self.answer_request(id, answer, events)?;
-            }
-            OperatorAction::AnswerRequest(id, ScriptAnswer::Decline)
-            | OperatorAction::Dismiss(id) => {
-                self.dismiss(id, events)?;
-            }
-            OperatorAction::AnswerRequest(id, answer) => {
-                let answer = to_answer(&answer, self.session.world())?;
-                match self.open_request(id) {
-                    Some(open) => {
-                        if open != id {
-                            events.push(SessionEvent::Error(format!(
-                                "request #{id} was replaced by #{open} (same region): the answer goes to #{open}"
-                            )));
-                        }
-                        self.answer_request(open, answer, events)?;
-                    }
-                    // Gone for good (expired or pushed out): what the operator made still
-                    // runs, as an injection.
-                    None => {
-                        let number = self.session.inject(answer)?;
-                        events.push(SessionEvent::Error(format!(
-                            "request #{id} left the inbox before the answer arrived: it ran as an injection"
-                        )));
-                        events.push(SessionEvent::Injected { episode: number });
-                        self.episode_done(number, events)?;
-                    }
-                }
+            // By number, in the waiting protocol: there is no inbox to hold the number.
+            OperatorAction::AnswerRequest(id, _) | OperatorAction::Dismiss(id) => {
+                return Err(AnswerError::NoSuchRequest(id).into());
             }
             OperatorAction::Answer(ScriptAnswer::Decline) | OperatorAction::Decline => {
                 if self.session.learner().state.pending.is_none() {
@@ -552,6 +536,57 @@ impl Driver {
                 self.session.set_budget(asked);
                 events.push(SessionEvent::BudgetChanged(asked));
             }
+        }
+        Ok(())
+    }
+
+    /// An answer or dismissal in the inbox: by number, or (the vocabulary of the waiting
+    /// protocol, `Answer` and `Decline`) the best-ranked request. An answer to a request
+    /// replaced meanwhile goes to its replacement; to one gone for good, it runs as an
+    /// injection.
+    fn perform_in_inbox(
+        &mut self,
+        action: OperatorAction,
+        events: &mut Vec<SessionEvent>,
+    ) -> Result<(), ActionError> {
+        match action {
+            OperatorAction::Answer(ScriptAnswer::Decline) | OperatorAction::Decline => {
+                let id = self.top_request().ok_or(AnswerError::NothingPending)?;
+                self.dismiss(id, events)?;
+            }
+            OperatorAction::Answer(answer) => {
+                let id = self.top_request().ok_or(AnswerError::NothingPending)?;
+                let answer = to_answer(&answer, self.session.world())?;
+                self.answer_request(id, answer, events)?;
+            }
+            OperatorAction::AnswerRequest(id, ScriptAnswer::Decline)
+            | OperatorAction::Dismiss(id) => {
+                self.dismiss(id, events)?;
+            }
+            OperatorAction::AnswerRequest(id, answer) => {
+                let answer = to_answer(&answer, self.session.world())?;
+                match self.open_request(id) {
+                    Some(open) => {
+                        if open != id {
+                            events.push(SessionEvent::Error(format!(
+                                "request #{id} was replaced by #{open} (same region): the answer goes to #{open}"
+                            )));
+                        }
+                        self.answer_request(open, answer, events)?;
+                    }
+                    // Gone for good (expired or pushed out): what the operator made still
+                    // runs, as an injection.
+                    None => {
+                        let number = self.session.inject(answer)?;
+                        events.push(SessionEvent::Error(format!(
+                            "request #{id} left the inbox before the answer arrived: it ran as an injection"
+                        )));
+                        events.push(SessionEvent::Injected { episode: number });
+                        self.episode_done(number, events)?;
+                    }
+                }
+            }
+            _ => {}
         }
         Ok(())
     }

@@ -6,6 +6,9 @@ fn driver(dir: &Path, every: usize, live: bool, script: Option<OperatorScript>) 
     scenario.episodes = 40;
     scenario.evaluation.every = every;
     scenario.learner.operator = true;
+    // These tests are of the waiting protocol (the inbox's are in tests/it/inbox.rs and
+    // console_worker.rs).
+    scenario.operator = crate::learner::OperatorSettings::wait();
     let settings = DriverSettings {
         out: dir.to_path_buf(),
         start: OutputStart::Fresh,

@@ -19,6 +19,12 @@ pub const DEFAULT_SCENARIO_RON: &str = include_str!("../../scenarios/yumi_sgim_p
 /// The name the embedded default is reported under.
 pub const DEFAULT_SCENARIO_SOURCE: &str = "embedded:scenarios/yumi_sgim_pb.ron";
 
+/// The embedded operator scenario the console opens without one: SGIM-PB, its teachers and
+/// the operator's inbox.
+pub const OPERATOR_SCENARIO_RON: &str = include_str!("../../scenarios/yumi_operator.ron");
+/// The name the embedded operator scenario is reported under.
+pub const OPERATOR_SCENARIO_SOURCE: &str = "embedded:scenarios/yumi_operator.ron";
+
 /// Which world a scenario runs in, with its settings.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum WorldSettings {
@@ -156,6 +162,15 @@ impl Scenario {
             source: DEFAULT_SCENARIO_SOURCE.to_string(),
             ..Self::default()
         })
+    }
+
+    /// The embedded operator scenario (`sgim` and `sgim console` without a scenario).
+    pub fn embedded_operator() -> Result<Self, ScenarioError> {
+        Self::from_ron(
+            OPERATOR_SCENARIO_RON,
+            OPERATOR_SCENARIO_SOURCE,
+            Path::new("."),
+        )
     }
 
     /// Reads a scenario file; relative paths in it are taken from the file's folder.

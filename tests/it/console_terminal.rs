@@ -192,11 +192,44 @@ const AFTER_CONSOLE: &str = "shell after the console: exit";
 /// A shell command opening the console on the operator scenario with its run folder and
 /// save in `dir`, then reporting the exit code and keeping the pane open.
 fn console_command(dir: &Path, prefix: &str) -> String {
+    console_command_on(dir, prefix, SCENARIO)
+}
+
+/// The same on `scenario`.
+fn console_command_on(dir: &Path, prefix: &str, scenario: &str) -> String {
     format!(
-        "{prefix}{SGIM} console {SCENARIO} --out '{}' --save '{}'; echo \"{AFTER_CONSOLE} $?\"; sleep 600",
+        "{prefix}{SGIM} console {scenario} --out '{}' --save '{}'; echo \"{AFTER_CONSOLE} $?\"; sleep 600",
         dir.join("run").display(),
         dir.join("console.save").display()
     )
+}
+
+/// The operator scenario in the waiting protocol, written into `dir`.
+fn waiting_scenario(dir: &Path) -> String {
+    scenario_variant(dir, "waiting.ron", "mode: Inbox,", "mode: Wait,")
+}
+
+/// The operator scenario with `from` replaced by `to`, written into `dir` as `name`.
+fn scenario_variant(dir: &Path, name: &str, from: &str, to: &str) -> String {
+    let text =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(SCENARIO)).unwrap();
+    assert!(text.contains(from), "{SCENARIO} has no {from:?}");
+    let path = dir.join(name);
+    std::fs::write(&path, text.replace(from, to)).unwrap();
+    path.display().to_string()
+}
+
+/// The episode count the status line shows (`ep 1,234/25,000`).
+fn episodes_shown(screen: &str) -> usize {
+    let line = status_line(screen);
+    let after = line.split("ep ").nth(1).unwrap_or("");
+    after
+        .split('/')
+        .next()
+        .unwrap_or("")
+        .replace(',', "")
+        .parse()
+        .unwrap_or(0)
 }
 
 fn status_line(screen: &str) -> &str {
@@ -230,21 +263,35 @@ fn strategy_counts(inspection: &str) -> Vec<(String, usize)> {
 fn an_operator_answers_injects_saves_and_quits_and_the_journal_replays_the_run() {
     let dir = tempfile::tempdir().unwrap();
     let saved = dir.path().join("second.save");
-    let console = TmuxSession::start("operator", 160, 50, &console_command(dir.path(), ""));
+    // A budget the learner cannot finish while the person types (it never waits for them).
+    let scenario = scenario_variant(
+        dir.path(),
+        "long.ron",
+        "episodes: 25000,",
+        "episodes: 1000000,",
+    );
+    let console = TmuxSession::start(
+        "operator",
+        160,
+        50,
+        &console_command_on(dir.path(), "", &scenario),
+    );
 
-    console.wait_for("a request to the operator", |s| {
-        status_line(s).contains("WAITING") && s.contains("Request · operator-")
+    let inbox = console.wait_for("a request in the inbox", |s| {
+        s.contains("Inbox · ") && s.contains("> 1. #")
     });
+    assert!(!status_line(&inbox).contains("WAITING"), "{inbox}");
 
-    // The teacher's suggestion, as a pointing policy, previewed, then sent.
+    // The teacher's suggestion in the kind previewed nearer the goal, previewed, then
+    // sent; the learner runs on while the form is open.
     console.keys(&["t"]);
-    let form = console.wait_for("the answer form", |s| {
-        s.contains("procedure · next point") || s.contains("pointing · touch points")
+    let in_form =
+        |s: &str| s.contains("procedure · next point") || s.contains("pointing · touch points");
+    let form = console.wait_for("the answer form", in_form);
+    let opened_at = episodes_shown(&form);
+    console.wait_for("episodes running while the form is open", |s| {
+        episodes_shown(s) > opened_at + 20 && in_form(s)
     });
-    if !form.contains("pointing · touch points") {
-        console.keys(&["p"]);
-        console.wait_for_text("pointing · touch points");
-    }
     console.keys(&["Enter"]);
     let preview = console.wait_for_text("Enter sends");
     assert!(preview.contains("policy of "), "no policy size:\n{preview}");
@@ -312,7 +359,7 @@ fn an_operator_answers_injects_saves_and_quits_and_the_journal_replays_the_run()
         assert!(run.join(file).is_file(), "no {file} in the run folder");
     }
     let journal = std::fs::read_to_string(run.join("operator_journal.ron")).unwrap();
-    assert!(journal.contains("Answer(Pointing("), "{journal}");
+    assert!(journal.contains("AnswerRequest("), "{journal}");
     assert!(journal.contains("Inject(Pointing("), "{journal}");
     assert!(journal.contains("Inject(Procedure("), "{journal}");
 
@@ -321,7 +368,7 @@ fn an_operator_answers_injects_saves_and_quits_and_the_journal_replays_the_run()
     let count = episodes.iter().filter(|b| **b == b'\n').count() - 1;
     let replay = dir.path().join("replay");
     let output = common::command()
-        .args(["run", SCENARIO, "--operator"])
+        .args(["run", &scenario, "--operator"])
         .arg(run.join("operator_journal.ron"))
         .args(["--episodes", &count.to_string(), "--out"])
         .arg(&replay)
@@ -342,7 +389,13 @@ fn an_operator_answers_injects_saves_and_quits_and_the_journal_replays_the_run()
 #[test]
 fn a_click_on_the_table_map_adds_a_point_and_esc_keeps_the_request_open() {
     let dir = tempfile::tempdir().unwrap();
-    let console = TmuxSession::start("mouse", 160, 50, &console_command(dir.path(), ""));
+    let scenario = waiting_scenario(dir.path());
+    let console = TmuxSession::start(
+        "mouse",
+        160,
+        50,
+        &console_command_on(dir.path(), "", &scenario),
+    );
     console.wait_for("a request to the operator", |s| {
         status_line(s).contains("WAITING") && s.contains("Request · operator-")
     });
@@ -351,18 +404,18 @@ fn a_click_on_the_table_map_adds_a_point_and_esc_keeps_the_request_open() {
     // The table map fills the top left at 160 x 50: a left click (SGR mouse reports, as
     // the terminal sends them with the console's mouse capture on) in its middle.
     console.type_text("\u{1b}[<0;30;15M\u{1b}[<0;30;15m");
-    let clicked = console.wait_for_text("1. omega0 (");
+    let clicked = console.wait_for_text("1. omega0");
     assert!(
         clicked.contains("pointer ("),
         "no pointer coordinates:\n{clicked}"
     );
     console.keys(&["BSpace"]);
-    console.wait_for("the point removed", |s| !s.contains("1. omega0 ("));
+    console.wait_for("the point removed", |s| !s.contains("1. omega0"));
     // The keyboard's crosshair adds a point too.
     console.keys(&["Right", "Space"]);
-    console.wait_for_text("1. omega0 (");
+    console.wait_for_text("1. omega0");
     console.keys(&["Escape"]);
-    let closed = console.wait_for("the form closed", |s| !s.contains("1. omega0 ("));
+    let closed = console.wait_for("the form closed", |s| !s.contains("1. omega0"));
     assert!(
         status_line(&closed).contains("WAITING") && closed.contains("Request · operator-"),
         "Esc did not keep the request open:\n{closed}"

@@ -17,16 +17,72 @@ use sgim::session::{AnswerRule, OperatorAction, Scenario, ScriptAnswer};
 
 const EPISODES: usize = 240;
 
-/// The operator scenario, shortened, written where both runs read it.
+/// The operator scenario, shortened, in the waiting protocol, written where both runs
+/// read it.
 fn scenario_file(dir: &Path) -> std::path::PathBuf {
+    scenario_in(dir, "Wait")
+}
+
+/// The operator scenario, shortened, in `mode` (`Wait` or `Inbox`).
+fn scenario_in(dir: &Path, mode: &str) -> std::path::PathBuf {
     let text = read(&Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/yumi_operator.ron"))
-        .replace(
-            "episodes: 25000,",
-            &format!("episodes: {EPISODES}, evaluation: (every: 60),"),
-        );
-    let path = dir.join("operator.ron");
+        .replace("episodes: 25000,", &format!("episodes: {EPISODES},"))
+        .replace("every: 250,", "every: 60,")
+        .replace("mode: Inbox,", &format!("mode: {mode},"));
+    assert!(text.contains(&format!("mode: {mode},")), "{text}");
+    let path = dir.join(format!("operator_{mode}.ron"));
     std::fs::write(&path, text).unwrap();
     path
+}
+
+/// The person at the inbox: every 40 episodes answers the best-ranked request with the
+/// teacher's suggestion (the kind previewed nearer), every 60 dismisses the last one; the
+/// learner runs between, never waiting.
+fn operate_inbox(worker: &mut Worker) -> (usize, usize) {
+    let mut events = Vec::new();
+    let mut acted = std::collections::BTreeSet::new();
+    let (mut answered, mut dismissed) = (0, 0);
+    loop {
+        let driver = worker.driver().unwrap();
+        let episodes = driver.episodes();
+        if worker.snapshot().state == sgim::console::RunState::Finished {
+            return (answered, dismissed);
+        }
+        assert!(driver.pending_request().is_none(), "the inbox never waits");
+        let inbox = driver.inbox();
+        // An answer once the budget is spent is refused (a replay never reaches it).
+        let fresh = episodes > 0 && episodes < EPISODES && !acted.contains(&episodes);
+        let action = if fresh && episodes.is_multiple_of(40) && !inbox.is_empty() {
+            let top = &inbox[0];
+            let (procedure, pointing) = top.previews.clone().expect("previewed in the console");
+            let land = |p: &sgim::session::suggestion_preview::SuggestionPreview| {
+                p.buildable().then(|| p.landing.unwrap_or(f64::INFINITY))
+            };
+            let answer = match (land(&procedure), land(&pointing)) {
+                (Some(a), Some(b)) if a < b => procedure.answer,
+                (Some(_), None) => procedure.answer,
+                _ => pointing.answer,
+            };
+            answered += 1;
+            Some(OperatorAction::AnswerRequest(top.id().unwrap(), answer))
+        } else if fresh && episodes.is_multiple_of(60) && inbox.len() > 1 {
+            dismissed += 1;
+            Some(OperatorAction::Dismiss(inbox.last().unwrap().id().unwrap()))
+        } else {
+            None
+        };
+        match action {
+            Some(action) => {
+                acted.insert(episodes);
+                worker.handle(Command::Act(action), &mut events);
+            }
+            None => {
+                worker.handle(Command::StepOnce, &mut events);
+                worker.work(Duration::from_secs(5), &mut events);
+            }
+        }
+        events.clear();
+    }
 }
 
 fn worker_of(prepared: PreparedRun) -> Worker {
@@ -184,6 +240,47 @@ fn a_console_session_and_the_replay_of_its_journal_are_the_same_run() {
     assert_eq!(a.learner().state.interest, b.learner().state.interest);
     assert_eq!(a.learner().state.pending, b.learner().state.pending);
     assert_eq!(a.evaluations(), b.evaluations());
+}
+
+#[test]
+fn a_console_session_answering_from_the_inbox_and_its_journal_replay_are_the_same_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = scenario_in(dir.path(), "Inbox");
+    let console = dir.path().join("console");
+    let mut worker = new_worker(&scenario, &console, &dir.path().join("console.save"));
+    let (answered, dismissed) = operate_inbox(&mut worker);
+    finish(&mut worker);
+    assert!(answered >= 3 && dismissed >= 1, "{answered} {dismissed}");
+    let journal = read(&console.join("operator_journal.ron"));
+    assert_eq!(
+        journal.matches("AnswerRequest(").count(),
+        answered,
+        "{journal}"
+    );
+    assert_eq!(journal.matches("Dismiss(").count(), dismissed, "{journal}");
+
+    let replay = replay_journal(&scenario, &console, dir.path());
+    for file in ["episodes.csv", "eval.csv", "strategy_choices.csv"] {
+        assert_eq!(
+            read(&console.join(file)),
+            read(&replay.join(file)),
+            "{file} differs"
+        );
+    }
+    let episodes = read(&console.join("episodes.csv"));
+    let taught = episodes
+        .lines()
+        .filter(|l| l.contains(",operator-policy,") || l.contains(",operator-procedure,"))
+        .count();
+    assert_eq!(taught, answered, "each answer is one operator episode");
+    let a = sgim::session::load(&dir.path().join("console.save"))
+        .unwrap()
+        .session;
+    let b = sgim::session::load(&dir.path().join("replay.save"))
+        .unwrap()
+        .session;
+    assert_eq!(a.learner().state.inbox, b.learner().state.inbox);
+    assert_eq!(a.learner().state.interest, b.learner().state.interest);
 }
 
 #[test]

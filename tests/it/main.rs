@@ -14,6 +14,7 @@ mod console_worker;
 mod demos;
 mod experiment;
 mod fuzz_loaders;
+mod inbox;
 mod interest_on_competence;
 mod invalid_saves;
 mod layers;

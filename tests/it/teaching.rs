@@ -5,7 +5,7 @@
 
 use std::path::Path;
 
-use sgim::learner::{OperatorAnswer, OperatorRequest, Strategy};
+use sgim::learner::{OperatorAnswer, OperatorRequest, OperatorSettings, Strategy};
 use sgim::session::request_view::RequestView;
 use sgim::session::{Scenario, Session, SessionStep};
 use sgim::world::World;
@@ -13,13 +13,17 @@ use sgim::world::touch_script::TouchScript;
 
 use crate::common::{self, RunFolder};
 
+/// A committed scenario in the waiting protocol, so that a test steps a session to a
+/// request and looks at it (the inbox's own tests are in `inbox.rs`).
 fn scenario(name: &str) -> Scenario {
-    Scenario::from_file(
+    let mut scenario = Scenario::from_file(
         &Path::new(env!("CARGO_MANIFEST_DIR"))
             .join("scenarios")
             .join(name),
     )
-    .unwrap()
+    .unwrap();
+    scenario.operator = OperatorSettings::wait();
+    scenario
 }
 
 /// Steps `session` (declining every request that `take` does not want) until `take` wants

@@ -61,6 +61,25 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model, focused: bool) {
         })
         .collect::<Vec<_>>();
     let last = s.errors.last().map_or(1, |e| e.episode.max(1)) as f64;
+    let (y_bounds, y_labels) = y_axis(model);
+    let chart = Chart::new(datasets)
+        .block(block)
+        .x_axis(
+            Axis::default()
+                .bounds([0.0, last])
+                .labels(vec!["0".to_string(), format!("{}", last as u64)]),
+        )
+        .y_axis(Axis::default().bounds(y_bounds).labels(y_labels))
+        .legend_position(Some(LegendPosition::TopRight))
+        // The legend shows whenever the chart has room for it at all.
+        .hidden_legend_constraints((Constraint::Ratio(1, 2), Constraint::Ratio(3, 4)));
+    frame.render_widget(chart, area);
+}
+
+/// The y axis's bounds and labels: decades from the smallest error to the largest on the
+/// log scale, 0 to the largest on the linear one.
+fn y_axis(model: &Model) -> ([f64; 2], Vec<String>) {
+    let s = &model.snapshot;
     let top = s
         .errors
         .iter()
@@ -75,7 +94,7 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model, focused: bool) {
         .filter(|e| e.is_finite() && *e > 0.0)
         .fold(top, f64::min)
         .max(LOG_FLOOR);
-    let (y_bounds, y_labels) = if model.log_scale {
+    if model.log_scale {
         let low = bottom.log10().floor();
         let high = top.log10().ceil().max(low + 1.0);
         let labels = (low as i32..=high as i32)
@@ -91,17 +110,5 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model, focused: bool) {
                 format!("{top:.2}"),
             ],
         )
-    };
-    let chart = Chart::new(datasets)
-        .block(block)
-        .x_axis(
-            Axis::default()
-                .bounds([0.0, last])
-                .labels(vec!["0".to_string(), format!("{}", last as u64)]),
-        )
-        .y_axis(Axis::default().bounds(y_bounds).labels(y_labels))
-        .legend_position(Some(LegendPosition::TopRight))
-        // The legend shows whenever the chart has room for it at all.
-        .hidden_legend_constraints((Constraint::Ratio(1, 2), Constraint::Ratio(3, 4)));
-    frame.render_widget(chart, area);
+    }
 }

@@ -71,24 +71,26 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model, compact: bool) -> Opti
             Style::default().fg(Color::Gray),
         ));
     }
+    let form_open = matches!(model.mode, Mode::Form(_));
     if let Some(request) = chosen {
         lines.push(goal_line(request, model));
-        // In the 80 x 24 strip an open form needs the room for its steps and message.
-        if !(compact && matches!(model.mode, Mode::Form(_))) {
+        // An open form needs the room for its steps, its message and its preview: the why
+        // and the suggestion give way (the suggestion is one key away, `t`).
+        if !form_open {
             lines.push(Line::from(why_text(request)));
         }
-        if !compact {
+        if !compact && !form_open {
             lines.push(Line::from(format!(
                 "teacher's suggestion (t): {}",
                 suggestion_text(request.suggestion.as_ref())
             )));
-            if let Some((procedure, pointing)) = &request.previews {
-                lines.push(Line::from(format!(
-                    "as a procedure: {} · as a pointing: {} (p switches, t fills)",
-                    preview_text(procedure),
-                    preview_text(pointing)
-                )));
-            }
+        }
+        if !compact && let Some((procedure, pointing)) = &request.previews {
+            lines.push(Line::from(format!(
+                "as a procedure: {} · as a pointing: {} (p switches, t fills)",
+                preview_text(procedure),
+                preview_text(pointing)
+            )));
         }
     }
     match &model.mode {
