@@ -175,8 +175,10 @@ pub struct ExperimentArgs {
     /// saved budget when omitted).
     #[arg(long, value_name = "SAVE", conflicts_with_all = ["scenarios", "algorithms"])]
     pub from: Option<PathBuf>,
-    /// With `--from`: an operator script, one arm each (repeat the option).
-    #[arg(long, value_name = "SCRIPT", requires = "from")]
+    /// An operator script, one arm each (repeat the option), beside the arm "alone"
+    /// without one: for branches of `--from`, or for fresh runs of the scenarios (each
+    /// with the operator strategies, as `sgim run --operator` gives them).
+    #[arg(long, value_name = "SCRIPT")]
     pub operator: Vec<PathBuf>,
 }
 

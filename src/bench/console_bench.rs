@@ -1,7 +1,9 @@
 //! `sgim bench console`: the same session run headless through the driver, then under the
 //! console (the worker on its thread, the UI loop drawing 160 x 50 frames at 30 a second
 //! on ratatui's TestBackend, a key every 100 ms); the ratio of their paces, the frame
-//! times and the time from a key to the frame that shows it.
+//! times and the time from a key to the frame that shows it. For a learner with the
+//! operator strategies, also the console's pace of the same learner without them (the
+//! inbox must not slow the learner: SPEC 3) and what the inbox did over the run.
 
 use std::time::{Duration, Instant};
 
@@ -43,6 +45,22 @@ pub struct ConsoleBenchReport {
     pub keys: usize,
     /// 99th percentile milliseconds from a key's arrival to the end of the frame showing it.
     pub key_to_frame_ms_p99: Real,
+    /// With the operator strategies: the console's episodes per second of the same
+    /// scenario without them.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub console_without_operator_episodes_per_second: Option<Real>,
+    /// The console's pace with the operator's requests over its pace without them.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub operator_pace_ratio: Option<Real>,
+    /// Requests filed over the run (the headless run's count: the same session).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub requests_filed: Option<usize>,
+    /// Requests that left the inbox unanswered.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub requests_expired: Option<usize>,
+    /// The inbox's mean number of open requests over the episodes.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub inbox_mean: Option<Real>,
 }
 
 /// A key every 100 ms, alternating between two that only change the view (Tab, `l`).
@@ -103,8 +121,46 @@ pub fn bench_console(
         events.clear();
     }
     let headless_seconds = started.elapsed().as_secs_f64();
+    let (_, summary) = headless.finish()?;
 
-    let console = driver(&scenario, &scratch.path().join("console"))?;
+    let (console_seconds, times) = console_run(&scenario, &scratch.path().join("console"))?;
+    let without = if scenario.learner.operator {
+        let mut plain = scenario.clone();
+        plain.learner.operator = false;
+        let (seconds, _) = console_run(&plain, &scratch.path().join("without"))?;
+        Some(episodes as Real / seconds.max(1e-9))
+    } else {
+        None
+    };
+
+    let headless_pace = episodes as Real / headless_seconds.max(1e-9);
+    let console_pace = episodes as Real / console_seconds.max(1e-9);
+    Ok(ConsoleBenchReport {
+        scenario: scenario.name.clone(),
+        episodes,
+        headless_episodes_per_second: headless_pace,
+        console_episodes_per_second: console_pace,
+        ratio: console_pace / headless_pace,
+        frames: times.frames_ms.len(),
+        frame_ms_p50: percentile(&times.frames_ms, 0.5),
+        frame_ms_p99: percentile(&times.frames_ms, 0.99),
+        keys: times.key_to_frame_ms.len(),
+        key_to_frame_ms_p99: percentile(&times.key_to_frame_ms, 0.99),
+        console_without_operator_episodes_per_second: without,
+        operator_pace_ratio: without.map(|w| console_pace / w.max(1e-9)),
+        requests_filed: summary.requests_filed,
+        requests_expired: summary.requests_expired,
+        inbox_mean: summary.inbox_mean,
+    })
+}
+
+/// Runs `scenario` under the console to its budget: the seconds it took and the UI loop's
+/// times.
+fn console_run(
+    scenario: &Scenario,
+    folder: &std::path::Path,
+) -> Result<(Real, LoopTimes), ConsoleBenchError> {
+    let console = driver(scenario, folder)?;
     let frame = Duration::from_secs(1) / crate::console::app::FRAMES_PER_SECOND;
     let worker = Worker::new(
         console,
@@ -131,23 +187,9 @@ pub fn bench_console(
         &settings,
         &mut times,
     )?;
-    let console_seconds = started.elapsed().as_secs_f64();
+    let seconds = started.elapsed().as_secs_f64();
     drop(handle);
-
-    let headless_pace = episodes as Real / headless_seconds.max(1e-9);
-    let console_pace = episodes as Real / console_seconds.max(1e-9);
-    Ok(ConsoleBenchReport {
-        scenario: scenario.name.clone(),
-        episodes,
-        headless_episodes_per_second: headless_pace,
-        console_episodes_per_second: console_pace,
-        ratio: console_pace / headless_pace,
-        frames: times.frames_ms.len(),
-        frame_ms_p50: percentile(&times.frames_ms, 0.5),
-        frame_ms_p99: percentile(&times.frames_ms, 0.99),
-        keys: times.key_to_frame_ms.len(),
-        key_to_frame_ms_p99: percentile(&times.key_to_frame_ms, 0.99),
-    })
+    Ok((seconds, times))
 }
 
 /// The `q` quantile (nearest rank) of `values`; 0 for none.

@@ -176,6 +176,18 @@ fn bench_console(scenario: Option<&Path>, episodes: usize, json: bool) -> Result
             report.key_to_frame_ms_p99,
             report.keys
         );
+        if let (Some(without), Some(ratio)) = (
+            report.console_without_operator_episodes_per_second,
+            report.operator_pace_ratio,
+        ) {
+            say!("without the operator     {without:.0} episodes/s (with / without {ratio:.3})");
+        }
+        if let (Some(filed), Some(expired)) = (report.requests_filed, report.requests_expired) {
+            say!(
+                "requests filed / expired {filed} / {expired}, inbox mean {:.2}",
+                report.inbox_mean.unwrap_or(0.0)
+            );
+        }
     }
     Ok(())
 }

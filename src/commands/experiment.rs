@@ -16,6 +16,11 @@ pub(crate) fn experiment(args: ExperimentArgs) -> Result<std::process::ExitCode>
         modes: args.eval_mode.map(ExperimentEvalMode::modes),
         teachers: !args.no_teachers,
         out: args.out.clone(),
+        operators: if args.from.is_none() {
+            args.operator.clone()
+        } else {
+            Vec::new()
+        },
         from: args.from.map(|save| BranchRequest {
             save,
             operators: args.operator,

@@ -39,6 +39,9 @@ pub struct PlanRequest {
     pub out: PathBuf,
     /// Branch every run from this save instead of starting from scenarios.
     pub from: Option<BranchRequest>,
+    /// Operator scripts, one arm each beside the arm "alone" without one, for runs from
+    /// scenarios (empty: one arm, no script, and the runs' names have no arm).
+    pub operators: Vec<PathBuf>,
 }
 
 /// The arms of a "what if" comparison from one saved state.
@@ -86,6 +89,17 @@ impl ExperimentPlan {
                 .map(|path| Ok((Some(path.clone()), Scenario::from_file(path)?)))
                 .collect::<Result<_, ExperimentError>>()?
         };
+        // A broken script stops the experiment before its first run.
+        for script in &request.operators {
+            crate::session::OperatorScript::from_file(script)?;
+        }
+        let arms: Vec<Option<PathBuf>> = if request.operators.is_empty() {
+            vec![None]
+        } else {
+            std::iter::once(None)
+                .chain(request.operators.iter().cloned().map(Some))
+                .collect()
+        };
         let mut runs = Vec::new();
         let mut teachers_source = None;
         for (path, scenario) in &sources {
@@ -108,9 +122,18 @@ impl ExperimentPlan {
                 } else {
                     request.seeds
                 };
-                for seed in 0..seeds {
-                    for &mode in &modes {
-                        runs.push(plan_run(request, path, scenario, algorithm, seed, mode)?);
+                // The reference replays demonstrations: no operator arm for it.
+                let arms = if algorithm == Algorithm::Teachers {
+                    &arms[..1]
+                } else {
+                    &arms[..]
+                };
+                for arm in arms {
+                    for seed in 0..seeds {
+                        for &mode in &modes {
+                            let what = (algorithm, seed, mode, arm.as_deref());
+                            runs.push(plan_run(request, path, scenario, what)?);
+                        }
                     }
                 }
             }
@@ -121,14 +144,8 @@ impl ExperimentPlan {
             && let Some((path, scenario, modes)) = teachers_source
         {
             for mode in modes {
-                runs.push(plan_run(
-                    request,
-                    &path,
-                    &scenario,
-                    Algorithm::Teachers,
-                    0,
-                    mode,
-                )?);
+                let what = (Algorithm::Teachers, 0, mode, None);
+                runs.push(plan_run(request, &path, &scenario, what)?);
             }
         }
         Self::checked(runs)
@@ -175,12 +192,7 @@ impl ExperimentPlan {
             None => header.budget,
         };
         check_episodes(episodes)?;
-        let stem = |path: &std::path::Path| {
-            path.file_stem().map_or_else(
-                || "branch".to_string(),
-                |s| s.to_string_lossy().into_owned(),
-            )
-        };
+        let stem = |path: &std::path::Path| stem_or(path, "branch");
         let arms = std::iter::once(None).chain(from.operators.iter().cloned().map(Some));
         let mode = header.scenario.evaluation.mode;
         let mut runs = Vec::new();
@@ -235,15 +247,23 @@ fn check_episodes(episodes: usize) -> Result<(), ExperimentError> {
     Ok(())
 }
 
-/// One run, its scenario checked with its changes made.
+/// A file's stem, for a run's name; `fallback` for a path without one.
+fn stem_or(path: &std::path::Path, fallback: &str) -> String {
+    path.file_stem().map_or_else(
+        || fallback.to_string(),
+        |s| s.to_string_lossy().into_owned(),
+    )
+}
+
+/// One run, its scenario checked with its changes made: `what` is its algorithm, seed,
+/// evaluation mode and operator script (its arm).
 fn plan_run(
     request: &PlanRequest,
     path: &Option<PathBuf>,
     scenario: &Scenario,
-    algorithm: Algorithm,
-    seed: u64,
-    mode: EvaluationMode,
+    what: (Algorithm, u64, EvaluationMode, Option<&std::path::Path>),
 ) -> Result<PlannedRun, ExperimentError> {
+    let (algorithm, seed, mode, operator) = what;
     let changes = ScenarioChanges {
         algorithm: Some(algorithm),
         seed: Some(seed),
@@ -254,8 +274,15 @@ fn plan_run(
     let mut changed = scenario.clone();
     changes.apply(&mut changed)?;
     check_episodes(changed.episodes)?;
+    // With scripts, each run's name says its arm ("alone" without one); without, the
+    // names stay those of every earlier experiment.
+    let arm = match (operator, request.operators.is_empty()) {
+        (_, true) => String::new(),
+        (None, false) => "-alone".to_string(),
+        (Some(script), false) => format!("-{}", stem_or(script, "script")),
+    };
     let id = format!(
-        "{}-{}-{seed}-{}",
+        "{}-{}{arm}-{seed}-{}",
         scenario.name,
         algorithm.name(),
         String::from(mode)
@@ -267,6 +294,7 @@ fn plan_run(
         source: RunSource::Scenario {
             path: path.clone(),
             changes,
+            operator: operator.map(std::path::Path::to_path_buf),
         },
         algorithm,
         seed,
@@ -289,7 +317,52 @@ mod tests {
             teachers: true,
             out: PathBuf::from("/tmp/experiment"),
             from: None,
+            operators: Vec::new(),
         }
+    }
+
+    #[test]
+    fn operator_scripts_make_arms_of_fresh_runs_beside_the_arm_alone() {
+        let dir = tempfile::tempdir().unwrap();
+        let script = dir.path().join("answers30.ron");
+        std::fs::write(&script, "(answer: Top(every: 500, max: 30))").unwrap();
+        let scenario = dir.path().join("taught.ron");
+        std::fs::write(
+            &scenario,
+            "(name: \"taught\", learner: (operator: true, teachers: Some([])))",
+        )
+        .unwrap();
+        let plan = ExperimentPlan::new(&PlanRequest {
+            scenarios: vec![scenario],
+            seeds: 2,
+            teachers: false,
+            operators: vec![script.clone()],
+            ..request()
+        })
+        .unwrap();
+        let ids: Vec<&str> = plan.runs.iter().map(|r| r.id.as_str()).collect();
+        assert_eq!(
+            ids,
+            [
+                "taught-sgim-pb-alone-0-nn",
+                "taught-sgim-pb-alone-1-nn",
+                "taught-sgim-pb-answers30-0-nn",
+                "taught-sgim-pb-answers30-1-nn",
+            ]
+        );
+        let line = plan.runs[2].command_line();
+        assert!(
+            line.contains(&format!("--operator {}", script.display())),
+            "{line}"
+        );
+        assert!(!plan.runs[0].command_line().contains("--operator"));
+        // A broken script stops the plan.
+        std::fs::write(&script, "(answer: Top(every: 0, max: 3))").unwrap();
+        let request = PlanRequest {
+            operators: vec![script],
+            ..request()
+        };
+        assert!(ExperimentPlan::new(&request).is_err());
     }
 
     #[test]

@@ -134,16 +134,28 @@ fn execute(run: &PlannedRun, bar: &ProgressBar) -> Result<usize, PlannedRunError
     // look complete should this one be interrupted.
     remove_if_there(&run.folder.join(SUMMARY_FILE))?;
     let prepared = match &run.source {
-        RunSource::Scenario { path, changes } => {
+        RunSource::Scenario {
+            path,
+            changes,
+            operator,
+        } => {
             let mut scenario = match path {
                 Some(path) => Scenario::from_file(path)?,
                 None => Scenario::embedded_default(),
             };
             changes.apply(&mut scenario)?;
+            let script = match operator {
+                Some(path) => Some(OperatorScript::from_file(path)?),
+                None => None,
+            };
+            // A script implies the operator strategies, as `sgim run --operator` gives.
+            if script.is_some() {
+                scenario.learner.operator = true;
+            }
             prepare_new(NewRun {
                 scenario,
                 scenario_path: path.as_deref(),
-                operator: None,
+                operator: script.zip(operator.as_deref()),
                 out: Some(run.folder.clone()),
                 save: Some(run.save.clone()),
                 save_every: Some(0),

@@ -21,6 +21,8 @@ pub enum RunSource {
         path: Option<PathBuf>,
         /// The algorithm, seed, episodes and evaluation mode of this run.
         changes: ScenarioChanges,
+        /// The operator script of this arm, if any.
+        operator: Option<PathBuf>,
     },
     /// A branch of a save (`sgim resume SAVE --save NEW --seed S`), for "what if"
     /// comparisons: every arm continues the same saved state.
@@ -61,10 +63,17 @@ impl PlannedRun {
     pub fn arguments(&self) -> Vec<String> {
         let mut args = Vec::new();
         match &self.source {
-            RunSource::Scenario { path, changes } => {
+            RunSource::Scenario {
+                path,
+                changes,
+                operator,
+            } => {
                 args.push("run".to_string());
                 if let Some(path) = path {
                     args.push(path.display().to_string());
+                }
+                if let Some(operator) = operator {
+                    args.extend(["--operator".to_string(), operator.display().to_string()]);
                 }
                 if let Some(algorithm) = changes.algorithm {
                     args.extend(["--algorithm".to_string(), algorithm.name().to_string()]);
@@ -125,8 +134,11 @@ impl PlannedRun {
             return false;
         };
         let same_source = match &self.source {
-            RunSource::Scenario { .. } => {
-                summary.seed == self.seed && summary.provenance.branched_from.is_none()
+            RunSource::Scenario { operator, .. } => {
+                summary.seed == self.seed
+                    && summary.provenance.branched_from.is_none()
+                    && summary.provenance.operator_script
+                        == operator.as_ref().map(|p| p.display().to_string())
             }
             RunSource::Branch {
                 from,

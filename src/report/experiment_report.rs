@@ -68,6 +68,9 @@ impl ExperimentReport {
             );
         }
         self.errors_table(&mut text);
+        if let Some(teaching) = crate::report::teaching_table::teaching_table(&self.runs) {
+            text.push_str(&teaching);
+        }
         let _ = writeln!(text, "## Figures\n");
         for figure in figures {
             let _ = writeln!(text, "![{}]({})\n", figure.caption, figure.file);

@@ -20,6 +20,7 @@ pub mod report_figures;
 pub mod run_collection;
 pub mod run_record;
 pub mod statistics;
+pub mod teaching_table;
 
 pub use claim_check::{ClaimCheck, ClaimPart, Verdict};
 pub use experiment_report::{ExperimentReport, REPORT_FILE};

@@ -36,6 +36,8 @@ pub struct EpisodeCounts {
     pub distinct: Vec<usize>,
     /// Per window of [`GOAL_WINDOW`] episodes, per space, the episodes aiming at it.
     pub goals: Vec<Vec<usize>>,
+    /// Per space, the first episode whose outcome reached it (`None`: never).
+    pub first_reached: Vec<Option<usize>>,
 }
 
 /// A finished run.
@@ -198,6 +200,7 @@ fn read_episodes(path: &Path, spaces: &[String]) -> Result<EpisodeCounts, Report
         reached: vec![0; spaces.len()],
         distinct: vec![0; spaces.len()],
         goals: Vec::new(),
+        first_reached: vec![None; spaces.len()],
     };
     let mut seen: Vec<std::collections::HashSet<String>> = vec![Default::default(); spaces.len()];
     let mut record = csv::StringRecord::new();
@@ -217,6 +220,7 @@ fn read_episodes(path: &Path, spaces: &[String]) -> Result<EpisodeCounts, Report
                 && !field.is_empty()
             {
                 counts.reached[space] += 1;
+                counts.first_reached[space].get_or_insert(counts.episodes);
                 if !seen[space].contains(field) {
                     seen[space].insert(field.to_string());
                 }

@@ -354,4 +354,36 @@ fn the_console_benchmark_reports_its_keys() {
             .is_some_and(|v| v >= 0.0)
     );
     assert_eq!(report["episodes"], 300);
+    assert!(
+        report.get("requests_filed").is_none(),
+        "no operator, no inbox: {report}"
+    );
+}
+
+#[test]
+fn the_console_benchmark_of_an_operator_scenario_reports_the_inbox_and_the_pace_without_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = scenario_in(dir.path(), "Inbox");
+    let output = common::ok(
+        common::command()
+            .args(["bench", "console", scenario.to_str().unwrap()])
+            .args(["--episodes", "300", "--json"])
+            .current_dir(dir.path())
+            .output()
+            .unwrap(),
+    );
+    let report: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    for key in [
+        "console_without_operator_episodes_per_second",
+        "operator_pace_ratio",
+        "inbox_mean",
+    ] {
+        assert!(
+            report[key].as_f64().is_some_and(|v| v > 0.0),
+            "{key}: {report}"
+        );
+    }
+    let filed = report["requests_filed"].as_u64().unwrap();
+    let expired = report["requests_expired"].as_u64().unwrap();
+    assert!(filed > 0 && expired <= filed, "{report}");
 }

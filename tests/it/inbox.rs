@@ -145,3 +145,59 @@ fn a_broken_inbox_setting_is_refused_naming_its_field() {
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert!(stderr.contains("answer.Top.every"), "{stderr}");
 }
+
+#[test]
+fn an_experiment_with_operator_scripts_and_its_report_say_what_the_answers_were_worth() {
+    let dir = tempfile::tempdir().unwrap();
+    let top = script(dir.path(), "(answer: Top(every: 200, max: 2))");
+    let out = dir.path().join("experiment");
+    common::ok(common::sgim(&[
+        "experiment",
+        "scenarios/yumi_operator_only.ron",
+        "--seeds",
+        "2",
+        "--episodes",
+        "600",
+        "--operator",
+        top.to_str().unwrap(),
+        "--no-teachers",
+        "--jobs",
+        "2",
+        "--out",
+        out.to_str().unwrap(),
+    ]));
+    for id in [
+        "yumi_operator_only-sgim-pb-alone-0-nn",
+        "yumi_operator_only-sgim-pb-operator-1-nn",
+    ] {
+        assert!(out.join(id).join("summary.json").is_file(), "no run {id}");
+    }
+    let episodes = read(&out.join("yumi_operator_only-sgim-pb-operator-0-nn/episodes.csv"));
+    assert_eq!(taught(&episodes), vec![200, 400]);
+    let report = dir.path().join("report");
+    common::ok(common::sgim(&[
+        "report",
+        out.to_str().unwrap(),
+        "--out",
+        report.to_str().unwrap(),
+    ]));
+    let text = read(&report.join("report.md"));
+    let section = text
+        .split("## Teaching")
+        .nth(1)
+        .and_then(|rest| rest.split("\n## ").next())
+        .unwrap_or_else(|| panic!("no teaching table:\n{text}"));
+    let rows: Vec<&str> = section
+        .lines()
+        .filter(|l| l.starts_with("| sgim-pb"))
+        .collect();
+    assert_eq!(rows.len(), 2, "{section}");
+    // The arm without answers first: 0.0 answers, no reduction; the taught arm 2.0.
+    assert!(
+        rows[0].contains("| 0.0 |") && rows[0].ends_with("| - | - |"),
+        "{}",
+        rows[0]
+    );
+    assert!(rows[1].contains("| 2.0 |"), "{}", rows[1]);
+    assert!(section.contains("first omega1"), "{section}");
+}
