@@ -148,6 +148,8 @@ fn running_snapshot() -> (Snapshot, tempfile::TempDir) {
         |w| w.driver().unwrap().episodes() >= 120,
         |_| false,
     );
+    // What the worker previews over a few frames, at once.
+    worker.preview_inbox(usize::MAX);
     // Stepped one episode at a time, the worker is paused; shown running.
     let mut snapshot = worker.snapshot();
     snapshot.state = RunState::Running;

@@ -377,6 +377,11 @@ impl Worker {
         }
     }
 
+    /// Previews up to `most` inbox requests not previewed yet ([`Driver::preview_inbox`]).
+    pub fn preview_inbox(&mut self, most: usize) -> usize {
+        self.driver.as_mut().map_or(0, |d| d.preview_inbox(most))
+    }
+
     /// A copy of the state for drawing.
     pub fn snapshot(&self) -> Snapshot {
         let Some(driver) = &self.driver else {
@@ -535,7 +540,7 @@ fn worker_loop(
             }
         }
         if worker.ended() {
-            publish(&worker, slot);
+            publish(&mut worker, slot);
             for event in out.drain(..) {
                 let _ = events.send(event);
             }
@@ -565,13 +570,16 @@ fn worker_loop(
             frame
         };
         if urgent || published.elapsed() >= interval {
-            publish(&worker, slot);
+            publish(&mut worker, slot);
             published = Instant::now();
         }
     }
 }
 
-fn publish(worker: &Worker, slot: &Mutex<Option<Snapshot>>) {
+fn publish(worker: &mut Worker, slot: &Mutex<Option<Snapshot>>) {
+    // One request previewed per snapshot: what the person sees is previewed within a few
+    // frames, and the learner's pace does not depend on how often it files.
+    worker.preview_inbox(1);
     let snapshot = worker.snapshot();
     if let Ok(mut slot) = slot.lock() {
         *slot = Some(snapshot);

@@ -667,22 +667,42 @@ impl Driver {
             .session
             .inbox()
             .iter()
-            .map(|filed| self.explained(filed, learner, world))
+            .map(|filed| Self::explained(filed, learner, world))
             .collect();
     }
 
+    /// An inbox request explained, without its previews: a filing happens every few
+    /// episodes, and previewing each (two executions and an inverse kinematics search,
+    /// about 7 ms) slowed the console's learner to 0.72 of its pace without the operator
+    /// (`sgim bench console`); [`Driver::preview_inbox`] previews the requests that stay.
     fn explained(
-        &self,
         filed: &crate::learner::FiledRequest,
         learner: &crate::learner::Learner,
         world: &crate::world::AnyWorld,
     ) -> RequestView {
-        let view = if self.live {
-            RequestView::previewed(&filed.request, learner, world)
-        } else {
-            RequestView::of(&filed.request, learner, world)
-        };
-        view.in_inbox(filed)
+        RequestView::of(&filed.request, learner, world).in_inbox(filed)
+    }
+
+    /// Previews the teacher's suggestion, in both kinds, of up to `most` inbox requests
+    /// not previewed yet, best ranked first; how many it previewed. The console's worker
+    /// calls it when it publishes a snapshot, so the cost is bounded by the snapshot rate,
+    /// whatever the rate of filings.
+    pub fn preview_inbox(&mut self, most: usize) -> usize {
+        let mut done = 0;
+        for index in 0..self.inbox_views.len() {
+            if done >= most {
+                break;
+            }
+            let view = &self.inbox_views[index];
+            let Some(filed) = view.filed.as_ref().filter(|_| view.previews.is_none()) else {
+                continue;
+            };
+            let (learner, world) = (self.session.learner(), self.session.world());
+            let previewed = RequestView::previewed(&filed.request, learner, world).in_inbox(filed);
+            self.inbox_views[index] = previewed;
+            done += 1;
+        }
+        done
     }
 
     /// Takes what happened to the inbox: explains the requests filed (counting them),
@@ -695,7 +715,8 @@ impl Driver {
         for change in changes {
             match change {
                 InboxEvent::Filed(filed) => {
-                    let view = self.explained(&filed, self.session.learner(), self.session.world());
+                    let view =
+                        Self::explained(&filed, self.session.learner(), self.session.world());
                     self.requests.count(filed.filed_at, view.answerable);
                     if self.script.answer.answers_each() {
                         self.rule_queue.push_back(filed.id);

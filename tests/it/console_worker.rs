@@ -43,6 +43,8 @@ fn operate_inbox(worker: &mut Worker) -> (usize, usize) {
     let mut acted = std::collections::BTreeSet::new();
     let (mut answered, mut dismissed) = (0, 0);
     loop {
+        // The person reads the inbox as the console shows it: previewed.
+        worker.preview_inbox(usize::MAX);
         let driver = worker.driver().unwrap();
         let episodes = driver.episodes();
         if worker.snapshot().state == sgim::console::RunState::Finished {
