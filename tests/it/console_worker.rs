@@ -327,28 +327,44 @@ fn a_console_save_resumed_in_the_console_continues_exactly() {
     );
 }
 
-#[test]
-fn the_console_benchmark_reports_its_keys() {
+/// `sgim bench console ARGS --json` run in `dir`, its report.
+fn console_bench(args: &[&str], dir: &Path) -> serde_json::Value {
     let output = common::ok(
         common::command()
-            .args(["bench", "console", "--episodes", "300", "--json"])
-            .current_dir(tempfile::tempdir().unwrap().path())
+            .args(["bench", "console"])
+            .args(args)
+            .arg("--json")
+            .current_dir(dir)
             .output()
             .unwrap(),
     );
-    let report: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
-    for key in [
-        "headless_episodes_per_second",
-        "console_episodes_per_second",
-        "ratio",
-        "frame_ms_p50",
-        "frame_ms_p99",
-    ] {
+    serde_json::from_slice(&output.stdout).unwrap()
+}
+
+/// Each key of `report` holds a number above 0.
+fn assert_positive(report: &serde_json::Value, keys: &[&str]) {
+    for key in keys {
         assert!(
             report[key].as_f64().is_some_and(|v| v > 0.0),
             "{key}: {report}"
         );
     }
+}
+
+#[test]
+fn the_console_benchmark_reports_its_keys() {
+    let dir = tempfile::tempdir().unwrap();
+    let report = console_bench(&["--episodes", "300"], dir.path());
+    assert_positive(
+        &report,
+        &[
+            "headless_episodes_per_second",
+            "console_episodes_per_second",
+            "ratio",
+            "frame_ms_p50",
+            "frame_ms_p99",
+        ],
+    );
     // A short run may end before the first key (one every 100 ms).
     assert!(
         report["key_to_frame_ms_p99"]
@@ -366,25 +382,18 @@ fn the_console_benchmark_reports_its_keys() {
 fn the_console_benchmark_of_an_operator_scenario_reports_the_inbox_and_the_pace_without_it() {
     let dir = tempfile::tempdir().unwrap();
     let scenario = scenario_in(dir.path(), "Inbox");
-    let output = common::ok(
-        common::command()
-            .args(["bench", "console", scenario.to_str().unwrap()])
-            .args(["--episodes", "300", "--json"])
-            .current_dir(dir.path())
-            .output()
-            .unwrap(),
+    let report = console_bench(
+        &[scenario.to_str().unwrap(), "--episodes", "300"],
+        dir.path(),
     );
-    let report: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
-    for key in [
-        "console_without_operator_episodes_per_second",
-        "operator_pace_ratio",
-        "inbox_mean",
-    ] {
-        assert!(
-            report[key].as_f64().is_some_and(|v| v > 0.0),
-            "{key}: {report}"
-        );
-    }
+    assert_positive(
+        &report,
+        &[
+            "console_without_operator_episodes_per_second",
+            "operator_pace_ratio",
+            "inbox_mean",
+        ],
+    );
     let filed = report["requests_filed"].as_u64().unwrap();
     let expired = report["requests_expired"].as_u64().unwrap();
     assert!(filed > 0 && expired <= filed, "{report}");
