@@ -290,6 +290,10 @@ pub struct RunArgs {
     /// and it must not be the scenario, the benchmark, the script or an output.
     #[arg(long)]
     pub save: Option<PathBuf>,
+    /// Replace a run already in the save or the run folder (refused otherwise; an
+    /// operator's journal there is kept, the new one goes beside it).
+    #[arg(long)]
+    pub overwrite: bool,
 }
 
 /// `--eval-mode` values.

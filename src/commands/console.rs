@@ -1,10 +1,20 @@
 //! `sgim` and `sgim console`: the console, on a new session or a save.
 
-use crate::commands::load;
-use crate::commands::run::warn_skipped;
 use anyhow::Result;
-use sgim::run::prepared_run::{NewRun, ResumeRun, prepare_new, prepare_resume};
-use sgim::session::OperatorScript;
+#[cfg(feature = "tui")]
+use {
+    crate::cli::ConsoleArgs,
+    crate::commands::existing_prompt::{ExistingChoice, ask_about},
+    crate::commands::load,
+    crate::commands::run::warn_skipped,
+    sgim::run::existing_run::ExistingRun,
+    sgim::run::prepare_error::PrepareError,
+    sgim::run::prepared_run::{
+        NewRun, PreparedRun, ResumeRun, default_out, default_save, prepare_new, prepare_resume,
+    },
+    sgim::session::OperatorScript,
+    std::path::PathBuf,
+};
 
 /// `sgim` and `sgim console`: opens the console on a new session of the scenario (the
 /// embedded operator scenario without one) or on a save. Without a terminal on standard output it
@@ -21,7 +31,7 @@ pub(crate) fn console(args: crate::cli::ConsoleArgs) -> Result<std::process::Exi
 }
 
 #[cfg(feature = "tui")]
-fn open_console(args: crate::cli::ConsoleArgs) -> Result<std::process::ExitCode> {
+fn open_console(args: ConsoleArgs) -> Result<std::process::ExitCode> {
     use sgim::console::{ConsoleExit, Loader, Worker};
     use sgim::run::Driver;
 
@@ -42,26 +52,13 @@ fn open_console(args: crate::cli::ConsoleArgs) -> Result<std::process::ExitCode>
             }
             prepared
         }
-        None => {
-            // Without a scenario the console opens on the embedded operator scenario: a
-            // console is for teaching (`sgim run` keeps the paper's default).
-            let mut scenario = match args.scenario.as_deref() {
-                Some(_) => load(args.scenario.as_deref())?,
-                None => sgim::session::Scenario::embedded_operator()?,
-            };
-            if operator.is_some() {
-                scenario.learner.operator = true;
+        None => match new_session(&args, operator)? {
+            Some(prepared) => prepared,
+            None => {
+                say!("nothing was changed");
+                return Ok(std::process::ExitCode::SUCCESS);
             }
-            prepare_new(NewRun {
-                scenario,
-                scenario_path: args.scenario.as_deref(),
-                operator: operator.zip(args.operator.as_deref()),
-                out: args.out.clone(),
-                save: args.save.clone(),
-                save_every: None,
-                live: true,
-            })?
-        }
+        },
     };
     let out = prepared.settings.out.clone();
     let save_path = prepared.writer.path().to_path_buf();
@@ -102,4 +99,55 @@ fn open_console(_: crate::cli::ConsoleArgs) -> Result<std::process::ExitCode> {
     Err(anyhow::anyhow!(
         "this sgim was built without the console (the `tui` feature); run headless with `sgim run`"
     ))
+}
+
+/// A new session of the scenario (the embedded operator scenario without one: a console is
+/// for teaching; `sgim run` keeps the paper's default). When its save or run folder holds a
+/// run already, the person is asked first (resume it, a new one beside it, or overwrite
+/// it); `None` when they chose to change nothing.
+#[cfg(feature = "tui")]
+fn new_session(
+    args: &ConsoleArgs,
+    operator: Option<OperatorScript>,
+) -> Result<Option<PreparedRun>> {
+    let mut scenario = match args.scenario.as_deref() {
+        Some(_) => load(args.scenario.as_deref())?,
+        None => sgim::session::Scenario::embedded_operator()?,
+    };
+    if operator.is_some() {
+        scenario.learner.operator = true;
+    }
+    let new_run = |save: Option<PathBuf>, out: Option<PathBuf>, overwrite: bool| NewRun {
+        scenario: scenario.clone(),
+        scenario_path: args.scenario.as_deref(),
+        operator: operator.clone().zip(args.operator.as_deref()),
+        out,
+        save,
+        save_every: None,
+        live: true,
+        overwrite,
+    };
+    let existing = match prepare_new(new_run(args.save.clone(), args.out.clone(), false)) {
+        Err(PrepareError::WouldReplace(existing)) => existing,
+        prepared => return Ok(Some(prepared?)),
+    };
+    let save = args.save.clone().unwrap_or_else(|| default_save(&scenario));
+    let out = args.out.clone().unwrap_or_else(|| default_out(&scenario));
+    let beside = ExistingRun::beside(&save, &out);
+    let choice = ask_about(
+        &existing,
+        &beside,
+        &mut std::io::stdin().lock(),
+        &mut std::io::stdout(),
+    )?;
+    Ok(Some(match choice {
+        ExistingChoice::Resume => prepare_resume(ResumeRun {
+            operator: operator.clone().zip(args.operator.as_deref()),
+            live: true,
+            ..ResumeRun::of(&save)
+        })?,
+        ExistingChoice::Beside => prepare_new(new_run(Some(beside.0), Some(beside.1), false))?,
+        ExistingChoice::Overwrite => prepare_new(new_run(Some(save), Some(out), true))?,
+        ExistingChoice::Quit => return Ok(None),
+    }))
 }

@@ -8,6 +8,8 @@ pub(crate) mod bench;
 pub(crate) mod check;
 pub(crate) mod console;
 pub(crate) mod demos;
+#[cfg(feature = "tui")]
+pub(crate) mod existing_prompt;
 pub(crate) mod experiment;
 pub(crate) mod inspect;
 pub(crate) mod run;

@@ -42,6 +42,7 @@ pub(crate) fn run_headless(args: RunArgs) -> Result<()> {
         save: args.save,
         save_every: args.save_every,
         live: false,
+        overwrite: args.overwrite,
     })?;
     let out = prepared.settings.out.clone();
     let (_, summary) = headless_run::run(

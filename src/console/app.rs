@@ -135,8 +135,9 @@ where
         let elapsed = now.duration_since(last_tick).as_secs_f64();
         last_tick = now;
         let countdown = model.countdown.left();
+        let replaying = model.replay.is_some();
         send(handle, model.update(Message::Tick(elapsed)));
-        if model.countdown.left().map(|c| c.ceil()) != countdown.map(|c| c.ceil()) {
+        if model.countdown.left().map(|c| c.ceil()) != countdown.map(|c| c.ceil()) || replaying {
             dirty = true;
         }
         if model.exit || (settings.exit_when_finished && model.snapshot.state == RunState::Finished)

@@ -448,4 +448,150 @@ fn the_inbox_panel_lists_requests_and_the_keys_and_clicks_act_on_the_chosen_one(
         other => panic!("no form: {other:?}"),
     }
     screens("inbox_form", &mut model);
+    // The request answered is replaced by a newer one for its region: the form and the
+    // choice follow it.
+    let replaced = crate::session::SessionEvent::RequestLeft {
+        id: ids[1],
+        departure: crate::learner::Departure::Replaced(999),
+    };
+    let _ = model.update(Message::Worker(Box::new(WorkerEvent::Session(Box::new(
+        replaced,
+    )))));
+    assert_eq!(model.selected, Some(999));
+    match &model.mode {
+        Mode::Form(form) => assert_eq!(form.purpose, FormPurpose::Answer(Some(999))),
+        other => panic!("the form closed: {other:?}"),
+    }
+}
+
+/// A worker at episode 40 or later whose top inbox request was just answered with a
+/// pointing that picks disk 1 at its start and puts it down at (0.1, 0.1); the events of
+/// that answer.
+fn answered_worker() -> (Worker, Vec<WorkerEvent>, tempfile::TempDir) {
+    let dir = tempfile::tempdir().unwrap();
+    let mut worker = worker(operator_scenario(400), dir.path());
+    run_until(
+        &mut worker,
+        |w| !w.driver().unwrap().inbox().is_empty() && w.driver().unwrap().episodes() >= 40,
+        |_| false,
+    );
+    let id = worker.driver().unwrap().inbox()[0].id().unwrap();
+    let pointing = crate::session::ScriptAnswer::Pointing(vec![[-0.12, 0.0], [0.1, 0.1]]);
+    let mut events = Vec::new();
+    worker.handle(
+        Command::Act(OperatorAction::AnswerRequest(id, pointing)),
+        &mut events,
+    );
+    (worker, events, dir)
+}
+
+fn replayed(events: &[WorkerEvent]) -> crate::session::episode_view::EpisodeView {
+    events
+        .iter()
+        .find_map(|e| match e {
+            WorkerEvent::Replay(view) => Some((**view).clone()),
+            _ => None,
+        })
+        .expect("the answer's episode is sent to be replayed")
+}
+
+#[test]
+fn an_answers_effect_says_what_it_reached_against_what_was_known() {
+    use crate::session::answer_effect::Novelty;
+    let (_worker, events, _dir) = answered_worker();
+    let effect = events
+        .iter()
+        .find_map(|e| match e {
+            WorkerEvent::Session(s) => match &**s {
+                crate::session::SessionEvent::AnswerLanded(effect) => Some(effect.clone()),
+                _ => None,
+            },
+            _ => None,
+        })
+        .expect("the answer's effect is said");
+    let first_move = effect
+        .reached
+        .iter()
+        .find(|(space, _)| *space == 1)
+        .map(|(_, novelty)| *novelty);
+    assert_eq!(
+        first_move,
+        Some(Novelty::NewSpace),
+        "the first disk moved in the run: {effect:?}"
+    );
+    assert!(effect.interest.is_some(), "{effect:?}");
+    assert_eq!(replayed(&events).number, effect.episode);
+}
+
+#[test]
+fn the_replayed_episode_carries_the_disk_from_its_pick_to_its_place() {
+    let (worker, events, _dir) = answered_worker();
+    let view = replayed(&events);
+    let starts = worker.snapshot().map.unwrap().table.object_starts;
+    assert_eq!(view.carries.len(), 1, "{:?}", view.carries);
+    let carry = view.carries[0];
+    let placed = carry.placed_at.expect("put down");
+    assert_eq!(carry.object, 0);
+    // The disk waits at its start, follows the tip from the pick, stays where it was put.
+    assert_eq!(view.disks_at(carry.picked_at - 1, starts), starts);
+    let between = (carry.picked_at + placed) / 2;
+    assert_eq!(view.disks_at(between, starts)[0], view.tip_path[between]);
+    assert_eq!(view.disks_at(between, starts)[1], starts[1]);
+    assert_eq!(view.disks_at(placed, starts)[0], view.tip_path[placed]);
+    assert_eq!(view.disks_at(view.tip_path.len(), starts), view.disks);
+    let [x, y] = view.disks[0];
+    assert!(
+        (x - 0.1).hypot(y - 0.1) < 0.02,
+        "put down at {:?}",
+        view.disks[0]
+    );
+}
+
+#[test]
+fn an_answer_is_replayed_on_the_map_for_two_seconds_any_key_skips_and_the_log_says_it() {
+    let (worker, events, _dir) = answered_worker();
+    let view = replayed(&events);
+    let mut snapshot = worker.snapshot();
+    snapshot.state = RunState::Running;
+    snapshot.paused = false;
+    let mut model = model_of(snapshot);
+    for event in events {
+        let _ = model.update(Message::Worker(Box::new(event)));
+    }
+    let said = model
+        .log
+        .iter()
+        .find(|line| line.starts_with("answer's episode"))
+        .expect("the log says what the answer did");
+    assert!(said.contains("(first time)"), "{said}");
+    assert!(said.contains("region interest"), "{said}");
+    let _ = model.update(Message::Tick(1.0));
+    assert!(model.replay.is_some(), "still replaying after a second");
+    screens("answer_replay", &mut model);
+    let _ = model.update(Message::Tick(1.5));
+    assert!(model.replay.is_none(), "over after about two seconds");
+    // Any key skips a replay, and still does what it does.
+    let mut model = model_of(worker.snapshot());
+    let replay = WorkerEvent::Replay(Box::new(view));
+    let _ = model.update(Message::Worker(Box::new(replay)));
+    assert!(model.replay.is_some());
+    let _ = model.update(Message::Key(Key::Char('?')));
+    assert!(model.replay.is_none());
+    assert!(matches!(model.mode, Mode::Help), "{:?}", model.mode);
+}
+
+#[test]
+fn the_event_log_shows_its_newest_line_when_lines_wrap() {
+    let (snapshot, _dir) = running_snapshot();
+    let mut model = model_of(snapshot);
+    for i in 0..40 {
+        model.log_line(format!(
+            "line {i}: a long line that wraps over several rows of the event log's narrow \
+             panel, as an answer's effect does"
+        ));
+    }
+    model.log_line("the newest line");
+    let screen = text(&render(&mut model, 160, 50));
+    assert!(screen.contains("the newest line"), "{screen}");
+    assert!(screen.contains("line 39:"), "{screen}");
 }

@@ -4,6 +4,7 @@
 
 use crate::console::panels::point_text;
 use crate::learner::Departure;
+use crate::session::answer_effect::{AnswerEffect, Novelty};
 use crate::session::answer_preview::AnswerPreview;
 use crate::session::{DeclinedBy, EpisodeReport, SessionEvent};
 use crate::space::OutcomeSpace;
@@ -28,6 +29,7 @@ pub fn session_line(event: &SessionEvent, spaces: &[OutcomeSpace]) -> String {
         ),
         SessionEvent::RequestLeft { id, departure } => departure_line(*id, *departure),
         SessionEvent::Answered { episode } => format!("answered: episode {episode}"),
+        SessionEvent::AnswerLanded(effect) => answer_line(effect, spaces),
         SessionEvent::Declined(DeclinedBy::Operator) => "declined".to_string(),
         SessionEvent::Declined(DeclinedBy::Rule) => "declined by the rule".to_string(),
         SessionEvent::Declined(DeclinedBy::Refused) => {
@@ -48,6 +50,41 @@ pub fn session_line(event: &SessionEvent, spaces: &[OutcomeSpace]) -> String {
         SessionEvent::Error(message) => format!("error: {message}"),
         SessionEvent::Finished => "finished".to_string(),
     }
+}
+
+/// What an answer's episode did: where it landed against the goal, each space it reached
+/// (new to the learner or already known), and its region's interest before and after.
+fn answer_line(effect: &AnswerEffect, spaces: &[OutcomeSpace]) -> String {
+    let name = |space: usize| spaces.get(space).map_or("?", |s| s.name.as_str());
+    let landed = match effect.goal_distance {
+        Some(d) => format!("landed {d:.3} from the goal in {}", name(effect.space)),
+        None => format!("missed {}", name(effect.space)),
+    };
+    let reached: Vec<String> = effect
+        .reached
+        .iter()
+        .map(|(space, novelty)| {
+            let what = match novelty {
+                Novelty::NewSpace => "first time".to_string(),
+                Novelty::New(d) => format!("new, {d:.3} from the nearest known"),
+                Novelty::Known(_) => "known".to_string(),
+            };
+            format!("{} ({what})", name(*space))
+        })
+        .collect();
+    let reached = if reached.is_empty() {
+        "reached nothing".to_string()
+    } else {
+        format!("reached {}", reached.join(", "))
+    };
+    let interest = effect
+        .interest
+        .map(|(before, after)| format!("; region interest {before:.4} -> {after:.4}"))
+        .unwrap_or_default();
+    format!(
+        "answer's episode {}: {landed}; {reached}{interest}",
+        effect.episode
+    )
 }
 
 /// Why a request left the inbox, as the log says it.

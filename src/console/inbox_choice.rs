@@ -6,8 +6,7 @@ use crate::console::form::{Form, FormKind, FormPurpose};
 use crate::console::mode::Mode;
 use crate::console::model::Model;
 use crate::learner::Strategy;
-use crate::math::Real;
-use crate::session::suggestion_preview::SuggestionPreview;
+use crate::session::suggestion_preview::nearer_preview;
 use crate::session::{RequestView, ScriptAnswer};
 
 impl Model {
@@ -55,6 +54,19 @@ impl Model {
         self.selected = inbox[next].id();
     }
 
+    /// A request replaced by a newer one for its region (SPEC 3) stays chosen as that one,
+    /// and a form answering it answers that one: nothing vanishes under the cursor.
+    pub(super) fn follow_replacement(&mut self, old: usize, new: usize) {
+        if self.selected == Some(old) {
+            self.selected = Some(new);
+        }
+        if let Mode::Form(form) = &mut self.mode
+            && form.purpose == FormPurpose::Answer(Some(old))
+        {
+            form.purpose = FormPurpose::Answer(Some(new));
+        }
+    }
+
     /// Chooses the inbox's request at `row` of the inbox panel's list (a click).
     pub(super) fn select_row(&mut self, row: usize) {
         if let Some(id) = self.snapshot.inbox.get(row).and_then(RequestView::id) {
@@ -87,13 +99,12 @@ impl Model {
     }
 }
 
-/// Of the previewed suggestions, the buildable one landing nearer the goal.
+/// Of the previewed suggestions, the one the inbox's column names ([`nearer_preview`]).
 fn nearer_suggestion(request: &RequestView) -> Option<ScriptAnswer> {
-    let (procedure, pointing) = request.previews.as_ref()?;
-    let distance = |p: &SuggestionPreview| p.landing.unwrap_or(Real::INFINITY);
-    [procedure, pointing]
-        .into_iter()
-        .filter(|p| p.buildable())
-        .min_by(|a, b| distance(a).total_cmp(&distance(b)))
-        .map(|p| p.answer.clone())
+    let previews = request.previews.as_ref()?;
+    nearer_preview(
+        previews,
+        request.request.strategy == Strategy::OperatorPolicy,
+    )
+    .map(|p| p.answer.clone())
 }

@@ -21,6 +21,7 @@ use crate::console::keymap::{
 use crate::console::map_hit;
 use crate::console::message::{Key, Message, MouseKind};
 use crate::console::mode::{Confirm, Mode, Panel, PathPurpose};
+use crate::console::replay::Replay;
 use crate::console::snapshot::{RunState, Snapshot};
 use crate::console::worker::WorkerEvent;
 use crate::learner::{Departure, Strategy};
@@ -73,6 +74,11 @@ pub struct Model {
     pub selected: Option<usize>,
     /// Where the inbox's list was last drawn, for clicks.
     pub inbox_area: Option<Rect>,
+    /// An answer's episode being replayed on the map.
+    pub replay: Option<Replay>,
+    /// Requests that expired unanswered in this session (the inbox's title counts them:
+    /// at full speed they leave several a second, too many for the log).
+    pub expired: usize,
 }
 
 impl Model {
@@ -128,6 +134,11 @@ impl Model {
     }
 
     fn tick(&mut self, seconds: Real, commands: &mut Vec<Command>) {
+        if let Some(replay) = &mut self.replay
+            && !replay.advance(seconds)
+        {
+            self.replay = None;
+        }
         let asking = self.snapshot.rule == AnswerRule::Ask && self.snapshot.request.is_some();
         if !asking || self.typing() {
             return;
@@ -139,6 +150,8 @@ impl Model {
     }
 
     fn key(&mut self, key: Key, commands: &mut Vec<Command>) {
+        // Any key ends a replay, and still does what it does: nothing typed is lost.
+        self.replay = None;
         if key == Key::CtrlC {
             self.quit(commands, true);
             return;
@@ -378,6 +391,7 @@ impl Model {
                     self.exit = true;
                 }
             }
+            WorkerEvent::Replay(view) => self.replay = Some(Replay::of(*view)),
             WorkerEvent::Panicked(message) => {
                 self.log_line(format!(
                     "the learner stopped: {message}; the last save is kept"
@@ -392,16 +406,26 @@ impl Model {
         match &event {
             SessionEvent::Saved(report) => self.say(format!("saved {}", report.path.display())),
             SessionEvent::Error(message) => self.complain(message.clone()),
+            SessionEvent::RequestLeft {
+                id,
+                departure: Departure::Replaced(by),
+            } => self.follow_replacement(*id, *by),
+            SessionEvent::RequestLeft {
+                departure: Departure::Expired,
+                ..
+            } => self.expired += 1,
             _ => {}
         }
-        // Filings and the inbox's own churn (a newer request for a region, a full inbox)
-        // happen every few episodes: the inbox panel shows them; the log keeps what the
-        // person did and what expired.
+        // Filings and the inbox's own churn (a newer request for a region, a full inbox,
+        // an expiry) happen every few episodes, evaluations several times a second at full
+        // speed: the inbox panel and the errors chart show them; the log keeps what the
+        // person did and what it did.
         let churn = matches!(
             event,
             SessionEvent::RequestFiled(_)
+                | SessionEvent::Evaluated(_)
                 | SessionEvent::RequestLeft {
-                    departure: Departure::Replaced(_) | Departure::PushedOut,
+                    departure: Departure::Replaced(_) | Departure::PushedOut | Departure::Expired,
                     ..
                 }
         );

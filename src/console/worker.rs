@@ -19,6 +19,7 @@ use crate::math::Real;
 use crate::run::driver::{Driver, Progress};
 use crate::run::run_summary::RunSummary;
 use crate::session::answer_preview::AnswerPreview;
+use crate::session::episode_view::EpisodeView;
 use crate::session::interest_view::InterestView;
 use crate::session::{OperatorAction, SessionEvent};
 use crate::world::World;
@@ -45,6 +46,8 @@ pub enum WorkerEvent {
     Ended(Result<String, String>),
     /// The worker panicked; the last save is kept.
     Panicked(String),
+    /// An answer's episode, for the map to replay (after its `AnswerLanded`).
+    Replay(Box<EpisodeView>),
 }
 
 /// The name of the worker's thread, by which the terminal's panic hook tells it from the
@@ -347,6 +350,16 @@ impl Worker {
                     self.saved_at = Some(Instant::now());
                     self.saved_episodes = report.episodes;
                     events.push(WorkerEvent::Session(Box::new(event)));
+                }
+                SessionEvent::AnswerLanded(effect) => {
+                    let view = self
+                        .driver
+                        .as_ref()
+                        .and_then(|d| d.episode_view(effect.episode));
+                    events.push(WorkerEvent::Session(Box::new(event)));
+                    if let Some(view) = view {
+                        events.push(WorkerEvent::Replay(Box::new(view)));
+                    }
                 }
                 _ => events.push(WorkerEvent::Session(Box::new(event))),
             }

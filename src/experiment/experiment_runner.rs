@@ -160,6 +160,8 @@ fn execute(run: &PlannedRun, bar: &ProgressBar) -> Result<usize, PlannedRunError
                 save: Some(run.save.clone()),
                 save_every: Some(0),
                 live: false,
+                // The experiment decides which of its runs are complete; the others start again.
+                overwrite: true,
             })
         }
         RunSource::Branch {

@@ -26,14 +26,6 @@ use crate::procedure::Procedure;
 use crate::teacher::{PolicyTeacher, ProceduralTeacher};
 use crate::world::{ComplexPolicy, World, episode_noise_key};
 
-/// The operator strategy an answer of this kind is credited to.
-fn operator_strategy(answer: &OperatorAnswer) -> Strategy {
-    match answer {
-        OperatorAnswer::Procedure(_) => Strategy::OperatorProcedure,
-        _ => Strategy::OperatorPolicy,
-    }
-}
-
 /// The competence counted for a target in a space that holds no outcome (SPEC 2.5): the
 /// largest normalised distance, so a space's first outcome has novelty 1 and a goal in a
 /// space still unreached gains 0. Distances are capped at it, so progress stays in [-1, 1]
@@ -305,7 +297,7 @@ impl Learner {
         }
         let number = self.run_operator(
             world,
-            operator_strategy(&answer),
+            answer.credited_strategy(),
             Some(filed.request.episode_goal()),
             answer,
         )?;
@@ -361,7 +353,7 @@ impl Learner {
             // teaching.
             other => Some(self.run_operator(
                 world,
-                operator_strategy(&other),
+                other.credited_strategy(),
                 Some(request.episode_goal()),
                 other,
             )?),
@@ -415,7 +407,7 @@ impl Learner {
         world: &W,
         answer: OperatorAnswer,
     ) -> Result<usize, AnswerError> {
-        self.run_operator(world, operator_strategy(&answer), None, answer)
+        self.run_operator(world, answer.credited_strategy(), None, answer)
     }
 
     fn run_operator<W: World>(

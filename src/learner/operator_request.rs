@@ -40,3 +40,14 @@ pub enum OperatorAnswer {
     /// No answer: the strategy loses interest, nothing else changes.
     Decline,
 }
+
+impl OperatorAnswer {
+    /// The operator strategy an answer is credited to: the kind given, whatever the
+    /// request preferred (SPEC 3).
+    pub fn credited_strategy(&self) -> Strategy {
+        match self {
+            Self::Procedure(_) => Strategy::OperatorProcedure,
+            Self::Policy(_) | Self::Decline => Strategy::OperatorPolicy,
+        }
+    }
+}

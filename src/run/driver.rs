@@ -19,6 +19,8 @@ use crate::run::request_tally::RequestTally;
 use crate::run::run_outputs::{OutputStart, RunOutputs};
 use crate::run::run_provenance::RunProvenance;
 use crate::run::run_summary::{RunSummary, write_run_summary};
+use crate::session::answer_baseline::AnswerBaseline;
+use crate::session::answer_effect::AnswerEffect;
 use crate::session::answer_preview::{AnswerPreview, preview};
 use crate::session::episode_view::EpisodeView;
 use crate::session::operator_action::{AnswerRule, OperatorAction, ScriptAnswer, TimedAction};
@@ -29,7 +31,7 @@ use crate::session::save::save_writer::SaveWriter;
 use crate::session::script_answer_error::ScriptAnswerError;
 use crate::session::session::{Session, SessionStep};
 use crate::session::session_event::{DeclinedBy, EpisodeReport, SaveReport, SessionEvent};
-use crate::session::suggestion_preview::{SuggestionPreview, suggestion_previews};
+use crate::session::suggestion_preview::{nearer_preview, suggestion_previews};
 use crate::world::World;
 
 /// Replacements remembered for answers to follow (a person's form stays open for far fewer
@@ -493,12 +495,11 @@ impl Driver {
                     return Err(AnswerError::NothingPending.into());
                 }
                 let answer = to_answer(&answer, self.session.world())?;
+                let before = self.before_answer(&answer, None);
                 let answered = self.session.answer(answer)?;
                 self.announced = None;
                 if let Some(number) = answered {
-                    self.answers_given += 1;
-                    events.push(SessionEvent::Answered { episode: number });
-                    self.episode_done(number, events)?;
+                    self.answered(number, before, events)?;
                 }
             }
             OperatorAction::Save(None) => {
@@ -603,14 +604,15 @@ impl Driver {
                 .unwrap_or(OperatorAnswer::Decline)),
             _ => self.script.answer(&request, self.session.world()),
         };
-        let answered =
-            answer.and_then(|answer| self.session.answer(answer).map_err(ScriptAnswerError::from));
+        let answered = answer.and_then(|answer| {
+            let before = self.before_answer(&answer, None);
+            let number = self.session.answer(answer)?;
+            Ok(number.map(|number| (number, before)))
+        });
         match answered {
-            Ok(Some(number)) => {
+            Ok(Some((number, before))) => {
                 self.announced = None;
-                self.answers_given += 1;
-                events.push(SessionEvent::Answered { episode: number });
-                self.episode_done(number, events)?;
+                self.answered(number, before, events)?;
             }
             Ok(None) => {
                 self.announced = None;
@@ -759,12 +761,39 @@ impl Driver {
         answer: OperatorAnswer,
         events: &mut Vec<SessionEvent>,
     ) -> Result<(), ActionError> {
+        let before = self.before_answer(&answer, Some(id));
         let answered = self.session.answer_request(id, answer)?;
         self.inbox_changed(events);
         if let Some(number) = answered {
-            self.answers_given += 1;
-            events.push(SessionEvent::Answered { episode: number });
-            self.episode_done(number, events)?;
+            self.answered(number, before, events)?;
+        }
+        Ok(())
+    }
+
+    /// What an answer is measured against, read before it runs, for the request it
+    /// answers (the inbox's `id`, or the open one).
+    fn before_answer(&self, answer: &OperatorAnswer, id: Option<usize>) -> Option<AnswerBaseline> {
+        let learner = self.session.learner();
+        let request = match id {
+            Some(id) => &learner.inbox().iter().find(|f| f.id == id)?.request,
+            None => learner.state.pending.as_ref()?,
+        };
+        Some(AnswerBaseline::read(learner, request, answer))
+    }
+
+    /// An answer's episode `number` ran: counted, said, and what it did measured.
+    fn answered(
+        &mut self,
+        number: usize,
+        before: Option<AnswerBaseline>,
+        events: &mut Vec<SessionEvent>,
+    ) -> Result<(), OutputError> {
+        self.answers_given += 1;
+        events.push(SessionEvent::Answered { episode: number });
+        self.episode_done(number, events)?;
+        let effect = before.and_then(|b| AnswerEffect::measure(self.session.learner(), number, &b));
+        if let Some(effect) = effect {
+            events.push(SessionEvent::AnswerLanded(Box::new(effect)));
         }
         Ok(())
     }
@@ -845,20 +874,8 @@ impl Driver {
         request: &crate::learner::OperatorRequest,
     ) -> Option<OperatorAnswer> {
         let (learner, world) = (self.session.learner(), self.session.world());
-        let (procedure, pointing) = suggestion_previews(request, learner, world)?;
-        let distance = |p: &SuggestionPreview| p.landing.unwrap_or(Real::INFINITY);
-        let pointing_first = request.strategy == Strategy::OperatorPolicy;
-        let chosen = match (procedure.buildable(), pointing.buildable()) {
-            (false, false) => return None,
-            (true, false) => procedure,
-            (false, true) => pointing,
-            (true, true) => match distance(&procedure).total_cmp(&distance(&pointing)) {
-                std::cmp::Ordering::Less => procedure,
-                std::cmp::Ordering::Greater => pointing,
-                std::cmp::Ordering::Equal if pointing_first => pointing,
-                std::cmp::Ordering::Equal => procedure,
-            },
-        };
+        let previews = suggestion_previews(request, learner, world)?;
+        let chosen = nearer_preview(&previews, request.strategy == Strategy::OperatorPolicy)?;
         to_answer(&chosen.answer, world).ok()
     }
 

@@ -22,10 +22,12 @@ pub struct Journal {
 
 impl Journal {
     /// A journal in `folder` starting from `rule`, written at once (so a session that
-    /// journals nothing still leaves its replayable script).
+    /// journals nothing still leaves its replayable script). An operator's journal is never
+    /// replaced: when `folder` holds one (a run overwritten), this one goes beside it,
+    /// `operator_journal.2.ron` and so on.
     pub fn start(folder: &Path, rule: AnswerRule) -> Result<Self, OutputError> {
         let journal = Self {
-            path: folder.join(JOURNAL_FILE),
+            path: free_journal_path(folder),
             script: OperatorScript::new(rule, Vec::new()),
         };
         journal.write()?;
@@ -36,7 +38,7 @@ impl Journal {
     /// the actions at or before `episodes` (those after belong to a future the save never
     /// saw), so it still replays the whole run; a fresh one when there is none to read.
     pub fn resume(folder: &Path, rule: AnswerRule, episodes: usize) -> Result<Self, OutputError> {
-        let path = folder.join(JOURNAL_FILE);
+        let path = latest_journal_path(folder);
         let script = match OperatorScript::from_file(&path) {
             Ok(script) => {
                 let actions = script
@@ -88,5 +90,57 @@ impl Journal {
                 path: self.path.display().to_string(),
                 source,
             })
+    }
+}
+
+/// The journals a folder may hold, in the order sessions start them:
+/// `operator_journal.ron`, then `operator_journal.K.ron` for K from 2.
+fn journal_paths(folder: &Path) -> impl Iterator<Item = PathBuf> + '_ {
+    let stem = JOURNAL_FILE.trim_end_matches(".ron");
+    std::iter::once(folder.join(JOURNAL_FILE))
+        .chain((2..).map(move |k| folder.join(format!("{stem}.{k}.ron"))))
+}
+
+/// Where a new session's journal goes: the first of the folder's journal names free.
+fn free_journal_path(folder: &Path) -> PathBuf {
+    journal_paths(folder)
+        .find(|path| !path.exists())
+        .unwrap_or_else(|| folder.join(JOURNAL_FILE))
+}
+
+/// The journal of the run in the folder: the last one started (the one before the first
+/// free name), so a run that replaced an older one never resumes into the older journal.
+fn latest_journal_path(folder: &Path) -> PathBuf {
+    let mut latest = folder.join(JOURNAL_FILE);
+    for path in journal_paths(folder) {
+        if !path.exists() {
+            break;
+        }
+        latest = path;
+    }
+    latest
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_new_session_journals_beside_an_old_journal_and_a_resume_takes_the_newest() {
+        let dir = tempfile::tempdir().unwrap();
+        let folder = dir.path();
+        let first = Journal::start(folder, AnswerRule::Decline).unwrap();
+        assert_eq!(first.path(), folder.join(JOURNAL_FILE));
+        let old = std::fs::read(first.path()).unwrap();
+        let second = Journal::start(folder, AnswerRule::Ask).unwrap();
+        assert_eq!(second.path(), folder.join("operator_journal.2.ron"));
+        assert_eq!(
+            std::fs::read(first.path()).unwrap(),
+            old,
+            "the old journal kept"
+        );
+        let resumed = Journal::resume(folder, AnswerRule::Ask, 10).unwrap();
+        assert_eq!(resumed.path(), second.path());
+        assert_eq!(std::fs::read(first.path()).unwrap(), old);
     }
 }

@@ -12,6 +12,7 @@ pub mod action_error;
 pub mod branch;
 pub mod branch_error;
 pub mod driver;
+pub mod existing_run;
 pub mod journal;
 pub mod output_error;
 pub mod path_collision;

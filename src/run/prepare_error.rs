@@ -2,6 +2,7 @@
 //! script or the paths.
 
 use crate::run::branch_error::BranchError;
+use crate::run::existing_run::ExistingRun;
 use crate::run::path_collision::PathCollision;
 use crate::session::{SaveError, SessionError};
 use thiserror::Error;
@@ -33,6 +34,12 @@ pub enum PrepareError {
         /// The save resumed.
         save: String,
     },
+    /// A new run would replace a run already there.
+    #[error(
+        "{0}; nothing was changed: continue it with `sgim resume {save}`, give the new run another --save and --out, or replace it with --overwrite (an operator's journal is kept beside)",
+        save = .0.save.as_ref().map_or_else(|| "SAVE".to_string(), |(p, _)| p.display().to_string())
+    )]
+    WouldReplace(ExistingRun),
     /// The default save folder cannot be made.
     #[error("{folder}: cannot make the save folder: {source}")]
     SaveFolder {

@@ -4,6 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
+use crate::run::existing_run::ExistingRun;
 use crate::run::path_collision::PathCollision;
 use crate::run::prepare_error::PrepareError;
 use crate::run::run_outputs::OutputStart;
@@ -39,11 +40,18 @@ pub struct NewRun<'a> {
     pub save_every: Option<usize>,
     /// A person at the console answers requests.
     pub live: bool,
+    /// Replace a run already in the save or the run folder (refused otherwise).
+    pub overwrite: bool,
 }
 
 /// The run folder a scenario's runs go to by default.
 pub fn default_out(scenario: &Scenario) -> PathBuf {
     PathBuf::from(format!("runs/{}-{}", scenario.name, scenario.seed))
+}
+
+/// The save a scenario's runs go to by default.
+pub fn default_save(scenario: &Scenario) -> PathBuf {
+    Path::new("saves").join(format!("{}-{}.save", scenario.name, scenario.seed))
 }
 
 /// Prepares a new run; it saves before its first episode.
@@ -65,7 +73,7 @@ pub fn prepare_new(run: NewRun<'_>) -> Result<PreparedRun, PrepareError> {
                 folder: folder.display().to_string(),
                 source,
             })?;
-            folder.join(format!("{}-{}.save", scenario.name, scenario.seed))
+            default_save(&scenario)
         }
     };
     let mut inputs: Vec<(&'static str, &Path)> = Vec::new();
@@ -82,6 +90,13 @@ pub fn prepare_new(run: NewRun<'_>) -> Result<PreparedRun, PrepareError> {
     let operator_script = run.operator.as_ref().map(|(_, path)| *path);
     let writer = SaveWriter::open(&save_path)?;
     let session = Session::new(scenario)?;
+    // Last of the checks, so that a save that is no file, locked or unwritable, or a broken
+    // scenario, is said as such first.
+    if !run.overwrite
+        && let Some(existing) = ExistingRun::find(&save_path, &out)
+    {
+        return Err(PrepareError::WouldReplace(existing));
+    }
     Ok(PreparedRun {
         session,
         settings: DriverSettings {

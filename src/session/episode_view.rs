@@ -8,6 +8,7 @@ use crate::math::Real;
 use crate::world::YumiWorld;
 use crate::world::kinematics::pose_at;
 use crate::world::table::TablePoint;
+use crate::world::table_state::TouchEffect;
 use crate::world::trace::ExecutionTrace;
 
 /// What the map shows of one episode, in table coordinates (metres).
@@ -27,6 +28,20 @@ pub struct EpisodeView {
     pub goal: Option<Goal>,
     /// Primitives executed.
     pub primitives: usize,
+    /// The disks' moves, in order: a disk follows the tip from its pick to its place.
+    pub carries: Vec<Carry>,
+}
+
+/// A disk carried: picked when the tip reached `picked_at` of the tip's path, put down
+/// where the path reached `placed_at` (`None`: still held when the policy ended).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Carry {
+    /// Which disk.
+    pub object: usize,
+    /// Index into the tip's path of the pick.
+    pub picked_at: usize,
+    /// Index into the tip's path of the place.
+    pub placed_at: Option<usize>,
 }
 
 impl EpisodeView {
@@ -41,6 +56,7 @@ impl EpisodeView {
             .iter()
             .flat_map(|p| p.tip_path.iter().map(|tip| project(tip.x, tip.y)))
             .collect();
+        let carries = carries(&trace);
         let touches = trace
             .primitives
             .iter()
@@ -78,6 +94,56 @@ impl EpisodeView {
             disks: [disk(0), disk(1)],
             goal: episode.goal.as_ref().map(|g| g.goal.clone()),
             primitives: trace.primitives.len(),
+            carries,
         })
     }
+
+    /// Where the disks are once the tip has gone `steps` points along its path, from
+    /// `starts` (the reset table); past the path's end, where the episode left them.
+    pub fn disks_at(&self, steps: usize, starts: [TablePoint; 2]) -> [TablePoint; 2] {
+        if steps >= self.tip_path.len() {
+            return self.disks;
+        }
+        let mut disks = starts;
+        for carry in self.carries.iter().filter(|c| c.picked_at <= steps) {
+            let at = match carry.placed_at {
+                Some(placed) if placed <= steps => placed,
+                _ => steps,
+            };
+            if let (Some(disk), Some(point)) = (disks.get_mut(carry.object), self.tip_path.get(at))
+            {
+                *disk = *point;
+            }
+        }
+        disks
+    }
+}
+
+/// The picks and places of a trace, as indices into its flattened tip path (a touch ends
+/// its primitive, so it happens at that primitive's last point).
+fn carries(trace: &ExecutionTrace) -> Vec<Carry> {
+    let mut carries: Vec<Carry> = Vec::new();
+    let mut steps = 0;
+    for primitive in &trace.primitives {
+        steps += primitive.tip_path.len();
+        let at = steps.saturating_sub(1);
+        match primitive.touch.as_ref().and_then(|t| t.effect) {
+            Some(TouchEffect::Picked(object)) => carries.push(Carry {
+                object,
+                picked_at: at,
+                placed_at: None,
+            }),
+            Some(TouchEffect::Placed(object)) => {
+                if let Some(carry) = carries
+                    .iter_mut()
+                    .rev()
+                    .find(|c| c.object == object && c.placed_at.is_none())
+                {
+                    carry.placed_at = Some(at);
+                }
+            }
+            _ => {}
+        }
+    }
+    carries
 }

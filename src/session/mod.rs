@@ -6,6 +6,8 @@
 //! `eval` and the leaves (`range`, `warning`, `input_file`). Never `run` or a front end:
 //! a session is what is stepped, not who steps it.
 
+pub mod answer_baseline;
+pub mod answer_effect;
 pub mod answer_preview;
 pub mod episode_view;
 pub mod interest_view;

@@ -7,6 +7,7 @@ use crate::eval::evaluation::Evaluation;
 use crate::learner::interest::ChoiceMode;
 use crate::learner::{Departure, Goal, Strategy};
 use crate::math::Real;
+use crate::session::answer_effect::AnswerEffect;
 use crate::session::request_view::RequestView;
 
 /// One episode as the console shows it.
@@ -87,6 +88,9 @@ pub enum SessionEvent {
         /// The answer's episode.
         episode: usize,
     },
+    /// What an answer's episode did (after its `Episode`): where it landed against the
+    /// goal, the spaces it reached, new or known, and its region's interest change.
+    AnswerLanded(Box<AnswerEffect>),
     /// The open request was declined.
     Declined(DeclinedBy),
     /// An operator injection ran; its episode follows as an `Episode`.

@@ -34,6 +34,47 @@ impl SuggestionPreview {
     pub fn buildable(&self) -> bool {
         self.policy_size.is_some()
     }
+
+    /// The kind of answer it is, as the inbox names it.
+    pub fn kind_name(&self) -> &'static str {
+        match self.answer {
+            ScriptAnswer::Pointing(_) => "pointing",
+            // Previews are of procedures and pointings only.
+            ScriptAnswer::Procedure(_) | ScriptAnswer::Decline => "procedure",
+        }
+    }
+
+    /// How far it lands from the goal; infinitely far when it reaches nothing there.
+    fn landing_or_far(&self) -> Real {
+        self.landing.unwrap_or(Real::INFINITY)
+    }
+}
+
+/// Of a request's two previews (procedure, pointing), the one a person reading the inbox
+/// would send, which is also what the stand-in operator sends (SPEC 3): the buildable one
+/// landing nearer the goal; on a tie (both missing the goal's space, say) the kind the
+/// request preferred. `None` when neither can be built. The one rule for the inbox's
+/// column, the form `t` fills and the `Top` answer rule.
+pub fn nearer_preview(
+    (procedure, pointing): &(SuggestionPreview, SuggestionPreview),
+    prefers_pointing: bool,
+) -> Option<&SuggestionPreview> {
+    match (procedure.buildable(), pointing.buildable()) {
+        (false, false) => None,
+        (true, false) => Some(procedure),
+        (false, true) => Some(pointing),
+        (true, true) => Some(
+            match procedure
+                .landing_or_far()
+                .total_cmp(&pointing.landing_or_far())
+            {
+                std::cmp::Ordering::Less => procedure,
+                std::cmp::Ordering::Greater => pointing,
+                std::cmp::Ordering::Equal if prefers_pointing => pointing,
+                std::cmp::Ordering::Equal => procedure,
+            },
+        ),
+    }
 }
 
 /// The teacher's answer to `request` in both kinds, previewed: (procedure, pointing).
@@ -129,5 +170,62 @@ fn unbuilt(answer: ScriptAnswer, problem: &str) -> SuggestionPreview {
         policy_size: None,
         problem: Some(problem.to_string()),
         landing: None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn preview(answer: ScriptAnswer, built: bool, landing: Option<Real>) -> SuggestionPreview {
+        SuggestionPreview {
+            answer,
+            policy_size: built.then_some(2),
+            problem: (!built).then(|| "not built".to_string()),
+            landing,
+        }
+    }
+
+    fn pair(
+        procedure: (bool, Option<Real>),
+        pointing: (bool, Option<Real>),
+    ) -> (SuggestionPreview, SuggestionPreview) {
+        (
+            preview(ScriptAnswer::Procedure(vec![]), procedure.0, procedure.1),
+            preview(ScriptAnswer::Pointing(vec![]), pointing.0, pointing.1),
+        )
+    }
+
+    fn chosen(previews: &(SuggestionPreview, SuggestionPreview), pointing: bool) -> Option<&str> {
+        nearer_preview(previews, pointing).map(SuggestionPreview::kind_name)
+    }
+
+    #[test]
+    fn the_nearer_buildable_kind_is_sent() {
+        let previews = pair((true, Some(0.3)), (true, Some(0.01)));
+        assert_eq!(chosen(&previews, false), Some("pointing"));
+        let previews = pair((true, Some(0.01)), (true, Some(0.3)));
+        assert_eq!(chosen(&previews, true), Some("procedure"));
+        // A preview that reaches nothing in the goal's space loses to one that does.
+        let previews = pair((true, None), (true, Some(2.0)));
+        assert_eq!(chosen(&previews, false), Some("pointing"));
+    }
+
+    #[test]
+    fn what_cannot_be_built_is_never_sent() {
+        let previews = pair((false, None), (true, Some(0.9)));
+        assert_eq!(chosen(&previews, false), Some("pointing"));
+        let previews = pair((true, Some(0.9)), (false, None));
+        assert_eq!(chosen(&previews, true), Some("procedure"));
+        assert_eq!(chosen(&pair((false, None), (false, None)), true), None);
+    }
+
+    #[test]
+    fn a_tie_goes_to_the_kind_the_request_preferred() {
+        let previews = pair((true, None), (true, None));
+        assert_eq!(chosen(&previews, true), Some("pointing"));
+        assert_eq!(chosen(&previews, false), Some("procedure"));
+        let previews = pair((true, Some(0.2)), (true, Some(0.2)));
+        assert_eq!(chosen(&previews, true), Some("pointing"));
     }
 }

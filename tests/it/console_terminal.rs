@@ -281,6 +281,13 @@ fn an_operator_answers_injects_saves_and_quits_and_the_journal_replays_the_run()
         s.contains("Inbox · ") && s.contains("> 1. #")
     });
     assert!(!status_line(&inbox).contains("WAITING"), "{inbox}");
+    // At full speed a request lives its 2,000 episodes for about a second, less than a
+    // person takes to answer (an answer to a request gone runs as an injection): 100
+    // episodes a second gives it 20 s, and the learner still runs while the form is open.
+    console.keys(&["-", "-", "-", "-"]);
+    console.wait_for("the speed at 100 a second", |s| {
+        status_line(s).contains("100/s")
+    });
 
     // The teacher's suggestion in the kind previewed nearer the goal, previewed, then
     // sent; the learner runs on while the form is open.
@@ -384,6 +391,38 @@ fn an_operator_answers_injects_saves_and_quits_and_the_journal_replays_the_run()
         String::from_utf8_lossy(&episodes),
         String::from_utf8_lossy(&replayed)
     );
+    reopened_beside(dir.path(), &scenario);
+}
+
+/// The same console opened again on the first session's save and run folder: it asks, and
+/// a new session beside it leaves the first one's save, journal and episodes byte for byte.
+fn reopened_beside(dir: &Path, scenario: &str) {
+    let run = dir.join("run");
+    let first = |name: &str| std::fs::read(run.join(name)).unwrap();
+    let (journal, episodes) = (first("operator_journal.ron"), first("episodes.csv"));
+    let save = std::fs::read(dir.join("console.save")).unwrap();
+    let again = TmuxSession::start("again", 160, 50, &console_command_on(dir, "", scenario));
+    let asked = again.wait_for_text("start a new one beside it");
+    assert!(asked.contains("holds a saved run"), "{asked}");
+    assert!(asked.contains("an operator's journal"), "{asked}");
+    again.keys(&["n", "Enter"]);
+    again.wait_for("the new session's console", |s| s.contains("Inbox · "));
+    let closed = again.quit();
+    assert!(closed.contains(&format!("{AFTER_CONSOLE} 0")), "{closed}");
+    assert!(
+        first("operator_journal.ron") == journal,
+        "the first journal changed"
+    );
+    assert!(
+        first("episodes.csv") == episodes,
+        "the first episodes changed"
+    );
+    assert!(
+        std::fs::read(dir.join("console.save")).unwrap() == save,
+        "the first save changed"
+    );
+    assert!(dir.join("console.2.save").is_file(), "no save beside");
+    assert!(dir.join("run.2").join("operator_journal.ron").is_file());
 }
 
 #[test]

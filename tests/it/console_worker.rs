@@ -13,6 +13,7 @@ use sgim::console::load_error::LoadError;
 use sgim::console::{Command, Worker};
 use sgim::run::Driver;
 use sgim::run::prepared_run::{NewRun, PreparedRun, ResumeRun, prepare_new, prepare_resume};
+use sgim::session::suggestion_preview::nearer_preview;
 use sgim::session::{AnswerRule, OperatorAction, Scenario, ScriptAnswer};
 
 const EPISODES: usize = 240;
@@ -56,15 +57,10 @@ fn operate_inbox(worker: &mut Worker) -> (usize, usize) {
         let fresh = episodes > 0 && episodes < EPISODES && !acted.contains(&episodes);
         let action = if fresh && episodes.is_multiple_of(40) && !inbox.is_empty() {
             let top = &inbox[0];
-            let (procedure, pointing) = top.previews.clone().expect("previewed in the console");
-            let land = |p: &sgim::session::suggestion_preview::SuggestionPreview| {
-                p.buildable().then(|| p.landing.unwrap_or(f64::INFINITY))
-            };
-            let answer = match (land(&procedure), land(&pointing)) {
-                (Some(a), Some(b)) if a < b => procedure.answer,
-                (Some(_), None) => procedure.answer,
-                _ => pointing.answer,
-            };
+            let previews = top.previews.as_ref().expect("previewed in the console");
+            let prefers_pointing = top.request.strategy == sgim::learner::Strategy::OperatorPolicy;
+            let answer = nearer_preview(previews, prefers_pointing)
+                .map_or(ScriptAnswer::Decline, |p| p.answer.clone());
             answered += 1;
             Some(OperatorAction::AnswerRequest(top.id().unwrap(), answer))
         } else if fresh && episodes.is_multiple_of(60) && inbox.len() > 1 {
@@ -73,17 +69,27 @@ fn operate_inbox(worker: &mut Worker) -> (usize, usize) {
         } else {
             None
         };
-        match action {
-            Some(action) => {
-                acted.insert(episodes);
-                worker.handle(Command::Act(action), &mut events);
-            }
-            None => {
-                worker.handle(Command::StepOnce, &mut events);
-                worker.work(Duration::from_secs(5), &mut events);
-            }
+        if action.is_some() {
+            acted.insert(episodes);
         }
+        act_or_step(worker, action, &mut events);
         events.clear();
+    }
+}
+
+/// One move of the scripted person: the action, or else one episode (one at a time, so
+/// every action lands at its episode).
+fn act_or_step(
+    worker: &mut Worker,
+    action: Option<OperatorAction>,
+    events: &mut Vec<sgim::console::WorkerEvent>,
+) {
+    match action {
+        Some(action) => worker.handle(Command::Act(action), events),
+        None => {
+            worker.handle(Command::StepOnce, events);
+            worker.work(Duration::from_secs(5), events);
+        }
     }
 }
 
@@ -104,6 +110,7 @@ fn new_worker(scenario: &Path, out: &Path, save: &Path) -> Worker {
         save: Some(save.to_path_buf()),
         save_every: Some(0),
         live: true,
+        overwrite: false,
     })
     .unwrap();
     worker_of(prepared)
@@ -147,19 +154,17 @@ fn operate(worker: &mut Worker, until: usize) {
         } else {
             None
         };
-        match action {
-            Some(action) => {
-                if matches!(action, OperatorAction::Inject(_) | OperatorAction::Rule(_)) {
-                    done_at.insert(episodes);
-                }
-                worker.handle(Command::Act(action), &mut events);
-            }
-            None => {
-                // One episode at a time, so every action lands at its episode.
-                worker.handle(Command::StepOnce, &mut events);
-                worker.work(Duration::from_secs(5), &mut events);
-                events.clear();
-            }
+        if matches!(
+            action,
+            Some(OperatorAction::Inject(_) | OperatorAction::Rule(_))
+        ) {
+            done_at.insert(episodes);
+        }
+        // After an action its events are kept: the next turn reads whether it was refused.
+        let stepping = action.is_none();
+        act_or_step(worker, action, &mut events);
+        if stepping {
+            events.clear();
         }
     }
 }

@@ -12,6 +12,7 @@ mod common;
 mod console_terminal;
 mod console_worker;
 mod demos;
+mod existing_runs;
 mod experiment;
 mod fuzz_loaders;
 mod inbox;

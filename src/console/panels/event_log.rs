@@ -1,24 +1,41 @@
 //! The event log: requests, answers, injections, evaluations, saves, errors, newest last.
+//! Long lines wrap, so what fits is counted in wrapped rows (ratatui's own count of a
+//! wrapped paragraph), from the newest line back: the newest entry always shows.
 
 use ratatui::Frame;
 use ratatui::layout::Rect;
+use ratatui::text::Line;
 use ratatui::widgets::{Paragraph, Wrap};
 
 use crate::console::model::Model;
 
-/// Draws the last lines of the log that fit into `area`.
+/// Draws the newest lines of the log that fit into `area`, wrapped.
 pub fn draw(frame: &mut Frame, area: Rect, model: &Model, focused: bool) {
     let block = super::titled("Events", focused);
-    let rows = usize::from(block.inner(area).height);
-    let start = model.log.len().saturating_sub(rows);
-    let text: Vec<ratatui::text::Line> = model
-        .log
-        .iter()
-        .skip(start)
-        .map(|line| ratatui::text::Line::from(line.clone()))
-        .collect();
+    let inner = block.inner(area);
+    let rows = usize::from(inner.height);
+    let wrap = Wrap { trim: false };
+    let mut shown: Vec<Line> = Vec::new();
+    let mut used = 0;
+    for line in model.log.iter().rev() {
+        if used >= rows {
+            break;
+        }
+        let line = Line::from(line.clone());
+        used += Paragraph::new(line.clone())
+            .wrap(wrap)
+            .line_count(inner.width)
+            .max(1);
+        shown.push(line);
+    }
+    shown.reverse();
+    // The oldest line shown may not fit whole: its first rows are scrolled away.
+    let overflow = u16::try_from(used.saturating_sub(rows)).unwrap_or(u16::MAX);
     frame.render_widget(
-        Paragraph::new(text).block(block).wrap(Wrap { trim: false }),
+        Paragraph::new(shown)
+            .block(block)
+            .wrap(wrap)
+            .scroll((overflow, 0)),
         area,
     );
 }

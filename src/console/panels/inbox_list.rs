@@ -11,8 +11,9 @@ use ratatui::widgets::Paragraph;
 
 use crate::console::model::Model;
 use crate::console::panels::palette::WAITING;
-use crate::math::Real;
+use crate::learner::Strategy;
 use crate::session::RequestView;
+use crate::session::suggestion_preview::nearer_preview;
 
 /// Draws the list into `area`, one request a row (as many as fit).
 pub fn draw(frame: &mut Frame, area: Rect, model: &Model) {
@@ -66,26 +67,18 @@ pub fn row_text(rank: usize, request: &RequestView, episodes: usize) -> String {
 
 /// Where the suggestion lands, the nearer kind named; or that it cannot be built.
 fn landing_text(request: &RequestView) -> String {
-    let Some((procedure, pointing)) = &request.previews else {
+    let Some(previews) = &request.previews else {
         return if request.answerable {
             "answerable".to_string()
         } else {
             "not answerable yet".to_string()
         };
     };
-    let landing = |p: &crate::session::suggestion_preview::SuggestionPreview| {
-        p.buildable().then(|| p.landing.unwrap_or(Real::INFINITY))
-    };
-    let best = [
-        ("procedure", landing(procedure)),
-        ("pointing", landing(pointing)),
-    ]
-    .into_iter()
-    .filter_map(|(name, d)| d.map(|d| (name, d)))
-    .min_by(|a, b| a.1.total_cmp(&b.1));
+    let prefers_pointing = request.request.strategy == Strategy::OperatorPolicy;
+    let best = nearer_preview(previews, prefers_pointing).map(|p| (p.kind_name(), p.landing));
     match best {
-        Some((name, d)) if d.is_finite() => format!("{name} lands {d:.3}"),
-        Some((name, _)) => format!("{name} misses the space"),
+        Some((name, Some(d))) => format!("{name} lands {d:.3}"),
+        Some((name, None)) => format!("{name} misses the space"),
         None => "cannot be built yet".to_string(),
     }
 }

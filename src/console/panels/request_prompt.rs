@@ -45,6 +45,11 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model, compact: bool) -> Opti
     let title = match (&s.request, &model.mode) {
         (_, Mode::Form(form)) if form.purpose == FormPurpose::Inject => " Inject ".to_string(),
         (Some(request), _) => format!(" Request · {} ", request.strategy_name),
+        _ if inbox_mode && model.expired > 0 => format!(
+            " Inbox · {} open · {} expired unanswered ",
+            s.inbox.len(),
+            model.expired
+        ),
         _ if inbox_mode => format!(" Inbox · {} open ", s.inbox.len()),
         _ => " Request ".to_string(),
     };

@@ -27,8 +27,13 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model, focused: bool) -> Opti
         .pointer
         .map(|[x, y]| format!(" pointer ({x:+.3}, {y:+.3}) m "))
         .unwrap_or_default();
+    let title = match &model.replay {
+        // Short enough for the 80-column layout's map.
+        Some(replay) => format!("Replay: episode {} (any key skips)", replay.view.number),
+        None => "Table".to_string(),
+    };
     let block =
-        super::titled("Table", focused).title_bottom(TextLine::from(pointer).right_aligned());
+        super::titled(&title, focused).title_bottom(TextLine::from(pointer).right_aligned());
     let Some(map) = model.snapshot.map.clone() else {
         frame.render_widget(Paragraph::new("this world has no table").block(block), area);
         return None;
@@ -48,14 +53,24 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model, focused: bool) -> Opti
         .y_bounds([lower[1], upper[1]])
         .paint(move |ctx| {
             paint_table(ctx, &map);
-            let disks = model
-                .snapshot
-                .episode
-                .as_ref()
-                .map_or(map.table.object_starts, |e| e.disks);
-            if let Some(episode) = &model.snapshot.episode {
-                paint_episode(ctx, episode);
-            }
+            let starts = map.table.object_starts;
+            let disks = match (&model.replay, &model.snapshot.episode) {
+                (Some(replay), _) => {
+                    let steps = replay.steps();
+                    if replay.complete() {
+                        paint_episode(ctx, &replay.view);
+                    } else {
+                        let shown = replay.view.tip_path.get(..steps).unwrap_or_default();
+                        polyline(ctx, shown, TIP_PATH);
+                    }
+                    replay.view.disks_at(steps, starts)
+                }
+                (None, Some(episode)) => {
+                    paint_episode(ctx, episode);
+                    episode.disks
+                }
+                (None, None) => starts,
+            };
             ctx.layer();
             for (disk, color) in disks.iter().zip([DISK_ONE, DISK_TWO]) {
                 ctx.draw(&Circle {
