@@ -26,6 +26,22 @@ pub struct Cli {
 pub enum Command {
     /// Validate a scenario and print the world's facts and its table reachability (a
     /// warning on stderr below 90%).
+    ///
+    /// Validates a scenario and prints the world's facts: the arm, its collision shapes and
+    /// the collision pairs tested (the arm's own, the torso, the left arm, obstacles), the
+    /// work surface, the table geometry, the objects, the DMP constants, the outcome
+    /// spaces, and the reachability figure (the share of a 40 x 40 grid of table points the
+    /// tip can touch with a collision-free posture). With `--compose`, instead executes
+    /// every PolicyTeacher1 x PolicyTeacher2 demonstration pair in both orders and prints
+    /// the share that moves both objects (`--json`: `pairs`, `both_moved`,
+    /// `compose_share`). Below 90% reachable, plain `check` warns on stderr (exit 0),
+    /// naming the scenario and suggesting `--place-table`. With `--place-table`, instead
+    /// searches table placements in front of the arm on its work surface (distance from the
+    /// base and lateral offset on a lattice derived from the arm's reach, computed from its
+    /// kinematic chain; object starts kept valid) and prints the current and the best
+    /// placement's reachable points and a `table: (centre: (x, y), ...)` fragment to paste
+    /// into the scenario's `world: Arm(...)` (`--json`: `current`, `best`, `fragment`,
+    /// `lattice`, `full_sweeps`, `seconds`, ...; about 40 s on the embedded YuMi).
     #[command(group(clap::ArgGroup::new("mode").args(["compose", "place_table"])))]
     Check {
         /// Scenario file (RON); the embedded default when omitted.
@@ -48,33 +64,120 @@ pub enum Command {
     /// Open the operator's console on a scenario (the embedded operator scenario when
     /// omitted), or on a save with --resume: watch the learner, answer its requests from
     /// the inbox, teach, save, load.
+    ///
+    /// Opens the operator's console on the embedded operator scenario
+    /// (`scenarios/yumi_operator.ron`: SGIM-PB, its teachers and the inbox), another
+    /// scenario or a save. It writes the same run folder as `sgim run` (plus
+    /// `operator_journal.ron` and `console.log`, where warnings go while the console owns
+    /// the terminal), autosaves as it does, and saves on quit. Without a terminal on
+    /// standard output it says so, points to `sgim run`, and exits with code 2.
     Console(ConsoleArgs),
     /// Run a scenario headless to its episode budget and write its outputs (eval.csv,
     /// episodes.csv, policy_sizes.csv, strategy_choices.csv, summary.json, SVG figures).
+    ///
+    /// Runs a scenario (the embedded default without one) headless to its budget, with a
+    /// progress bar on stderr when it is a terminal. Writes into DIR (default
+    /// `runs/<scenario>-<seed>/`): `eval.csv`, `episodes.csv` (its `duration_s` column: the
+    /// robot time of the episode's policy within the URDF joint velocity limits),
+    /// `policy_sizes.csv`, `strategy_choices.csv` (header
+    /// `space,strategy,uniform,interest`: episodes per goal space and strategy whose draw
+    /// was uniform, or interest-driven, a region drawn by interest), `summary.json` (with
+    /// `interest_shares`: per space, per strategy, the share of the space's interest-driven
+    /// draws; `{}` for a space with none), and the figures `evaluation.svg`,
+    /// `strategies.svg`, `policy_sizes.svg`. Saves before the first episode, every N
+    /// episodes (the scenario's `autosave_every`, 1,000; written on a thread of its own
+    /// while learning goes on) and at the end into PATH (default
+    /// `saves/<scenario>-<seed>.save`; see the README's "Saves"). A bad argument, scenario, benchmark,
+    /// script, output folder or save path stops it before the first episode, with a message
+    /// naming the file and position; so does a save or run folder that holds a run already,
+    /// unless `--overwrite` (see the README's "Nothing you made is replaced" above).
     Run(RunArgs),
     /// Continue a saved run exactly where it stopped; its outputs continue the earlier ones
     /// (in the run's own folder, its CSVs are cut back to where the save recorded them and
     /// continued; elsewhere they are written anew from the save). A format-2 save is
     /// converted to format 3. With `--save NEW`, branch instead: continue into a new save
     /// and run folder, leaving SAVE and its folder as they are.
+    ///
+    /// Continues a save exactly where it stopped (N more episodes, or to the saved budget).
+    /// In the run's own folder (the default) `eval.csv` and `episodes.csv` are first cut
+    /// back to where the save recorded them, then continued, so rows written after the save
+    /// by a run that crashed are dropped; in another folder, or when they are gone, they
+    /// are written anew from the save's history. A format-2 save is converted to format 4
+    /// at once ("converted from format 2"); saves of formats 2 and 3 resume in the waiting
+    /// protocol they were made in. `--operator` applies a script to the continued run (its
+    /// actions before the save's episode are skipped, with one warning; its `Fixed` answers
+    /// start from the first); a learner saved without the operator strategies keeps without
+    /// them, so a script that answers requests is refused for it. **Branching**, for "what
+    /// if" experiments (one learner, two ways of teaching it): with `--save NEW` the run
+    /// continues into NEW (which must not exist yet; naming SAVE is a plain resume) and a
+    /// new folder (`--out`, default `runs/<stem of NEW>`, never SAVE's own), its CSVs
+    /// starting with the saved history; SAVE and its folder are only read, not locked, so
+    /// branches of one save may run at once. Without a script or `--seed`, a branch equals
+    /// the straight run; `--seed S` gives the learner a fresh generator seeded with S at
+    /// the branch point (the world's execution noise stays keyed by the scenario's seed).
     Resume(ResumeArgs),
     /// Compare algorithms over seeds: every scenario x algorithm x seed x evaluation mode
     /// as an independent headless run in its own folder of DIR, `--jobs` at a time, plus
     /// the "teachers" reference. Runs already complete in DIR are not run again; a run that
     /// fails is reported and the others go on. `sgim report DIR` draws the comparison.
+    ///
+    /// Runs every scenario x algorithm x seed (0 to N-1, default 3) x evaluation mode as an
+    /// independent headless run, J at a time (the machine's cores), each in
+    /// `DIR/<scenario>-<algorithm>-<seed>-<mode>/` with its save beside it (written at the
+    /// start and the end), plus the "teachers" reference; one progress bar for all
+    /// (episodes done, episodes per second, time left, runs done). Without scenarios it
+    /// runs the embedded default with the paper's four algorithms (random-policy,
+    /// sagg-riac, sgim-acts, sgim-pb). A run whose folder holds it complete (its
+    /// `summary.json`) is not run again, so the same command resumes an interrupted
+    /// experiment; a run that fails is reported and the others go on (exit code 1 at the
+    /// end). It appends its record to `DIR/experiment.json` (`experiment-shard-K-of-N.json`
+    /// for a shard), a log with one entry per invocation: each run's status and seconds,
+    /// and the wall time. `--plan` prints the runs not yet complete as one ready `sgim run`
+    /// command per line instead; `--shard K/N` keeps the K-th of N slices (dealt
+    /// round-robin). `--operator SCRIPT` (repeatable) makes one arm per script beside the
+    /// arm "alone" without one, every run of it with the operator strategies and the script
+    /// (`DIR/<scenario>-<algorithm>-<script stem>-<seed>-<mode>/`); `sgim report` then adds
+    /// a teaching table (answers, final errors, first reach of each space, error reduction
+    /// per answer, the Welch p against "alone"), as in `docs/results/teaching/`. See
+    /// "Experiments" and `docs/experiments.md`.
     Experiment(ExperimentArgs),
     /// Merge run folders (experiments' folders, or single runs, gathered from anywhere)
     /// into a report: the paper's figures 4 to 7 as SVG, mean and spread over seeds, and
     /// `report.md` with the final errors, the timing and the paper's claims checked.
+    ///
+    /// Gathers the run folders in the DIRs (an experiment's folder, shards' folders from
+    /// other machines, or run folders; the same run found twice counts once; a folder with
+    /// a run's CSVs but no `summary.json`, unfinished, is left out and named on stderr) and
+    /// writes into REPORT_DIR (default `report/`) `report.md` (final errors per algorithm
+    /// and space, mean +- std over seeds, per evaluation mode; the timing; the paper's five
+    /// claims, each holds / holds in part / does not hold / cannot be checked, with its
+    /// numbers and tests) and the figures `fig4_global_<mode>.svg`,
+    /// `fig5_spaces_<mode>.svg`, `fig6_strategies.svg`, `fig6_goal_spaces.svg`,
+    /// `fig7_policy_sizes.svg`. `--findings`: a Markdown file whose `## Claim N` sections
+    /// are put under their claims (why a claim does not hold is analysis; it survives a
+    /// regenerated report). The same runs give the same report byte for byte, however they
+    /// were gathered.
     Report(ReportArgs),
     /// Summarise a save (scenario, episodes, spaces reached, last errors, strategy counts)
     /// without resuming it.
+    ///
+    /// Summarises a save of either format: format, scenario, episodes, spaces reached, last
+    /// errors, strategy counts, an open operator request.
     Inspect {
         /// The save file.
         save: PathBuf,
     },
     /// Generate the policy teachers' demonstration sets by IK-seeded optimisation in the
     /// simulator and write them as RON (the committed sets are `assets/demos/`, seed 0).
+    ///
+    /// Regenerates the policy teachers' demonstrations by IK-seeded optimisation in the
+    /// simulator, each touch refined against mimicry's noise, and prints per teacher the
+    /// share of noisy repetitions (N(0, 0.02^2)) that reach its spaces (the committed sets
+    /// in `assets/demos/` are seed 0; about 6 minutes). With `--scenario`, makes the sets
+    /// for that scenario's arm and table and writes them to `--out DIR` or, without it, the
+    /// scenario's `world.demos` folder. `--quick`: 3, 2, 2 and 2 demonstrations with much
+    /// shorter searches (about 10 s on the YuMi), for tests and first trials, not
+    /// experiments.
     Demos {
         /// Make the sets for this scenario's arm and table (its `world.urdf`, `tip_link`,
         /// `table`, `surface_z`...); the embedded YuMi when omitted.
@@ -97,6 +200,14 @@ pub enum Command {
     /// Measure the speed of a part of sgim; without a target, every benchmark in turn
     /// (world, learner, a save of the learner's session, console) and one table of their
     /// figures.
+    ///
+    /// Runs every benchmark below in turn, each at its own default size unless told
+    /// (`--episodes` sizes the learner and the console, `--primitives` and `--seed` the
+    /// world): the world, the learner, the save (a save of the learner's session as it
+    /// ended, in a temporary folder), and the console (in a build with the `tui` feature);
+    /// prints one table, a line per figure (benchmark, figure, value, unit), or with
+    /// `--json` one object whose keys `world`, `learner`, `save`, `console` each hold that
+    /// target's own `--json` report. About 16 s at the defaults (`docs/performance.md`).
     #[command(args_conflicts_with_subcommands = true)]
     Bench {
         /// What to measure (every benchmark when omitted).
@@ -106,6 +217,59 @@ pub enum Command {
         #[command(flatten)]
         all: AllBenchArgs,
     },
+    /// Print the command reference (docs/cli.md) from this help.
+    #[command(hide = true)]
+    CliReference,
+}
+
+/// The command reference, `docs/cli.md`: every command's help as `sgim CMD --help` prints
+/// it, at 100 columns, so the document and the program never disagree (a test compares
+/// them; `sgim cli-reference > docs/cli.md` remakes it).
+pub fn reference() -> String {
+    use clap::CommandFactory;
+    let mut top = Cli::command().term_width(100);
+    top.build();
+    let mut text = String::from(
+        "# sgim command reference\n\nEvery command's `--help`, as the program prints it \
+         (made by `sgim cli-reference > docs/cli.md`; a test checks the two agree). The \
+         README keeps one line per command.\n",
+    );
+    let mut sections = vec![("sgim".to_string(), top.clone())];
+    collect(&top, "sgim", &mut sections);
+    for (name, mut command) in sections {
+        let help = command.render_long_help().to_string();
+        let help: Vec<&str> = help.lines().map(str::trim_end).collect();
+        text.push_str(&format!(
+            "\n## `{name}`\n\n```text\n{}\n```\n",
+            help.join("\n")
+        ));
+    }
+    text
+}
+
+/// Every visible subcommand under `command`, depth first, with its full name.
+fn collect(command: &clap::Command, name: &str, into: &mut Vec<(String, clap::Command)>) {
+    for sub in command.get_subcommands().filter(|s| !s.is_hide_set()) {
+        if sub.get_name() == "help" {
+            continue;
+        }
+        let full = format!("{name} {}", sub.get_name());
+        into.push((full.clone(), sub.clone()));
+        collect(sub, &full, into);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn docs_cli_md_is_the_programs_own_help() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/cli.md");
+        let written = std::fs::read_to_string(path).unwrap_or_default();
+        assert!(
+            written == super::reference(),
+            "docs/cli.md differs from the help: remake it with `cargo run --release -- cli-reference > docs/cli.md`"
+        );
+    }
 }
 
 /// Arguments of `sgim console`.
@@ -349,6 +513,11 @@ pub struct AllBenchArgs {
 pub enum BenchTarget {
     /// Load a save and write it again in a scratch folder, in the format in use (a RON
     /// header and a postcard body) and as all-RON format 2: sizes and times.
+    ///
+    /// Loads a save, writes it again in a scratch folder beside it (removed after; the save
+    /// is only read) in the format in use and as all-RON format 2, and loads both back:
+    /// `bytes`, `load_seconds`, `save_seconds` of the format in use (4), `ron_bytes`,
+    /// `ron_load_seconds`, `ron_save_seconds` of format 2.
     Save {
         /// The save file.
         save: PathBuf,
@@ -358,6 +527,9 @@ pub enum BenchTarget {
     },
     /// Step a scenario's session without writing files: episodes per second, microseconds
     /// per episode apart from evaluations, and per segment of the run.
+    ///
+    /// Steps a scenario's session without writing files: episodes per second, microseconds
+    /// per episode apart from evaluations, and per segment of K episodes.
     Learner {
         /// Scenario file (RON); the embedded default when omitted.
         scenario: Option<PathBuf>,
@@ -374,6 +546,16 @@ pub enum BenchTarget {
     /// Run the same session headless, then under the console (worker thread, 160 x 50
     /// frames at 30 a second on a test backend, a key every 100 ms): the ratio of their
     /// paces, frame times, key-to-frame latency.
+    ///
+    /// Runs the same session (N = 5,000 episodes) headless through the driver, then under
+    /// the console: the worker on its thread, the UI loop drawing 160 x 50 frames (at most
+    /// 30 a second) on ratatui's TestBackend, a key every 100 ms:
+    /// `headless_episodes_per_second`, `console_episodes_per_second`, `ratio`,
+    /// `frame_ms_p50`, `frame_ms_p99`, `key_to_frame_ms_p99`. For a scenario with the
+    /// operator strategies (`scenarios/yumi_operator.ron`), also the console's pace of the
+    /// same learner without them (`console_without_operator_episodes_per_second`,
+    /// `operator_pace_ratio`: with over without; the inbox must not slow the learner) and
+    /// what the inbox did (`requests_filed`, `requests_expired`, `inbox_mean`).
     Console {
         /// Scenario file (RON); the embedded default when omitted.
         scenario: Option<PathBuf>,
@@ -386,6 +568,11 @@ pub enum BenchTarget {
     },
     /// Execute seeded random primitives from the start posture: primitives per second, the
     /// cost of a simulation step against bare forward kinematics, and what they did.
+    ///
+    /// Executes N (20,000) seeded random primitives from the start posture, one thread:
+    /// primitives per second, ns per simulation step, ns of bare forward kinematics of the
+    /// same postures, their ratio, and the shares that touched the table, picked an object
+    /// up, or collided.
     World {
         /// Scenario file (RON); the embedded default when omitted.
         #[arg(long)]

@@ -64,6 +64,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             quick,
         }) => commands::demos::demos(scenario.as_deref(), out, seed, quick)?,
         Some(Command::Bench { target, all }) => commands::bench::bench(target, all)?,
+        Some(Command::CliReference) => print!("{}", cli::reference()),
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -595,3 +595,195 @@ fn the_event_log_shows_its_newest_line_when_lines_wrap() {
     assert!(screen.contains("the newest line"), "{screen}");
     assert!(screen.contains("line 39:"), "{screen}");
 }
+
+#[test]
+fn space_pauses_even_while_a_request_waits_and_its_countdown_stops() {
+    let (worker, _dir) = worker_at_first_request();
+    let snapshot = worker.snapshot();
+    let timeout = snapshot.timeout_s;
+    let mut model = model_of(snapshot);
+    let commands = model.update(Message::Key(Key::Char(' ')));
+    assert_eq!(commands, vec![Command::Pause(true)]);
+    assert_eq!(
+        model.message.as_ref().map(|m| m.0.as_str()),
+        Some("paused (space resumes)")
+    );
+    let commands = model.update(Message::Tick(timeout * 2.0));
+    assert!(commands.is_empty(), "declined while paused: {commands:?}");
+    assert_eq!(model.countdown.left(), Some(timeout));
+    let commands = model.update(Message::Key(Key::Char(' ')));
+    assert_eq!(commands, vec![Command::Pause(false)]);
+}
+
+#[test]
+fn q_asks_when_episodes_are_unsaved_and_q_again_quits_as_the_help_says() {
+    let (mut snapshot, _dir) = running_snapshot();
+    snapshot.unsaved = 14;
+    let mut model = model_of(snapshot);
+    assert!(model.update(Message::Key(Key::Char('q'))).is_empty());
+    assert_eq!(model.mode, Mode::Confirm(Confirm::Quit));
+    let prompt = text(&render(&mut model, 160, 50));
+    assert!(prompt.contains("y (or q) quits"), "{prompt}");
+    assert_eq!(
+        model.update(Message::Key(Key::Char('q'))),
+        vec![Command::Quit]
+    );
+    // While the run finishes, q quits at once.
+    let _ = model.update(Message::Key(Key::Char('q')));
+    assert!(model.exit);
+}
+
+#[test]
+fn r_opens_the_rules_menu_and_nothing_changes_until_one_is_chosen() {
+    let (snapshot, _dir) = running_snapshot();
+    let mut model = model_of(snapshot);
+    assert!(model.update(Message::Key(Key::Char('r'))).is_empty());
+    assert_eq!(model.mode, Mode::RuleMenu);
+    assert!(model.update(Message::Key(Key::Char('x'))).is_empty());
+    assert_eq!(
+        model.mode,
+        Mode::RuleMenu,
+        "another key leaves the menu open"
+    );
+    assert!(model.update(Message::Key(Key::Esc)).is_empty());
+    assert_eq!(model.mode, Mode::Normal);
+    let _ = model.update(Message::Key(Key::Char('r')));
+    let commands = model.update(Message::Key(Key::Char('2')));
+    assert_eq!(
+        commands,
+        vec![Command::Act(OperatorAction::Rule(
+            crate::session::AnswerRule::Teacher("ProceduralTeacher2".parse().unwrap())
+        ))]
+    );
+    let _ = model.update(Message::Key(Key::Char('r')));
+    let commands = model.update(Message::Key(Key::Char('d')));
+    assert_eq!(
+        commands,
+        vec![Command::Act(OperatorAction::Rule(
+            crate::session::AnswerRule::Decline
+        ))]
+    );
+}
+
+#[test]
+fn a_message_fades_after_a_few_seconds_and_an_error_after_twice_that() {
+    let mut model = Model::new(false);
+    model.say("sent");
+    let _ = model.update(Message::Tick(4.0));
+    assert!(model.message.is_some());
+    let _ = model.update(Message::Tick(1.5));
+    assert!(model.message.is_none(), "an old message stays");
+    model.complain("point 1 lies off the table");
+    let _ = model.update(Message::Tick(6.0));
+    assert!(model.message.is_some(), "an error reads longer");
+    let _ = model.update(Message::Tick(5.0));
+    assert!(model.message.is_none());
+}
+
+#[test]
+fn typed_lines_edit_as_in_a_shell_and_a_paste_is_one_edit() {
+    let mut model = Model::new(false);
+    let _ = model.update(Message::Key(Key::Char(':')));
+    let pasted = format!("inject pointing {}\n", "0.1 0.1 ".repeat(1_000));
+    let _ = model.update(Message::Paste(pasted));
+    let Mode::CommandLine(line, _) = &model.mode else {
+        panic!("the line closed: {:?}", model.mode)
+    };
+    assert!(line.starts_with("inject pointing 0.1 0.1"), "{line}");
+    assert!(!line.contains('\n'), "a pasted newline would run the line");
+    let _ = model.update(Message::Key(Key::CtrlU));
+    assert_eq!(model.mode, Mode::CommandLine(String::new(), None));
+    for c in "save runs/a b".chars() {
+        let _ = model.update(Message::Key(Key::Char(c)));
+    }
+    let _ = model.update(Message::Key(Key::CtrlW));
+    assert_eq!(
+        model.mode,
+        Mode::CommandLine("save runs/a ".to_string(), None)
+    );
+    let _ = model.update(Message::Key(Key::CtrlW));
+    assert_eq!(model.mode, Mode::CommandLine("save ".to_string(), None));
+    // Save-as opens filled with the save's path: Ctrl-U clears it in one key.
+    let mut model = Model::new(false);
+    model.snapshot.save_path = Some("saves/a-very-long-name-0.save".into());
+    let _ = model.update(Message::Key(Key::Char('S')));
+    let _ = model.update(Message::Key(Key::CtrlU));
+    assert_eq!(
+        model.mode,
+        Mode::Path(
+            crate::console::mode::PathPurpose::SaveAs,
+            String::new(),
+            None
+        )
+    );
+}
+
+#[test]
+fn an_injection_typed_on_the_command_line_says_what_it_queued() {
+    let (snapshot, _dir) = running_snapshot();
+    let mut model = model_of(snapshot);
+    let _ = model.update(Message::Key(Key::Char(':')));
+    for c in "inject pointing -0.12 0 0.1 0.1".chars() {
+        let _ = model.update(Message::Key(Key::Char(c)));
+    }
+    let commands = model.update(Message::Key(Key::Enter));
+    assert_eq!(commands.len(), 1, "{commands:?}");
+    assert_eq!(
+        model.message.as_ref().map(|m| m.0.as_str()),
+        Some("queued: a pointing through 2 points, the next episode")
+    );
+}
+
+#[test]
+fn a_finished_run_given_a_larger_budget_goes_on() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut worker = worker(operator_scenario(60), dir.path());
+    let mut events = Vec::new();
+    worker.work(std::time::Duration::from_secs(30), &mut events);
+    for _ in 0..1_000 {
+        if worker.snapshot().state == RunState::Finished {
+            break;
+        }
+        worker.work(std::time::Duration::from_secs(1), &mut events);
+    }
+    assert_eq!(worker.snapshot().state, RunState::Finished);
+    assert_eq!(worker.driver().unwrap().episodes(), 60);
+    worker.handle(Command::Act(OperatorAction::Budget(80)), &mut events);
+    assert_eq!(worker.snapshot().state, RunState::Running);
+    for _ in 0..1_000 {
+        if worker.snapshot().state == RunState::Finished {
+            break;
+        }
+        worker.work(std::time::Duration::from_secs(1), &mut events);
+    }
+    assert_eq!(worker.driver().unwrap().episodes(), 80);
+}
+
+#[test]
+fn tab_to_the_log_then_arrows_and_pages_scroll_it_and_end_comes_back() {
+    let (snapshot, _dir) = running_snapshot();
+    let mut model = model_of(snapshot);
+    for i in 0..60 {
+        model.log_line(format!("entry {i}"));
+    }
+    while model.panel != crate::console::mode::Panel::Log {
+        let _ = model.update(Message::Key(Key::Tab));
+    }
+    let screen = text(&render(&mut model, 160, 50));
+    assert!(screen.contains("entry 59"), "{screen}");
+    let _ = model.update(Message::Key(Key::PageUp));
+    let _ = model.update(Message::Key(Key::Up));
+    assert_eq!(model.log_scroll, 11);
+    let screen = text(&render(&mut model, 160, 50));
+    assert!(
+        screen.contains("entry 48") && !screen.contains("entry 59"),
+        "{screen}"
+    );
+    assert!(screen.contains("11 back"), "{screen}");
+    // A new entry keeps the view where it was.
+    model.log_line("entry 60");
+    assert_eq!(model.log_scroll, 12);
+    let _ = model.update(Message::Key(Key::End));
+    let screen = text(&render(&mut model, 160, 50));
+    assert!(screen.contains("entry 60"), "{screen}");
+}

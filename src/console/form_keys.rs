@@ -7,7 +7,9 @@ use std::path::PathBuf;
 use crate::console::command::Command;
 use crate::console::command_line::{TypedCommand, parse_command};
 use crate::console::form::{Form, FormKind, FormPurpose};
-use crate::console::keymap::{FORM_KEYS, FormAction, LineAction, action_of, line_action};
+use crate::console::keymap::{
+    FORM_KEYS, FormAction, LineAction, action_of, edit_line, line_action,
+};
 use crate::console::message::Key;
 use crate::console::mode::{Mode, PathPurpose};
 use crate::console::model::Model;
@@ -115,9 +117,10 @@ impl Model {
                 }
                 return;
             }
-            Some(LineAction::Erase) if text.pop().is_none() => return,
-            Some(LineAction::Type(c)) => text.push(c),
-            Some(LineAction::Erase) | None => {}
+            // Backspace on an empty line leaves it.
+            Some(LineAction::Erase) if text.is_empty() => return,
+            Some(action) => edit_line(&mut text, action),
+            None => {}
         }
         let error = if key == Key::Enter { error } else { None };
         self.mode = Mode::CommandLine(text, error);
@@ -132,6 +135,18 @@ impl Model {
                         self.complain(error.to_string());
                         return;
                     }
+                }
+                if let OperatorAction::Inject(answer) = &action {
+                    let what = match answer {
+                        ScriptAnswer::Procedure(steps) => {
+                            format!("a procedure of {} steps", steps.len())
+                        }
+                        ScriptAnswer::Pointing(points) => {
+                            format!("a pointing through {} points", points.len())
+                        }
+                        ScriptAnswer::Decline => "nothing".to_string(),
+                    };
+                    self.say(format!("queued: {what}, the next episode"));
                 }
                 commands.push(Command::Act(action));
             }
@@ -168,10 +183,7 @@ impl Model {
                 }
                 return;
             }
-            Some(LineAction::Erase) => {
-                text.pop();
-            }
-            Some(LineAction::Type(c)) => text.push(c),
+            Some(action) => edit_line(&mut text, action),
             None => {}
         }
         self.mode = Mode::Path(purpose, text, None);

@@ -94,6 +94,10 @@ pub enum LineAction {
     Type(char),
     /// Erase the last character.
     Erase,
+    /// Erase the last word (Ctrl-W, as in a shell).
+    EraseWord,
+    /// Erase the whole line (Ctrl-U).
+    Clear,
     /// Run the line.
     Submit,
     /// Leave the line.
@@ -182,6 +186,11 @@ pub const FORM_KEYS: &[Binding<FormAction>] = &[
     bind(Key::Down, FormAction::MoveCrosshair(0, -1)),
     bind(Key::Left, FormAction::MoveCrosshair(-1, 0)),
     bind(Key::Right, FormAction::MoveCrosshair(1, 0)),
+    // Shift + arrow: five steps (5 cm).
+    bind(Key::ShiftArrow(0, 1), FormAction::MoveCrosshair(0, 5)),
+    bind(Key::ShiftArrow(0, -1), FormAction::MoveCrosshair(0, -5)),
+    bind(Key::ShiftArrow(-1, 0), FormAction::MoveCrosshair(-5, 0)),
+    bind(Key::ShiftArrow(1, 0), FormAction::MoveCrosshair(5, 0)),
     bind(Key::Enter, FormAction::Submit),
 ];
 
@@ -208,8 +217,28 @@ pub fn line_action(key: Key) -> Option<LineAction> {
         Key::Esc => Some(LineAction::Cancel),
         Key::Enter => Some(LineAction::Submit),
         Key::Backspace => Some(LineAction::Erase),
+        Key::CtrlW => Some(LineAction::EraseWord),
+        Key::CtrlU => Some(LineAction::Clear),
         Key::Char(c) => Some(LineAction::Type(c)),
         _ => None,
+    }
+}
+
+/// Applies an editing action to a typed line (`Submit` and `Cancel` leave it).
+pub fn edit_line(text: &mut String, action: LineAction) {
+    match action {
+        LineAction::Type(c) => text.push(c),
+        LineAction::Erase => {
+            text.pop();
+        }
+        LineAction::EraseWord => {
+            let kept = text
+                .trim_end()
+                .trim_end_matches(|c: char| !c.is_whitespace());
+            text.truncate(kept.len());
+        }
+        LineAction::Clear => text.clear(),
+        LineAction::Submit | LineAction::Cancel => {}
     }
 }
 
@@ -257,7 +286,7 @@ pub const NORMAL_HELP: &[&[HelpEntry]] = &[
     ],
     &[entry(
         &[NormalAction::CycleRule],
-        "requests: ask me, a teacher's rule (1-4), decline all",
+        "requests menu: a ask me, 1-4 a teacher's rule, d decline all",
     )],
     &[
         entry(&[NormalAction::Save], "save"),
@@ -269,7 +298,7 @@ pub const NORMAL_HELP: &[&[HelpEntry]] = &[
     )],
     &[entry(
         &[NormalAction::Quit],
-        "quit (asks when episodes are unsaved; a second q forces)",
+        "quit, saving first (asks if unsaved: q q); q again: at once",
     )],
     &[
         entry(&[NormalAction::NextPanel], "next panel"),
@@ -308,6 +337,15 @@ pub const NORMAL_HELP: &[&[HelpEntry]] = &[
 /// goes back through the panels Tab goes forward through, Esc clears the message.
 pub const UNLISTED: [NormalAction; 2] = [NormalAction::PreviousPanel, NormalAction::ClearMessage];
 
+fn arrow_name(dx: i8, dy: i8) -> &'static str {
+    match (dx, dy) {
+        (0, 1) => "Up",
+        (0, _) => "Down",
+        (-1, _) => "Left",
+        _ => "Right",
+    }
+}
+
 /// A key as the help names it.
 pub fn key_label(key: Key) -> String {
     match key {
@@ -324,6 +362,12 @@ pub fn key_label(key: Key) -> String {
         Key::Right => "Right".to_string(),
         Key::CtrlC => "Ctrl-C".to_string(),
         Key::CtrlD => "Ctrl-D".to_string(),
+        Key::CtrlU => "Ctrl-U".to_string(),
+        Key::PageUp => "PageUp".to_string(),
+        Key::PageDown => "PageDown".to_string(),
+        Key::End => "End".to_string(),
+        Key::ShiftArrow(dx, dy) => format!("Shift-{}", arrow_name(dx, dy)),
+        Key::CtrlW => "Ctrl-W".to_string(),
     }
 }
 

@@ -28,10 +28,22 @@ pub enum Key {
     Left,
     /// Arrow right.
     Right,
+    /// Page up.
+    PageUp,
+    /// Page down.
+    PageDown,
+    /// End.
+    End,
+    /// Shift + an arrow (dx, dy: one of -1, 0, 1): the crosshair's long step.
+    ShiftArrow(i8, i8),
     /// Ctrl-C.
     CtrlC,
     /// Ctrl-D.
     CtrlD,
+    /// Ctrl-U: clear the typed line.
+    CtrlU,
+    /// Ctrl-W: erase the typed line's last word.
+    CtrlW,
 }
 
 /// A mouse event at a terminal cell.
@@ -48,6 +60,8 @@ pub enum MouseKind {
 pub enum Message {
     /// A key.
     Key(Key),
+    /// Text pasted at once (the terminal's bracketed paste), typed into the line open.
+    Paste(String),
     /// A mouse event at (column, row).
     Mouse(MouseKind, u16, u16),
     /// Time passed, seconds.

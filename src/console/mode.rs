@@ -72,6 +72,8 @@ pub enum Mode {
     CommandLine(String, Option<String>),
     /// A path being typed, with the last error.
     Path(PathPurpose, String, Option<String>),
+    /// The menu of request rules `r` opens: nothing changes until one is chosen.
+    RuleMenu,
     /// A question waiting for y or n.
     Confirm(Confirm),
 }

@@ -34,6 +34,9 @@ use crate::world::table::TablePoint;
 /// Lines the event log keeps.
 pub const LOG_LINES: usize = 200;
 
+/// Seconds a message shows above the keys.
+pub const MESSAGE_S: Real = 5.0;
+
 /// The console's state.
 #[derive(Clone, Debug, Default)]
 pub struct Model {
@@ -58,6 +61,9 @@ pub struct Model {
     pub countdown: Countdown,
     /// A message for the line above the keys: (text, is an error).
     pub message: Option<(String, bool)>,
+    /// Seconds the message has shown; it fades after [`MESSAGE_S`] (an error after twice
+    /// that), so an old `sent` never reads as the answer to a later action.
+    pub message_age: Real,
     /// The speed asked for.
     pub speed: Option<Speed>,
     /// Whether the operator paused.
@@ -76,6 +82,9 @@ pub struct Model {
     pub inbox_area: Option<Rect>,
     /// An answer's episode being replayed on the map.
     pub replay: Option<Replay>,
+    /// Lines the event log is scrolled back from its newest (0: the newest shows; Tab to
+    /// the log, then arrows, PageUp / PageDown, End).
+    pub log_scroll: usize,
     /// Requests that expired unanswered in this session (the inbox's title counts them:
     /// at full speed they leave several a second, too many for the log).
     pub expired: usize,
@@ -96,6 +105,10 @@ impl Model {
     /// Adds a line to the event log.
     pub fn log_line(&mut self, line: impl Into<String>) {
         self.log.push_back(line.into());
+        // Scrolled back, the view stays on the lines being read.
+        if self.log_scroll > 0 {
+            self.log_scroll = (self.log_scroll + 1).min(self.log.len().saturating_sub(1));
+        }
         while self.log.len() > LOG_LINES {
             self.log.pop_front();
         }
@@ -103,10 +116,12 @@ impl Model {
 
     pub(super) fn say(&mut self, text: impl Into<String>) {
         self.message = Some((text.into(), false));
+        self.message_age = 0.0;
     }
 
     pub(super) fn complain(&mut self, text: impl Into<String>) {
         self.message = Some((text.into(), true));
+        self.message_age = 0.0;
     }
 
     /// Whether the operator is typing (the request's countdown pauses).
@@ -124,6 +139,7 @@ impl Model {
             Message::Key(key) => self.key(key, &mut commands),
             Message::Mouse(kind, column, row) => self.mouse(kind, column, row),
             Message::Tick(seconds) => self.tick(seconds, &mut commands),
+            Message::Paste(text) => self.paste(&text),
             Message::Snapshot(snapshot) => {
                 self.countdown.follow(&snapshot);
                 self.snapshot = *snapshot;
@@ -133,14 +149,55 @@ impl Model {
         commands
     }
 
+    /// The log's scrolling keys, while it has the focus; whether `key` was one.
+    fn scroll_log(&mut self, key: Key) -> bool {
+        let page = 10;
+        let most = self.log.len().saturating_sub(1);
+        self.log_scroll = match key {
+            Key::Up => self.log_scroll + 1,
+            Key::Down => self.log_scroll.saturating_sub(1),
+            Key::PageUp => self.log_scroll + page,
+            Key::PageDown => self.log_scroll.saturating_sub(page),
+            Key::End => 0,
+            _ => return false,
+        }
+        .min(most);
+        true
+    }
+
+    /// Pasted text goes into the line being typed, at once, on one line (a pasted newline
+    /// never runs the line: Enter does).
+    fn paste(&mut self, text: &str) {
+        self.replay = None;
+        let flat: String = text
+            .chars()
+            .map(|c| if c.is_control() { ' ' } else { c })
+            .collect();
+        match &mut self.mode {
+            Mode::CommandLine(line, error) | Mode::Path(_, line, error) => {
+                line.push_str(&flat);
+                *error = None;
+            }
+            _ => self.complain("nothing to paste into: `:` opens the command line, S a path"),
+        }
+    }
+
     fn tick(&mut self, seconds: Real, commands: &mut Vec<Command>) {
         if let Some(replay) = &mut self.replay
             && !replay.advance(seconds)
         {
             self.replay = None;
         }
+        if let Some((_, error)) = &self.message {
+            self.message_age += seconds;
+            let lasts = if *error { 2.0 * MESSAGE_S } else { MESSAGE_S };
+            if self.message_age >= lasts {
+                self.message = None;
+            }
+        }
         let asking = self.snapshot.rule == AnswerRule::Ask && self.snapshot.request.is_some();
-        if !asking || self.typing() {
+        // Paused, the person is not being waited for: the countdown stops too.
+        if !asking || self.typing() || self.paused {
             return;
         }
         if self.countdown.run(seconds) {
@@ -158,6 +215,9 @@ impl Model {
         }
         match std::mem::take(&mut self.mode) {
             Mode::Normal => {
+                if self.panel == Panel::Log && self.scroll_log(key) {
+                    return;
+                }
                 if let Some(action) = action_of(NORMAL_KEYS, key) {
                     self.normal(action, commands);
                 }
@@ -170,6 +230,19 @@ impl Model {
             Mode::Form(form) => self.form_key(form, key, commands),
             Mode::CommandLine(text, error) => self.command_key(text, error, key, commands),
             Mode::Path(purpose, text, _) => self.path_key(purpose, text, key, commands),
+            Mode::RuleMenu => match rule_of_key(key) {
+                Some(rule) => {
+                    self.say(format!("requests: {}", rule_label(&rule)));
+                    commands.push(Command::Act(OperatorAction::Rule(rule)));
+                }
+                None if key == Key::Esc || key == Key::Char('r') => {
+                    self.say(format!(
+                        "requests: still {}",
+                        rule_label(&self.snapshot.rule)
+                    ));
+                }
+                None => self.mode = Mode::RuleMenu,
+            },
             Mode::Confirm(what) => match action_of(CONFIRM_KEYS, key) {
                 Some(ConfirmAction::Yes) => match what {
                     Confirm::Load(path) => {
@@ -178,6 +251,10 @@ impl Model {
                     }
                     Confirm::Quit => self.quit(commands, true),
                 },
+                // q q quits, as the help says.
+                None if key == Key::Char('q') && what == Confirm::Quit => {
+                    self.quit(commands, true);
+                }
                 Some(ConfirmAction::No) => self.say("cancelled"),
                 None => self.mode = Mode::Confirm(what),
             },
@@ -189,6 +266,11 @@ impl Model {
         match action {
             NormalAction::TogglePause => {
                 self.paused = !self.paused;
+                self.say(if self.paused {
+                    "paused (space resumes)"
+                } else {
+                    "running"
+                });
                 commands.push(Command::Pause(self.paused));
             }
             NormalAction::StepOnce => {
@@ -216,11 +298,7 @@ impl Model {
             NormalAction::InjectPointing => {
                 self.mode = Mode::Form(Form::new(FormPurpose::Inject, FormKind::Pointing));
             }
-            NormalAction::CycleRule => {
-                let next = next_rule(&self.snapshot.rule);
-                self.say(format!("requests: {}", rule_label(&next)));
-                commands.push(Command::Act(OperatorAction::Rule(next)));
-            }
+            NormalAction::CycleRule => self.mode = Mode::RuleMenu,
             NormalAction::Save if self.snapshot.save_path.is_some() => {
                 commands.push(Command::Act(OperatorAction::Save(None)));
                 self.say("saving");
@@ -321,7 +399,7 @@ impl Model {
             return;
         }
         self.quitting = true;
-        self.say("finishing the run: last evaluation, save, figures...");
+        self.say("finishing the run (last evaluation, save, figures); q again quits at once, keeping the last save");
         commands.push(Command::Quit);
     }
 
@@ -436,15 +514,19 @@ impl Model {
     }
 }
 
-/// The request modes `r` cycles through: ask, each procedural teacher's rule, decline.
-fn next_rule(rule: &AnswerRule) -> AnswerRule {
-    let first = ProceduralTeacherId::all()
-        .next()
-        .map_or(AnswerRule::Decline, AnswerRule::Teacher);
-    match rule {
-        AnswerRule::Ask => first,
-        AnswerRule::Teacher(id) => id.next().map_or(AnswerRule::Decline, AnswerRule::Teacher),
-        AnswerRule::Decline | AnswerRule::Fixed(_) | AnswerRule::Top { .. } => AnswerRule::Ask,
+/// The rule a key of the `r` menu chooses: `a` ask me, `1`-`4` a procedural teacher's
+/// rule, `d` decline all.
+fn rule_of_key(key: Key) -> Option<AnswerRule> {
+    match key {
+        Key::Char('a') => Some(AnswerRule::Ask),
+        Key::Char('d') => Some(AnswerRule::Decline),
+        Key::Char(digit) => {
+            let number = digit.to_digit(10)? as usize;
+            ProceduralTeacherId::all()
+                .find(|id| id.number() == number)
+                .map(AnswerRule::Teacher)
+        }
+        _ => None,
     }
 }
 

@@ -6,8 +6,8 @@ use std::io::{Stdout, Write};
 use std::time::Duration;
 
 use crossterm::event::{
-    self, DisableMouseCapture, EnableMouseCapture, Event, KeyCode, KeyEvent, KeyEventKind,
-    KeyModifiers, MouseButton, MouseEventKind,
+    self, DisableBracketedPaste, DisableMouseCapture, EnableBracketedPaste, EnableMouseCapture,
+    Event, KeyCode, KeyEvent, KeyEventKind, KeyModifiers, MouseButton, MouseEventKind,
 };
 use crossterm::execute;
 use crossterm::terminal::{
@@ -29,6 +29,7 @@ pub fn restore() {
     let mut out = std::io::stdout();
     let _ = execute!(
         out,
+        DisableBracketedPaste,
         DisableMouseCapture,
         LeaveAlternateScreen,
         crossterm::cursor::Show
@@ -58,7 +59,12 @@ impl TerminalGuard {
         }));
         enable_raw_mode()?;
         let mut out = std::io::stdout();
-        if let Err(error) = execute!(out, EnterAlternateScreen, EnableMouseCapture) {
+        if let Err(error) = execute!(
+            out,
+            EnterAlternateScreen,
+            EnableMouseCapture,
+            EnableBracketedPaste
+        ) {
             restore();
             return Err(error);
         }
@@ -92,6 +98,8 @@ pub fn next_message(timeout: Duration) -> std::io::Result<Option<Message>> {
             _ => None,
         },
         Event::Resize(..) => Some(Message::Tick(0.0)),
+        // One message for the whole paste: a 20 KB paste is one edit, not 20,000 keys.
+        Event::Paste(text) => Some(Message::Paste(text)),
         _ => None,
     })
 }
@@ -101,9 +109,16 @@ fn key_message(key: KeyEvent) -> Option<Message> {
         return None;
     }
     let control = key.modifiers.contains(KeyModifiers::CONTROL);
+    let shift = key.modifiers.contains(KeyModifiers::SHIFT);
     let key = match key.code {
+        KeyCode::Up if shift => Key::ShiftArrow(0, 1),
+        KeyCode::Down if shift => Key::ShiftArrow(0, -1),
+        KeyCode::Left if shift => Key::ShiftArrow(-1, 0),
+        KeyCode::Right if shift => Key::ShiftArrow(1, 0),
         KeyCode::Char('c') if control => Key::CtrlC,
         KeyCode::Char('d') if control => Key::CtrlD,
+        KeyCode::Char('u') if control => Key::CtrlU,
+        KeyCode::Char('w') if control => Key::CtrlW,
         KeyCode::Char(c) if !control => Key::Char(c),
         KeyCode::Enter => Key::Enter,
         KeyCode::Esc => Key::Esc,
@@ -114,6 +129,9 @@ fn key_message(key: KeyEvent) -> Option<Message> {
         KeyCode::Down => Key::Down,
         KeyCode::Left => Key::Left,
         KeyCode::Right => Key::Right,
+        KeyCode::PageUp => Key::PageUp,
+        KeyCode::PageDown => Key::PageDown,
+        KeyCode::End => Key::End,
         _ => return None,
     };
     Some(Message::Key(key))

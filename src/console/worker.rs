@@ -220,6 +220,13 @@ impl Worker {
         if self.state == RunState::Waiting {
             self.state = RunState::Running;
         }
+        // A finished run given a larger budget goes on.
+        if self.state == RunState::Finished
+            && let Some(driver) = &self.driver
+            && driver.episodes() < driver.session().budget()
+        {
+            self.state = RunState::Running;
+        }
         if stop {
             self.end(events);
         }

@@ -40,6 +40,19 @@ pub(super) fn colour(i: usize) -> RGBColor {
     PALETTE[i % PALETTE.len()]
 }
 
+/// The colour of item `i` of `n` that must all differ (the categories of one chart): the
+/// palette while it lasts, else hues spread evenly round the wheel (the palette repeats
+/// after ten, and a policy size of 11 would read as 1).
+pub(super) fn distinct_colour(i: usize, n: usize) -> RGBColor {
+    if n <= PALETTE.len() {
+        return colour(i);
+    }
+    #[allow(clippy::cast_precision_loss)] // a few dozen categories
+    let hue = i as f64 / n as f64;
+    let (r, g, b) = HSLColor(hue, 0.7, 0.45).rgb();
+    RGBColor(r, g, b)
+}
+
 /// The name of item `i`, or a stand-in (`{stand_in}{i}`) when `names` is too short.
 pub(super) fn name_of(names: &[String], i: usize, stand_in: &str) -> String {
     names
@@ -225,4 +238,20 @@ pub(super) fn draw_no_data(
             .map_err(draw_err(path))?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod distinct_colour_tests {
+    use super::*;
+
+    #[test]
+    fn more_categories_than_the_palette_still_get_distinct_colours() {
+        assert_eq!(distinct_colour(3, 10), colour(3));
+        let colours: Vec<RGBColor> = (0..14).map(|i| distinct_colour(i, 14)).collect();
+        for (i, a) in colours.iter().enumerate() {
+            for b in &colours[i + 1..] {
+                assert_ne!(a, b);
+            }
+        }
+    }
 }

@@ -8,7 +8,7 @@ use plotters::prelude::*;
 
 use super::axes::{GroupAxis, bar_span, group_label, short_tick};
 use super::band::ordered_spread;
-use super::common::{Mark, colour, draw_no_data, frame, name_of, render};
+use super::common::{Mark, distinct_colour, draw_no_data, frame, name_of, render};
 use super::figure_error::{FigureError, draw_err};
 
 /// Colour of the whiskers.
@@ -104,7 +104,12 @@ pub fn grouped_bar_figure(
         });
     let group_names: Vec<String> = (0..n_groups).map(|g| name_of(groups, g, "group")).collect();
     let entries: Vec<(String, Mark)> = (0..n_categories)
-        .map(|c| (name_of(categories, c, "category"), Mark::Bar(colour(c))))
+        .map(|c| {
+            (
+                name_of(categories, c, "category"),
+                Mark::Bar(distinct_colour(c, n_categories)),
+            )
+        })
         .collect();
 
     render(path, |root| {
@@ -127,7 +132,7 @@ pub fn grouped_bar_figure(
             .draw()
             .map_err(draw_err(path))?;
         for c in 0..n_categories {
-            let fill = colour(c).filled();
+            let fill = distinct_colour(c, n_categories).filled();
             let bars = (0..n_groups).filter_map(|g| {
                 let v = value(g, c).filter(|v| v.mean > 0.0)?;
                 let (x0, x1) = bar_span(g, c, n_categories);

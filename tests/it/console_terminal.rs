@@ -147,7 +147,7 @@ impl TmuxSession {
             if screen.contains(AFTER_CONSOLE) {
                 return screen;
             }
-            if !confirmed && screen.contains("y / n") {
+            if !confirmed && screen.contains("n stays") {
                 self.keys(&["y"]);
                 confirmed = true;
             }

@@ -60,7 +60,14 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model, focused: bool) {
                 .data(points)
         })
         .collect::<Vec<_>>();
-    let last = s.errors.last().map_or(1, |e| e.episode.max(1)) as f64;
+    // The axis spans the episodes run so far, so a single evaluation (at episode 0) is not
+    // drawn on an axis of "0 ... 1".
+    let last = s
+        .errors
+        .last()
+        .map_or(0, |e| e.episode)
+        .max(s.episodes)
+        .max(1) as f64;
     let (y_bounds, y_labels) = y_axis(model);
     let chart = Chart::new(datasets)
         .block(block)

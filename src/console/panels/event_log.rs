@@ -11,13 +11,18 @@ use crate::console::model::Model;
 
 /// Draws the newest lines of the log that fit into `area`, wrapped.
 pub fn draw(frame: &mut Frame, area: Rect, model: &Model, focused: bool) {
-    let block = super::titled("Events", focused);
+    let title = match (model.log_scroll, focused) {
+        (0, true) => "Events · Up/PageUp scroll back".to_string(),
+        (0, false) => "Events".to_string(),
+        (back, _) => format!("Events · {back} back · End: newest"),
+    };
+    let block = super::titled(&title, focused);
     let inner = block.inner(area);
     let rows = usize::from(inner.height);
     let wrap = Wrap { trim: false };
     let mut shown: Vec<Line> = Vec::new();
     let mut used = 0;
-    for line in model.log.iter().rev() {
+    for line in model.log.iter().rev().skip(model.log_scroll) {
         if used >= rows {
             break;
         }

@@ -26,17 +26,30 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model, focused: bool) {
         StrategyFilter::Only(strategy) => s.strategy_name(strategy),
     };
     let dims = s.interest.as_ref().map_or(model.view.dims, |v| v.dims);
-    let title = format!(
-        "Interest {space} · {strategy} · dims {},{}",
-        dims[0], dims[1]
-    );
+    let title = format!("Interest {space} · {strategy}");
+    // The axes: each drawn dimension's name and range.
+    let axes = s.interest.as_ref().map_or_else(String::new, |view| {
+        let (lower, upper) = view.bounds;
+        let name = |k: usize| dimension_name(space, dims[k]);
+        format!(
+            " → {} {:.2}..{:.2}  ↑ {} {:.2}..{:.2} ",
+            name(0),
+            lower[0],
+            upper[0],
+            name(1),
+            lower[1],
+            upper[1]
+        )
+    });
     let max = s.interest.as_ref().map_or(0.0, |v| v.max_interest);
-    let hint = if area.width >= 60 {
-        format!(" max {max:.4} · 1-5 space [ ] strategy < > dims ")
+    let legend = if area.width >= 60 {
+        format!(" by rank · max {max:.4} ")
     } else {
-        format!(" max {max:.4} ")
+        " by rank ".to_string()
     };
-    let block = super::titled(&title, focused).title_bottom(Line::from(hint).right_aligned());
+    let block = super::titled(&title, focused)
+        .title_bottom(Line::from(axes))
+        .title_bottom(Line::from(legend).right_aligned());
     let inner = block.inner(area);
     frame.render_widget(block, area);
     match &s.interest {
@@ -88,13 +101,15 @@ impl Widget for HeatMap<'_> {
                 (py.max(0.0) as usize).min(height - 1),
             )
         };
-        let max = self.view.max_interest.max(1e-12);
+        // Coloured by rank, not by value: interests span decades, and on a linear scale
+        // the few top regions wash the rest out.
+        let ranks = interest_ranks(self.view);
         let mut pixels = vec![heat(0.0); width * height];
         let mut levels = vec![Real::NEG_INFINITY; width * height];
-        for leaf in &self.view.leaves {
+        for (leaf, rank) in self.view.leaves.iter().zip(&ranks) {
             let (x0, y1) = to_pixel(leaf.lower[0], leaf.lower[1]);
             let (x1, y0) = to_pixel(leaf.upper[0], leaf.upper[1]);
-            let colour = heat(leaf.interest / max);
+            let colour = heat(*rank);
             for y in y0..=y1 {
                 for x in x0..=x1 {
                     let i = y * width + x;
@@ -136,4 +151,35 @@ impl Widget for HeatMap<'_> {
             }
         }
     }
+}
+
+/// Each leaf's place in the ranking by interest, as a heat in [0, 1]: the most interesting
+/// leaf 1, the least of those with positive interest near 0, the others 0.
+fn interest_ranks(view: &InterestView) -> Vec<Real> {
+    let mut order: Vec<usize> = (0..view.leaves.len())
+        .filter(|&i| view.leaves[i].interest > 0.0)
+        .collect();
+    order.sort_by(|&a, &b| view.leaves[b].interest.total_cmp(&view.leaves[a].interest));
+    let mut ranks = vec![0.0; view.leaves.len()];
+    #[allow(clippy::cast_precision_loss)] // region counts
+    let count = order.len() as Real;
+    for (place, leaf) in order.into_iter().enumerate() {
+        #[allow(clippy::cast_precision_loss)]
+        let place = place as Real;
+        ranks[leaf] = 1.0 - place / count.max(1.0);
+    }
+    ranks
+}
+
+/// The name of dimension `dim` of the space `space` (the YuMi world's, else its number).
+fn dimension_name(space: &str, dim: usize) -> String {
+    let names: &[&str] = match space {
+        "omega0" | "omega1" | "omega2" => &["x", "y"],
+        "omega3" => &["x1", "y1", "x2", "y2"],
+        "omega4" => &["f", "l", "b"],
+        _ => &[],
+    };
+    names
+        .get(dim)
+        .map_or_else(|| format!("dim {dim}"), |n| (*n).to_string())
 }

@@ -7,7 +7,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
 use crate::console::mode::{Confirm, Mode, PathPurpose};
-use crate::console::model::Model;
+use crate::console::model::{Model, rule_label};
 use crate::console::panels::palette::ERROR;
 
 /// The keys of the normal mode, as the bottom row shows them.
@@ -28,8 +28,12 @@ pub fn draw(frame: &mut Frame, message: Rect, keys: Rect, model: &Model) {
             };
             typed(prompt, text, error.as_deref())
         }
+        Mode::RuleMenu => Line::from(format!(
+            "requests (now {}): a ask me · 1-4 a procedural teacher's rule (its suggestion answers each request) · d decline all · Esc keeps it",
+            rule_label(&model.snapshot.rule)
+        )),
         Mode::Confirm(Confirm::Quit) => Line::from(format!(
-            "{} episodes are not saved yet; quit (the run is saved on the way out)? y / n",
+            "quit? the {} episodes not saved yet are saved, evaluated and drawn first: y (or q) quits, n stays",
             model.snapshot.unsaved
         )),
         Mode::Confirm(Confirm::Load(path)) => Line::from(format!(
@@ -48,10 +52,13 @@ pub fn draw(frame: &mut Frame, message: Rect, keys: Rect, model: &Model) {
     frame.render_widget(Paragraph::new(line), message);
     let keys_text = match &model.mode {
         Mode::Form(_) => {
-            "click or space: add a point  0-3 tag  arrows crosshair  Backspace remove  Enter preview, Enter again send  p procedure/pointing  t teacher  Esc close"
+            "click or space: add a point  0-3 tag  arrows crosshair (Shift 5 cm)  Backspace remove  Enter preview, Enter again send  p procedure/pointing  t teacher  Esc close"
         }
-        Mode::CommandLine(..) | Mode::Path(..) => "Enter run  Backspace erase  Esc cancel",
+        Mode::CommandLine(..) | Mode::Path(..) => {
+            "Enter run  Backspace erase  Ctrl-W a word  Ctrl-U the line  (paste works)  Esc cancel"
+        }
         Mode::Confirm(_) => "y yes  n no",
+        Mode::RuleMenu => "a ask me  1-4 a teacher's rule  d decline all  Esc keep",
         Mode::Help => "Esc or ? closes the help",
         Mode::Normal if keys.width < 140 => KEYS_SHORT,
         Mode::Normal => KEYS,

@@ -12,6 +12,7 @@ pub mod help_screen;
 pub mod inbox_list;
 pub mod interest_map;
 pub mod key_line;
+pub mod label_placer;
 pub mod palette;
 pub mod request_prompt;
 pub mod status_line;

@@ -11,7 +11,7 @@ use crate::console::model::Model;
 /// Draws the strategy table into `area`.
 pub fn draw(frame: &mut Frame, area: Rect, model: &Model, focused: bool) {
     let s = &model.snapshot;
-    let block = super::titled("Strategies · last 1,000", focused);
+    let block = super::titled("Strategies · last 1,000 % · Ω all-time", focused);
     let bar_width = 5usize;
     let mut header = vec![Cell::from("strategy"), Cell::from("recent")];
     // Columns: the strategy, its recent share, then episodes per goal space.
