@@ -787,3 +787,57 @@ fn tab_to_the_log_then_arrows_and_pages_scroll_it_and_end_comes_back() {
     let screen = text(&render(&mut model, 160, 50));
     assert!(screen.contains("entry 60"), "{screen}");
 }
+
+#[test]
+fn a_long_error_wraps_over_the_message_rows_instead_of_running_off() {
+    let (snapshot, _dir) = running_snapshot();
+    let mut model = model_of(snapshot);
+    model.complain(format!(
+        "point 1: (0.5, 0.5) lies off the table {} and that is the end",
+        "of 0.6 x 0.4 m centred on the table's centre, ".repeat(3)
+    ));
+    let screen = text(&render(&mut model, 80, 24));
+    assert!(screen.contains("and that is the end"), "{screen}");
+}
+
+#[test]
+fn home_end_and_the_arrows_move_the_typed_lines_cursor() {
+    let mut model = Model::new(false);
+    let _ = model.update(Message::Key(Key::Char(':')));
+    let typed = |model: &mut Model, text: &str| {
+        for c in text.chars() {
+            let _ = model.update(Message::Key(Key::Char(c)));
+        }
+    };
+    typed(&mut model, "ave runs/b");
+    let _ = model.update(Message::Key(Key::Home));
+    typed(&mut model, "s");
+    assert_eq!(
+        model.mode,
+        Mode::CommandLine("save runs/b".to_string(), None)
+    );
+    let _ = model.update(Message::Key(Key::End));
+    let _ = model.update(Message::Key(Key::Left));
+    typed(&mut model, "a");
+    assert_eq!(
+        model.mode,
+        Mode::CommandLine("save runs/ab".to_string(), None)
+    );
+    let _ = model.update(Message::Key(Key::Backspace));
+    let _ = model.update(Message::Key(Key::Right));
+    typed(&mut model, "c");
+    assert_eq!(
+        model.mode,
+        Mode::CommandLine("save runs/bc".to_string(), None)
+    );
+    let screen = text(&render(&mut model, 80, 24));
+    assert!(screen.contains(":save runs/bc_"), "{screen}");
+    // A new line starts with the cursor at its end.
+    let _ = model.update(Message::Key(Key::Esc));
+    let _ = model.update(Message::Key(Key::Char(':')));
+    let _ = model.update(Message::Key(Key::Home));
+    let _ = model.update(Message::Key(Key::Esc));
+    let _ = model.update(Message::Key(Key::Char(':')));
+    typed(&mut model, "x");
+    assert_eq!(model.cursor_back, 0);
+}

@@ -119,7 +119,7 @@ impl Model {
             }
             // Backspace on an empty line leaves it.
             Some(LineAction::Erase) if text.is_empty() => return,
-            Some(action) => edit_line(&mut text, action),
+            Some(action) => edit_line(&mut text, &mut self.cursor_back, action),
             None => {}
         }
         let error = if key == Key::Enter { error } else { None };
@@ -183,7 +183,7 @@ impl Model {
                 }
                 return;
             }
-            Some(action) => edit_line(&mut text, action),
+            Some(action) => edit_line(&mut text, &mut self.cursor_back, action),
             None => {}
         }
         self.mode = Mode::Path(purpose, text, None);

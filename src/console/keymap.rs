@@ -98,6 +98,12 @@ pub enum LineAction {
     EraseWord,
     /// Erase the whole line (Ctrl-U).
     Clear,
+    /// Move the cursor one character left or right (-1, 1).
+    Move(i8),
+    /// Move the cursor to the start of the line.
+    Home,
+    /// Move the cursor to the end of the line.
+    End,
     /// Run the line.
     Submit,
     /// Leave the line.
@@ -219,25 +225,52 @@ pub fn line_action(key: Key) -> Option<LineAction> {
         Key::Backspace => Some(LineAction::Erase),
         Key::CtrlW => Some(LineAction::EraseWord),
         Key::CtrlU => Some(LineAction::Clear),
+        Key::Left => Some(LineAction::Move(-1)),
+        Key::Right => Some(LineAction::Move(1)),
+        Key::Home => Some(LineAction::Home),
+        Key::End => Some(LineAction::End),
         Key::Char(c) => Some(LineAction::Type(c)),
         _ => None,
     }
 }
 
-/// Applies an editing action to a typed line (`Submit` and `Cancel` leave it).
-pub fn edit_line(text: &mut String, action: LineAction) {
+/// Applies an editing action to a typed line whose cursor stands `back` characters before
+/// its end (0: at the end, where typing appends); `Submit` and `Cancel` leave both.
+pub fn edit_line(text: &mut String, back: &mut usize, action: LineAction) {
+    let length = text.chars().count();
+    *back = (*back).min(length);
+    // The cursor's byte offset.
+    let at = text
+        .char_indices()
+        .nth(length - *back)
+        .map_or(text.len(), |(i, _)| i);
     match action {
-        LineAction::Type(c) => text.push(c),
+        LineAction::Type(c) => text.insert(at, c),
         LineAction::Erase => {
-            text.pop();
+            if let Some((i, _)) = text[..at].char_indices().next_back() {
+                text.replace_range(i..at, "");
+            }
         }
         LineAction::EraseWord => {
-            let kept = text
+            let kept = text[..at]
                 .trim_end()
-                .trim_end_matches(|c: char| !c.is_whitespace());
-            text.truncate(kept.len());
+                .trim_end_matches(|c: char| !c.is_whitespace())
+                .len();
+            text.replace_range(kept..at, "");
         }
-        LineAction::Clear => text.clear(),
+        LineAction::Clear => {
+            text.clear();
+            *back = 0;
+        }
+        LineAction::Move(step) => {
+            *back = if step < 0 {
+                (*back + 1).min(length)
+            } else {
+                back.saturating_sub(1)
+            };
+        }
+        LineAction::Home => *back = length,
+        LineAction::End => *back = 0,
         LineAction::Submit | LineAction::Cancel => {}
     }
 }
@@ -365,6 +398,7 @@ pub fn key_label(key: Key) -> String {
         Key::CtrlU => "Ctrl-U".to_string(),
         Key::PageUp => "PageUp".to_string(),
         Key::PageDown => "PageDown".to_string(),
+        Key::Home => "Home".to_string(),
         Key::End => "End".to_string(),
         Key::ShiftArrow(dx, dy) => format!("Shift-{}", arrow_name(dx, dy)),
         Key::CtrlW => "Ctrl-W".to_string(),

@@ -32,6 +32,8 @@ pub enum Key {
     PageUp,
     /// Page down.
     PageDown,
+    /// Home.
+    Home,
     /// End.
     End,
     /// Shift + an arrow (dx, dy: one of -1, 0, 1): the crosshair's long step.

@@ -82,6 +82,9 @@ pub struct Model {
     pub inbox_area: Option<Rect>,
     /// An answer's episode being replayed on the map.
     pub replay: Option<Replay>,
+    /// Where the cursor of the typed line stands: characters before its end (0: at the
+    /// end). Kept here, not in the mode, so that every way of opening a line starts at 0.
+    pub cursor_back: usize,
     /// Lines the event log is scrolled back from its newest (0: the newest shows; Tab to
     /// the log, then arrows, PageUp / PageDown, End).
     pub log_scroll: usize,
@@ -207,6 +210,13 @@ impl Model {
     }
 
     fn key(&mut self, key: Key, commands: &mut Vec<Command>) {
+        self.line_key(key, commands);
+        if !matches!(self.mode, Mode::CommandLine(..) | Mode::Path(..)) {
+            self.cursor_back = 0;
+        }
+    }
+
+    fn line_key(&mut self, key: Key, commands: &mut Vec<Command>) {
         // Any key ends a replay, and still does what it does: nothing typed is lost.
         self.replay = None;
         if key == Key::CtrlC {

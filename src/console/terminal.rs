@@ -131,6 +131,7 @@ fn key_message(key: KeyEvent) -> Option<Message> {
         KeyCode::Right => Key::Right,
         KeyCode::PageUp => Key::PageUp,
         KeyCode::PageDown => Key::PageDown,
+        KeyCode::Home => Key::Home,
         KeyCode::End => Key::End,
         _ => return None,
     };

@@ -41,7 +41,7 @@ pub fn draw(frame: &mut Frame, model: &Model) -> Drawn {
     let [status, body, message, keys] = Layout::vertical([
         Constraint::Length(1),
         Constraint::Min(1),
-        Constraint::Length(1),
+        Constraint::Length(key_line::message_rows(model, area.width)),
         Constraint::Length(1),
     ])
     .areas(area);

@@ -46,7 +46,8 @@ pub enum WorkerEvent {
     Ended(Result<String, String>),
     /// The worker panicked; the last save is kept.
     Panicked(String),
-    /// An answer's episode, for the map to replay (after its `AnswerLanded`).
+    /// An episode the person made (an answer, after its `AnswerLanded`, or an injection),
+    /// for the map to replay.
     Replay(Box<EpisodeView>),
 }
 
@@ -358,17 +359,20 @@ impl Worker {
                     self.saved_episodes = report.episodes;
                     events.push(WorkerEvent::Session(Box::new(event)));
                 }
-                SessionEvent::AnswerLanded(effect) => {
-                    let view = self
-                        .driver
-                        .as_ref()
-                        .and_then(|d| d.episode_view(effect.episode));
+                _ => {
+                    // What the person made is replayed on the map: an answer (after what
+                    // it did is said) and an injection.
+                    let made = match &event {
+                        SessionEvent::AnswerLanded(effect) => Some(effect.episode),
+                        SessionEvent::Injected { episode } => Some(*episode),
+                        _ => None,
+                    };
+                    let view = made.and_then(|number| self.driver.as_ref()?.episode_view(number));
                     events.push(WorkerEvent::Session(Box::new(event)));
                     if let Some(view) = view {
                         events.push(WorkerEvent::Replay(Box::new(view)));
                     }
                 }
-                _ => events.push(WorkerEvent::Session(Box::new(event))),
             }
         }
     }

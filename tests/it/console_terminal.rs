@@ -562,3 +562,43 @@ fn without_a_terminal_the_console_points_to_sgim_run() {
         "the refused console wrote files"
     );
 }
+
+#[test]
+fn a_second_console_on_a_running_sessions_save_is_refused_and_the_first_runs_on() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = scenario_variant(
+        dir.path(),
+        "long.ron",
+        "episodes: 25000,",
+        "episodes: 1000000,",
+    );
+    let first = TmuxSession::start(
+        "first",
+        160,
+        50,
+        &console_command_on(dir.path(), "", &scenario),
+    );
+    first.wait_for("the first console's inbox", |s| s.contains("Inbox · "));
+    let second = TmuxSession::start(
+        "second",
+        160,
+        50,
+        &console_command_on(dir.path(), "", &scenario),
+    );
+    let refused = second.wait_for_text(AFTER_CONSOLE);
+    assert!(
+        refused.contains("another sgim process is writing this save"),
+        "{refused}"
+    );
+    assert!(
+        !refused.contains(&format!("{AFTER_CONSOLE} 0")),
+        "{refused}"
+    );
+    // The first console is untouched and goes on.
+    let before = episodes_shown(&first.screen());
+    first.wait_for("the first console running on", |s| {
+        episodes_shown(s) > before
+    });
+    let closed = first.quit();
+    assert!(closed.contains(&format!("{AFTER_CONSOLE} 0")), "{closed}");
+}

@@ -4,7 +4,7 @@ use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Style};
 use ratatui::text::{Line, Span};
-use ratatui::widgets::Paragraph;
+use ratatui::widgets::{Paragraph, Wrap};
 
 use crate::console::mode::{Confirm, Mode, PathPurpose};
 use crate::console::model::{Model, rule_label};
@@ -15,18 +15,41 @@ pub const KEYS: &str = "space pause  . step  +/- speed  a answer  d decline  t t
 
 /// The same keys for the reduced layout.
 pub const KEYS_SHORT: &str =
-    "spc pause . step +- speed a answer d decline i/p inject s save o load q quit ? help";
+    "spc pause . step +- speed a answer d decline i/p inject s save q quit ? help";
 
-/// Draws the message row into `message` and the key row into `keys`.
+/// Rows the message (or the typed line with its error) takes at `width`, wrapped: 1 to
+/// [`MESSAGE_ROWS`], so a long error reads whole instead of running off the screen.
+pub fn message_rows(model: &Model, width: u16) -> u16 {
+    let rows = Paragraph::new(message_line(model))
+        .wrap(Wrap { trim: false })
+        .line_count(width);
+    u16::try_from(rows)
+        .unwrap_or(MESSAGE_ROWS)
+        .clamp(1, MESSAGE_ROWS)
+}
+
+/// The most rows the message takes.
+pub const MESSAGE_ROWS: u16 = 3;
+
+/// Draws the message rows into `message` and the key row into `keys`.
 pub fn draw(frame: &mut Frame, message: Rect, keys: Rect, model: &Model) {
-    let line = match &model.mode {
-        Mode::CommandLine(text, error) => typed(":", text, error.as_deref()),
+    frame.render_widget(
+        Paragraph::new(message_line(model)).wrap(Wrap { trim: false }),
+        message,
+    );
+    draw_keys(frame, keys, model);
+}
+
+/// The message, the line being typed or the question asked.
+fn message_line(model: &Model) -> Line<'static> {
+    match &model.mode {
+        Mode::CommandLine(text, error) => typed(":", text, model.cursor_back, error.as_deref()),
         Mode::Path(purpose, text, error) => {
             let prompt = match purpose {
                 PathPurpose::SaveAs => "save as: ",
                 PathPurpose::Load => "load: ",
             };
-            typed(prompt, text, error.as_deref())
+            typed(prompt, text, model.cursor_back, error.as_deref())
         }
         Mode::RuleMenu => Line::from(format!(
             "requests (now {}): a ask me · 1-4 a procedural teacher's rule (its suggestion answers each request) · d decline all · Esc keeps it",
@@ -48,14 +71,17 @@ pub fn draw(frame: &mut Frame, message: Rect, keys: Rect, model: &Model) {
             Some((text, false)) => Line::from(text.clone()),
             None => Line::from(""),
         },
-    };
-    frame.render_widget(Paragraph::new(line), message);
+    }
+}
+
+/// The keys of the mode, on the last row.
+fn draw_keys(frame: &mut Frame, keys: Rect, model: &Model) {
     let keys_text = match &model.mode {
         Mode::Form(_) => {
             "click or space: add a point  0-3 tag  arrows crosshair (Shift 5 cm)  Backspace remove  Enter preview, Enter again send  p procedure/pointing  t teacher  Esc close"
         }
         Mode::CommandLine(..) | Mode::Path(..) => {
-            "Enter run  Backspace erase  Ctrl-W a word  Ctrl-U the line  (paste works)  Esc cancel"
+            "Enter run  Backspace erase  Ctrl-W a word  Ctrl-U the line  Home End arrows move  Esc cancel"
         }
         Mode::Confirm(_) => "y yes  n no",
         Mode::RuleMenu => "a ask me  1-4 a teacher's rule  d decline all  Esc keep",
@@ -69,11 +95,22 @@ pub fn draw(frame: &mut Frame, message: Rect, keys: Rect, model: &Model) {
     );
 }
 
-fn typed(prompt: &str, text: &str, error: Option<&str>) -> Line<'static> {
-    let mut spans = vec![
-        Span::raw(format!("{prompt}{text}")),
-        Span::styled("_", Style::default().fg(Color::Gray)),
-    ];
+/// A typed line with its cursor: `_` at the end, else the character under it reversed.
+fn typed(prompt: &str, text: &str, back: usize, error: Option<&str>) -> Line<'static> {
+    let chars: Vec<char> = text.chars().collect();
+    let at = chars.len() - back.min(chars.len());
+    let before: String = chars[..at].iter().collect();
+    let mut spans = vec![Span::raw(format!("{prompt}{before}"))];
+    match chars.get(at) {
+        Some(under) => {
+            spans.push(Span::styled(
+                under.to_string(),
+                Style::default().add_modifier(ratatui::style::Modifier::REVERSED),
+            ));
+            spans.push(Span::raw(chars[at + 1..].iter().collect::<String>()));
+        }
+        None => spans.push(Span::styled("_", Style::default().fg(Color::Gray))),
+    }
     if let Some(error) = error {
         spans.push(Span::styled(
             format!("   {error}"),

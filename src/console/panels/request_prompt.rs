@@ -81,21 +81,26 @@ pub fn draw(frame: &mut Frame, area: Rect, model: &Model, compact: bool) -> Opti
         lines.push(goal_line(request, model));
         // An open form needs the room for its steps, its message and its preview: the why
         // and the suggestion give way (the suggestion is one key away, `t`).
-        if !form_open {
-            lines.push(Line::from(why_text(request)));
-        }
-        if !compact && !form_open {
-            lines.push(Line::from(format!(
+        let why = (!form_open).then(|| Line::from(why_text(request)));
+        let suggestion = (!form_open).then(|| {
+            Line::from(format!(
                 "teacher's suggestion (t): {}",
                 suggestion_text(request.suggestion.as_ref())
-            )));
-        }
-        if !compact && let Some((procedure, pointing)) = &request.previews {
-            lines.push(Line::from(format!(
+            ))
+        });
+        let previews = request.previews.as_ref().map(|(procedure, pointing)| {
+            Line::from(format!(
                 "as a procedure: {} · as a pointing: {} (p switches, t fills)",
                 preview_text(procedure),
                 preview_text(pointing)
-            )));
+            ))
+        });
+        if compact {
+            // The 80 x 24 strip: what an answer would do first, why it was asked last (cut
+            // first when the strip is full).
+            lines.extend(previews.into_iter().chain(suggestion).chain(why));
+        } else {
+            lines.extend(why.into_iter().chain(suggestion).chain(previews));
         }
     }
     match &model.mode {
