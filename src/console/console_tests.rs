@@ -841,3 +841,21 @@ fn home_end_and_the_arrows_move_the_typed_lines_cursor() {
     typed(&mut model, "x");
     assert_eq!(model.cursor_back, 0);
 }
+
+#[test]
+fn shift_and_an_arrow_moves_the_crosshair_five_centimetres_and_the_map_shows_where() {
+    let (snapshot, _dir) = running_snapshot();
+    let mut model = model_of(snapshot);
+    let _ = model.update(Message::Key(Key::Char('i')));
+    let _ = model.update(Message::Key(Key::ShiftArrow(1, 0)));
+    let _ = model.update(Message::Key(Key::Up));
+    let Mode::Form(form) = &model.mode else {
+        panic!("no form: {:?}", model.mode)
+    };
+    assert_eq!(form.crosshair, [0.05, 0.01]);
+    let screen = text(&render(&mut model, 160, 50));
+    assert!(
+        screen.contains("crosshair + (+0.050, +0.010) m"),
+        "{screen}"
+    );
+}
