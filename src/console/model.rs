@@ -82,6 +82,8 @@ pub struct Model {
     pub inbox_area: Option<Rect>,
     /// An answer's episode being replayed on the map.
     pub replay: Option<Replay>,
+    /// The episode of the last answer, whose own line the log leaves to what it did.
+    pub answered_episode: Option<usize>,
     /// Where the cursor of the typed line stands: characters before its end (0: at the
     /// end). Kept here, not in the mode, so that every way of opening a line starts at 0.
     pub cursor_back: usize,
@@ -517,7 +519,15 @@ impl Model {
                     ..
                 }
         );
-        if !churn {
+        // An answer's episode is said once, by what it did (`AnswerLanded`, which follows).
+        if let SessionEvent::Answered { episode } = &event {
+            self.answered_episode = Some(*episode);
+        }
+        let said_by_its_effect = matches!(
+            &event,
+            SessionEvent::Episode(report) if self.answered_episode == Some(report.number)
+        );
+        if !churn && !said_by_its_effect {
             let line = session_line(&event, &self.snapshot.spaces);
             self.log_line(line);
         }

@@ -303,7 +303,8 @@ fn an_operator_answers_injects_saves_and_quits_and_the_journal_replays_the_run()
     let preview = console.wait_for_text("Enter sends");
     assert!(preview.contains("policy of "), "no policy size:\n{preview}");
     console.keys(&["Enter"]);
-    console.wait_for_text("answered: episode");
+    // The log's last line of an answer: what it reached.
+    console.wait_for_text("answer's episode");
 
     console.command_line("inject pointing -0.12 0 0.1 0.1");
     console.wait_for_text("injected: episode");
