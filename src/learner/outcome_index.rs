@@ -45,6 +45,9 @@ pub struct OutcomeIndex {
     dims: usize,
     points: Vec<Vec<Real>>,
     entries: Vec<Vec<usize>>,
+    /// Entries over all points, kept so that [`OutcomeIndex::len`] is O(1) (it is read at
+    /// every episode, issue 20).
+    count: usize,
     lookup: BTreeMap<[u64; MAX_DIMS], usize>,
     tree: Tree,
 }
@@ -69,6 +72,7 @@ impl OutcomeIndex {
             dims,
             points: Vec::new(),
             entries: Vec::new(),
+            count: 0,
             lookup: BTreeMap::new(),
             tree,
         }
@@ -78,6 +82,7 @@ impl OutcomeIndex {
     /// id of its distinct point.
     pub fn insert(&mut self, point: &[Real], entry: usize) -> usize {
         debug_assert_eq!(point.len(), self.dims);
+        self.count += 1;
         let mut bits = [0u64; MAX_DIMS];
         for (bit, x) in bits.iter_mut().zip(point) {
             *bit = canonical(*x).to_bits();
@@ -177,7 +182,7 @@ impl OutcomeIndex {
 
     /// Number of entries (with repeats).
     pub fn len(&self) -> usize {
-        self.entries.iter().map(Vec::len).sum()
+        self.count
     }
 
     /// Whether nothing was reached.
