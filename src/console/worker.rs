@@ -215,7 +215,7 @@ impl Worker {
         if let Err(error) = driver.apply(action, &mut session_events) {
             events.push(WorkerEvent::Refused(error.to_string()));
         }
-        self.absorb(session_events, events);
+        self.absorb(session_events, events, true);
         // A waiting worker looks again: the action may have answered the request (a step
         // finds out at once if it still waits).
         if self.state == RunState::Waiting {
@@ -319,7 +319,7 @@ impl Worker {
                 Progress::Waiting => RunState::Waiting,
                 Progress::Finished => RunState::Finished,
             };
-            self.absorb(std::mem::take(&mut session_events), events);
+            self.absorb(std::mem::take(&mut session_events), events, false);
             if ran {
                 self.credit -= 1.0;
                 if self.step_once {
@@ -330,11 +330,18 @@ impl Worker {
                 break;
             }
         }
-        self.absorb(session_events, events);
+        self.absorb(session_events, events, false);
     }
 
-    /// Keeps the counters current and passes on what the log shows.
-    fn absorb(&mut self, session_events: Vec<SessionEvent>, events: &mut Vec<WorkerEvent>) {
+    /// Keeps the counters current and passes on what the log shows; `person`: the events
+    /// of the operator's own action, whose episode the map replays (a rule's answers and a
+    /// script's injections, made while the learner runs, are not replayed).
+    fn absorb(
+        &mut self,
+        session_events: Vec<SessionEvent>,
+        events: &mut Vec<WorkerEvent>,
+        person: bool,
+    ) {
         for event in session_events {
             match &event {
                 SessionEvent::Episode(report) => {
@@ -363,8 +370,8 @@ impl Worker {
                     // What the person made is replayed on the map: an answer (after what
                     // it did is said) and an injection.
                     let made = match &event {
-                        SessionEvent::AnswerLanded(effect) => Some(effect.episode),
-                        SessionEvent::Injected { episode } => Some(*episode),
+                        SessionEvent::AnswerLanded(effect) if person => Some(effect.episode),
+                        SessionEvent::Injected { episode } if person => Some(*episode),
                         _ => None,
                     };
                     let view = made.and_then(|number| self.driver.as_ref()?.episode_view(number));

@@ -150,6 +150,24 @@ impl Memory {
         Some((outcome, (found.squared_distance / dims).sqrt()))
     }
 
+    /// The normalised distance from `point` (own units) to the nearest outcome of its space
+    /// reached by an episode before `episode`; `None` if none was. An index query, not a
+    /// scan: the newest episode's own point is at most one of the two nearest.
+    pub fn nearest_distance_before(
+        &self,
+        space: usize,
+        point: &[Real],
+        episode: usize,
+    ) -> Option<Real> {
+        let index = &self.indices[space];
+        let unit = self.spaces[space].normalise(point);
+        let found = index
+            .nearest(&unit, 2)
+            .into_iter()
+            .find(|n| index.entries(n.id).first().is_some_and(|e| *e < episode))?;
+        Some((found.squared_distance / self.spaces[space].dims() as Real).sqrt())
+    }
+
     /// The normalised distance from `point` (own units) to the nearest reached outcome of
     /// its space: the competence of SPEC 2.5; `None` if the space was never reached.
     pub fn nearest_distance(&self, space: usize, point: &[Real]) -> Option<Real> {

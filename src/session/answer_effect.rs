@@ -3,10 +3,9 @@
 //! to the learner, and how the interest of the request's region changed. Measured around
 //! the answer by the driver, said by the console's event log.
 
-use crate::learner::{Episode, Learner};
+use crate::learner::{Learner, Memory};
 use crate::math::Real;
 use crate::session::answer_baseline::{AnswerBaseline, region_interest};
-use crate::space::OutcomeSpace;
 
 /// An outcome this close (normalised) to one already known is a repetition of it: the
 /// scale of the mimicry noise (SPEC 2.3, 0.01), below which a repeated policy's outcomes
@@ -48,15 +47,14 @@ impl AnswerEffect {
         let goal = &baseline.goal;
         let memory = learner.memory();
         let spaces = memory.spaces();
-        let (earlier, answer) = memory.episodes().split_at_checked(episode)?;
-        let outcome = &answer.first()?.outcome;
+        let outcome = &memory.episodes().get(episode)?.outcome;
         let goal_distance = outcome
             .point(goal.space)
             .map(|reached| spaces[goal.space].distance(reached, &goal.point));
         let reached = (0..spaces.len())
             .filter_map(|space| {
                 let point = outcome.point(space)?;
-                Some((space, novelty(&spaces[space], space, point, earlier)))
+                Some((space, novelty(memory, space, point, episode)))
             })
             .collect();
         let interest_after = region_interest(learner, goal, baseline.strategy);
@@ -70,15 +68,9 @@ impl AnswerEffect {
     }
 }
 
-/// What `point` in `space` was to the learner given the episodes before it. A scan, not an
-/// index query: the index already holds the answer itself, and answers are rare.
-fn novelty(spec: &OutcomeSpace, space: usize, point: &[Real], earlier: &[Episode]) -> Novelty {
-    let nearest = earlier
-        .iter()
-        .filter_map(|e| e.outcome.point(space))
-        .map(|known| spec.distance(known, point))
-        .min_by(Real::total_cmp);
-    match nearest {
+/// What `point` in `space` was to the learner before `episode`.
+fn novelty(memory: &Memory, space: usize, point: &[Real], episode: usize) -> Novelty {
+    match memory.nearest_distance_before(space, point, episode) {
         None => Novelty::NewSpace,
         Some(d) if d <= KNOWN_WITHIN => Novelty::Known(d),
         Some(d) => Novelty::New(d),
