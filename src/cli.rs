@@ -41,8 +41,14 @@ pub enum Command {
     /// kinematic chain; object starts kept valid) and prints the current and the best
     /// placement's reachable points and a `table: (centre: (x, y), ...)` fragment to paste
     /// into the scenario's `world: Arm(...)` (`--json`: `current`, `best`, `fragment`,
-    /// `lattice`, `full_sweeps`, `seconds`, ...; about 40 s on the embedded YuMi).
-    #[command(group(clap::ArgGroup::new("mode").args(["compose", "place_table"])))]
+    /// `lattice`, `full_sweeps`, `seconds`, ...; about 40 s on the embedded YuMi). With
+    /// `--mimicry`, instead repeats every demonstration of the scenario's policy teachers
+    /// 400 times under mimicry's noise and prints each teacher's share of repetitions that
+    /// reach all its spaces, at the scenario's `learner.mimicry_noise` and at 0, 0.005,
+    /// 0.01 and 0.02 (`--json`: `noise`, `repetitions`, `floor`, and per teacher
+    /// `teachers.<name>.share`, `weakest`, `enough`, `by_noise`); it exits non-zero when a
+    /// teacher is below 70% at the scenario's noise (SPEC 2.4).
+    #[command(group(clap::ArgGroup::new("mode").args(["compose", "place_table", "mimicry"])))]
     Check {
         /// Scenario file (RON); the embedded default when omitted.
         scenario: Option<PathBuf>,
@@ -56,8 +62,14 @@ pub enum Command {
         /// to paste into the scenario's world (about 40 s on the embedded YuMi).
         #[arg(long)]
         place_table: bool,
-        /// Print JSON instead of text; with `--compose` (key `compose_share`) or
-        /// `--place-table` (keys `current`, `best`, `fragment`, ...).
+        /// Instead measure how often mimicry (400 noisy repetitions of every
+        /// demonstration) reaches each policy teacher's spaces, at the scenario's noise and
+        /// at 0, 0.005, 0.01 and 0.02.
+        #[arg(long)]
+        mimicry: bool,
+        /// Print JSON instead of text; with `--compose` (key `compose_share`),
+        /// `--place-table` (keys `current`, `best`, `fragment`, ...) or `--mimicry` (keys
+        /// `teachers.<name>.share`, ...).
         #[arg(long, requires = "mode")]
         json: bool,
     },
@@ -102,9 +114,10 @@ pub enum Command {
     /// In the run's own folder (the default) `eval.csv` and `episodes.csv` are first cut
     /// back to where the save recorded them, then continued, so rows written after the save
     /// by a run that crashed are dropped; in another folder, or when they are gone, they
-    /// are written anew from the save's history. A format-2 save is converted to format 4
+    /// are written anew from the save's history. A format-2 save is converted to format 5
     /// at once ("converted from format 2"); saves of formats 2 and 3 resume in the waiting
-    /// protocol they were made in. `--operator` applies a script to the continued run (its
+    /// protocol they were made in, and saves of formats 2 to 4 with the mimicry noise of
+    /// 0.02 they ran with. `--operator` applies a script to the continued run (its
     /// actions before the save's episode are skipped, with one warning; its `Fixed` answers
     /// start from the first); a learner saved without the operator strategies keeps without
     /// them, so a script that answers requests is refused for it. **Branching**, for "what
@@ -171,9 +184,11 @@ pub enum Command {
     /// simulator and write them as RON (the committed sets are `assets/demos/`, seed 0).
     ///
     /// Regenerates the policy teachers' demonstrations by IK-seeded optimisation in the
-    /// simulator, each touch refined against mimicry's noise, and prints per teacher the
-    /// share of noisy repetitions (N(0, 0.02^2)) that reach its spaces (the committed sets
-    /// in `assets/demos/` are seed 0; about 6 minutes). With `--scenario`, makes the sets
+    /// simulator, each touch refined against mimicry's noise (the scenario's
+    /// `learner.mimicry_noise`, 0.01 by default), then measures per teacher the share of
+    /// 400 noisy repetitions of every demonstration that reach its spaces, and writes the
+    /// sets only when every teacher reaches 70% (SPEC 2.4) unless told `--accept-below`
+    /// (the committed sets in `assets/demos/` are seed 0; about 6 minutes). With `--scenario`, makes the sets
     /// for that scenario's arm and table and writes them to `--out DIR` or, without it, the
     /// scenario's `world.demos` folder. `--quick`: 3, 2, 2 and 2 demonstrations with much
     /// shorter searches (about 10 s on the YuMi), for tests and first trials, not
@@ -193,9 +208,14 @@ pub enum Command {
         /// A small budget, seconds instead of minutes, for tests and first trials: 3, 2, 2
         /// and 2 demonstrations (PolicyTeacher0, 1, 2, 34), one search of at most 3,000
         /// primitives per aim, short refinements against mimicry's noise, 20 noisy
-        /// repetitions per demonstration. Not for experiments.
+        /// repetitions per demonstration in the selection (the measured share is still
+        /// over 400). Not for experiments.
         #[arg(long)]
         quick: bool,
+        /// Write the sets even when a teacher's measured share is below 70% (it is still
+        /// said, as a warning).
+        #[arg(long)]
+        accept_below: bool,
     },
     /// Measure the speed of a part of sgim; without a target, every benchmark in turn
     /// (world, learner, a save of the learner's session, console) and one table of their

@@ -50,8 +50,13 @@ fn run(cli: Cli) -> Result<ExitCode> {
             scenario,
             compose,
             place_table,
+            mimicry,
             json,
-        }) => commands::check::check(scenario.as_deref(), compose, place_table, json)?,
+        }) => commands::check::check(
+            scenario.as_deref(),
+            commands::check::CheckMode::of(compose, place_table, mimicry),
+            json,
+        )?,
         Some(Command::Run(args)) => commands::run::run_headless(args)?,
         Some(Command::Experiment(args)) => return commands::experiment::experiment(args),
         Some(Command::Report(args)) => commands::experiment::report(args)?,
@@ -62,7 +67,16 @@ fn run(cli: Cli) -> Result<ExitCode> {
             out,
             seed,
             quick,
-        }) => commands::demos::demos(scenario.as_deref(), out, seed, quick)?,
+            accept_below,
+        }) => commands::demos::demos(
+            scenario.as_deref(),
+            out,
+            seed,
+            commands::demos::DemosMode {
+                quick,
+                accept_below,
+            },
+        )?,
         Some(Command::Bench { target, all }) => commands::bench::bench(target, all)?,
         Some(Command::CliReference) => print!("{}", cli::reference()),
     }

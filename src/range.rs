@@ -42,6 +42,22 @@ pub fn non_negative<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Real, 
     }
 }
 
+/// The largest mimicry noise a scenario may set: half the normalised range of a parameter,
+/// beyond which a repetition keeps nothing of its demonstration.
+pub const MAX_MIMICRY_NOISE: Real = 1.0;
+
+/// A mimicry noise: a finite number between 0 and [`MAX_MIMICRY_NOISE`].
+pub fn mimicry_noise<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Real, D::Error> {
+    let value = Real::deserialize(deserializer)?;
+    if value.is_finite() && (0.0..=MAX_MIMICRY_NOISE).contains(&value) {
+        Ok(value)
+    } else {
+        Err(D::Error::custom(format!(
+            "mimicry_noise {value} is out of range: expected a noise between 0 and {MAX_MIMICRY_NOISE} (normalised units)"
+        )))
+    }
+}
+
 /// A step count between 1 and 10,000.
 pub fn step_count<'de, D: Deserializer<'de>>(deserializer: D) -> Result<usize, D::Error> {
     let value = usize::deserialize(deserializer)?;

@@ -6,8 +6,10 @@
 //! `report`.
 
 pub mod check;
+pub mod mimicry_check;
 pub mod run;
 pub mod table_placement_report;
 
 pub use check::{CheckReport, check};
+pub use mimicry_check::{MimicryCheck, check_mimicry};
 pub use table_placement_report::{TablePlacementReport, place_table};

@@ -9,7 +9,6 @@ use crate::learner::regression::locally_weighted;
 use crate::learner::strategy::Strategy;
 use crate::math::Real;
 use crate::procedure::Procedure;
-use crate::teacher::policy_teacher::MIMICRY_NOISE;
 use crate::world::{ComplexPolicy, Primitive, World};
 
 /// Perturbation of local policy exploration, normalised units.
@@ -49,7 +48,8 @@ impl Learner {
                     .demonstrate(goal, spaces, &mut self.state.rng)
                     .policy
                     .clone();
-                (self.perturbed(&demo, MIMICRY_NOISE), None)
+                let noise = self.settings().mimicry_noise;
+                (self.perturbed(&demo, noise), None)
             }
             Strategy::Imitation(teacher) => {
                 let procedure = self.procedural_teachers[teacher].procedure(goal);

@@ -1,13 +1,19 @@
 //! The learner's settings a scenario may change (`learner: (...)`): the size of random
-//! policies, the operator strategies, the inverse model's rule and which built-in teachers
-//! the learner has.
+//! policies, the operator strategies, the inverse model's rule, which built-in teachers
+//! the learner has and the noise of its mimicry.
 
 use serde::{Deserialize, Serialize};
 
 use crate::learner::algorithm::Algorithm;
 use crate::learner::inverse_rule::InverseRule;
 use crate::learner::strategy::Strategy;
+use crate::math::Real;
 use crate::teacher::ProceduralTeacherId;
+
+pub use crate::teacher::policy_teacher::DEFAULT_MIMICRY_NOISE;
+/// Mimicry's noise before it was a setting (saves of format 4 and older ran with it, and
+/// resume with it, so that they continue exactly).
+pub const LEGACY_MIMICRY_NOISE: Real = 0.02;
 
 /// Settings of the learner that scenarios may change.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -28,6 +34,12 @@ pub struct LearnerSettings {
     /// left out is never mimicked or imitated.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub teachers: Option<Vec<String>>,
+    /// The standard deviation, in normalised units, of the noise added to every parameter
+    /// when the learner repeats a teacher's demonstration (SPEC 2.3): 0.01 by default, 0
+    /// for the paper's literal "repeats", at most [`crate::range::MAX_MIMICRY_NOISE`].
+    /// `sgim demos` and `sgim check --mimicry` measure the teachers at it.
+    #[serde(deserialize_with = "crate::range::mimicry_noise")]
+    pub mimicry_noise: Real,
 }
 
 impl LearnerSettings {
@@ -87,6 +99,7 @@ impl Default for LearnerSettings {
             operator: false,
             inverse: InverseRule::default(),
             teachers: None,
+            mimicry_noise: DEFAULT_MIMICRY_NOISE,
         }
     }
 }

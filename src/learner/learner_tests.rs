@@ -24,6 +24,7 @@ fn learner(world: &PlanarArm, algorithm: Algorithm, operator: bool) -> Learner {
         operator,
         inverse: InverseRule::default(),
         teachers: None,
+        mimicry_noise: crate::learner::DEFAULT_MIMICRY_NOISE,
     };
     Learner::new(world, algorithm, settings, Vec::new(), Vec::new(), 11)
 }

@@ -37,7 +37,7 @@ pub use inbox_event::{Departure, InboxEvent};
 pub use inverse_rule::InverseRule;
 pub use learner::{Learner, LearnerState, LearnerStep};
 pub use learner_record::{LearnerRecord, MemoryRecord};
-pub use learner_settings::LearnerSettings;
+pub use learner_settings::{DEFAULT_MIMICRY_NOISE, LEGACY_MIMICRY_NOISE, LearnerSettings};
 pub use memory::Memory;
 pub use operator_request::{OperatorAnswer, OperatorRequest};
 pub use operator_settings::{OperatorMode, OperatorSettings};

@@ -39,13 +39,23 @@ impl fmt::Display for Verdict {
     }
 }
 
-/// One part of a claim: what was tested, with its numbers, and whether it holds.
+/// One part of a claim: the paper's words it tests, what was tested with its numbers, and
+/// whether it holds.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ClaimPart {
-    /// What the part says and the numbers measured.
+    /// The paper's words (section IV) the part tests, quoted in the report.
+    pub words: &'static str,
+    /// What the part tests and the numbers measured.
     pub text: String,
     /// Whether it holds.
     pub holds: bool,
+}
+
+impl ClaimPart {
+    /// A part testing the paper's `words`.
+    pub fn new(words: &'static str, text: String, holds: bool) -> Self {
+        Self { words, text, holds }
+    }
 }
 
 /// A claim checked.

@@ -14,9 +14,11 @@ pub fn thresholds() -> String {
         "Comparisons of mean final errors over seeds use one-sided Welch t tests (a learner \
          against the teachers' single reference run: a one-sample t test) at p < {ALPHA}; with \
          one seed, the means alone decide. \"Barely reaches\": in less than {:.0}% of its \
-         episodes. \"Similar\": the larger mean at most {SIMILAR_RATIO} times the smaller. \
-         Shares of episodes and of policy sizes are means over seeds. Claims use the nn \
-         evaluation when the report has it.",
+         episodes. \"Similar\", \"about the same\" and \"almost equally\": the larger mean (or \
+         count) at most {SIMILAR_RATIO} times the smaller. Shares of episodes and of policy \
+         sizes are means over seeds. Each part quotes the paper's words it tests (section \
+         IV); a claim holds when every part holds, holds in part when some do. Claims use \
+         the nn evaluation when the report has it.",
         BARELY * 100.0
     )
 }

@@ -3,8 +3,9 @@
 use crate::eval::UNREACHED_ERROR;
 use crate::report::claim_check::{ClaimCheck, ClaimPart};
 use crate::report::claim_support::{
-    Arms, BARELY, CLAIM_1, CLAIM_2, CLAIM_3, SIMILAR_RATIO, mean, missing, p_text, space_names,
-    spread,
+    Arms, BARELY, CLAIM_1, CLAIM_2, CLAIM_3, SIMILAR_RATIO, WORDS_ABOUT_THE_SAME,
+    WORDS_BELOW_TEACHERS, WORDS_HIGHER, WORDS_NO_OBJECTS, WORDS_OUTPERFORMS_HIGH,
+    WORDS_SIMILAR_LOW, mean, missing, p_text, space_names, spread,
 };
 use crate::report::statistics::{ALPHA, below_reference, welch_below, welch_differ};
 
@@ -27,8 +28,9 @@ pub(crate) fn claim_1(arms: &Arms<'_>) -> ClaimCheck {
         for learner in [acts, pb] {
             let own = learner.final_errors("global");
             let p = welch_below(&own, &base);
-            parts.push(ClaimPart {
-                text: format!(
+            parts.push(ClaimPart::new(
+                WORDS_HIGHER,
+                format!(
                     "{} ends higher than {}: global {} against {} ({})",
                     baseline.label,
                     learner.label,
@@ -36,8 +38,8 @@ pub(crate) fn claim_1(arms: &Arms<'_>) -> ClaimCheck {
                     spread(&own),
                     p_text(p)
                 ),
-                holds: mean(&base) > mean(&own) && p.is_none_or(|p| p < ALPHA),
-            });
+                mean(&base) > mean(&own) && p.is_none_or(|p| p < ALPHA),
+            ));
         }
         let spaces = space_names(baseline);
         let mut reach = Vec::new();
@@ -57,14 +59,15 @@ pub(crate) fn claim_1(arms: &Arms<'_>) -> ClaimCheck {
             barely &= mean(&shares) < BARELY;
             reach.push(format!("{space} {:.2}%", mean(&shares) * 100.0));
         }
-        parts.push(ClaimPart {
-            text: format!(
-                "{} barely reaches Omega1-Omega4 (share of its episodes reaching each): {}",
+        parts.push(ClaimPart::new(
+            WORDS_NO_OBJECTS,
+            format!(
+                "{} barely reaches Omega1-Omega4: share of its episodes reaching each {}",
                 baseline.label,
                 reach.join(", ")
             ),
-            holds: barely,
-        });
+            barely,
+        ));
     }
     ClaimCheck::of(1, CLAIM_1, parts, Vec::new())
 }
@@ -76,24 +79,49 @@ pub(crate) fn claim_2(arms: &Arms<'_>) -> ClaimCheck {
     let reference = arms
         .get("teachers")
         .map_or(f64::NAN, |t| mean(&t.final_errors("global")));
-    let parts = ["sgim-pb", "sgim-acts"]
+    let mut parts: Vec<ClaimPart> = ["sgim-pb", "sgim-acts"]
         .iter()
         .filter_map(|l| arms.get(l))
         .map(|learner| {
             let own = learner.final_errors("global");
             let p = below_reference(&own, reference);
-            ClaimPart {
-                text: format!(
+            ClaimPart::new(
+                WORDS_BELOW_TEACHERS,
+                format!(
                     "{} ends below the teachers: global {} against {reference:.4} ({})",
                     learner.label,
                     spread(&own),
                     p_text(p)
                 ),
-                holds: mean(&own) < reference && p.is_none_or(|p| p < ALPHA),
-            }
+                mean(&own) < reference && p.is_none_or(|p| p < ALPHA),
+            )
         })
         .collect();
+    if let (Some(pb), Some(acts)) = (arms.get("sgim-pb"), arms.get("sgim-acts")) {
+        parts.push(similar_part(
+            WORDS_ABOUT_THE_SAME,
+            "global, about the same",
+            &pb.final_errors("global"),
+            &acts.final_errors("global"),
+        ));
+    }
     ClaimCheck::of(2, CLAIM_2, parts, Vec::new())
+}
+
+/// "Similar": the larger of the two means at most [`SIMILAR_RATIO`] times the smaller.
+fn similar_part(words: &'static str, what: &str, pb: &[f64], acts: &[f64]) -> ClaimPart {
+    let (a, b) = (mean(pb), mean(acts));
+    let ratio = a.max(b) / a.min(b);
+    ClaimPart::new(
+        words,
+        format!(
+            "{what}: sgim-pb {} against sgim-acts {}, ratio {ratio:.2} (at most {SIMILAR_RATIO}; test that they differ: {})",
+            spread(pb),
+            spread(acts),
+            p_text(welch_differ(pb, acts))
+        ),
+        ratio <= SIMILAR_RATIO,
+    )
 }
 
 pub(crate) fn claim_3(arms: &Arms<'_>) -> ClaimCheck {
@@ -112,26 +140,23 @@ pub(crate) fn claim_3(arms: &Arms<'_>) -> ClaimCheck {
         if index >= 3 {
             // At least as good: sgim-acts not significantly below sgim-pb.
             let p = welch_below(&b, &a);
-            parts.push(ClaimPart {
-                text: format!(
+            parts.push(ClaimPart::new(
+                WORDS_OUTPERFORMS_HIGH,
+                format!(
                     "{space}, at least as good: sgim-pb {} against sgim-acts {} (test that sgim-acts is lower: {})",
                     spread(&a),
                     spread(&b),
                     p_text(p)
                 ),
-                holds: ma <= mb || p.is_some_and(|p| p >= ALPHA),
-            });
+                ma <= mb || p.is_some_and(|p| p >= ALPHA),
+            ));
         } else {
-            let ratio = ma.max(mb) / ma.min(mb);
-            parts.push(ClaimPart {
-                text: format!(
-                    "{space}, similar: sgim-pb {} against sgim-acts {}, ratio {ratio:.2} (at most {SIMILAR_RATIO}; test that they differ: {})",
-                    spread(&a),
-                    spread(&b),
-                    p_text(welch_differ(&a, &b))
-                ),
-                holds: ratio <= SIMILAR_RATIO,
-            });
+            parts.push(similar_part(
+                WORDS_SIMILAR_LOW,
+                &format!("{space}, similar"),
+                &a,
+                &b,
+            ));
         }
     }
     // How many different outcomes each reached: where procedures adapt known outcomes

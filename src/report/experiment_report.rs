@@ -14,6 +14,7 @@ use crate::report::report_error::ReportError;
 use crate::report::report_figures::draw_figures;
 use crate::report::run_collection::RunCollection;
 use crate::report::statistics::Spread;
+use crate::report::variant_table::{Variant, variant_tables, variants};
 
 /// The report's Markdown file.
 pub const REPORT_FILE: &str = "report.md";
@@ -23,16 +24,28 @@ pub const REPORT_FILE: &str = "report.md";
 pub struct ExperimentReport {
     /// The runs, by arm.
     pub runs: RunCollection,
-    /// The five claims.
+    /// The five claims (of a plain comparison: empty when the runs are variants).
     pub claims: Vec<ClaimCheck>,
+    /// The scenarios of a comparison made in several variants, each with its claims.
+    pub variants: Vec<Variant>,
 }
 
 impl ExperimentReport {
-    /// Gathers the runs in `folders` and checks the claims.
+    /// Gathers the runs in `folders` and checks the claims: on all of them, or on each
+    /// variant when the same algorithms ran on several scenarios.
     pub fn build(folders: &[PathBuf]) -> Result<Self, ReportError> {
         let runs = RunCollection::gather(folders)?;
-        let claims = check_claims(&runs);
-        Ok(Self { runs, claims })
+        let variants = variants(&runs);
+        let claims = if variants.is_empty() {
+            check_claims(&runs)
+        } else {
+            Vec::new()
+        };
+        Ok(Self {
+            runs,
+            claims,
+            variants,
+        })
     }
 
     /// Writes `report.md` and the figures into `out` (made if missing); returns the files.
@@ -77,35 +90,13 @@ impl ExperimentReport {
         }
         self.timing(&mut text);
         let _ = writeln!(text, "## The paper's claims\n\n{}\n", thresholds());
-        let verdicts: Vec<String> = self
-            .claims
-            .iter()
-            .map(|c| format!("{} {}", c.number, c.verdict))
-            .collect();
-        let _ = writeln!(text, "In short: {}.\n", verdicts.join("; "));
-        for claim in &self.claims {
-            let _ = writeln!(
-                text,
-                "### {}. {}: **{}**\n",
-                claim.number, claim.claim, claim.verdict
-            );
-            for part in &claim.parts {
-                let mark = if part.holds { "holds" } else { "does not hold" };
-                let _ = writeln!(text, "- {}: {mark}.", part.text);
-            }
-            if !claim.parts.is_empty() {
-                text.push('\n');
-            }
-            for note in &claim.notes {
-                let label = if claim.verdict == Verdict::CannotCheck {
-                    "Why"
-                } else {
-                    "Diagnostic"
-                };
-                let _ = writeln!(text, "{label}: {note}.\n");
-            }
-            if let Some(finding) = findings.by_claim.get(&claim.number) {
-                let _ = writeln!(text, "**Finding.** {finding}\n");
+        if self.variants.is_empty() {
+            write_claims(&mut text, &self.claims, findings, "###");
+        } else {
+            text.push_str(&variant_tables(&self.variants));
+            for variant in &self.variants {
+                let _ = writeln!(text, "### Variant {}\n", variant.scenario);
+                write_claims(&mut text, &variant.claims, findings, "####");
             }
         }
         text
@@ -200,6 +191,40 @@ impl ExperimentReport {
                 );
             }
             text.push('\n');
+        }
+    }
+}
+
+/// The claims, each with its parts, notes and finding, under headings of `level`.
+fn write_claims(text: &mut String, claims: &[ClaimCheck], findings: &Findings, level: &str) {
+    let verdicts: Vec<String> = claims
+        .iter()
+        .map(|c| format!("{} {}", c.number, c.verdict))
+        .collect();
+    let _ = writeln!(text, "In short: {}.\n", verdicts.join("; "));
+    for claim in claims {
+        let _ = writeln!(
+            text,
+            "{level} {}. {}: **{}**\n",
+            claim.number, claim.claim, claim.verdict
+        );
+        for part in &claim.parts {
+            let mark = if part.holds { "holds" } else { "does not hold" };
+            let _ = writeln!(text, "- \"{}\": {}: {mark}.", part.words, part.text);
+        }
+        if !claim.parts.is_empty() {
+            text.push('\n');
+        }
+        for note in &claim.notes {
+            let label = if claim.verdict == Verdict::CannotCheck {
+                "Why"
+            } else {
+                "Diagnostic"
+            };
+            let _ = writeln!(text, "{label}: {note}.\n");
+        }
+        if let Some(finding) = findings.by_claim.get(&claim.number) {
+            let _ = writeln!(text, "**Finding.** {finding}\n");
         }
     }
 }

@@ -21,6 +21,7 @@ pub mod run_collection;
 pub mod run_record;
 pub mod statistics;
 pub mod teaching_table;
+pub mod variant_table;
 
 pub use claim_check::{ClaimCheck, ClaimPart, Verdict};
 pub use experiment_report::{ExperimentReport, REPORT_FILE};

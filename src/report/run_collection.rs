@@ -117,6 +117,35 @@ impl RunCollection {
             .find(|arm| arm.label == label && arm.mode == mode)
     }
 
+    /// The scenarios the runs were made on, in name order.
+    pub fn scenarios(&self) -> Vec<String> {
+        let mut names: Vec<String> = self
+            .arms
+            .iter()
+            .flat_map(|a| a.runs.iter().map(|r| r.summary.scenario.clone()))
+            .collect();
+        names.sort();
+        names.dedup();
+        names
+    }
+
+    /// The runs made on `scenario` alone, in arms named as if no other scenario were there
+    /// (so that the claims find `sgim-pb`, not `sgim-pb (scenario)`); no records.
+    pub fn of_scenario(&self, scenario: &str) -> Self {
+        let runs = self
+            .arms
+            .iter()
+            .flat_map(|a| a.runs.iter())
+            .filter(|r| r.summary.scenario == scenario)
+            .cloned()
+            .collect();
+        Self {
+            arms: arms_of(runs),
+            records: Vec::new(),
+            unfinished: Vec::new(),
+        }
+    }
+
     /// The modes present, nn first.
     pub fn modes(&self) -> Vec<String> {
         let mut modes: Vec<String> = self.arms.iter().map(|a| a.mode.clone()).collect();

@@ -39,7 +39,7 @@ pub use scenario::{EvaluationMode, EvaluationSettings, Scenario, WorldSettings};
 pub use scenario_changes::ScenarioChanges;
 pub use scenario_error::ScenarioError;
 pub use script_answer_error::ScriptAnswerError;
-pub use session::{Session, SessionStep};
+pub use session::{Session, SessionStep, demo_sets};
 pub use session_error::SessionError;
 pub use session_event::{DeclinedBy, EpisodeReport, SaveReport, SessionEvent};
 pub use yumi_settings::YumiSettings;

@@ -258,7 +258,7 @@ fn teachers(
 
 /// The sets of `world.demos` when the scenario names a folder; else the embedded ones,
 /// unless the scenario names its own arm (they would replay the YuMi's joints on it).
-fn demo_sets(
+pub fn demo_sets(
     scenario: &Scenario,
     world: &crate::world::YumiWorld,
 ) -> Result<Vec<DemoSet>, SessionError> {

@@ -37,9 +37,8 @@ use crate::teacher::demo_targets::{double_moves, moves, single_touches};
 use crate::teacher::generation_budget::GenerationBudget;
 pub use crate::teacher::generation_budget::{ATTEMPTS, MARGIN_REPETITIONS, PICK_STARTS};
 pub use crate::teacher::generation_report::{Failure, GenerationReport};
-use crate::teacher::policy_teacher::MIMICRY_NOISE;
 pub use crate::teacher::policy_teacher::{POLICY_TEACHERS, TeacherEntry};
-use crate::teacher::robust_touch::{TOUCH_WITHIN, refine};
+use crate::teacher::robust_touch::{NoisyAim, TOUCH_WITHIN, refine};
 use crate::teacher::touch_search::{Touch, distance, search_touch, touch_of};
 use crate::teacher::{Demo, DemoSet};
 use crate::world::yumi_world::YUMI_SPACE_NAMES;
@@ -47,23 +46,24 @@ use crate::world::{ComplexPolicy, World, YumiWorld};
 
 /// The share of noisy repetitions that must reach every space of its teacher for a
 /// demonstration to be kept; above the 70% the teacher must reach overall, since the
-/// figure is measured on 50 repetitions only.
+/// figure is measured on 50 repetitions only (the share `sgim demos` reports is measured
+/// again on [`super::mimicry_measure::MIMICRY_REPETITIONS`], with other draws).
 pub const MIMICRY_MARGIN: Real = 0.8;
 /// Share of an aim's tolerance at which its search stops early.
 const GOOD_ENOUGH: Real = 0.1;
 
-/// The share of `repetitions` noisy repetitions of `policy` (mimicry's N(0, 0.02^2) in
+/// The share of `repetitions` noisy repetitions of `policy` (mimicry's N(0, noise^2) in
 /// normalised units, SPEC 2.3) that reach every space of `wanted`.
 pub fn mimicry_share(
     world: &YumiWorld,
     policy: &ComplexPolicy,
     wanted: &[usize],
-    repetitions: usize,
+    (noise, repetitions): (Real, usize),
     rng: &mut ChaCha8Rng,
 ) -> Real {
     let reached = (0..repetitions)
         .filter(|_| {
-            let outcome = world.execute(&policy.perturbed(MIMICRY_NOISE, rng));
+            let outcome = world.execute(&policy.perturbed(noise, rng));
             wanted.iter().all(|&s| outcome.points[s].is_some())
         })
         .count();
@@ -223,15 +223,13 @@ fn aimed_touch(
         report.evaluations += found.as_ref().map_or(0, |t| t.evaluations);
         match found {
             Some(touch) if touch.error <= aim.tolerance => {
-                let refined = refine(
-                    world,
-                    &touch.primitive,
-                    aim.target,
-                    aim.tolerance,
+                let noisy = NoisyAim {
+                    target: aim.target,
+                    tolerance: aim.tolerance,
                     within,
-                    refine_budget,
-                    rng,
-                );
+                    noise: budget.mimicry_noise,
+                };
+                let refined = refine(world, &touch.primitive, &noisy, refine_budget, rng);
                 let mut policy = prefix.clone();
                 policy.0.push(refined.primitive.clone());
                 let candidate = match touch_of(world, &policy) {
@@ -303,7 +301,7 @@ fn fill(
                     world,
                     &demo.policy,
                     &wanted,
-                    budget.margin_repetitions,
+                    (budget.mimicry_noise, budget.margin_repetitions),
                     &mut rng,
                 );
                 if share >= MIMICRY_MARGIN {

@@ -3,12 +3,14 @@
 //!
 //! The full budget takes minutes on the YuMi (about 380 s for seed 0) because the two
 //! picks are refined from eight searches each against 24 noise draws, and every kept
-//! demonstration is repeated 50 times under mimicry's noise. The quick budget keeps the
+//! demonstration is repeated 50 times under mimicry's noise (the scenario's, which the
+//! budget carries). The quick budget keeps the
 //! same steps (search, refinement, margin check) with much less of each and a few
 //! demonstrations per teacher, so that a scenario's sets are made in seconds: enough for
 //! a learner to run with, not for an experiment.
 
-use crate::teacher::policy_teacher::POLICY_TEACHERS;
+use crate::math::Real;
+use crate::teacher::policy_teacher::{DEFAULT_MIMICRY_NOISE, POLICY_TEACHERS};
 use crate::teacher::robust_touch::{PICK_BUDGET, RefineBudget, TOUCH_BUDGET};
 use crate::teacher::touch_search::SearchSettings;
 
@@ -40,6 +42,10 @@ pub struct GenerationBudget {
     pub touch_refine: RefineBudget,
     /// Noisy repetitions each built demonstration is tried with (SPEC 2.4's margin).
     pub margin_repetitions: usize,
+    /// The mimicry noise (normalised sigma) the touches are refined against and the
+    /// demonstrations selected under: the scenario's `learner.mimicry_noise`
+    /// ([`Self::at_noise`]).
+    pub mimicry_noise: Real,
 }
 
 impl GenerationBudget {
@@ -56,6 +62,15 @@ impl GenerationBudget {
             pick_refine: PICK_BUDGET,
             touch_refine: TOUCH_BUDGET,
             margin_repetitions: MARGIN_REPETITIONS,
+            mimicry_noise: DEFAULT_MIMICRY_NOISE,
+        }
+    }
+
+    /// This budget making demonstrations for mimicry at `noise`.
+    pub fn at_noise(self, noise: Real) -> Self {
+        Self {
+            mimicry_noise: noise,
+            ..self
         }
     }
 
@@ -78,6 +93,7 @@ impl GenerationBudget {
                 candidates: 40,
             },
             margin_repetitions: 20,
+            mimicry_noise: DEFAULT_MIMICRY_NOISE,
         }
     }
 

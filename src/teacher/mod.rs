@@ -15,6 +15,7 @@ pub mod embedded_demo_error;
 pub mod embedded_demos;
 pub mod generation_budget;
 pub mod generation_report;
+pub mod mimicry_measure;
 pub mod policy_teacher;
 pub mod procedural_teacher;
 pub mod procedural_teacher_id;

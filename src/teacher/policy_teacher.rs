@@ -25,8 +25,9 @@ pub const POLICY_TEACHERS: [TeacherEntry; 4] = [
     ),
 ];
 
-/// Noise of the repetition of a teacher's demonstration (mimicry), normalised units.
-pub const MIMICRY_NOISE: Real = 0.02;
+/// Mimicry's noise when a scenario does not say (SPEC 2.3), normalised units: the
+/// teachers' layer holds it, the learner's settings default to it.
+pub const DEFAULT_MIMICRY_NOISE: Real = 0.01;
 
 /// A policy teacher.
 #[derive(Clone, Debug, PartialEq)]

@@ -2,8 +2,9 @@
 //! margin SPEC 2.4 asks of demonstrations (their noisy repetitions must still reach their
 //! teacher's space most of the time).
 //!
-//! Mimicry adds N(0, 0.02^2) to every normalised parameter; on the YuMi that moves a touch
-//! by several centimetres (joint 1's goal alone by 0.059 rad), so the primitive the search
+//! Mimicry adds N(0, sigma^2) to every normalised parameter (sigma the scenario's
+//! `learner.mimicry_noise`, 0.01 by default); at 0.02 that moves a touch on the YuMi by
+//! several centimetres (joint 1's goal alone by 0.059 rad), so the primitive the search
 //! finds for a point, exact without noise, picks its object in a minority of repetitions.
 //! The refinement is a (1 + lambda) evolution strategy on the expected distance from the
 //! noisy touches to the target, over [`NOISE_DRAWS`] fixed noise vectors (common random
@@ -20,7 +21,6 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 
 use crate::math::Real;
-use crate::teacher::policy_teacher::MIMICRY_NOISE;
 use crate::teacher::touch_search::{SearchSettings, distance, evolve, touch_of};
 use crate::world::table::TablePoint;
 use crate::world::{ComplexPolicy, Primitive, YumiWorld};
@@ -61,6 +61,17 @@ const SMALLEST_STEP: Real = 1e-3;
 /// Penalty for a candidate whose noise-free touch leaves the aim's tolerance.
 const OFF_TARGET: Real = 1.0;
 
+/// What a refinement aims at: the target, how far the noise-free touch may be from it
+/// (`tolerance`), how far a noisy touch may land and still count (`within`), and the
+/// noise the touch must survive (mimicry's sigma, normalised units).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NoisyAim {
+    pub target: TablePoint,
+    pub tolerance: Real,
+    pub within: Real,
+    pub noise: Real,
+}
+
 /// The refined primitive and its cost: the share of noisy touches farther than `within`
 /// plus their mean capped distance over [`CAP`] (lower is better).
 #[derive(Clone, Debug, PartialEq)]
@@ -69,21 +80,25 @@ pub struct Refined {
     pub cost: Real,
 }
 
-/// Refines `primitive` (which touches within `tolerance` of `target` from the start
-/// posture) to bring its noisy touches nearer the target (module docs).
+/// Refines `primitive` (which touches within `aim.tolerance` of `aim.target` from the
+/// start posture) to bring its noisy touches nearer the target (module docs).
 pub fn refine(
     world: &YumiWorld,
     primitive: &Primitive,
-    target: TablePoint,
-    tolerance: Real,
-    within: Real,
+    aim: &NoisyAim,
     budget: RefineBudget,
     rng: &mut ChaCha8Rng,
 ) -> Refined {
+    let NoisyAim {
+        target,
+        tolerance,
+        within,
+        noise: sigma,
+    } = *aim;
     // N(0, s^2) as s times a standard normal: `Normal::new(0, s)`'s draws to the bit.
     let mut noise = || -> Real {
         let z: Real = StandardNormal.sample(rng);
-        MIMICRY_NOISE * z
+        sigma * z
     };
     let draws: Vec<Vec<Real>> = (0..budget.draws)
         .map(|_| (0..primitive.0.len()).map(|_| noise()).collect())

@@ -19,6 +19,7 @@ mod inbox;
 mod interest_on_competence;
 mod invalid_saves;
 mod layers;
+mod mimicry;
 mod own_arm;
 mod partial_benchmark;
 mod report_claims;

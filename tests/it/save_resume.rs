@@ -367,14 +367,14 @@ fn a_format_2_save_is_converted_by_resume_and_its_outputs_written_anew() {
     let text = String::from_utf8_lossy(&output.stdout);
     assert!(
         text.contains(&format!(
-            "{}: converted from format 2 to format 4",
+            "{}: converted from format 2 to format 5",
             save_path.display()
         )),
         "{text}"
     );
     assert!(text.contains("now 30 episodes"), "{text}");
     let header = read_header(&save_path).unwrap();
-    assert_eq!((header.format_version, header.episodes), (4, 30));
+    assert_eq!((header.format_version, header.episodes), (5, 30));
     assert_eq!(
         first_fields(&read(&out.join("episodes.csv"))),
         (0..30).collect::<Vec<_>>()

@@ -441,7 +441,7 @@ fn the_save_benchmark_writes_only_in_a_scratch_folder_and_reports_the_format_in_
     );
     let report: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
     assert_eq!(report["episodes"], 20);
-    assert_eq!(report["input_format"], 4);
+    assert_eq!(report["input_format"], 5);
     // The copy is the same save, so of the same size.
     assert_eq!(report["bytes"].as_u64().unwrap(), saved.len() as u64);
     for key in [

@@ -57,8 +57,29 @@ fn run(dir: &Path, scenario: &Path, extra: &[&str]) -> Output {
 fn demos_for_a_scenario_go_to_its_folder_and_a_run_mimics_them() {
     let dir = tempfile::tempdir().unwrap();
     let path = scenario(dir.path(), "own_arm", "sgim-acts", "demos: Some(\"demos\")");
-    let made = sgim(&["demos", "--scenario", path.to_str().unwrap(), "--quick"]);
+    // The quick budget's two PolicyTeacher34 demonstrations fall below the 70% floor (they
+    // are for trials, not experiments): written only when told, with a warning.
+    let refused = sgim(&["demos", "--scenario", path.to_str().unwrap(), "--quick"]);
+    assert!(!refused.status.success());
+    assert!(
+        stderr(&refused).contains("not written"),
+        "{}",
+        stderr(&refused)
+    );
+    assert!(!dir.path().join("demos").exists());
+    let made = sgim(&[
+        "demos",
+        "--scenario",
+        path.to_str().unwrap(),
+        "--quick",
+        "--accept-below",
+    ]);
     assert!(made.status.success(), "{}", stderr(&made));
+    assert!(
+        stderr(&made).contains("written below the 70% floor (--accept-below): PolicyTeacher34"),
+        "{}",
+        stderr(&made)
+    );
     let text = stdout(&made);
     let folder = dir.path().join("demos");
     for line in [

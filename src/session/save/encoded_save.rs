@@ -18,8 +18,13 @@ use crate::session::scenario::{Scenario, WorldSettings};
 use crate::session::session::Session;
 
 /// The format this build writes. Version 3: a RON header and a postcard body; version 4
-/// adds the operator's inbox to the body (and reads 3, and 2, all RON).
-pub const SAVE_FORMAT_VERSION: u32 = 4;
+/// adds the operator's inbox to the body; version 5 has the scenario's
+/// `learner.mimicry_noise` (older saves ran with 0.02 and resume with it). It reads 4, 3
+/// and 2 (all RON).
+pub const SAVE_FORMAT_VERSION: u32 = 5;
+
+/// The first format whose scenario says its mimicry noise.
+pub const MIMICRY_NOISE_FORMAT_VERSION: u32 = 5;
 
 /// A session's header and postcard body: its state part and its episodes.
 pub struct EncodedSave {

@@ -27,7 +27,8 @@ use crate::session::save::save_writer::SaveWriter;
 use crate::session::scenario::Scenario;
 use crate::session::session::Session;
 
-use crate::session::save::encoded_save::SAVE_FORMAT_VERSION;
+use crate::learner::LEGACY_MIMICRY_NOISE;
+use crate::session::save::encoded_save::{MIMICRY_NOISE_FORMAT_VERSION, SAVE_FORMAT_VERSION};
 use crate::session::save::save_header::last_errors;
 
 /// A loaded save: the restored session and what the run that wrote it recorded.
@@ -190,10 +191,14 @@ pub fn inspect_with(path: &Path, worlds: &mut SaveWorlds) -> Result<SaveSummary,
 const FRAMED_FORMAT_VERSION: u32 = 3;
 
 /// A save made before the inbox (format 2 or 3) was made in the waiting protocol, the only
-/// one there was: it resumes in it, so it continues exactly.
+/// one there was, and one made before mimicry's noise was a setting (format 4 and older)
+/// with the noise of 0.02 there was: it resumes with both, so it continues exactly.
 fn older_protocol(mut scenario: Scenario, version: u32) -> Scenario {
     if version < INBOX_FORMAT_VERSION {
         scenario.operator = OperatorSettings::wait();
+    }
+    if version < MIMICRY_NOISE_FORMAT_VERSION {
+        scenario.learner.mimicry_noise = LEGACY_MIMICRY_NOISE;
     }
     scenario
 }
