@@ -82,6 +82,14 @@ fn check_mimicry_fails_naming_the_teachers_below_the_floor_at_a_loud_noise() {
     );
 }
 
+/// What an `episodes.csv` line reached, per space (`None` where it missed).
+fn reached(line: &str) -> Vec<Option<Vec<f64>>> {
+    line.split(',')
+        .skip(8)
+        .map(|f| (!f.is_empty()).then(|| f.split(' ').map(|x| x.parse().unwrap()).collect()))
+        .collect()
+}
+
 #[test]
 fn at_noise_zero_every_mimicry_repeats_a_demonstration_exactly() {
     let dir = tempfile::tempdir().unwrap();
@@ -124,16 +132,7 @@ fn at_noise_zero_every_mimicry_repeats_a_demonstration_exactly() {
                 .nth(1)
                 .is_some_and(|s| s.starts_with("mimic:"))
         })
-        .filter(|line| {
-            let reached: Vec<Option<Vec<f64>>> = line
-                .split(',')
-                .skip(8)
-                .map(|f| {
-                    (!f.is_empty()).then(|| f.split(' ').map(|x| x.parse().unwrap()).collect())
-                })
-                .collect();
-            !outcomes.contains(&reached)
-        })
+        .filter(|line| !outcomes.contains(&reached(line)))
         .count();
     assert!(
         off > 100,
@@ -246,4 +245,22 @@ fn a_save_from_before_the_setting_resumes_with_the_noise_it_ran_with() {
     assert_eq!(record.scenario.learner.mimicry_noise, 0.02);
     let current = sgim::session::save::read_unchecked(&runs.save).unwrap();
     assert_eq!(current.scenario.learner.mimicry_noise, 0.01);
+    // It resumes, and its next save says the noise it ran with.
+    let out = runs.dir.path().join("resumed");
+    ok(sgim(&[
+        "resume",
+        old_save.to_str().unwrap(),
+        "--episodes",
+        "10",
+        "--out",
+        out.to_str().unwrap(),
+    ]));
+    let resumed = sgim::session::save::read_unchecked(&old_save).unwrap();
+    assert_eq!(
+        (
+            resumed.format_version,
+            resumed.scenario.learner.mimicry_noise
+        ),
+        (5, 0.02)
+    );
 }
