@@ -51,49 +51,13 @@ pub struct Choice {
 
 /// Region trees for every (space, strategy) pair.
 ///
-/// Each tree's own 10 best leaves are kept, remade only when that tree is fed: the draw's
-/// top 10 over all trees is among them, so a choice merges a few hundred entries instead of
-/// sorting every leaf of every tree (which grew with the run: issue 20). Saves hold the
-/// trees only; the kept tops are remade when a model is read.
+/// Each tree keeps its leaves ranked by interest ([`RegionTree::top`]): the draw's top 10
+/// over all trees is among each tree's first 10, so a choice merges a few hundred entries
+/// instead of sorting every leaf of every tree (which grew with the run: issue 20).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(from = "StoredInterestModel")]
 pub struct InterestModel {
     pairs: Vec<(usize, Strategy)>,
     trees: Vec<RegionTree>,
-    /// Per tree, its leaves of highest positive interest, best first: (region, interest).
-    #[serde(skip)]
-    tops: Vec<Vec<(usize, Real)>>,
-}
-
-/// The model as a save holds it (the trees; the tops are derived).
-#[derive(Deserialize)]
-struct StoredInterestModel {
-    pairs: Vec<(usize, Strategy)>,
-    trees: Vec<RegionTree>,
-}
-
-impl From<StoredInterestModel> for InterestModel {
-    fn from(stored: StoredInterestModel) -> Self {
-        let tops = stored.trees.iter().map(tree_top).collect();
-        Self {
-            pairs: stored.pairs,
-            trees: stored.trees,
-            tops,
-        }
-    }
-}
-
-/// A tree's leaves of highest positive interest, at most [`TOP_REGIONS`], in the draw's
-/// order: interest descending, then region number.
-fn tree_top(tree: &RegionTree) -> Vec<(usize, Real)> {
-    let mut leaves: Vec<(usize, Real)> = tree
-        .leaves()
-        .map(|(r, region)| (r, region.interest()))
-        .filter(|(_, interest)| *interest > 0.0)
-        .collect();
-    leaves.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
-    leaves.truncate(TOP_REGIONS);
-    leaves
 }
 
 impl InterestModel {
@@ -107,8 +71,7 @@ impl InterestModel {
                 trees.push(RegionTree::new(spec.dims()));
             }
         }
-        let tops = vec![Vec::new(); trees.len()];
-        Self { pairs, trees, tops }
+        Self { pairs, trees }
     }
 
     /// The (space, strategy) pairs, in tree order.
@@ -139,17 +102,19 @@ impl InterestModel {
                 progress,
                 interest: progress / strategy.cost(),
             });
-            self.tops[i] = tree_top(&self.trees[i]);
         }
     }
 
     /// The 10 leaves of highest positive interest over all trees: (tree, region, interest).
     pub fn top_regions(&self) -> Vec<(usize, usize, Real)> {
         let mut regions: Vec<(usize, usize, Real)> = self
-            .tops
+            .trees
             .iter()
             .enumerate()
-            .flat_map(|(t, top)| top.iter().map(move |&(r, interest)| (t, r, interest)))
+            .flat_map(|(t, tree)| {
+                tree.top(TOP_REGIONS)
+                    .map(move |(r, interest)| (t, r, interest))
+            })
             .collect();
         regions.sort_by(|a, b| b.2.total_cmp(&a.2).then((a.0, a.1).cmp(&(b.0, b.1))));
         regions.truncate(TOP_REGIONS);

@@ -1,6 +1,14 @@
 //! A region tree over one outcome space for one strategy (SPEC 2.5): regions keep the
 //! points where progress was measured, split where progress differs most, and report their
 //! interest as a trimmed mean of their recent interest values.
+//!
+//! The tree also keeps its leaves of positive interest ranked (an ordered set, updated in
+//! O(log n) as a point changes one leaf's interest or a split replaces a leaf by two), so
+//! that the choice of every episode reads the best leaves without a scan of all of them,
+//! whose number grows with the run (issue 20).
+
+use std::cmp::Ordering;
+use std::collections::BTreeSet;
 
 use serde::{Deserialize, Serialize};
 
@@ -105,28 +113,125 @@ pub struct Split {
     pub right: usize,
 }
 
-/// The tree: regions in an arena, the root first.
+/// The tree: regions in an arena, the root first, and its leaves of positive interest
+/// ranked.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(from = "StoredRegionTree")]
 pub struct RegionTree {
     regions: Vec<Region>,
+    /// The leaves of positive interest, best first (derived from `regions`, not saved).
+    #[serde(skip)]
+    ranked: BTreeSet<Ranked>,
 }
+
+/// The tree as a save holds it (its regions; the ranking is derived).
+#[derive(Deserialize)]
+struct StoredRegionTree {
+    regions: Vec<Region>,
+}
+
+impl From<StoredRegionTree> for RegionTree {
+    fn from(stored: StoredRegionTree) -> Self {
+        let ranked = stored
+            .regions
+            .iter()
+            .enumerate()
+            .filter(|(_, r)| r.split.is_none())
+            .filter_map(|(id, r)| Ranked::of(id, r))
+            .collect();
+        Self {
+            regions: stored.regions,
+            ranked,
+        }
+    }
+}
+
+/// A leaf in the ranking: by interest descending, then by id (the choice's order).
+#[derive(Clone, Copy, Debug)]
+struct Ranked {
+    interest: Real,
+    region: usize,
+}
+
+impl Ranked {
+    /// The entry of leaf `region`, if its interest is positive.
+    fn of(region: usize, leaf: &Region) -> Option<Self> {
+        (leaf.interest > 0.0).then_some(Self {
+            interest: leaf.interest,
+            region,
+        })
+    }
+}
+
+impl Ord for Ranked {
+    fn cmp(&self, other: &Self) -> Ordering {
+        other
+            .interest
+            .total_cmp(&self.interest)
+            .then(self.region.cmp(&other.region))
+    }
+}
+
+impl PartialOrd for Ranked {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl PartialEq for Ranked {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+
+impl Eq for Ranked {}
 
 impl RegionTree {
     /// A tree over `[0, 1]^dims` with one empty region.
     pub fn new(dims: usize) -> Self {
         Self {
             regions: vec![Region::leaf(vec![0.0; dims], vec![1.0; dims], Vec::new())],
+            ranked: BTreeSet::new(),
         }
     }
 
     /// Adds a point to the leaf that contains it, splitting the leaf when it grows past 50.
     pub fn add(&mut self, point: InterestPoint) {
         let id = self.leaf_at(&point.unit);
+        self.unrank(id);
         let region = &mut self.regions[id];
         region.points.push(point);
         region.interest = region.trimmed_interest();
         if region.points.len() >= region.retry_at {
             self.split(id);
+        }
+        match self.regions[id].split {
+            Some(split) => {
+                self.rank(split.left);
+                self.rank(split.right);
+            }
+            None => self.rank(id),
+        }
+    }
+
+    /// The leaves of highest positive interest, at most `count`, best first (the lower id
+    /// first among equals): `(id, interest)`.
+    pub fn top(&self, count: usize) -> impl Iterator<Item = (usize, Real)> + '_ {
+        self.ranked
+            .iter()
+            .take(count)
+            .map(|r| (r.region, r.interest))
+    }
+
+    fn unrank(&mut self, id: usize) {
+        if let Some(entry) = Ranked::of(id, &self.regions[id]) {
+            self.ranked.remove(&entry);
+        }
+    }
+
+    fn rank(&mut self, id: usize) {
+        if let Some(entry) = Ranked::of(id, &self.regions[id]) {
+            self.ranked.insert(entry);
         }
     }
 
@@ -306,6 +411,41 @@ mod tests {
         }
         assert_eq!(tree.len(), 1);
         assert_eq!(tree.region(0).points.len(), 500);
+    }
+
+    /// The leaves of positive interest by a full sort, as the choice ranked them before
+    /// the tree kept its ranking.
+    fn sorted_leaves(tree: &RegionTree) -> Vec<(usize, Real)> {
+        let mut leaves: Vec<(usize, Real)> = tree
+            .leaves()
+            .map(|(r, region)| (r, region.interest()))
+            .filter(|(_, interest)| *interest > 0.0)
+            .collect();
+        leaves.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
+        leaves.truncate(10);
+        leaves
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
+        #[test]
+        fn the_kept_ranking_equals_a_full_sort_after_every_point(
+            points in proptest::collection::vec(
+                (0.0..1.0f64, 0.0..1.0f64, -1.0..1.0f64, 0..4u8), 1..400),
+        ) {
+            let mut tree = RegionTree::new(2);
+            for (x, y, progress, kind) in points {
+                // Some exact repeats and zero progress, as episodes give them.
+                let progress = match kind { 0 => 0.0, 1 => progress.abs(), _ => progress };
+                let (x, y) = if kind == 3 { (0.25, 0.75) } else { (x, y) };
+                tree.add(point(x, y, progress));
+                let kept: Vec<(usize, Real)> = tree.top(10).collect();
+                proptest::prop_assert_eq!(kept, sorted_leaves(&tree));
+            }
+            let text = ron::to_string(&tree).unwrap();
+            let read: RegionTree = ron::from_str(&text).unwrap();
+            proptest::prop_assert_eq!(&read, &tree);
+        }
     }
 
     #[test]
