@@ -211,16 +211,12 @@ impl Learner {
         }
         let memory = &self.state.memory;
         let unit = memory.spaces()[goal.space].normalise(&goal.point);
-        let nearest = memory
-            .outcome_index(goal.space)
-            .nearest_one(&unit)
-            .map(|found| {
-                memory.episodes()[memory.outcome_index(goal.space).entries(found.id)[0]]
-                    .policy
-                    .clone()
-            });
-        match nearest {
-            Some(policy) => self.perturbed(&policy, GOAL_BABBLING_NOISE),
+        let index = memory.outcome_index(goal.space);
+        // Perturbed from the memory's own policy: no copy of it first (issue 20).
+        match index.nearest_one(&unit) {
+            Some(found) => memory.episodes()[index.entries(found.id)[0]]
+                .policy
+                .perturbed(GOAL_BABBLING_NOISE, &mut self.state.rng),
             None => self.random_policy(),
         }
     }

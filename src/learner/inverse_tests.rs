@@ -2,6 +2,7 @@
 //! linear scan of their definitions.
 
 use super::*;
+use crate::learner::outcome_index::OutcomeIndex;
 use crate::learner::{Episode, Strategy};
 use crate::space::OutcomeSpace;
 use crate::world::{ComplexPolicy, Outcome, Primitive};
@@ -162,6 +163,41 @@ fn both_rules_agree_with_a_linear_scan_of_their_definition() {
             let choice = memory.inverse(0, &target).unwrap();
             assert_eq!(choice.episode, expected.1, "{rule:?}, query {q}");
             assert!((choice.performance - expected.0).abs() < 1e-12);
+        }
+    }
+}
+
+#[test]
+fn the_indices_by_size_equal_one_index_per_size_built_alone_when_a_second_size_arrives_late() {
+    let mut memory = memory(InverseRule::WholeMemory);
+    // Size 1 only, with repeats; then sizes 2 and 1 mixed, a size-1 point repeated after.
+    let mut script: Vec<([Real; 2], usize)> = (0..30)
+        .map(|i| ([(i % 7) as Real / 7.0, (i % 5) as Real / 5.0], 1))
+        .collect();
+    script.push(([0.9, 0.1], 2));
+    script.extend((0..20).map(|i| ([(i % 3) as Real / 3.0, 0.3], 1 + i % 2)));
+    let mut alone: std::collections::BTreeMap<usize, OutcomeIndex> = Default::default();
+    for (point, size) in &script {
+        let number = reach(&mut memory, *point, *size);
+        alone
+            .entry(*size)
+            .or_insert_with(|| OutcomeIndex::new(2))
+            .insert(point, number);
+        let kept = memory.indices_by_size(0);
+        assert_eq!(
+            kept.iter().map(|(s, _)| *s).collect::<Vec<_>>(),
+            alone.keys().copied().collect::<Vec<_>>()
+        );
+        for (size, index) in kept {
+            let own = &alone[&size];
+            assert_eq!((index.distinct(), index.len()), (own.distinct(), own.len()));
+            for id in 0..own.distinct() {
+                assert_eq!(index.point(id), own.point(id));
+                assert_eq!(index.entries(id), own.entries(id));
+            }
+            for query in [[0.0, 0.0], [0.5, 0.31], [1.0, 0.2]] {
+                assert_eq!(index.nearest(&query, 3), own.nearest(&query, 3));
+            }
         }
     }
 }

@@ -25,7 +25,7 @@ pub struct Memory {
     procedure_indices: Vec<OutcomeIndex>,
     /// Per space, per policy size: the outcomes reached by policies of that size, so the
     /// whole-memory inverse model can find the best entry of each size.
-    by_size: Vec<BTreeMap<usize, OutcomeIndex>>,
+    by_size: Vec<SizeIndices>,
     /// Per space, per distinct point of `indices`: the (policy size, episode) of its
     /// shortest policy, the earliest among equals. All entries of a point share its
     /// distance to any target, so this is the point's best entry for the inverse model.
@@ -34,12 +34,57 @@ pub struct Memory {
     inverse_rule: InverseRule,
 }
 
+/// A space's outcomes by policy size. While every outcome came from policies of one size
+/// (the planar arm's, always), that size's index would be the space's own index, point for
+/// point and id for id, so it is not kept twice: the copy is made when a second size
+/// arrives (issue 20: one index insert less per episode).
+enum SizeIndices {
+    /// Nothing reached yet.
+    None,
+    /// Every outcome so far came from policies of this size: the space's own index serves.
+    One(usize),
+    /// Outcomes of several sizes, an index each.
+    Many(BTreeMap<usize, OutcomeIndex>),
+}
+
+impl SizeIndices {
+    /// Records that `entry`, a policy of `size`, reached `unit`; `all` is the space's own
+    /// index, which already holds it.
+    fn insert(&mut self, all: &OutcomeIndex, size: usize, unit: &[Real], entry: usize) {
+        match self {
+            Self::None => *self = Self::One(size),
+            Self::One(only) if *only == size => {}
+            Self::One(only) => {
+                // `all` holds this point already: the old size's index is `all` as it was
+                // before it, rebuilt by replaying its points in order (the same ids).
+                let mut before = OutcomeIndex::new(all.dims());
+                for id in 0..all.distinct() {
+                    for &earlier in all.entries(id) {
+                        if earlier != entry {
+                            before.insert(all.point(id), earlier);
+                        }
+                    }
+                }
+                let mut fresh = OutcomeIndex::new(all.dims());
+                fresh.insert(unit, entry);
+                *self = Self::Many(BTreeMap::from([(*only, before), (size, fresh)]));
+            }
+            Self::Many(by_size) => {
+                by_size
+                    .entry(size)
+                    .or_insert_with(|| OutcomeIndex::new(unit.len()))
+                    .insert(unit, entry);
+            }
+        }
+    }
+}
+
 impl Memory {
     /// An empty memory over `spaces`, its inverse model on the default rule.
     pub fn new(spaces: Vec<OutcomeSpace>) -> Self {
         let indices = spaces.iter().map(|s| OutcomeIndex::new(s.dims())).collect();
         let procedure_indices = spaces.iter().map(|s| OutcomeIndex::new(s.dims())).collect();
-        let by_size = spaces.iter().map(|_| BTreeMap::new()).collect();
+        let by_size = spaces.iter().map(|_| SizeIndices::None).collect();
         let shortest = spaces.iter().map(|_| Vec::new()).collect();
         Self {
             spaces,
@@ -75,11 +120,7 @@ impl Memory {
             } else if size < shortest[id].0 {
                 shortest[id] = (size, number);
             }
-            let dims = self.spaces[space].dims();
-            self.by_size[space]
-                .entry(size)
-                .or_insert_with(|| OutcomeIndex::new(dims))
-                .insert(&unit, number);
+            self.by_size[space].insert(&self.indices[space], size, &unit, number);
             if episode.procedure.is_some() {
                 self.procedure_indices[space].insert(&unit, number);
             }
@@ -135,10 +176,12 @@ impl Memory {
     }
 
     /// A space's outcomes per policy size, smallest size first.
-    pub fn indices_by_size(&self, space: usize) -> impl Iterator<Item = (usize, &OutcomeIndex)> {
-        self.by_size[space]
-            .iter()
-            .map(|(size, index)| (*size, index))
+    pub fn indices_by_size(&self, space: usize) -> Vec<(usize, &OutcomeIndex)> {
+        match &self.by_size[space] {
+            SizeIndices::None => Vec::new(),
+            SizeIndices::One(size) => vec![(*size, &self.indices[space])],
+            SizeIndices::Many(by_size) => by_size.iter().map(|(s, index)| (*s, index)).collect(),
+        }
     }
 
     /// The nearest reached outcome to `point` (own units) and its normalised distance.

@@ -175,6 +175,11 @@ impl OutcomeIndex {
         &self.entries[id]
     }
 
+    /// Dimensions of its points.
+    pub fn dims(&self) -> usize {
+        self.dims
+    }
+
     /// Number of distinct points.
     pub fn distinct(&self) -> usize {
         self.points.len()
