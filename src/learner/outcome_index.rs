@@ -7,8 +7,15 @@
 //! it in the tree under a key moved by less than 1e-9 (a fixed function of its id), so no
 //! two keys share a coordinate. Distances are then recomputed from the true points, so
 //! results are exact up to the order of points closer than 1e-9 to each other.
+//!
+//! The index holds one entry per outcome of a run's every episode (a million-episode run
+//! keeps several million), so it is laid out compactly (issue 20): the points in one flat
+//! array, each point's first episode inline (the others, for the points reached more than
+//! once, aside), and the distinct points found by a 64-bit hash of their bits, checked
+//! against the point itself (the rare point whose hash another one holds is kept aside by
+//! its full bits).
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap};
 use std::num::NonZeroUsize;
 
 use kiddo::{MutableKdTree, SquaredEuclidean};
@@ -43,12 +50,19 @@ enum Tree {
 /// The index of one outcome space.
 pub struct OutcomeIndex {
     dims: usize,
-    points: Vec<Vec<Real>>,
-    entries: Vec<Vec<usize>>,
+    /// The distinct points, `dims` numbers each, in id order.
+    points: Vec<Real>,
+    /// The first entry of each distinct point.
+    first: Vec<usize>,
+    /// Every entry of the points reached more than once, in insertion order.
+    more: HashMap<usize, Vec<usize>>,
     /// Entries over all points, kept so that [`OutcomeIndex::len`] is O(1) (it is read at
     /// every episode, issue 20).
     count: usize,
-    lookup: BTreeMap<[u64; MAX_DIMS], usize>,
+    /// A distinct point's id by the hash of its bits.
+    lookup: HashMap<u64, usize>,
+    /// The ids of the points whose hash another point held first, by their bits.
+    collided: BTreeMap<[u64; MAX_DIMS], usize>,
     tree: Tree,
 }
 
@@ -71,9 +85,11 @@ impl OutcomeIndex {
         Self {
             dims,
             points: Vec::new(),
-            entries: Vec::new(),
+            first: Vec::new(),
+            more: HashMap::new(),
             count: 0,
-            lookup: BTreeMap::new(),
+            lookup: HashMap::new(),
+            collided: BTreeMap::new(),
             tree,
         }
     }
@@ -87,14 +103,23 @@ impl OutcomeIndex {
         for (bit, x) in bits.iter_mut().zip(point) {
             *bit = canonical(*x).to_bits();
         }
-        if let Some(&id) = self.lookup.get(&bits) {
-            self.entries[id].push(entry);
+        let hash = bits_hash(&bits);
+        if let Some(id) = self.known(hash, &bits) {
+            let first = self.first[id];
+            self.more
+                .entry(id)
+                .or_insert_with(|| vec![first])
+                .push(entry);
             return id;
         }
-        let id = self.points.len();
-        self.points.push(point.to_vec());
-        self.entries.push(vec![entry]);
-        self.lookup.insert(bits, id);
+        let id = self.first.len();
+        self.points.extend_from_slice(point);
+        self.first.push(entry);
+        if self.lookup.contains_key(&hash) {
+            self.collided.insert(bits, id);
+        } else {
+            self.lookup.insert(hash, id);
+        }
         let key = |d: usize| point[d] + KEY_SHIFT * unit_hash(id * 8 + d);
         let item = id as u32;
         let added = match &mut self.tree {
@@ -114,9 +139,24 @@ impl OutcomeIndex {
         id
     }
 
+    /// The id of the distinct point of these bits, if it was reached.
+    fn known(&self, hash: u64, bits: &[u64; MAX_DIMS]) -> Option<usize> {
+        let id = *self.lookup.get(&hash)?;
+        let same = self
+            .point(id)
+            .iter()
+            .zip(bits)
+            .all(|(x, bit)| canonical(*x).to_bits() == *bit);
+        if same {
+            Some(id)
+        } else {
+            self.collided.get(bits).copied()
+        }
+    }
+
     /// The `k` distinct points nearest to `query`, nearest first (ties by id).
     pub fn nearest(&self, query: &[Real], k: usize) -> Vec<Neighbour> {
-        let Some(count) = NonZeroUsize::new(k.min(self.points.len())) else {
+        let Some(count) = NonZeroUsize::new(k.min(self.distinct())) else {
             return Vec::new();
         };
         let ids: Vec<usize> = match &self.tree {
@@ -126,13 +166,13 @@ impl OutcomeIndex {
             Tree::D4(t) => query_tree(t, query, count),
             Tree::D5(t) => query_tree(t, query, count),
             Tree::D6(t) => query_tree(t, query, count),
-            Tree::Scan => (0..self.points.len()).collect(),
+            Tree::Scan => (0..self.distinct()).collect(),
         };
         let mut found: Vec<Neighbour> = ids
             .into_iter()
             .map(|id| Neighbour {
                 id,
-                squared_distance: squared_distance(&self.points[id], query),
+                squared_distance: squared_distance(self.point(id), query),
             })
             .collect();
         found.sort_by(|a, b| {
@@ -147,7 +187,7 @@ impl OutcomeIndex {
     /// The nearest distinct point, if any (up to the order of points closer than 1e-9 to
     /// each other, as the tree sees shifted keys).
     pub fn nearest_one(&self, query: &[Real]) -> Option<Neighbour> {
-        if self.points.is_empty() {
+        if self.first.is_empty() {
             return None;
         }
         let id = match &self.tree {
@@ -161,18 +201,21 @@ impl OutcomeIndex {
         };
         Some(Neighbour {
             id,
-            squared_distance: squared_distance(&self.points[id], query),
+            squared_distance: squared_distance(self.point(id), query),
         })
     }
 
     /// The normalised point of a distinct id.
     pub fn point(&self, id: usize) -> &[Real] {
-        &self.points[id]
+        &self.points[id * self.dims..(id + 1) * self.dims]
     }
 
     /// The entries (episodes) that reached a distinct point, in insertion order.
     pub fn entries(&self, id: usize) -> &[usize] {
-        &self.entries[id]
+        match self.more.get(&id) {
+            Some(all) => all,
+            None => std::slice::from_ref(&self.first[id]),
+        }
     }
 
     /// Dimensions of its points.
@@ -182,7 +225,7 @@ impl OutcomeIndex {
 
     /// Number of distinct points.
     pub fn distinct(&self) -> usize {
-        self.points.len()
+        self.first.len()
     }
 
     /// Number of entries (with repeats).
@@ -192,7 +235,7 @@ impl OutcomeIndex {
 
     /// Whether nothing was reached.
     pub fn is_empty(&self) -> bool {
-        self.points.is_empty()
+        self.first.is_empty()
     }
 }
 
@@ -222,6 +265,17 @@ fn nearest_in_tree<const K: usize>(tree: &MutableKdTree<Real, K>, query: &[Real]
 
 fn squared_distance(a: &[Real], b: &[Real]) -> Real {
     a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum()
+}
+
+/// A 64-bit hash of a point's bits (splitmix64 steps over its coordinates): which bucket
+/// the index looks in; the point itself decides.
+fn bits_hash(bits: &[u64; MAX_DIMS]) -> u64 {
+    bits.iter().fold(0x243F_6A88_85A3_08D3u64, |h, b| {
+        let mut z = (h ^ b).wrapping_add(0x9E37_79B9_7F4A_7C15);
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    })
 }
 
 /// -0.0 and 0.0 are the same outcome.
@@ -289,6 +343,33 @@ mod tests {
             let expected: Vec<usize> = scan[..10].iter().map(|s| s.1).collect();
             assert_eq!(found, expected);
         }
+    }
+
+    #[test]
+    fn a_point_whose_hash_another_holds_is_still_its_own_distinct_point() {
+        let mut index = OutcomeIndex::new(2);
+        assert_eq!(index.insert(&[0.1, 0.2], 7), 0);
+        // Make the next point's hash collide with the first's, as a 64-bit hash may.
+        let mut bits = [0u64; MAX_DIMS];
+        bits[0] = 0.3f64.to_bits();
+        bits[1] = 0.4f64.to_bits();
+        index.lookup.insert(bits_hash(&bits), 0);
+        assert_eq!(index.insert(&[0.3, 0.4], 8), 1);
+        assert_eq!(index.insert(&[0.3, 0.4], 9), 1);
+        assert_eq!(index.insert(&[0.1, 0.2], 10), 0);
+        assert_eq!(index.entries(0), [7, 10]);
+        assert_eq!(index.entries(1), [8, 9]);
+        assert_eq!(index.point(1), [0.3, 0.4]);
+        assert_eq!((index.distinct(), index.len()), (2, 4));
+        assert_eq!(index.nearest_one(&[0.3, 0.41]).map(|n| n.id), Some(1));
+    }
+
+    #[test]
+    fn minus_zero_and_zero_are_one_outcome() {
+        let mut index = OutcomeIndex::new(2);
+        assert_eq!(index.insert(&[-0.0, 0.5], 1), 0);
+        assert_eq!(index.insert(&[0.0, 0.5], 2), 0);
+        assert_eq!(index.entries(0), [1, 2]);
     }
 
     #[test]
