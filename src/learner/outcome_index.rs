@@ -15,6 +15,7 @@
 //! against the point itself (the rare point whose hash another one holds is kept aside by
 //! its full bits).
 
+use std::collections::hash_map::Entry;
 use std::collections::{BTreeMap, HashMap};
 use std::num::NonZeroUsize;
 
@@ -115,10 +116,13 @@ impl OutcomeIndex {
         let id = self.first.len();
         self.points.extend_from_slice(point);
         self.first.push(entry);
-        if self.lookup.contains_key(&hash) {
-            self.collided.insert(bits, id);
-        } else {
-            self.lookup.insert(hash, id);
+        match self.lookup.entry(hash) {
+            Entry::Occupied(_) => {
+                self.collided.insert(bits, id);
+            }
+            Entry::Vacant(slot) => {
+                slot.insert(id);
+            }
         }
         let key = |d: usize| point[d] + KEY_SHIFT * unit_hash(id * 8 + d);
         let item = id as u32;
