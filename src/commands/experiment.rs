@@ -4,6 +4,7 @@ use crate::cli::{ExperimentArgs, ExperimentEvalMode};
 use anyhow::{Context, Result};
 use sgim::experiment::{BranchRequest, ExperimentPlan, PlanRequest, run_experiment};
 use sgim::report::{ExperimentReport, Findings};
+use sgim::run::folder_lock::{FolderLock, LockKind};
 
 /// `sgim experiment`: plans the runs and prints them (`--plan`) or runs them; exits 1
 /// when a run failed (the others ran).
@@ -35,6 +36,14 @@ pub(crate) fn experiment(args: ExperimentArgs) -> Result<std::process::ExitCode>
         }
         return Ok(std::process::ExitCode::SUCCESS);
     }
+    // Held until the record is written: a second whole experiment in the folder (or a
+    // whole one and a shard) is refused at once; shards share it.
+    let kind = if args.shard.is_some() {
+        LockKind::Shared
+    } else {
+        LockKind::Exclusive
+    };
+    let _lock = FolderLock::take(&args.out, kind, "this experiment")?;
     let jobs = args.jobs.map_or_else(
         || std::thread::available_parallelism().map_or(1, usize::from),
         |jobs| jobs as usize,

@@ -13,6 +13,7 @@ pub mod branch;
 pub mod branch_error;
 pub mod driver;
 pub mod existing_run;
+pub mod folder_lock;
 pub mod journal;
 pub mod output_error;
 pub mod path_collision;

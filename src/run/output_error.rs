@@ -41,4 +41,7 @@ pub enum OutputError {
     /// An autosave.
     #[error(transparent)]
     Save(#[from] crate::session::SaveError),
+    /// Another process writes the run folder.
+    #[error(transparent)]
+    Lock(#[from] crate::run::folder_lock::FolderLockError),
 }

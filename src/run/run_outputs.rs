@@ -14,6 +14,7 @@ pub use crate::run::output_error::OutputError;
 use crate::eval::evaluation::{Evaluation, error_field};
 use crate::eval::policy_sizes::PolicySizeShare;
 use crate::learner::{Episode, Learner};
+use crate::run::folder_lock::{FolderLock, LockKind};
 use crate::session::OutputMarks;
 use crate::session::save::atomic_write::{WriteTarget, write_atomically};
 use crate::space::{OutcomeSpace, format_point};
@@ -45,9 +46,10 @@ pub enum OutputStart {
     Continue(OutputMarks),
 }
 
-/// The open CSV files of a run.
+/// The open CSV files of a run, and its folder's lock, held for as long as they are.
 pub struct RunOutputs {
     folder: PathBuf,
+    _lock: FolderLock,
     evaluations: csv::Writer<File>,
     episodes: csv::Writer<File>,
 }
@@ -77,6 +79,8 @@ impl RunOutputs {
             });
         }
         std::fs::create_dir_all(folder).map_err(|source| io_error(folder, source))?;
+        // Before the first byte: a second writer of the folder stops here.
+        let lock = FolderLock::take(folder, LockKind::Exclusive, "this run folder")?;
         let names: Vec<String> = spaces.iter().map(|s| s.name.clone()).collect();
         let mut eval_header = vec!["episode".to_string(), "global".to_string()];
         eval_header.extend(names.iter().cloned());
@@ -107,6 +111,7 @@ impl RunOutputs {
         };
         Ok(Self {
             folder: folder.to_path_buf(),
+            _lock: lock,
             evaluations: open(EVAL_CSV, &eval_header)?,
             episodes: open(EPISODES_CSV, &episode_header)?,
         })

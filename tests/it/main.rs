@@ -14,6 +14,7 @@ mod console_worker;
 mod demos;
 mod existing_runs;
 mod experiment;
+mod folder_locks;
 mod fuzz_loaders;
 mod inbox;
 mod interest_on_competence;
