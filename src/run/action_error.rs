@@ -22,6 +22,9 @@ pub enum ActionError {
     /// A save.
     #[error(transparent)]
     Save(#[from] SaveError),
+    /// The save named would replace one of the run's inputs or outputs.
+    #[error(transparent)]
+    SaveTarget(#[from] crate::run::path_collision::PathCollision),
     /// A save was asked for and the session has no save file.
     #[error("this session has no save file yet: save as, with a path")]
     NoSaveFile,

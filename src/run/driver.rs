@@ -15,6 +15,7 @@ use crate::range::MAX_EPISODES;
 use crate::run::action_error::ActionError;
 use crate::run::journal::Journal;
 use crate::run::output_error::OutputError;
+use crate::run::path_collision::{PathCollision, same_path};
 use crate::run::request_tally::RequestTally;
 use crate::run::run_outputs::{OutputStart, RunOutputs};
 use crate::run::run_provenance::RunProvenance;
@@ -510,6 +511,7 @@ impl Driver {
                 self.push_saved(false, events);
             }
             OperatorAction::Save(Some(path)) => {
+                self.check_save_target(Path::new(&path))?;
                 let writer = SaveWriter::open(Path::new(&path))?;
                 let previous = self.save.replace(writer);
                 if let Err(error) = self.write_save(false) {
@@ -538,6 +540,36 @@ impl Driver {
                 events.push(SessionEvent::BudgetChanged(asked));
             }
         }
+        Ok(())
+    }
+
+    /// The check every save target named while the run goes (the console's `:save PATH`,
+    /// a script's or a replayed journal's `Save(Some(PATH))`) passes, as `--save` does
+    /// before the run: not the scenario, the benchmark, the operator script, an output of
+    /// the run or an operator's journal.
+    fn check_save_target(&self, path: &Path) -> Result<(), ActionError> {
+        let scenario = self.session.scenario();
+        let mut inputs: Vec<(&'static str, PathBuf)> = Vec::new();
+        let current = self.save.as_ref().map(|s| s.path().to_path_buf());
+        // A resumed session's scenario source is its save: saving there is a plain save.
+        if !scenario.source.starts_with("embedded:")
+            && current
+                .as_deref()
+                .is_none_or(|save| !same_path(save, Path::new(&scenario.source)))
+        {
+            inputs.push(("the scenario", PathBuf::from(&scenario.source)));
+        }
+        if let Some(benchmark) = &scenario.evaluation.benchmark {
+            inputs.push(("the benchmark", benchmark.clone()));
+        }
+        if let Some(script) = &self.provenance.operator_script {
+            inputs.push(("the operator script", PathBuf::from(script)));
+        }
+        let named: Vec<(&'static str, &Path)> = inputs
+            .iter()
+            .map(|(what, p)| (*what, p.as_path()))
+            .collect();
+        PathCollision::check(path, &named, &self.out)?;
         Ok(())
     }
 

@@ -126,3 +126,46 @@ fn a_live_request_waits_and_a_scripted_answer_waits_for_its_request() {
         "{replayed:?}"
     );
 }
+
+#[test]
+fn a_save_named_while_the_run_goes_never_replaces_a_journal_or_an_output() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut driver = driver(dir.path(), 100, true, None);
+    let mut events = Vec::new();
+    driver.step(&mut events).unwrap();
+    let journal = dir.path().join("operator_journal.ron");
+    let before = std::fs::read(&journal).unwrap();
+    for (target, what) in [
+        (journal.clone(), "the operator's journal"),
+        (
+            dir.path().join("operator_journal.3.ron"),
+            "the operator's journal",
+        ),
+        (dir.path().join("eval.csv"), "the run's output"),
+    ] {
+        let error = driver
+            .apply(
+                OperatorAction::Save(Some(target.display().to_string())),
+                &mut events,
+            )
+            .unwrap_err();
+        assert_eq!(
+            error.to_string(),
+            format!(
+                "{}: the save would replace {what} {}; name another save file",
+                target.display(),
+                target.display()
+            )
+        );
+    }
+    assert_eq!(std::fs::read(&journal).unwrap(), before);
+    // Elsewhere, the save is written.
+    let elsewhere = dir.path().join("elsewhere.save");
+    driver
+        .apply(
+            OperatorAction::Save(Some(elsewhere.display().to_string())),
+            &mut events,
+        )
+        .unwrap();
+    assert!(elsewhere.is_file());
+}

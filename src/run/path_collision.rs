@@ -44,8 +44,49 @@ impl PathCollision {
                 return Err(collision("the run's output", &output));
             }
         }
+        // The operator's journals (`operator_journal.ron`, `operator_journal.K.ron`), which
+        // a person's session made and no save may replace.
+        let folder = resolved(out);
+        if target.parent() == Some(folder.as_path())
+            && target
+                .file_name()
+                .and_then(|n| n.to_str())
+                .is_some_and(is_journal_name)
+        {
+            return Err(collision("the operator's journal", save));
+        }
         Ok(())
     }
+}
+
+/// Whether `name` is one of the journal files a live session keeps in its run folder.
+fn is_journal_name(name: &str) -> bool {
+    let Some(middle) = name
+        .strip_prefix("operator_journal")
+        .and_then(|rest| rest.strip_suffix(".ron"))
+    else {
+        return false;
+    };
+    middle.is_empty()
+        || middle
+            .strip_prefix('.')
+            .is_some_and(|k| !k.is_empty() && k.bytes().all(|b| b.is_ascii_digit()))
+}
+
+/// [`PathCollision::check`] for the save `--save` names and for every `Save(Some(FILE))`
+/// of the operator script, before any work (the driver checks the same again for a target
+/// named while the run goes).
+pub fn check_save_targets(
+    save: &Path,
+    script: Option<&crate::session::operator_script::OperatorScript>,
+    inputs: &[(&'static str, &Path)],
+    out: &Path,
+) -> Result<(), PathCollision> {
+    PathCollision::check(save, inputs, out)?;
+    for (_, file) in script.into_iter().flat_map(|s| s.save_files()) {
+        PathCollision::check(file, inputs, out)?;
+    }
+    Ok(())
 }
 
 /// Whether two paths name the same file (or the same place for one not made yet), with
@@ -96,6 +137,31 @@ fn lexical(path: &Path) -> PathBuf {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_save_onto_an_operator_journal_is_refused_and_a_name_like_it_is_not() {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("run");
+        for name in [
+            "operator_journal.ron",
+            "operator_journal.2.ron",
+            "operator_journal.17.ron",
+        ] {
+            let error = PathCollision::check(&out.join(name), &[], &out).unwrap_err();
+            assert_eq!(error.what, "the operator's journal", "{name}");
+        }
+        for name in [
+            "operator_journal.x.ron",
+            "operator_journal.2.save",
+            "journal.ron",
+        ] {
+            assert!(
+                PathCollision::check(&out.join(name), &[], &out).is_ok(),
+                "{name}"
+            );
+        }
+        assert!(PathCollision::check(&dir.path().join("operator_journal.ron"), &[], &out).is_ok());
+    }
 
     #[test]
     fn a_save_onto_an_input_or_an_output_is_refused_through_links_and_dots() {

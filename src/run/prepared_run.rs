@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use crate::run::existing_run::ExistingRun;
-use crate::run::path_collision::PathCollision;
+use crate::run::path_collision::check_save_targets;
 use crate::run::prepare_error::PrepareError;
 use crate::run::run_outputs::OutputStart;
 use crate::run::{DriverSettings, RunProvenance};
@@ -86,7 +86,12 @@ pub fn prepare_new(run: NewRun<'_>) -> Result<PreparedRun, PrepareError> {
     if let Some((_, path)) = &run.operator {
         inputs.push(("the operator script", path));
     }
-    PathCollision::check(&save_path, &inputs, &out)?;
+    check_save_targets(
+        &save_path,
+        run.operator.as_ref().map(|(script, _)| script),
+        &inputs,
+        &out,
+    )?;
     let operator_script = run.operator.as_ref().map(|(_, path)| *path);
     let writer = SaveWriter::open(&save_path)?;
     let session = Session::new(scenario)?;

@@ -20,7 +20,7 @@ use crate::run::branch::Branch;
 
 use crate::learner::Strategy;
 use crate::run::branch_error::BranchError;
-use crate::run::path_collision::{PathCollision, same_path};
+use crate::run::path_collision::{check_save_targets, same_path};
 use crate::run::prepare_error::PrepareError;
 use crate::run::prepared_run::{PreparedRun, default_out};
 use crate::run::run_outputs::{OutputStart, RunOutputs};
@@ -224,6 +224,11 @@ fn check_paths(
     if branching {
         inputs.push(("the save branched from", run.save));
     }
-    PathCollision::check(save_path, &inputs, out)?;
+    check_save_targets(
+        save_path,
+        run.operator.as_ref().map(|(script, _)| script),
+        &inputs,
+        out,
+    )?;
     Ok(())
 }

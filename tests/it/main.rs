@@ -27,6 +27,7 @@ mod report_claims;
 mod run;
 mod save_resume;
 mod save_safety;
+mod save_targets;
 mod scenario_demos;
 mod table_placement;
 mod teachers_in_the_world;
