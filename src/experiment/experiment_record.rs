@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::experiment::experiment_error::ExperimentError;
 use crate::experiment::shard::Shard;
+use crate::session::save::atomic_write::{WriteTarget, write_atomically};
 
 /// The record of an experiment without a shard.
 pub const RECORD_FILE: &str = "experiment.json";
@@ -104,10 +105,15 @@ impl ExperimentRecord {
             path: path.clone(),
             source: source.into(),
         })?;
-        std::fs::write(&path, text + "\n").map_err(|source| ExperimentError::Io {
+        // Atomically: a full disk or a kill mid-write must not cut the log and lose every
+        // earlier record (issue 21).
+        let text = text + "\n";
+        let write_error = |source: crate::session::WriteError| ExperimentError::Io {
             path: path.clone(),
-            source,
-        })?;
+            source: std::io::Error::other(source.to_string()),
+        };
+        let target = WriteTarget::check(&path).map_err(write_error)?;
+        write_atomically(&target, &[text.as_bytes()], false).map_err(write_error)?;
         Ok(path)
     }
 }

@@ -36,7 +36,9 @@ impl Journal {
 
     /// The journal of a run resumed in its own folder: the one already there, cut back to
     /// the actions at or before `episodes` (those after belong to a future the save never
-    /// saw), so it still replays the whole run; a fresh one when there is none to read.
+    /// saw), so it still replays the whole run; a fresh one when there is none. One that is
+    /// there but cannot be read is refused, naming it, and left as it is: it holds a
+    /// person's teaching, which a fresh journal would hide (issue 21).
     pub fn resume(folder: &Path, rule: AnswerRule, episodes: usize) -> Result<Self, OutputError> {
         let path = latest_journal_path(folder);
         let script = match OperatorScript::from_file(&path) {
@@ -48,7 +50,13 @@ impl Journal {
                     .collect();
                 OperatorScript::new(script.answer, actions)
             }
-            Err(_) => return Self::start(folder, rule),
+            Err(_) if !path.exists() => return Self::start(folder, rule),
+            Err(error) => {
+                return Err(OutputError::UnreadableJournal {
+                    path: path.display().to_string(),
+                    reason: error.to_string(),
+                });
+            }
         };
         let journal = Self { path, script };
         journal.write()?;
@@ -142,5 +150,36 @@ mod tests {
         let resumed = Journal::resume(folder, AnswerRule::Ask, 10).unwrap();
         assert_eq!(resumed.path(), second.path());
         assert_eq!(std::fs::read(first.path()).unwrap(), old);
+    }
+}
+
+#[cfg(test)]
+mod unreadable_tests {
+    use super::*;
+
+    #[test]
+    fn a_journal_that_cannot_be_read_is_refused_naming_it_and_left_as_it_is() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join(JOURNAL_FILE);
+        let text =
+            "(answer: Ask, actions: [(episode: 3, action: Inject(Pointing([(0.1, oops)])))])";
+        std::fs::write(&path, text).unwrap();
+        let error = Journal::resume(dir.path(), AnswerRule::Ask, 10)
+            .map(|_| ())
+            .unwrap_err()
+            .to_string();
+        assert!(
+            error.starts_with(&format!(
+                "{}: the operator's journal cannot be read, so the session is not resumed and the file is left as it is: ",
+                path.display()
+            )) && error.ends_with("; repair it or move it aside, then resume again"),
+            "{error}"
+        );
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), text);
+        assert!(!dir.path().join("operator_journal.2.ron").exists());
+        // No journal at all: a fresh one.
+        let empty = tempfile::tempdir().unwrap();
+        let journal = Journal::resume(empty.path(), AnswerRule::Ask, 10).unwrap();
+        assert_eq!(journal.path(), empty.path().join(JOURNAL_FILE));
     }
 }

@@ -24,6 +24,16 @@ pub enum OutputError {
     /// A figure.
     #[error("{0}")]
     Figure(String),
+    /// The operator's journal of a resumed run cannot be read; it is left as it is.
+    #[error(
+        "{path}: the operator's journal cannot be read, so the session is not resumed and the file is left as it is: {reason}; repair it or move it aside, then resume again"
+    )]
+    UnreadableJournal { path: String, reason: String },
+    /// An output of the run is a symbolic link: outputs are the run's own files.
+    #[error(
+        "{path}: is a symbolic link; a run writes only its own files, never through a link: remove it or give another --out"
+    )]
+    Link { path: String },
     /// The output folder given is a file.
     #[error("{path}: is a file; --out names the run's folder")]
     NotAFolder { path: String },

@@ -81,6 +81,7 @@ impl RunOutputs {
         std::fs::create_dir_all(folder).map_err(|source| io_error(folder, source))?;
         // Before the first byte: a second writer of the folder stops here.
         let lock = FolderLock::take(folder, LockKind::Exclusive, "this run folder")?;
+        refuse_links(folder)?;
         let names: Vec<String> = spaces.iter().map(|s| s.name.clone()).collect();
         let mut eval_header = vec!["episode".to_string(), "global".to_string()];
         eval_header.extend(names.iter().cloned());
@@ -325,4 +326,23 @@ pub(crate) fn io_error(path: &Path, source: std::io::Error) -> OutputError {
         path: path.display().to_string(),
         source,
     }
+}
+
+/// Refuses a run folder whose outputs (or journals) include a symbolic link: writing
+/// through it would cut or replace a file elsewhere (a resume truncating the target of a
+/// linked `eval.csv`, issue 21).
+fn refuse_links(folder: &Path) -> Result<(), OutputError> {
+    let entries = std::fs::read_dir(folder).map_err(|source| io_error(folder, source))?;
+    for entry in entries.flatten() {
+        let name = entry.file_name();
+        let name = name.to_string_lossy();
+        let ours = OUTPUT_FILES.contains(&name.as_ref())
+            || (name.starts_with("operator_journal") && name.ends_with(".ron"));
+        if ours && entry.file_type().is_ok_and(|t| t.is_symlink()) {
+            return Err(OutputError::Link {
+                path: entry.path().display().to_string(),
+            });
+        }
+    }
+    Ok(())
 }

@@ -22,6 +22,7 @@ mod invalid_saves;
 mod layers;
 mod mimicry;
 mod own_arm;
+mod own_files;
 mod partial_benchmark;
 mod report_claims;
 mod run;
