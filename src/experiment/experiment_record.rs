@@ -128,10 +128,12 @@ pub struct ExperimentLog {
 impl ExperimentLog {
     /// Reads a record file.
     pub fn read(path: &Path) -> Result<Self, ExperimentError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ExperimentError::Io {
-            path: path.to_path_buf(),
-            source,
-        })?;
+        let text = crate::input_file::read_text(path, crate::input_file::MAX_TEXT_BYTES).map_err(
+            |source| ExperimentError::Io {
+                path: path.to_path_buf(),
+                source,
+            },
+        )?;
         serde_json::from_str(&text).map_err(|error| ExperimentError::Io {
             path: path.to_path_buf(),
             source: std::io::Error::new(

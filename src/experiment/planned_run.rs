@@ -127,7 +127,12 @@ impl PlannedRun {
 
     /// Whether its folder holds it complete (its summary says so).
     pub fn is_complete(&self) -> bool {
-        let Ok(text) = std::fs::read_to_string(self.folder.join(SUMMARY_FILE)) else {
+        // A summary that is no regular file (a FIFO would hang the experiment) is no
+        // complete run.
+        let Ok(text) = crate::input_file::read_text(
+            &self.folder.join(SUMMARY_FILE),
+            crate::input_file::MAX_TEXT_BYTES,
+        ) else {
             return false;
         };
         let Ok(summary) = serde_json::from_str::<RunSummary>(&text) else {

@@ -20,7 +20,8 @@ impl Findings {
     /// Reads `path`: sections headed `## Claim N` (N from 1 to 5); text before the first
     /// heading is ignored (a title, say), any other `## ` heading is refused.
     pub fn read(path: &Path) -> Result<Self, ReportError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ReportError::io(path, source))?;
+        let text = crate::input_file::read_text(path, crate::input_file::MAX_TEXT_BYTES)
+            .map_err(|source| ReportError::io(path, source))?;
         Self::parse(&text).map_err(|error| ReportError::Invalid {
             path: path.to_path_buf(),
             message: error.to_string(),

@@ -200,7 +200,7 @@ fn search(
         if entry.is_dir() && depth > 0 {
             search(&entry, depth - 1, runs, records, unfinished)?;
         } else if name.starts_with("experiment") && name.ends_with(".json") {
-            let text = std::fs::read_to_string(&entry)
+            let text = crate::input_file::read_text(&entry, crate::input_file::MAX_TEXT_BYTES)
                 .map_err(|source| ReportError::io(&entry, source))?;
             let log: ExperimentLog =
                 serde_json::from_str(&text).map_err(|error| ReportError::Invalid {

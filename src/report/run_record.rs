@@ -3,6 +3,7 @@
 //! about reach and goal spaces over time. The report reads nothing else, so run folders
 //! from `sgim run`, `sgim experiment` or another machine's plan lines are alike.
 
+use crate::input_file::{MAX_TEXT_BYTES, open_regular, read_text};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -86,20 +87,36 @@ impl RunRecord {
     pub fn read(folder: &Path) -> Result<Self, ReportError> {
         let path = folder.join("summary.json");
         let text =
-            std::fs::read_to_string(&path).map_err(|source| ReportError::io(&path, source))?;
+            read_text(&path, MAX_TEXT_BYTES).map_err(|source| ReportError::io(&path, source))?;
         let summary: RunSummary =
             serde_json::from_str(&text).map_err(|error| ReportError::Invalid {
                 path: path.clone(),
                 message: error.to_string(),
             })?;
         let (spaces, evaluations) = read_evaluations(&folder.join("eval.csv"))?;
-        let policy_sizes = read_rows::<SizeRow>(&folder.join("policy_sizes.csv"))?
+        let sizes_path = folder.join("policy_sizes.csv");
+        let size_rows = read_rows::<SizeRow>(&sizes_path)?;
+        if let Some((line, row)) = size_rows.iter().enumerate().find(|(_, row)| {
+            row.size > MAX_REPORTED_POLICY_SIZE || !(0.0..=1.0).contains(&row.share)
+        }) {
+            return Err(ReportError::Invalid {
+                path: sizes_path,
+                message: format!(
+                    "row {}: size {} with share {}: a size is at most {MAX_REPORTED_POLICY_SIZE} primitives and a share between 0 and 1",
+                    line + 2,
+                    row.size,
+                    row.share
+                ),
+            });
+        }
+        let policy_sizes = size_rows
             .into_iter()
             .map(|row| ((row.space, row.size), row.share))
             .collect();
         let choices = read_rows::<Choice>(&folder.join("strategy_choices.csv"))?;
         let episodes = folder.join("episodes.csv");
-        let episode_counts = if episodes.is_file() {
+        // Optional, but when it is there it is read as the others are (a FIFO is refused).
+        let episode_counts = if episodes.exists() {
             Some(read_episodes(&episodes, &spaces)?)
         } else {
             None
@@ -128,15 +145,20 @@ fn csv_error(path: &Path) -> impl Fn(csv::Error) -> ReportError + '_ {
     }
 }
 
+/// A run's CSV, if it is a regular file of at most [`MAX_RUN_CSV_BYTES`] (a FIFO would
+/// hang the report, `/dev/zero` exhaust it).
 fn open(path: &Path) -> Result<csv::Reader<std::fs::File>, ReportError> {
-    csv::Reader::from_path(path).map_err(|error| match error.into_kind() {
-        csv::ErrorKind::Io(source) => ReportError::io(path, source),
-        other => ReportError::Invalid {
-            path: path.to_path_buf(),
-            message: format!("{other:?}"),
-        },
-    })
+    let file =
+        open_regular(path, MAX_RUN_CSV_BYTES).map_err(|source| ReportError::io(path, source))?;
+    Ok(csv::Reader::from_reader(file))
 }
+
+/// The largest CSV of a run a report reads: far above the `episodes.csv` of a
+/// million-episode run (about 0.5 GB), which is read as a stream.
+pub const MAX_RUN_CSV_BYTES: u64 = 16 << 30;
+/// The largest policy size a report draws (Fig. 7 has a bar per size up to the largest):
+/// far above any run's (the longest seen are tens of primitives).
+pub const MAX_REPORTED_POLICY_SIZE: usize = 1_000;
 
 fn read_rows<T: DeserializeOwned>(path: &Path) -> Result<Vec<T>, ReportError> {
     open(path)?

@@ -25,6 +25,7 @@ mod own_arm;
 mod own_files;
 mod partial_benchmark;
 mod report_claims;
+mod report_inputs;
 mod run;
 mod save_resume;
 mod save_safety;
