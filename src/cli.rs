@@ -330,7 +330,8 @@ pub struct ExperimentArgs {
     /// Seeds 0 to N-1 for each algorithm.
     #[arg(long, default_value_t = 3)]
     pub seeds: u64,
-    /// Episodes of every run (each scenario's budget when omitted).
+    /// Episodes of every run (each scenario's budget when omitted; the teachers reference
+    /// replays each demonstration once whatever this says).
     #[arg(long)]
     pub episodes: Option<usize>,
     /// Runs at a time (the machine's cores when omitted).
@@ -406,7 +407,7 @@ pub struct ReportArgs {
 /// Arguments of `sgim resume`.
 #[derive(Debug, clap::Args)]
 pub struct ResumeArgs {
-    /// The save file (format 3, or format 2 of earlier builds).
+    /// The save file (format 5, or formats 4, 3 and 2 of earlier builds).
     pub save: PathBuf,
     /// Run this many more episodes (to the saved budget when omitted).
     #[arg(long)]
@@ -440,7 +441,8 @@ pub struct ResumeArgs {
 pub struct RunArgs {
     /// Scenario file (RON); the embedded default when omitted.
     pub scenario: Option<PathBuf>,
-    /// Episode budget (the scenario's when omitted).
+    /// Episode budget (the scenario's when omitted). The teachers reference ignores it,
+    /// saying so: it replays each demonstration once.
     #[arg(long)]
     pub episodes: Option<usize>,
     /// Seed of the learner (the scenario's when omitted).

@@ -6,6 +6,7 @@ use crate::commands::load;
 use anyhow::Result;
 use sgim::eval::evaluation::error_text;
 use sgim::headless::run as headless_run;
+use sgim::learner::Algorithm;
 use sgim::run::prepared_run::{
     NewRun, PreparedRun, ResumeRun, Resumed, prepare_new, prepare_resume,
 };
@@ -44,6 +45,15 @@ pub(crate) fn run_headless(args: RunArgs) -> Result<()> {
         live: false,
         overwrite: args.overwrite,
     })?;
+    if let (Some(asked), Algorithm::Teachers) =
+        (args.episodes, prepared.session.scenario().algorithm)
+        && asked != prepared.session.budget()
+    {
+        sgim::warning::warn(format_args!(
+            "sgim: the teachers reference replays its {} demonstrations once, whatever --episodes says ({asked} ignored)",
+            prepared.session.budget()
+        ));
+    }
     let out = prepared.settings.out.clone();
     let (_, summary) = headless_run::run(
         prepared.session,

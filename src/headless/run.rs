@@ -56,6 +56,16 @@ pub fn run_observed(
             break;
         }
     }
+    let left = driver.unapplied();
+    if let Some(first) = left.first() {
+        crate::warning::warn(format_args!(
+            "sgim: operator script: {} action{} from episode {} on not applied: the run ended at episode {}",
+            left.len(),
+            if left.len() == 1 { "" } else { "s" },
+            first.episode,
+            driver.episodes()
+        ));
+    }
     let refused = driver.refused();
     if refused > 1 {
         crate::warning::warn(format_args!(

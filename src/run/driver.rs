@@ -402,20 +402,34 @@ impl Driver {
         Ok(true)
     }
 
-    /// Drops scripted actions whose episode has passed (an answer whose request never
-    /// opened: the script no longer matches the run), saying so.
+    /// Drops scripted actions whose episode has passed, saying which and why: an answer
+    /// whose request never opened (the script no longer matches the run), or another
+    /// action left behind by one that waited.
     fn drop_stale(&mut self, done: usize, events: &mut Vec<SessionEvent>) {
         while let Some(front) = self.queue.front().filter(|a| a.episode < done) {
+            let why = if front.action.answers() {
+                "found no request to answer there"
+            } else {
+                "came after an answer that waited for a request that never opened"
+            };
             events.push(SessionEvent::Error(format!(
-                "operator script, episode {}: {:?} found no request to answer there; dropped",
+                "operator script, episode {}: {:?} {why}; dropped",
                 front.episode, front.action
             )));
             self.queue.pop_front();
         }
     }
 
+    /// The script's actions still waiting for their episode: at the end of a run, the ones
+    /// it never reached.
+    pub fn unapplied(&self) -> Vec<&TimedAction> {
+        self.queue.iter().collect()
+    }
+
     /// Applies the script's actions due at `done`, in order, up to the first that waits
-    /// for a request not yet open; whether any was applied.
+    /// for a request not yet open; whether any was applied. An action that runs an episode
+    /// (an injection, an answer) does not end the episode's actions: the others at `done`
+    /// follow it, in order.
     fn run_scripted(
         &mut self,
         done: usize,
@@ -450,7 +464,7 @@ impl Driver {
                     }
                 }
             }
-            if self.stopped || self.episodes() != done {
+            if self.stopped {
                 break;
             }
         }

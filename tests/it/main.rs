@@ -31,6 +31,7 @@ mod save_resume;
 mod save_safety;
 mod save_targets;
 mod scenario_demos;
+mod script_actions;
 mod table_placement;
 mod teachers_in_the_world;
 mod teaching;
