@@ -30,6 +30,27 @@ pub fn finite<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Real, D::Err
     }
 }
 
+/// A finite number, given bare (`surface_z: -0.1`) for an optional setting.
+pub fn some_finite<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Option<Real>, D::Error> {
+    finite(deserializer).map(Some)
+}
+
+/// A boolean, given bare (`left_arm: false`) for an optional setting.
+pub fn some_bool<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Option<bool>, D::Error> {
+    bool::deserialize(deserializer).map(Some)
+}
+
+/// An optional setting written bare, as it is read (skipped when `None`).
+pub fn bare_some<S: serde::Serializer, T: serde::Serialize>(
+    value: &Option<T>,
+    serializer: S,
+) -> Result<S::Ok, S::Error> {
+    match value {
+        Some(value) => value.serialize(serializer),
+        None => serializer.serialize_none(),
+    }
+}
+
 /// A finite number at least zero.
 pub fn non_negative<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Real, D::Error> {
     let value = Real::deserialize(deserializer)?;

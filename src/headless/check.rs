@@ -98,6 +98,29 @@ fn pairs_line(world: &YumiWorld) -> String {
     )
 }
 
+/// What stands in the arm's way and why: the work surface, the mirrored left arm (the
+/// embedded YuMi's by default, off by default for an arm of the scenario's own URDF) and
+/// the scenario's boxes.
+fn obstacles_line(scenario: &Scenario, world: &YumiWorld) -> String {
+    let WorldSettings::Arm(settings) = &scenario.world else {
+        return String::new();
+    };
+    let own = settings.urdf.is_some();
+    let origin = |set: bool| match (set, own) {
+        (true, _) => "set by the scenario",
+        (false, false) => "the embedded YuMi's default",
+        (false, true) => "the default for an arm of its own URDF",
+    };
+    format!(
+        "obstacles on: work surface at z = {} m ({}); mirrored left arm {} ({}); {} boxes of the scenario",
+        world.surface_z(),
+        origin(settings.surface_z.is_some()),
+        if settings.mirrored_arm() { "on" } else { "off" },
+        origin(settings.left_arm.is_some()),
+        settings.obstacles.len()
+    )
+}
+
 fn spaces_line<W: World>(world: &W) -> String {
     let spaces: Vec<String> = world
         .spaces()
@@ -191,6 +214,7 @@ fn check_yumi(header: String, scenario: &Scenario, world: &YumiWorld) -> CheckRe
         ),
         hulls_line(arm),
         pairs_line(world),
+        obstacles_line(scenario, world),
         table_line(table),
         objects_line(table),
         dmp_line(world),

@@ -371,11 +371,30 @@ fn find_key(text: &str, key: &str) -> Option<usize> {
 mod tests {
     use super::*;
 
+    /// The defaults in code as the embedded scenario writes them out (the surface and the
+    /// left arm, optional so that an own URDF gets its own defaults, written as the
+    /// YuMi's).
+    fn written_defaults() -> WorldSettings {
+        WorldSettings::Arm(Box::new(YumiSettings {
+            surface_z: Some(crate::session::yumi_settings::DEFAULT_SURFACE_Z),
+            left_arm: Some(true),
+            ..YumiSettings::default()
+        }))
+    }
+
     #[test]
     fn the_embedded_default_is_the_specified_world() {
         let scenario = Scenario::embedded_default();
-        assert_eq!(scenario.world, WorldSettings::Arm(Box::default()));
+        assert_eq!(scenario.world, written_defaults());
         assert_eq!(scenario.name, "yumi_sgim_pb");
+        let WorldSettings::Arm(settings) = &scenario.world else {
+            panic!("a YuMi world");
+        };
+        let defaults = YumiSettings::default();
+        assert_eq!(
+            (settings.surface_height(), settings.mirrored_arm()),
+            (defaults.surface_height(), defaults.mirrored_arm())
+        );
     }
 
     #[test]
@@ -479,10 +498,7 @@ mod tests {
             panic!("a YuMi world");
         };
         assert_eq!(settings.demos, Some(PathBuf::from("/data/demos")));
-        assert_eq!(
-            Scenario::embedded_default().world,
-            WorldSettings::Arm(Box::default())
-        );
+        assert_eq!(Scenario::embedded_default().world, written_defaults());
     }
 
     #[test]

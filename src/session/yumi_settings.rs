@@ -48,13 +48,25 @@ pub struct YumiSettings {
     pub dmp: DmpConstants,
     /// Extra box obstacles, axis-aligned in the base frame.
     pub obstacles: Vec<BoxObstacle>,
-    /// Height of the work surface in the base frame, metres (the YuMi's feet stand 0.10 m
-    /// below `yumi_body`).
-    #[serde(deserialize_with = "crate::range::finite")]
-    pub surface_z: Real,
+    /// Height of the work surface in the base frame, metres. When omitted: the embedded
+    /// YuMi's feet, 0.10 m below `yumi_body`; for an arm of the scenario's own URDF, its
+    /// base frame (the base stands on the surface). See [`YumiSettings::surface_height`].
+    #[serde(
+        deserialize_with = "crate::range::some_finite",
+        serialize_with = "crate::range::bare_some",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub surface_z: Option<Real>,
     /// Whether the arm's mirror image at the start posture stands beside it as an
-    /// obstacle (the YuMi's left arm); `false` for a single arm.
-    pub left_arm: bool,
+    /// obstacle (the YuMi's left arm). When omitted: on for the embedded YuMi only, off
+    /// for an arm of the scenario's own URDF (issue 21: the YuMi's left arm refused a
+    /// UR5's start posture). See [`YumiSettings::mirrored_arm`].
+    #[serde(
+        deserialize_with = "crate::range::some_bool",
+        serialize_with = "crate::range::bare_some",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub left_arm: Option<bool>,
 }
 
 impl Default for YumiSettings {
@@ -70,9 +82,27 @@ impl Default for YumiSettings {
             table: Table::default(),
             dmp: DmpConstants::default(),
             obstacles: Vec::new(),
-            surface_z: DEFAULT_SURFACE_Z,
-            left_arm: true,
+            surface_z: None,
+            left_arm: None,
         }
+    }
+}
+
+impl YumiSettings {
+    /// The work surface's height: the scenario's, else the embedded YuMi's feet, or the
+    /// base frame of an arm of the scenario's own URDF.
+    pub fn surface_height(&self) -> Real {
+        self.surface_z.unwrap_or(if self.urdf.is_none() {
+            DEFAULT_SURFACE_Z
+        } else {
+            0.0
+        })
+    }
+
+    /// Whether the mirrored left arm is an obstacle: the scenario's choice, else on for
+    /// the embedded YuMi only.
+    pub fn mirrored_arm(&self) -> bool {
+        self.left_arm.unwrap_or(self.urdf.is_none())
     }
 }
 
@@ -152,8 +182,8 @@ impl YumiSettings {
             .map(|d| d.to_radians())
             .collect();
         let collision = CollisionSettings {
-            surface_z: self.surface_z,
-            left_arm: self.left_arm,
+            surface_z: self.surface_height(),
+            left_arm: self.mirrored_arm(),
         };
         YumiWorld::new(
             arm,

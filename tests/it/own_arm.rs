@@ -51,12 +51,14 @@ fn mesh_yumi(folder: &Path) -> PathBuf {
 }
 
 /// A scenario in `folder` on the URDF `urdf`, with `extra` settings of the world.
+/// A scenario of the YuMi as a URDF of the test's own: the YuMi's surface height and left
+/// arm are asked for, since an own URDF starts without them (issue 21).
 fn scenario_file(folder: &Path, urdf: &Path, extra: &str) -> PathBuf {
     let path = folder.join("arm.ron");
     std::fs::write(
         &path,
         format!(
-            "(name: \"own_arm\", episodes: 300, world: Arm(urdf: Some({:?}), {extra}))",
+            "(name: \"own_arm\", episodes: 300, world: Arm(urdf: Some({:?}), surface_z: -0.10, left_arm: true, {extra}))",
             urdf.display()
         ),
     )
@@ -329,4 +331,56 @@ fn the_six_joint_ur5_example_touches_and_moves_an_object_in_a_short_sgim_pb_run(
     let reached = reached_per_space(&scenario, 300);
     assert!(reached[0] > 0, "omega0 reached: {reached:?}");
     assert!(reached[1] + reached[2] > 0, "an object moved: {reached:?}");
+}
+
+/// A UR5 scenario naming only its URDF, tip and start (issue 21, class 8), with `extra`
+/// world fields.
+fn ur5_scenario(dir: &std::path::Path, extra: &str) -> std::path::PathBuf {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let path = dir.join("ur5.ron");
+    std::fs::write(
+        &path,
+        format!(
+            "(name: \"ur5_defaults\", algorithm: \"random-policy\", episodes: 50, world: Arm(urdf: Some(\"{root}/assets/ur5_example/ur5.urdf\"), package_paths: [\"{root}/assets\"], tip_link: \"tool0\", tip_offset: (0.0, 0.0, 0.10), start_posture_deg: [0.0, -90.0, 90.0, -90.0, -90.0, 0.0], table: (centre: (0.45, 0.10)){extra}))"
+        ),
+    )
+    .unwrap();
+    path
+}
+
+#[test]
+fn an_own_urdf_starts_without_the_yumis_obstacles_and_check_says_what_is_on() {
+    let dir = tempfile::tempdir().unwrap();
+    // The example: a UR5 with the defaults was refused at its start posture by the
+    // YuMi's left arm.
+    let path = ur5_scenario(dir.path(), "");
+    let output = common::sgim(&["check", path.to_str().unwrap()]);
+    let text = String::from_utf8_lossy(&output.stdout);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    assert!(
+        text.contains("obstacles on: work surface at z = 0 m (the default for an arm of its own URDF); mirrored left arm off (the default for an arm of its own URDF); 0 boxes of the scenario"),
+        "{text}"
+    );
+    let runs = common::RunFolder::new();
+    common::ok(runs.run([path.to_str().unwrap()]));
+    // A variant: the left arm asked for explicitly is still there (and refuses this start).
+    let asked = ur5_scenario(dir.path(), ", left_arm: true");
+    let output = common::sgim(&["check", asked.to_str().unwrap()]);
+    assert!(!output.status.success());
+    assert!(
+        String::from_utf8_lossy(&output.stderr).contains("collides with the left arm"),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    // And the embedded YuMi keeps its own.
+    let output = common::ok(common::sgim(&["check"]));
+    assert!(
+        String::from_utf8_lossy(&output.stdout).contains("mirrored left arm on"),
+        "{}",
+        String::from_utf8_lossy(&output.stdout)
+    );
 }
