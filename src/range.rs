@@ -6,26 +6,49 @@ use serde::{Deserialize, Deserializer};
 
 use crate::math::{Real, Vector3};
 
-/// A finite number greater than zero.
+/// The largest magnitude of any physical quantity of a scenario's world or of a URDF
+/// (metres, degrees, radians, the DMP's constants): far beyond any arm or table, small
+/// enough that every quantity derived from them (squares, sums, ranges, normalisations)
+/// stays finite (issue 21: a table of width 10^155 wrote `inf` into `eval.csv`, joint
+/// limits of +-1.7e308 panicked in the collision model).
+pub const MAX_MAGNITUDE: Real = 1e6;
+
+/// A number as a message shows it: in exponent form when huge (`1e155`, not 156 digits).
+fn shown(value: Real) -> String {
+    if value.is_finite() && value.abs() >= 1e7 {
+        format!("{value:e}")
+    } else {
+        value.to_string()
+    }
+}
+
+/// Whether `value` is a finite number of at most [`MAX_MAGNITUDE`] in magnitude.
+pub fn bounded(value: Real) -> bool {
+    value.is_finite() && value.abs() <= MAX_MAGNITUDE
+}
+
+/// A number greater than zero, at most [`MAX_MAGNITUDE`].
 pub fn positive<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Real, D::Error> {
     let value = Real::deserialize(deserializer)?;
-    if value.is_finite() && value > 0.0 {
+    if bounded(value) && value > 0.0 {
         Ok(value)
     } else {
         Err(D::Error::custom(format!(
-            "{value} is out of range: expected a number greater than 0"
+            "{} is out of range: expected a number greater than 0 and at most {MAX_MAGNITUDE}",
+            shown(value)
         )))
     }
 }
 
-/// A finite number.
+/// A number between -[`MAX_MAGNITUDE`] and [`MAX_MAGNITUDE`].
 pub fn finite<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Real, D::Error> {
     let value = Real::deserialize(deserializer)?;
-    if value.is_finite() {
+    if bounded(value) {
         Ok(value)
     } else {
         Err(D::Error::custom(format!(
-            "{value} is out of range: expected a finite number"
+            "{} is out of range: expected a number between -{MAX_MAGNITUDE} and {MAX_MAGNITUDE}",
+            shown(value)
         )))
     }
 }
@@ -94,11 +117,11 @@ pub fn step_count<'de, D: Deserializer<'de>>(deserializer: D) -> Result<usize, D
 /// A vector of three finite numbers greater than zero.
 pub fn positive_vector<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Vector3, D::Error> {
     let value = <[Real; 3]>::deserialize(deserializer)?;
-    if value.iter().all(|v| v.is_finite() && *v > 0.0) {
+    if value.iter().all(|v| bounded(*v) && *v > 0.0) {
         Ok(Vector3::from(value))
     } else {
         Err(D::Error::custom(format!(
-            "{value:?} is out of range: expected three numbers greater than 0"
+            "{value:?} is out of range: expected three numbers greater than 0 and at most {MAX_MAGNITUDE}"
         )))
     }
 }
@@ -106,24 +129,25 @@ pub fn positive_vector<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Vec
 /// A vector of three finite numbers.
 pub fn finite_vector<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Vector3, D::Error> {
     let value = <[Real; 3]>::deserialize(deserializer)?;
-    if value.iter().all(|v| v.is_finite()) {
+    if value.iter().all(|v| bounded(*v)) {
         Ok(Vector3::from(value))
     } else {
         Err(D::Error::custom(format!(
-            "{value:?} is out of range: expected three finite numbers"
+            "{value:?} is out of range: expected three numbers between -{MAX_MAGNITUDE} and {MAX_MAGNITUDE}"
         )))
     }
 }
 
 /// Values made of numbers, so that one helper can refuse any non-finite one among them.
 pub trait Numbers {
-    /// Whether every number in the value is finite.
+    /// Whether every number in the value is finite and at most [`MAX_MAGNITUDE`] in
+    /// magnitude.
     fn all_finite(&self) -> bool;
 }
 
 impl Numbers for Real {
     fn all_finite(&self) -> bool {
-        self.is_finite()
+        bounded(*self)
     }
 }
 
@@ -150,7 +174,7 @@ where
         Ok(value)
     } else {
         Err(D::Error::custom(format!(
-            "{value:?} is out of range: expected finite numbers"
+            "{value:?} is out of range: expected numbers between -{MAX_MAGNITUDE} and {MAX_MAGNITUDE}"
         )))
     }
 }
@@ -220,7 +244,7 @@ mod tests {
     }
 
     #[test]
-    fn any_non_finite_number_in_an_array_or_list_is_refused() {
+    fn any_non_finite_or_huge_number_in_an_array_or_list_is_refused() {
         let good = "(centre: (0.1, 0.2), starts: ((0.0, 0.0), (1.0, 1.0)), posture: [0.0, 1.0])";
         let parsed = parse(good).unwrap();
         assert_eq!(parsed.centre, [0.1, 0.2]);
@@ -230,9 +254,13 @@ mod tests {
             "(centre: (NaN, 0.2), starts: ((0.0, 0.0), (1.0, 1.0)), posture: [0.0])",
             "(centre: (0.1, 0.2), starts: ((0.0, inf), (1.0, 1.0)), posture: [0.0])",
             "(centre: (0.1, 0.2), starts: ((0.0, 0.0), (1.0, 1.0)), posture: [0.0, -inf])",
+            "(centre: (0.1, 2e6), starts: ((0.0, 0.0), (1.0, 1.0)), posture: [0.0])",
         ] {
             let error = parse(bad).unwrap_err();
-            assert!(error.contains("expected finite numbers"), "{error}");
+            assert!(
+                error.contains("expected numbers between -1000000 and 1000000"),
+                "{error}"
+            );
         }
     }
 }

@@ -263,7 +263,9 @@ fn moving_joint(
     } else {
         (limit.lower, limit.upper)
     };
-    if !(lower.is_finite() && upper.is_finite() && lower < upper) {
+    // Bounded, not only finite: a range of +-1.7e308 overflows when a posture is drawn in
+    // it (issue 21).
+    if !(crate::range::bounded(lower) && crate::range::bounded(upper) && lower < upper) {
         return Err(UrdfError::MissingLimits {
             file: file.to_string(),
             joint: joint.name.clone(),
@@ -397,10 +399,11 @@ fn nesting_beyond(text: &str, limit: usize) -> Option<usize> {
     None
 }
 
-/// The first number of the description that cannot be used: non-finite origins, axes and
-/// limits, a zero axis, and shape sizes that are not positive.
+/// The first number of the description that cannot be used: origins, axes and limits not
+/// finite or beyond [`crate::range::MAX_MAGNITUDE`], a zero axis, and shape sizes that
+/// are not positive.
 fn number_problem(robot: &urdf_rs::Robot) -> Option<(String, String)> {
-    let finite = |values: &[Real]| values.iter().all(|v| v.is_finite());
+    let finite = |values: &[Real]| values.iter().all(|v| crate::range::bounded(*v));
     let origin = |pose: &urdf_rs::Pose| finite(&pose.xyz.0) && finite(&pose.rpy.0);
     for joint in &robot.joints {
         let name = |what: &str| format!("joint `{}` {what}", joint.name);
@@ -408,8 +411,10 @@ fn number_problem(robot: &urdf_rs::Robot) -> Option<(String, String)> {
             return Some((
                 name("origin"),
                 format!(
-                    "xyz {:?} rpy {:?} must be finite numbers",
-                    joint.origin.xyz.0, joint.origin.rpy.0
+                    "xyz {:?} rpy {:?} must be numbers between -{m} and {m}",
+                    joint.origin.xyz.0,
+                    joint.origin.rpy.0,
+                    m = crate::range::MAX_MAGNITUDE
                 ),
             ));
         }
@@ -435,19 +440,21 @@ fn number_problem(robot: &urdf_rs::Robot) -> Option<(String, String)> {
                 return Some((
                     name("origin"),
                     format!(
-                        "xyz {:?} rpy {:?} must be finite numbers",
-                        collision.origin.xyz.0, collision.origin.rpy.0
+                        "xyz {:?} rpy {:?} must be numbers between -{m} and {m}",
+                        collision.origin.xyz.0,
+                        collision.origin.rpy.0,
+                        m = crate::range::MAX_MAGNITUDE
                     ),
                 ));
             }
-            let positive = |v: Real| v.is_finite() && v > 0.0;
+            let positive = |v: Real| crate::range::bounded(v) && v > 0.0;
             let problem = match &collision.geometry {
                 Geometry::Box { size } if !size.0.iter().all(|&v| positive(v)) => Some(format!(
                     "box size {:?} must be three numbers greater than 0",
                     size.0
                 )),
                 Geometry::Cylinder { radius, length } | Geometry::Capsule { radius, length }
-                    if !(positive(*radius) && length.is_finite() && *length >= 0.0) =>
+                    if !(positive(*radius) && crate::range::bounded(*length) && *length >= 0.0) =>
                 {
                     Some(format!(
                         "radius {radius} and length {length} must be a number greater than 0 and one of at least 0"

@@ -49,7 +49,7 @@ pub enum UrdfError {
     },
     /// A moving joint of the chain lacks usable limits.
     #[error(
-        "{file}: joint `{joint}` lacks limits (lower {lower}, upper {upper}); give it <limit lower=\"..\" upper=\"..\"/> with lower < upper"
+        "{file}: joint `{joint}` lacks limits (lower {lower}, upper {upper}); give it <limit lower=\"..\" upper=\"..\"/> with lower < upper, both between -1000000 and 1000000 rad"
     )]
     MissingLimits {
         file: String,
