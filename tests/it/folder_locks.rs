@@ -4,25 +4,11 @@
 
 use crate::common;
 
-use common::{sgim_with, spawn_quiet};
+use common::{sgim_with, spawn_quiet, wait_for};
 
 use std::ffi::OsString;
 use std::path::Path;
 use std::process::Child;
-use std::time::{Duration, Instant};
-
-/// Waits (at most 60 s) until `path` exists.
-fn wait_for(path: &Path) {
-    let started = Instant::now();
-    while !path.exists() {
-        assert!(
-            started.elapsed() < Duration::from_secs(60),
-            "{} never appeared",
-            path.display()
-        );
-        std::thread::sleep(Duration::from_millis(20));
-    }
-}
 
 fn stderr(output: &std::process::Output) -> String {
     String::from_utf8_lossy(&output.stderr).into_owned()

@@ -256,18 +256,7 @@ fn spawn(args: &[String]) -> std::process::Child {
     common::spawn_quiet(args)
 }
 
-/// Waits until `path` exists (the run's first save, made before its first episode).
-fn wait_for(path: &Path) {
-    let started = Instant::now();
-    while !path.exists() {
-        assert!(
-            started.elapsed() < Duration::from_secs(30),
-            "no {}",
-            path.display()
-        );
-        std::thread::sleep(Duration::from_millis(1));
-    }
-}
+use common::wait_for;
 
 /// SIGKILL at 30 seeded random moments of a run, then `sgim resume`: every time, the CSVs
 /// number their episodes and evaluations once each, in order, and equal the uninterrupted

@@ -49,6 +49,20 @@ where
         .expect("sgim starts")
 }
 
+/// Waits (at most 60 s) until `path` exists: a process started by the test has got that
+/// far (a run's first save, its first output).
+pub fn wait_for(path: &std::path::Path) {
+    let started = std::time::Instant::now();
+    while !path.exists() {
+        assert!(
+            started.elapsed() < std::time::Duration::from_secs(60),
+            "no {}",
+            path.display()
+        );
+        std::thread::sleep(std::time::Duration::from_millis(1));
+    }
+}
+
 /// A temporary folder for one headless run: its run folder `out` and its save `save`,
 /// both inside, so that nothing is written into the checkout.
 pub struct RunFolder {
