@@ -95,7 +95,11 @@ pub fn measure_mimicry(
             .collect();
         let parts: Vec<Vec<Real>> = handles
             .into_iter()
-            .map(|h| h.join().unwrap_or_default())
+            // A measuring thread that panicked is a defect: said, not counted as misses.
+            .map(|h| {
+                h.join()
+                    .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
+            })
             .collect();
         (0..jobs.len())
             .map(|j| parts[j % threads].get(j / threads).copied().unwrap_or(0.0))
