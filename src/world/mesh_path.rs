@@ -36,7 +36,8 @@ impl MeshSearch {
         }
     }
 
-    /// The file a URDF `filename` names, if it exists.
+    /// The file a URDF `filename` names, if something is there: a FIFO or a device is
+    /// found too, so that the reader says what it is instead of "not found" (issue 21).
     pub fn resolve(&self, filename: &str) -> Result<PathBuf, MeshNotFound> {
         let candidates: Vec<PathBuf>;
         let hint: String;
@@ -69,7 +70,7 @@ impl MeshSearch {
         }
         candidates
             .iter()
-            .find(|path| path.is_file())
+            .find(|path| path.exists())
             .cloned()
             .ok_or(MeshNotFound {
                 tried: candidates,

@@ -275,6 +275,33 @@ fn an_unreadable_mesh_is_refused_with_the_readers_reason() {
     assert!(message.contains("collision/broken.obj`: "), "{message}");
 }
 
+#[test]
+fn a_fifo_named_as_a_mesh_is_said_to_be_a_fifo_not_missing() {
+    let dir = tempfile::tempdir().unwrap();
+    let urdf = mesh_yumi(dir.path());
+    let pipe = dir.path().join("packages/yumi_meshes/collision/pipe.stl");
+    let made = std::process::Command::new("mkfifo")
+        .arg(&pipe)
+        .status()
+        .unwrap();
+    assert!(made.success());
+    let text = std::fs::read_to_string(&urdf)
+        .unwrap()
+        .replacen("cube.stl\"", "pipe.stl\"", 1);
+    std::fs::write(&urdf, text).unwrap();
+    let scenario = scenario_file(dir.path(), &urdf, "package_paths: [\"packages\"]");
+    let output = common::command()
+        .arg("check")
+        .arg(&scenario)
+        .env_remove("ROS_PACKAGE_PATH")
+        .output()
+        .unwrap();
+    assert!(!output.status.success());
+    let message = String::from_utf8_lossy(&output.stderr).to_string();
+    assert!(message.contains("not a regular file (a FIFO)"), "{message}");
+    assert!(!message.contains("not found"), "{message}");
+}
+
 /// Runs `scenario` headless for `episodes` episodes into a temporary folder and returns,
 /// per outcome space, how many episodes reached it.
 fn reached_per_space(scenario: &Path, episodes: usize) -> Vec<usize> {
