@@ -139,7 +139,7 @@ fn parse_robot(text: &str, file: &str, tip_link: &str) -> Result<urdf_rs::Robot,
         file: file.to_string(),
         message: error.to_string(),
     })?;
-    if let Some((element, problem)) = number_problem(&robot) {
+    if let Some((element, problem)) = structure_problem(&robot).or_else(|| number_problem(&robot)) {
         return Err(UrdfError::BadNumber {
             file: file.to_string(),
             element,
@@ -394,6 +394,34 @@ fn nesting_beyond(text: &str, limit: usize) -> Option<usize> {
                     }
                 }
             }
+        }
+    }
+    None
+}
+
+/// The first link named twice, or link that is the child of two joints: a tree needs one
+/// name per link and one parent each, and the chain found would depend on which one the
+/// search met first (issue 21).
+fn structure_problem(robot: &urdf_rs::Robot) -> Option<(String, String)> {
+    let mut names = std::collections::BTreeSet::new();
+    for link in &robot.links {
+        if !names.insert(link.name.as_str()) {
+            return Some((
+                format!("link `{}`", link.name),
+                "is named twice; every link needs a name of its own".to_string(),
+            ));
+        }
+    }
+    let mut parents: std::collections::BTreeMap<&str, &str> = std::collections::BTreeMap::new();
+    for joint in &robot.joints {
+        if let Some(first) = parents.insert(joint.child.link.as_str(), joint.name.as_str()) {
+            return Some((
+                format!("link `{}`", joint.child.link),
+                format!(
+                    "is the child of two joints, `{first}` and `{}`; a link has one parent",
+                    joint.name
+                ),
+            ));
         }
     }
     None

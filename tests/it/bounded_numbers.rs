@@ -81,3 +81,54 @@ fn joint_limits_of_plus_or_minus_1e308_in_a_urdf_are_refused_naming_the_joint() 
     );
     assert!(!message.contains("panicked"), "{message}");
 }
+
+/// `sgim check` of a scenario whose own URDF is the embedded YuMi's edited by `edit`; its
+/// standard error.
+fn check_edited_urdf(edit: impl Fn(&str) -> String) -> String {
+    let dir = tempfile::tempdir().unwrap();
+    let urdf = edit(EMBEDDED_YUMI_URDF);
+    assert_ne!(urdf, EMBEDDED_YUMI_URDF, "the edit found its place");
+    let path = dir.path().join("arm.urdf");
+    std::fs::write(&path, urdf).unwrap();
+    let scenario = dir.path().join("arm.ron");
+    std::fs::write(
+        &scenario,
+        format!(
+            "(world: Arm(urdf: Some({:?}), surface_z: -0.10, left_arm: true))",
+            path.display()
+        ),
+    )
+    .unwrap();
+    let output = sgim(&["check", scenario.to_str().unwrap()]);
+    assert!(!output.status.success());
+    stderr(&output)
+}
+
+#[test]
+fn a_link_named_twice_or_with_two_parent_joints_is_refused_naming_both() {
+    // Two links named alike (issue 21, "also"): refused, naming the link.
+    let message = check_edited_urdf(|text| {
+        text.replacen(
+            "<link name=\"yumi_link_3_r\">",
+            "<link name=\"yumi_link_2_r\">",
+            1,
+        )
+    });
+    assert!(
+        message
+            .contains("link `yumi_link_2_r`: is named twice; every link needs a name of its own"),
+        "{message}"
+    );
+    // A link that is the child of two joints: refused, naming both joints.
+    let message = check_edited_urdf(|text| {
+        text.replacen(
+            "<parent link=\"yumi_link_2_r\"/><child link=\"yumi_link_3_r\"/>",
+            "<parent link=\"yumi_link_2_r\"/><child link=\"yumi_link_2_r\"/>",
+            1,
+        )
+    });
+    assert!(
+        message.contains("link `yumi_link_2_r`: is the child of two joints, `yumi_joint_2_r` and `yumi_joint_7_r`; a link has one parent"),
+        "{message}"
+    );
+}
