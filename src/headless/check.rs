@@ -5,6 +5,7 @@ use std::fmt;
 
 use crate::eval::benchmark::Benchmark;
 use crate::math::Real;
+use crate::session::yumi_settings::YumiSettings;
 use crate::session::{Scenario, ScenarioError, WorldSettings};
 use crate::world::kinematics::pose_at;
 use crate::world::reachability::{Reachability, sweep};
@@ -101,10 +102,7 @@ fn pairs_line(world: &YumiWorld) -> String {
 /// What stands in the arm's way and why: the work surface, the mirrored left arm (the
 /// embedded YuMi's by default, off by default for an arm of the scenario's own URDF) and
 /// the scenario's boxes.
-fn obstacles_line(scenario: &Scenario, world: &YumiWorld) -> String {
-    let WorldSettings::Arm(settings) = &scenario.world else {
-        return String::new();
-    };
+fn obstacles_line(settings: &YumiSettings, world: &YumiWorld) -> String {
     let own = settings.urdf.is_some();
     let origin = |set: bool| match (set, own) {
         (true, _) => "set by the scenario",
@@ -194,6 +192,12 @@ fn check_yumi(header: String, scenario: &Scenario, world: &YumiWorld) -> CheckRe
     let arm = world.arm();
     let table = world.table();
     let start = pose_at(arm, world.start_posture());
+    // A YuMi world is built from Arm settings; the defaults stand in for any other.
+    let defaults = YumiSettings::default();
+    let settings = match &scenario.world {
+        WorldSettings::Arm(settings) => settings.as_ref(),
+        WorldSettings::PlanarArm(_) => &defaults,
+    };
     let mut lines = vec![
         header,
         format!(
@@ -207,14 +211,11 @@ fn check_yumi(header: String, scenario: &Scenario, world: &YumiWorld) -> CheckRe
             "collision shapes: {} on the arm, {} on the base (torso), {} obstacles",
             arm.link_shapes.len(),
             arm.base_shapes.len(),
-            match &scenario.world {
-                WorldSettings::Arm(s) => s.obstacles.len(),
-                WorldSettings::PlanarArm(_) => 0,
-            }
+            settings.obstacles.len()
         ),
         hulls_line(arm),
         pairs_line(world),
-        obstacles_line(scenario, world),
+        obstacles_line(settings, world),
         table_line(table),
         objects_line(table),
         dmp_line(world),

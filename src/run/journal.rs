@@ -101,6 +101,22 @@ impl Journal {
     }
 }
 
+/// Whether `name` is one of the journal files of [`journal_paths`]: what no save may
+/// replace and no link may stand for.
+pub(crate) fn is_journal_name(name: &str) -> bool {
+    let stem = JOURNAL_FILE.trim_end_matches(".ron");
+    let Some(middle) = name
+        .strip_prefix(stem)
+        .and_then(|rest| rest.strip_suffix(".ron"))
+    else {
+        return false;
+    };
+    middle.is_empty()
+        || middle
+            .strip_prefix('.')
+            .is_some_and(|k| !k.is_empty() && k.bytes().all(|b| b.is_ascii_digit()))
+}
+
 /// The journals a folder may hold, in the order sessions start them:
 /// `operator_journal.ron`, then `operator_journal.K.ron` for K from 2.
 fn journal_paths(folder: &Path) -> impl Iterator<Item = PathBuf> + '_ {

@@ -5,6 +5,7 @@ use std::path::{Component, Path, PathBuf};
 
 use thiserror::Error;
 
+use crate::run::journal::is_journal_name;
 use crate::run::run_outputs::OUTPUT_FILES;
 
 /// The save would replace a file the run reads or writes.
@@ -57,20 +58,6 @@ impl PathCollision {
         }
         Ok(())
     }
-}
-
-/// Whether `name` is one of the journal files a live session keeps in its run folder.
-fn is_journal_name(name: &str) -> bool {
-    let Some(middle) = name
-        .strip_prefix("operator_journal")
-        .and_then(|rest| rest.strip_suffix(".ron"))
-    else {
-        return false;
-    };
-    middle.is_empty()
-        || middle
-            .strip_prefix('.')
-            .is_some_and(|k| !k.is_empty() && k.bytes().all(|b| b.is_ascii_digit()))
 }
 
 /// [`PathCollision::check`] for the save `--save` names and for every `Save(Some(FILE))`

@@ -336,8 +336,8 @@ fn refuse_links(folder: &Path) -> Result<(), OutputError> {
     for entry in entries.flatten() {
         let name = entry.file_name();
         let name = name.to_string_lossy();
-        let ours = OUTPUT_FILES.contains(&name.as_ref())
-            || (name.starts_with("operator_journal") && name.ends_with(".ron"));
+        let ours =
+            OUTPUT_FILES.contains(&name.as_ref()) || crate::run::journal::is_journal_name(&name);
         if ours && entry.file_type().is_ok_and(|t| t.is_symlink()) {
             return Err(OutputError::Link {
                 path: entry.path().display().to_string(),

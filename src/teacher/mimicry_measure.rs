@@ -72,6 +72,8 @@ pub fn measure_mimicry(
         })
         .collect();
     let threads = threads.clamp(1, jobs.len().max(1));
+    // Dealt round-robin, not in blocks: PolicyTeacher34's long demonstrations come last
+    // and would all fall to one thread.
     let shares: Vec<Real> = std::thread::scope(|scope| {
         let handles: Vec<_> = (0..threads)
             .map(|t| {

@@ -54,26 +54,11 @@ fn a_huge_physical_quantity_in_a_scenario_is_refused_naming_its_field() {
 
 #[test]
 fn joint_limits_of_plus_or_minus_1e308_in_a_urdf_are_refused_naming_the_joint() {
-    let dir = tempfile::tempdir().unwrap();
     // The example: limits of +-1.7e308 panicked in collision_pairs.rs (NonFinite).
-    let urdf = EMBEDDED_YUMI_URDF
-        .replacen("lower=\"-2.94", "lower=\"-1.7e308", 1)
-        .replacen("upper=\"2.94", "upper=\"1.7e308", 1);
-    assert_ne!(urdf, EMBEDDED_YUMI_URDF, "the fixture edit found its joint");
-    let path = dir.path().join("arm.urdf");
-    std::fs::write(&path, urdf).unwrap();
-    let scenario = dir.path().join("arm.ron");
-    std::fs::write(
-        &scenario,
-        format!(
-            "(world: Arm(urdf: Some({:?}), surface_z: -0.10, left_arm: true))",
-            path.display()
-        ),
-    )
-    .unwrap();
-    let output = sgim(&["check", scenario.to_str().unwrap()]);
-    assert!(!output.status.success());
-    let message = stderr(&output);
+    let message = check_edited_urdf(|text| {
+        text.replacen("lower=\"-2.94", "lower=\"-1.7e308", 1)
+            .replacen("upper=\"2.94", "upper=\"1.7e308", 1)
+    });
     assert!(
         message.contains("joint `yumi_joint_1_r` lacks limits (lower -")
             && message.contains("both between -1000000 and 1000000 rad"),

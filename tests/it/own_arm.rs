@@ -176,15 +176,18 @@ fn refusal(edit: impl Fn(String) -> String) -> String {
 
 /// [`refusal`] with extra files written beside the meshes.
 fn refusal_with(edit: impl Fn(String) -> String, files: &[(&str, &[u8])]) -> String {
+    refusal_in(edit, |collision| {
+        for (name, bytes) in files {
+            std::fs::write(collision.join(name), bytes).unwrap();
+        }
+    })
+}
+
+/// [`refusal`] after `prepare` has made what it wants in the meshes' folder.
+fn refusal_in(edit: impl Fn(String) -> String, prepare: impl FnOnce(&Path)) -> String {
     let dir = tempfile::tempdir().unwrap();
     let urdf = mesh_yumi(dir.path());
-    for (name, bytes) in files {
-        std::fs::write(
-            dir.path().join("packages/yumi_meshes/collision").join(name),
-            bytes,
-        )
-        .unwrap();
-    }
+    prepare(&dir.path().join("packages/yumi_meshes/collision"));
     let text = edit(std::fs::read_to_string(&urdf).unwrap());
     std::fs::write(&urdf, text).unwrap();
     let scenario = scenario_file(dir.path(), &urdf, "package_paths: [\"packages\"]");
@@ -277,27 +280,16 @@ fn an_unreadable_mesh_is_refused_with_the_readers_reason() {
 
 #[test]
 fn a_fifo_named_as_a_mesh_is_said_to_be_a_fifo_not_missing() {
-    let dir = tempfile::tempdir().unwrap();
-    let urdf = mesh_yumi(dir.path());
-    let pipe = dir.path().join("packages/yumi_meshes/collision/pipe.stl");
-    let made = std::process::Command::new("mkfifo")
-        .arg(&pipe)
-        .status()
-        .unwrap();
-    assert!(made.success());
-    let text = std::fs::read_to_string(&urdf)
-        .unwrap()
-        .replacen("cube.stl\"", "pipe.stl\"", 1);
-    std::fs::write(&urdf, text).unwrap();
-    let scenario = scenario_file(dir.path(), &urdf, "package_paths: [\"packages\"]");
-    let output = common::command()
-        .arg("check")
-        .arg(&scenario)
-        .env_remove("ROS_PACKAGE_PATH")
-        .output()
-        .unwrap();
-    assert!(!output.status.success());
-    let message = String::from_utf8_lossy(&output.stderr).to_string();
+    let message = refusal_in(
+        |t| t.replacen("cube.stl\"", "pipe.stl\"", 1),
+        |collision| {
+            let made = std::process::Command::new("mkfifo")
+                .arg(collision.join("pipe.stl"))
+                .status()
+                .unwrap();
+            assert!(made.success());
+        },
+    );
     assert!(message.contains("not a regular file (a FIFO)"), "{message}");
     assert!(!message.contains("not found"), "{message}");
 }
