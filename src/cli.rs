@@ -407,7 +407,7 @@ pub struct ReportArgs {
 /// Arguments of `sgim resume`.
 #[derive(Debug, clap::Args)]
 pub struct ResumeArgs {
-    /// The save file (format 5, or formats 4, 3 and 2 of earlier builds).
+    /// The save file (format 6, or formats 5, 4, 3 and 2 of earlier builds).
     pub save: PathBuf,
     /// Run this many more episodes (to the saved budget when omitted).
     #[arg(long)]
@@ -534,12 +534,17 @@ pub struct AllBenchArgs {
 #[derive(Debug, Subcommand)]
 pub enum BenchTarget {
     /// Load a save and write it again in a scratch folder, in the format in use (a RON
-    /// header and a postcard body) and as all-RON format 2: sizes and times.
+    /// head and segments) and as all-RON format 2, then autosave as a run does: sizes,
+    /// times and the bytes each autosave writes.
     ///
     /// Loads a save, writes it again in a scratch folder beside it (removed after; the save
     /// is only read) in the format in use and as all-RON format 2, and loads both back:
-    /// `bytes`, `load_seconds`, `save_seconds` of the format in use (4), `ron_bytes`,
-    /// `ron_load_seconds`, `ron_save_seconds` of format 2.
+    /// `bytes`, `load_seconds`, `save_seconds` of the format in use (6), `ron_bytes`,
+    /// `ron_load_seconds`, `ron_save_seconds` of format 2. Then continues the session for
+    /// three autosave intervals (`append_every` episodes, the scenario's `autosave_every`),
+    /// autosaving after each: `autosave_bytes` written by each, `autosave_appended` (a
+    /// segment appended, or the save written whole again once it had grown five-fold),
+    /// `autosave_seconds`, and `autosaved_file_bytes`.
     Save {
         /// The save file.
         save: PathBuf,

@@ -1,5 +1,7 @@
 //! `sgim bench save SAVE`: how long a save takes to write and to load in the format in use
-//! (format 3: RON header, postcard body) and, to compare, as all-RON format 2. The copies
+//! (format 6: a RON head and segments) and, to compare, as all-RON format 2; and what an
+//! autosave writes once the save exists: the session continued from the save for
+//! [`APPENDS`] autosave intervals, each autosave appended, its bytes and seconds measured. The copies
 //! go into a scratch folder made beside the save (the same disk, so the same fsync cost)
 //! or, if that folder refuses, the system's; it is removed afterwards, and the user's save
 //! is only read.
@@ -11,10 +13,15 @@ use std::time::Instant;
 use serde::Serialize;
 
 use crate::math::Real;
+use crate::session::OutputMarks;
 use crate::session::save::atomic_write::{WriteTarget, write_atomically};
+use crate::session::save::encoded_save::EncodedSave;
 use crate::session::save::legacy_save::legacy_text;
 use crate::session::save::{load, save_bytes};
 use crate::session::{SaveError, SaveWriter, WriteError};
+
+/// Autosaves appended after the full write.
+pub const APPENDS: usize = 3;
 
 /// The figures of one save benchmark (the `--json` keys).
 #[derive(Clone, Debug, Serialize)]
@@ -37,6 +44,18 @@ pub struct SaveBenchReport {
     pub ron_load_seconds: Real,
     /// Seconds to save the format-2 copy.
     pub ron_save_seconds: Real,
+    /// Episodes between the autosaves appended (the scenario's `autosave_every`, 1,000
+    /// when it has none).
+    pub append_every: usize,
+    /// Bytes each autosave after the whole write wrote, in order.
+    pub autosave_bytes: Vec<u64>,
+    /// Whether each appended a segment (else it wrote the save whole again: the file had
+    /// grown five-fold since its last whole write).
+    pub autosave_appended: Vec<bool>,
+    /// Seconds each took (encode, checksum, write, sync), in order.
+    pub autosave_seconds: Vec<Real>,
+    /// Bytes of the file after them.
+    pub autosaved_file_bytes: u64,
 }
 
 /// Loads `path`, writes it again in a scratch folder in both formats, loads both back,
@@ -76,9 +95,12 @@ pub fn bench_save(path: &Path) -> Result<SaveBenchReport, SaveError> {
     let ron_again = load(&ron_copy)?;
     let ron_load_seconds = started.elapsed().as_secs_f64();
     same_episodes(&ron_again, session.learner().memory().len(), &ron_name)?;
+    let episodes = session.learner().memory().len();
+    let run_folder = input.run_folder.clone();
+    let appended = bench_appends(input.session, &copy, run_folder.as_deref(), &marks)?;
 
     Ok(SaveBenchReport {
-        episodes: session.learner().memory().len(),
+        episodes,
         input_format: input.format_version,
         input_load_seconds,
         bytes: bytes.len() as u64,
@@ -87,7 +109,91 @@ pub fn bench_save(path: &Path) -> Result<SaveBenchReport, SaveError> {
         ron_bytes: text.len() as u64,
         ron_load_seconds,
         ron_save_seconds,
+        append_every: appended.every,
+        autosave_bytes: appended.bytes,
+        autosave_appended: appended.appended,
+        autosave_seconds: appended.seconds,
+        autosaved_file_bytes: appended.file_bytes,
     })
+}
+
+/// What the appended autosaves measured.
+struct Appended {
+    every: usize,
+    bytes: Vec<u64>,
+    appended: Vec<bool>,
+    seconds: Vec<Real>,
+    file_bytes: u64,
+}
+
+/// Continues `session` from its save for [`APPENDS`] autosave intervals, writing a save
+/// whole at `path` first and then appending one autosave per interval, as a run does.
+fn bench_appends(
+    mut session: crate::session::Session,
+    path: &Path,
+    run_folder: Option<&Path>,
+    marks: &OutputMarks,
+) -> Result<Appended, SaveError> {
+    let every = match session.scenario().autosave_every {
+        0 => 1_000,
+        every => every,
+    };
+    let start = session.learner().memory().len();
+    session.set_budget(start + APPENDS * every);
+    let file = path.display().to_string();
+    let mut writer = SaveWriter::open(path)?;
+    let whole = EncodedSave::of(&session, run_folder, marks, &file, None)?;
+    session.forget_logged_points(whole.points_through());
+    writer.write_encoded(whole)?;
+    let mut appended = Appended {
+        every,
+        bytes: Vec::new(),
+        appended: Vec::new(),
+        seconds: Vec::new(),
+        file_bytes: 0,
+    };
+    for interval in 1..=APPENDS {
+        while session.learner().memory().len() < start + interval * every {
+            if !step_once(&mut session) {
+                break;
+            }
+        }
+        let before = file_length(path, &file)?;
+        let started = Instant::now();
+        let mark = writer.take_mark()?;
+        let save = EncodedSave::of(&session, run_folder, marks, &file, mark)?;
+        session.forget_logged_points(save.points_through());
+        let append = save.is_append();
+        writer.write_encoded(save)?;
+        appended.seconds.push(started.elapsed().as_secs_f64());
+        let after = file_length(path, &file)?;
+        appended
+            .bytes
+            .push(if append { after - before } else { after });
+        appended.appended.push(append);
+    }
+    appended.file_bytes = file_length(path, &file)?;
+    Ok(appended)
+}
+
+/// One step, evaluating when due as a run does; whether an episode was made.
+fn step_once(session: &mut crate::session::Session) -> bool {
+    let before = session.learner().memory().len();
+    session.step();
+    if session.evaluation_due() {
+        let evaluation = session.evaluate();
+        session.push_evaluation(evaluation);
+    }
+    session.learner().memory().len() > before
+}
+
+fn file_length(path: &Path, file: &str) -> Result<u64, SaveError> {
+    std::fs::metadata(path)
+        .map(|m| m.len())
+        .map_err(|source| SaveError::Read {
+            file: file.to_string(),
+            source,
+        })
 }
 
 impl fmt::Display for SaveBenchReport {
@@ -99,7 +205,7 @@ impl fmt::Display for SaveBenchReport {
         )?;
         writeln!(
             f,
-            "format 3 (in use)  {:>7.1} MB, load {:.2} s, save {:.2} s",
+            "format 6 (in use)  {:>7.1} MB, load {:.2} s, save {:.2} s",
             self.bytes as f64 / 1e6,
             self.load_seconds,
             self.save_seconds
@@ -110,6 +216,30 @@ impl fmt::Display for SaveBenchReport {
             self.ron_bytes as f64 / 1e6,
             self.ron_load_seconds,
             self.ron_save_seconds
+        )?;
+        let autosaves: Vec<String> = self
+            .autosave_bytes
+            .iter()
+            .zip(&self.autosave_appended)
+            .zip(&self.autosave_seconds)
+            .map(|((bytes, appended), seconds)| {
+                format!(
+                    "{:.1} KB {} in {seconds:.3} s",
+                    *bytes as f64 / 1e3,
+                    if *appended {
+                        "appended"
+                    } else {
+                        "written whole"
+                    }
+                )
+            })
+            .collect();
+        writeln!(
+            f,
+            "autosaves every {} episodes after it: {}; the file then {:.1} MB",
+            self.append_every,
+            autosaves.join(", "),
+            self.autosaved_file_bytes as f64 / 1e6
         )
     }
 }

@@ -6,7 +6,7 @@ use {
     crate::cli::ConsoleArgs,
     crate::commands::existing_prompt::{ExistingChoice, ask_about},
     crate::commands::load,
-    crate::commands::run::warn_skipped,
+    crate::commands::run::warn_resumed,
     sgim::run::existing_run::ExistingRun,
     sgim::run::prepare_error::PrepareError,
     sgim::run::prepared_run::{
@@ -48,7 +48,7 @@ fn open_console(args: ConsoleArgs) -> Result<std::process::ExitCode> {
                 ..ResumeRun::of(save)
             })?;
             if let Some(resumed) = &prepared.resumed {
-                warn_skipped(args.operator.as_deref(), resumed, save);
+                warn_resumed(args.operator.as_deref(), resumed, save);
             }
             prepared
         }

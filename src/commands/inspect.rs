@@ -54,5 +54,8 @@ pub(crate) fn print_inspection(path: &Path) -> Result<()> {
     if let Some(folder) = &summary.run_folder {
         say!("run folder: {}", folder.display());
     }
+    if let Some(torn) = &summary.torn {
+        say!("{torn}: the save is what the segments before it hold");
+    }
     Ok(())
 }

@@ -103,7 +103,7 @@ pub(crate) fn resume(args: ResumeArgs) -> Result<()> {
         ..ResumeRun::of(save_path)
     })?;
     let resumed = resumed.unwrap_or_default();
-    warn_skipped(args.operator.as_deref(), &resumed, save_path);
+    warn_resumed(args.operator.as_deref(), &resumed, save_path);
     if resumed.format_version < SAVE_FORMAT_VERSION && resumed.branch.is_none() {
         say!(
             "{}: converted from format {} to format {SAVE_FORMAT_VERSION}",
@@ -133,8 +133,16 @@ pub(crate) fn resume(args: ResumeArgs) -> Result<()> {
     Ok(())
 }
 
-/// One warning for the script's timed actions that a resume skips, being before the save.
-pub(crate) fn warn_skipped(script: Option<&Path>, resumed: &Resumed, save: &Path) {
+/// The warnings of a resume: a cut last segment set aside (an autosave interrupted), and
+/// the script's timed actions skipped, being before the save.
+pub(crate) fn warn_resumed(script: Option<&Path>, resumed: &Resumed, save: &Path) {
+    if let Some(torn) = &resumed.torn {
+        sgim::warning::warn(format_args!(
+            "sgim: {}: {torn}; resuming from the segment before it, at episode {}",
+            save.display(),
+            resumed.episodes
+        ));
+    }
     if let (Some(script), skipped @ 1..) = (script, resumed.skipped_actions) {
         sgim::warning::warn(format_args!(
             "sgim: {}: {skipped} timed action{} before episode {} (where {} stops) skipped",

@@ -309,12 +309,13 @@ impl Driver {
         if let Some(save) = &mut self.save {
             save.finish()?;
         }
+        let save_bytes = self.save.as_ref().map_or(0, SaveWriter::bytes_written);
         let seconds = self.started.elapsed().as_secs_f64();
         let summary = write_run_summary(
             &self.session,
             self.outputs.folder(),
             self.start_episodes,
-            (seconds, self.save_seconds),
+            (seconds, self.save_seconds, save_bytes),
             &self.provenance,
             self.has_operator().then_some(&self.requests),
         )?;
@@ -1001,8 +1002,10 @@ impl Driver {
         let saving = Instant::now();
         let marks = self.outputs.marks()?;
         let file = writer.path().display().to_string();
-        let episodes = writer.take_episodes()?;
-        let save = EncodedSave::of(&self.session, Some(&self.out), &marks, &file, episodes)?;
+        let mark = writer.take_mark()?;
+        let save = EncodedSave::of(&self.session, Some(&self.out), &marks, &file, mark)?;
+        // The save holds the interest points logged so far (appended or in its base).
+        self.session.forget_logged_points(save.points_through());
         if behind {
             writer.write_behind(save)?;
         } else {

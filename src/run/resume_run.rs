@@ -26,6 +26,7 @@ use crate::run::prepared_run::{PreparedRun, default_out};
 use crate::run::run_outputs::{OutputStart, RunOutputs};
 use crate::run::{BranchOrigin, DriverSettings, RunProvenance};
 use crate::session::save::SAVE_FORMAT_VERSION;
+use crate::session::save::segment_frame::TornTail;
 use crate::session::{OperatorScript, OutputMarks, Restored, SaveWriter, Session};
 
 /// What a resumed run is made from.
@@ -77,6 +78,8 @@ pub struct Resumed {
     pub branch: Option<Branch>,
     /// The script's timed actions before the save's episode count, skipped.
     pub skipped_actions: usize,
+    /// The cut segment set aside at the save's end (an autosave interrupted).
+    pub torn: Option<TornTail>,
 }
 
 /// Prepares the continuation of a save. A plain resume continues into the save and its run
@@ -89,6 +92,7 @@ pub fn prepare_resume(run: ResumeRun<'_>) -> Result<PreparedRun, PrepareError> {
         run_folder,
         outputs,
         format_version,
+        torn,
     } = crate::session::load(run.save)?;
     let done = session.learner().memory().len();
     if let Some(more) = run.more {
@@ -150,6 +154,7 @@ pub fn prepare_resume(run: ResumeRun<'_>) -> Result<PreparedRun, PrepareError> {
             continued,
             branch,
             skipped_actions,
+            torn,
         }),
     })
 }

@@ -46,6 +46,10 @@ pub struct RunSummary {
     pub seconds: Real,
     /// Of which writing saves.
     pub save_seconds: Real,
+    /// Bytes this process's saves wrote (whole files and appended segments; 0 in the
+    /// summaries of earlier builds, which did not record it).
+    #[serde(default)]
+    pub save_bytes_written: u64,
     /// Episodes run by this process per second of learning (evaluations included, saves
     /// excluded: they are the save benchmark's figure).
     pub episodes_per_second: Real,
@@ -96,7 +100,7 @@ pub fn write_run_summary(
     session: &Session,
     folder: &Path,
     start_episodes: usize,
-    (seconds, save_seconds): (Real, Real),
+    (seconds, save_seconds, save_bytes_written): (Real, Real, u64),
     provenance: &RunProvenance,
     requests: Option<&RequestTally>,
 ) -> Result<RunSummary, OutputError> {
@@ -160,6 +164,7 @@ pub fn write_run_summary(
         episodes: memory.len(),
         seconds,
         save_seconds,
+        save_bytes_written,
         episodes_per_second: run_here as Real / (seconds - save_seconds).max(1e-9),
         final_errors,
         interest_shares: choices.interest_shares(),

@@ -220,6 +220,12 @@ impl Session {
         &self.evaluations
     }
 
+    /// Forgets the interest points logged before sequence number `until`: a save holds
+    /// them (see `RecordLog`).
+    pub fn forget_logged_points(&mut self, until: u64) {
+        self.learner.state.interest.forget_logged_before(until);
+    }
+
     /// Adds an evaluation made outside the schedule (the last one of a stopped run).
     pub fn push_evaluation(&mut self, evaluation: Evaluation) {
         self.evaluations.push(evaluation);

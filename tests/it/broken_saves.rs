@@ -44,7 +44,7 @@ fn a_ron_file_that_is_not_a_save_is_refused() {
 fn a_save_of_a_newer_format_is_refused() {
     assert_refused(
         &fixture("newer_version.ron"),
-        &["format version 99", "newer than this sgim reads (up to 5)"],
+        &["format version 99", "newer than this sgim reads (up to 6)"],
     );
 }
 
@@ -52,7 +52,7 @@ fn a_save_of_a_newer_format_is_refused() {
 fn a_save_of_an_older_format_is_refused() {
     assert_refused(
         &fixture("older_version.ron"),
-        &["format version 1", "older than this sgim reads (2 to 5)"],
+        &["format version 1", "older than this sgim reads (2 to 6)"],
     );
 }
 
@@ -204,7 +204,7 @@ fn an_unknown_key_in_the_header_is_refused_with_its_position() {
 fn a_framed_header_of_a_newer_version_is_refused() {
     assert_refused(
         &fixture("newer_header.save"),
-        &["format version 6", "newer than this sgim reads (up to 5)"],
+        &["format version 7", "newer than this sgim reads (up to 6)"],
     );
 }
 
@@ -305,7 +305,7 @@ fn regenerate_the_format_3_fixtures() {
         1,
     );
     write("unknown_key.save", &reframe(&unknown, &body));
-    // A version newer than this build reads (format 5 is the current one).
-    let newer = header.replacen("format_version: 3,", "format_version: 6,", 1);
+    // A version newer than this build reads (format 6 is the current one).
+    let newer = header.replacen("format_version: 3,", "format_version: 7,", 1);
     write("newer_header.save", &reframe(&newer, &body));
 }

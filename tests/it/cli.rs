@@ -167,7 +167,7 @@ fn bench_without_a_target_reports_every_benchmark_under_its_key() {
         report["save"]["episodes"], 60,
         "the learner's session saved"
     );
-    assert_eq!(report["save"]["input_format"], 5);
+    assert_eq!(report["save"]["input_format"], 6);
     if cfg!(feature = "tui") {
         positive("console", "headless_episodes_per_second");
         positive("console", "console_episodes_per_second");

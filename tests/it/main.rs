@@ -3,6 +3,7 @@
 //! folders. `common` is the only place that runs the binary.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // tests assert with them
 
+mod appending_saves;
 mod bounded_numbers;
 mod branch;
 mod broken_corpus;

@@ -5,7 +5,7 @@
 
 use crate::common;
 
-use common::{RunFolder, ok, reframe, save_parts, sgim};
+use common::{RunFolder, ok, save_parts, sgim};
 
 use std::path::Path;
 
@@ -230,21 +230,24 @@ fn a_mimicry_noise_out_of_range_is_refused_naming_the_field() {
 fn a_save_from_before_the_setting_resumes_with_the_noise_it_ran_with() {
     let runs = RunFolder::new();
     ok(runs.run(["scenarios/yumi_sgim_acts.ron", "--episodes", "50"]));
-    let bytes = std::fs::read(&runs.save).unwrap();
-    let (header, body) = save_parts(&bytes);
-    assert!(header.contains("format_version: 5,"), "{header}");
-    assert!(header.contains("mimicry_noise: 0.01,"), "{header}");
-    // What a format-4 save looked like: no mimicry_noise in its scenario.
-    let old = header
-        .replacen("format_version: 5,", "format_version: 4,", 1)
-        .replace("mimicry_noise: 0.01,", "");
-    let old_save = runs.dir.path().join("old.save");
-    std::fs::write(&old_save, reframe(&old, &body)).unwrap();
-    let record = sgim::session::save::read_unchecked(&old_save).unwrap();
-    assert_eq!(record.format_version, 4);
-    assert_eq!(record.scenario.learner.mimicry_noise, 0.02);
     let current = sgim::session::save::read_unchecked(&runs.save).unwrap();
     assert_eq!(current.scenario.learner.mimicry_noise, 0.01);
+    // A format-3 save (the fixture) has no mimicry_noise in its scenario: it ran with
+    // 0.02, and is read with it.
+    let old_save = runs.dir.path().join("old.save");
+    std::fs::copy(
+        concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/tests/fixtures/saves/valid.save"
+        ),
+        &old_save,
+    )
+    .unwrap();
+    let (header, _) = save_parts(&std::fs::read(&old_save).unwrap());
+    assert!(!header.contains("mimicry_noise"), "{header}");
+    let record = sgim::session::save::read_unchecked(&old_save).unwrap();
+    assert_eq!(record.format_version, 3);
+    assert_eq!(record.scenario.learner.mimicry_noise, 0.02);
     // It resumes, and its next save says the noise it ran with.
     let out = runs.dir.path().join("resumed");
     ok(sgim(&[
@@ -261,6 +264,6 @@ fn a_save_from_before_the_setting_resumes_with_the_noise_it_ran_with() {
             resumed.format_version,
             resumed.scenario.learner.mimicry_noise
         ),
-        (5, 0.02)
+        (6, 0.02)
     );
 }

@@ -4,7 +4,7 @@
 
 use crate::common;
 
-use common::{ok, save_parts, sgim};
+use common::{ok, sgim};
 
 use std::path::{Path, PathBuf};
 use std::process::Stdio;
@@ -23,10 +23,11 @@ fn fixture(name: &str) -> PathBuf {
         .join(name)
 }
 
-/// The body of a save (learner state and evaluations): the header's run folder and output
-/// marks legitimately differ between a straight and a resumed run.
+/// The state of a save (learner state and evaluations): the head's run folder
+/// legitimately differs between a straight and a resumed run, and so do the segments the
+/// autosaves fell into.
 fn body(path: &Path) -> Vec<u8> {
-    save_parts(&std::fs::read(path).unwrap()).1
+    common::state_bytes(path)
 }
 
 #[test]
@@ -356,14 +357,14 @@ fn a_format_2_save_is_converted_by_resume_and_its_outputs_written_anew() {
     let text = String::from_utf8_lossy(&output.stdout);
     assert!(
         text.contains(&format!(
-            "{}: converted from format 2 to format 5",
+            "{}: converted from format 2 to format 6",
             save_path.display()
         )),
         "{text}"
     );
     assert!(text.contains("now 30 episodes"), "{text}");
     let header = read_header(&save_path).unwrap();
-    assert_eq!((header.format_version, header.episodes), (5, 30));
+    assert_eq!((header.format_version, header.episodes), (6, 30));
     assert_eq!(
         first_fields(&read(&out.join("episodes.csv"))),
         (0..30).collect::<Vec<_>>()
@@ -412,46 +413,5 @@ fn an_episode_count_that_overflows_is_refused_before_any_work() {
     assert_eq!(
         std::fs::read(&save_path).unwrap(),
         std::fs::read(fixture("valid.ron")).unwrap()
-    );
-}
-
-/// Autosaves encode only the episodes new since the previous one: the file is the same as
-/// a save encoded from nothing, and the writer keeps the lock while it writes behind.
-#[test]
-fn an_autosave_encoding_only_the_new_episodes_writes_the_same_file_as_a_whole_save() {
-    use sgim::session::{EncodedSave, OutputMarks, SaveWriter, save_bytes};
-    let dir = tempfile::tempdir().unwrap();
-    let scenario = Scenario::from_file(Path::new(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/scenarios/quick.ron"
-    )))
-    .unwrap();
-    let mut session = Session::new(scenario).unwrap();
-    let path = dir.path().join("behind.save");
-    let mut writer = SaveWriter::open(&path).unwrap();
-    let marks = OutputMarks::default();
-    for until in [0, 40, 41, 120] {
-        while session.learner().memory().len() < until {
-            session.step();
-        }
-        let episodes = writer.take_episodes().unwrap();
-        let encoded = EncodedSave::of(&session, None, &marks, "behind.save", episodes).unwrap();
-        writer.write_behind(encoded).unwrap();
-        if until > 0 {
-            // The first write may not have made the file yet; later ones replace it.
-            assert!(
-                SaveWriter::open(&path).is_err(),
-                "locked while written behind"
-            );
-        }
-        writer.finish().unwrap();
-        let whole = save_bytes(&session, None, &marks, "behind.save").unwrap();
-        assert_eq!(std::fs::read(&path).unwrap(), whole, "at {until} episodes");
-    }
-    drop(writer);
-    let restored = load(&path).unwrap().session;
-    assert_eq!(
-        restored.learner().memory().episodes(),
-        session.learner().memory().episodes()
     );
 }

@@ -441,9 +441,33 @@ fn the_save_benchmark_writes_only_in_a_scratch_folder_and_reports_the_format_in_
     );
     let report: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
     assert_eq!(report["episodes"], 20);
-    assert_eq!(report["input_format"], 5);
-    // The copy is the same save, so of the same size.
-    assert_eq!(report["bytes"].as_u64().unwrap(), saved.len() as u64);
+    assert_eq!(report["input_format"], 6);
+    // The copy is the same state written whole (its size near the save's: its head
+    // names other paths, and the run's save may hold segments appended).
+    let bytes = report["bytes"].as_u64().unwrap();
+    assert!(
+        bytes.abs_diff(saved.len() as u64) < saved.len() as u64 / 10,
+        "{bytes} of {}",
+        saved.len()
+    );
+    // Three autosaves after it, each appended or, once the file has grown five-fold
+    // since its whole write (this one is small), written whole again.
+    let field = |key: &str| report[key].as_array().unwrap().clone();
+    let written: Vec<u64> = field("autosave_bytes")
+        .iter()
+        .map(|b| b.as_u64().unwrap())
+        .collect();
+    let appended: Vec<bool> = field("autosave_appended")
+        .iter()
+        .map(|b| b.as_bool().unwrap())
+        .collect();
+    assert_eq!((written.len(), appended.len()), (3, 3));
+    assert!(appended[0], "the first autosave appends");
+    let mut file = bytes;
+    for (bytes, append) in written.iter().zip(&appended) {
+        file = if *append { file + bytes } else { *bytes };
+    }
+    assert_eq!(report["autosaved_file_bytes"].as_u64().unwrap(), file);
     for key in [
         "load_seconds",
         "save_seconds",

@@ -5,6 +5,7 @@ use rand::Rng;
 use rand_distr::{Distribution, StandardNormal};
 use serde::{Deserialize, Serialize};
 
+use crate::learner::interest::record_log::{LoggedPoints, RecordLog};
 use crate::learner::interest::region_tree::{InterestPoint, RegionTree};
 use crate::learner::strategy::Strategy;
 use crate::math::Real;
@@ -58,6 +59,9 @@ pub struct Choice {
 pub struct InterestModel {
     pairs: Vec<(usize, Strategy)>,
     trees: Vec<RegionTree>,
+    /// The points recorded since a save took them (not saved as such: see `RecordLog`).
+    #[serde(skip)]
+    log: RecordLog,
 }
 
 impl InterestModel {
@@ -71,7 +75,11 @@ impl InterestModel {
                 trees.push(RegionTree::new(spec.dims()));
             }
         }
-        Self { pairs, trees }
+        Self {
+            pairs,
+            trees,
+            log: RecordLog::default(),
+        }
     }
 
     /// The (space, strategy) pairs, in tree order.
@@ -97,12 +105,75 @@ impl InterestModel {
     /// `strategy`; its interest is progress / K(strategy). Pairs the model lacks are ignored.
     pub fn record(&mut self, space: usize, strategy: Strategy, unit: Vec<Real>, progress: Real) {
         if let Some(i) = self.position(space, strategy) {
-            self.trees[i].add(InterestPoint {
-                unit,
-                progress,
-                interest: progress / strategy.cost(),
-            });
+            self.log.push(i, &unit, progress);
+            self.add_to(i, unit, progress);
         }
+    }
+
+    fn add_to(&mut self, tree: usize, unit: Vec<Real>, progress: Real) {
+        let strategy = self.pairs[tree].1;
+        self.trees[tree].add(InterestPoint {
+            unit,
+            progress,
+            interest: progress / strategy.cost(),
+        });
+    }
+
+    /// The log of the points recorded since a save took them.
+    pub fn log(&self) -> &RecordLog {
+        &self.log
+    }
+
+    /// Drops the logged points before sequence number `until`: a save holds them.
+    pub fn forget_logged_before(&mut self, until: u64) {
+        self.log.forget_before(until);
+    }
+
+    /// Adds logged points again, in their order, as `record` added them: the trees of a
+    /// save's base plus the points of its later segments are the trees the run had. The
+    /// points come from a file, so each is checked first (its tree one of the model's, as
+    /// many finite coordinates as the tree has dimensions, a finite progress) and the
+    /// trees must have passed [`RegionTree::check`]; the first point at fault is named by
+    /// its place and nothing after it is added. They are not logged again: the model read
+    /// is a new lineage, whose first save is written whole.
+    pub fn replay(&mut self, points: &LoggedPoints) -> Result<(), String> {
+        if points.progress.len() != points.trees.len() {
+            return Err(format!(
+                "{} trees for {} progress values",
+                points.trees.len(),
+                points.progress.len()
+            ));
+        }
+        let mut at = 0;
+        for (number, (&tree, &progress)) in points.trees.iter().zip(&points.progress).enumerate() {
+            let tree = tree as usize;
+            let Some(dims) = self.trees.get(tree).map(RegionTree::dims) else {
+                return Err(format!(
+                    "point {number}: tree {tree} of a model of {}",
+                    self.trees.len()
+                ));
+            };
+            let Some(unit) = points.units.get(at..at + dims) else {
+                return Err(format!("point {number}: the coordinates end before it"));
+            };
+            if !progress.is_finite() || unit.iter().any(|v| !v.is_finite()) {
+                return Err(format!("point {number}: not a finite number"));
+            }
+            at += dims;
+            self.add_to(tree, unit.to_vec(), progress);
+        }
+        if at != points.units.len() {
+            return Err(format!(
+                "{} coordinates left after the last point",
+                points.units.len() - at
+            ));
+        }
+        Ok(())
+    }
+
+    /// The points logged from sequence number `from` on, if the log still holds them.
+    pub fn logged_since(&self, from: u64) -> Option<LoggedPoints> {
+        self.log.since(from)
     }
 
     /// The 10 leaves of highest positive interest over all trees: (tree, region, interest).
@@ -244,5 +315,68 @@ mod tests {
         assert!((150..250).contains(&counts[0]), "{counts:?}");
         assert!((540..660).contains(&counts[1]), "{counts:?}");
         assert!((150..250).contains(&counts[2]), "{counts:?}");
+    }
+
+    /// The trees at some point plus the points logged since, replayed, are the trees of
+    /// the model that went on recording: what a save's base and its later segments load
+    /// to. Points trimmed from the log are no longer given.
+    #[test]
+    fn trees_at_a_point_and_the_points_logged_since_replay_to_the_same_trees() {
+        let strategies = [Strategy::PolicyExploration, Strategy::Mimicry(0)];
+        let mut model = InterestModel::new(&spaces(), &strategies);
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let mut record = |model: &mut InterestModel, count: usize| {
+            for _ in 0..count {
+                let space = rng.random_range(0..2);
+                let strategy = strategies[rng.random_range(0..2)];
+                let unit: Vec<Real> = (0..spaces()[space].dims()).map(|_| rng.random()).collect();
+                model.record(space, strategy, unit, rng.random());
+            }
+        };
+        record(&mut model, 700);
+        let mut base = model.clone();
+        let from = model.log().end();
+        record(&mut model, 900);
+        let points = model.logged_since(from).unwrap();
+        assert_eq!(points.len(), 900);
+        assert!(model.trees().iter().any(|t| t.len() > 3), "trees split");
+        assert_ne!(base, model);
+        base.replay(&points).unwrap();
+        assert_eq!(base, model);
+        model.forget_logged_before(from + 100);
+        assert!(model.logged_since(from).is_none());
+        assert_eq!(model.logged_since(from + 100).unwrap().len(), 800);
+    }
+
+    #[test]
+    fn a_replayed_point_at_fault_is_refused_naming_it() {
+        let mut model = InterestModel::new(&spaces(), &[Strategy::PolicyExploration]);
+        let point = |tree: u32, units: Vec<Real>, progress: Real| LoggedPoints {
+            trees: vec![0, tree],
+            progress: vec![0.5, progress],
+            units: [vec![0.5, 0.5], units].concat(),
+        };
+        let cases = [
+            (point(7, vec![0.5], 0.1), "point 1: tree 7 of a model of 2"),
+            (
+                point(1, vec![], 0.1),
+                "point 1: the coordinates end before it",
+            ),
+            (
+                point(1, vec![Real::NAN], 0.1),
+                "point 1: not a finite number",
+            ),
+            (
+                point(1, vec![0.5], Real::INFINITY),
+                "point 1: not a finite number",
+            ),
+            (
+                point(1, vec![0.5, 0.5], 0.1),
+                "1 coordinates left after the last point",
+            ),
+        ];
+        for (points, expected) in cases {
+            assert_eq!(model.replay(&points).unwrap_err(), expected);
+        }
     }
 }

@@ -261,6 +261,11 @@ impl RegionTree {
         &self.regions[id]
     }
 
+    /// The dimensions of the space the tree covers.
+    pub fn dims(&self) -> usize {
+        self.regions.first().map_or(0, |root| root.lower.len())
+    }
+
     /// Number of regions (split ones included).
     pub fn len(&self) -> usize {
         self.regions.len()

@@ -1,8 +1,11 @@
-//! The save format (SPEC 4): everything needed to continue a session exactly. Format 3 is a
-//! RON header a person can read, then a postcard body, framed by lengths and checksums
-//! (`save_frame`), checked field by field against the world that would run it
-//! (`save_check` and its `*_check` parts) and written atomically under a lock
-//! (`save_writer`, `atomic_write`). Format 2 (all RON) is still read (`legacy_save`).
+//! The save format (SPEC 4): everything needed to continue a session exactly. Format 6 is
+//! a RON head a person can read (`save_head`, `save_frame`), then checksummed segments
+//! (`segment_frame`): a base written whole and the autosaves appended after it
+//! (`encoded_save`, `save_mark`, read by `segmented_save`); checked field by field
+//! against the world that would run it (`save_check` and its `*_check` parts) and written
+//! under a lock, whole and atomically or by appending (`save_writer`, `atomic_write`).
+//! Formats 3 to 5 (one postcard body, `save_header`) and 2 (all RON, `legacy_save`) are
+//! still read.
 //!
 //! May import: the session (the state it encodes), `learner`, `eval` and below. Never `run`
 //! or a front end: who writes a save is the caller's business, what a save is is ours.
@@ -23,12 +26,16 @@ pub mod save_check_error;
 pub mod save_error;
 pub mod save_file;
 pub mod save_frame;
+pub mod save_head;
 pub mod save_header;
 pub mod save_io;
+pub mod save_mark;
 pub mod save_record;
 pub mod save_world;
 pub mod save_worlds;
 pub mod save_writer;
+pub mod segment_frame;
+pub mod segmented_save;
 pub mod write_error;
 
 pub use encoded_save::{EncodedSave, SAVE_FORMAT_VERSION};

@@ -1,34 +1,28 @@
-//! The binary body of a save (formats 3 and 4), the only postcard user. Postcard writes numbers as
-//! they are (f64 as 8 bytes) and lengths as varints, so the body is 2.6 times smaller than
-//! RON and parses 10 times faster (docs/performance.md).
+//! The binary parts of a save, the only postcard user: the body of formats 3 to 5 (read
+//! only) and the segments of format 6. Postcard writes numbers as they are (f64 as 8
+//! bytes) and lengths as varints, so a body is 2.6 times smaller than RON and parses 10
+//! times faster (docs/performance.md).
 //!
-//! Layout: the state that changes as the learner learns (evaluations, interest trees,
+//! Formats 3-5: the state that changes as the learner learns (evaluations, interest trees,
 //! generator, pending request, the inbox (format 4 on), the spaces and the number of
-//! episodes), then the episodes
-//! one after another. Episodes never change once remembered, so a run keeps them encoded
-//! between saves ([`EncodedEpisodes`]) and each autosave encodes only the new ones: its
-//! cost on the learner no longer grows with the memory.
+//! episodes), then the episodes one after another.
+//!
+//! Format 6, a segment: what it adds (its first episode's number and its episodes' count,
+//! the interest points recorded and the evaluations made since the segment before, the
+//! spaces and the trees whole in the base only) and the small state as it now stands
+//! (generator, requests, budget, where the outputs stood), then its episodes one after
+//! another. Episodes and points never change once made, so an autosave appends only the
+//! new ones: its cost, on the learner and on the disk, does not grow with the memory.
 
 use serde::{Deserialize, Serialize};
 
 use crate::eval::evaluation::Evaluation;
-use crate::learner::interest::InterestModel;
+use crate::learner::interest::{InterestModel, LoggedPoints};
 use crate::learner::{Episode, Inbox, LearnerRecord, MemoryRecord, OperatorRequest};
 use crate::session::save::body_error::BodyError;
+use crate::session::save::output_marks::OutputMarks;
 use crate::space::OutcomeSpace;
 use rand_chacha::ChaCha8Rng;
-
-/// Everything of the body but the episodes, as written.
-#[derive(Serialize)]
-struct BodyStateRef<'a> {
-    evaluations: &'a [Evaluation],
-    spaces: &'a [OutcomeSpace],
-    interest: &'a InterestModel,
-    rng: &'a ChaCha8Rng,
-    pending: &'a Option<OperatorRequest>,
-    inbox: &'a Inbox,
-    episodes: u64,
-}
 
 /// Everything of the body but the episodes, as read (format 4).
 #[derive(Deserialize)]
@@ -79,95 +73,17 @@ pub struct SaveBody {
     pub state: LearnerRecord,
 }
 
-/// The episodes of one memory, encoded one after another, kept from save to save.
-#[derive(Debug, Default)]
-pub struct EncodedEpisodes {
-    count: usize,
-    bytes: Vec<u8>,
-}
-
-impl EncodedEpisodes {
-    /// Encodes the episodes not encoded yet. Meant for one growing memory; one with fewer
-    /// episodes than encoded is another memory, and is encoded anew.
-    pub fn extend(&mut self, episodes: &[Episode]) -> Result<(), BodyError> {
-        if episodes.len() < self.count {
-            self.count = 0;
-            self.bytes.clear();
-        }
-        for episode in &episodes[self.count..] {
-            self.bytes = postcard::to_extend(episode, std::mem::take(&mut self.bytes))
-                .map_err(|error| BodyError::Encode(error.to_string()))?;
-        }
-        self.count = episodes.len();
-        Ok(())
-    }
-
-    /// The encoded episodes.
-    pub fn bytes(&self) -> &[u8] {
-        &self.bytes
-    }
-}
-
-/// What the body's state part holds besides the evaluations.
-pub struct StateParts<'a> {
-    /// The memory's spaces.
-    pub spaces: &'a [OutcomeSpace],
-    /// The region trees.
-    pub interest: &'a InterestModel,
-    /// The generator.
-    pub rng: &'a ChaCha8Rng,
-    /// The open request.
-    pub pending: &'a Option<OperatorRequest>,
-    /// The inbox.
-    pub inbox: &'a Inbox,
-}
-
-/// Encodes the body's state part (all but the episodes, which `episodes` holds encoded);
-/// fails only if a value refuses to serialise (a defect), reported instead of a panic.
-pub fn encode_state(
-    evaluations: &[Evaluation],
-    state: StateParts<'_>,
-    episodes: &EncodedEpisodes,
-) -> Result<Vec<u8>, BodyError> {
-    postcard::to_allocvec(&BodyStateRef {
-        evaluations,
-        spaces: state.spaces,
-        interest: state.interest,
-        rng: state.rng,
-        pending: state.pending,
-        inbox: state.inbox,
-        episodes: episodes.count as u64,
-    })
-    .map_err(|error| BodyError::Encode(error.to_string()))
-}
-
 /// Decodes a body of format `version` (3 or 4) that must fill `bytes` exactly. The
 /// episodes are kept as read: the memory's indices are built once the save is checked.
 pub fn decode(bytes: &[u8], version: u32) -> Result<SaveBody, BodyError> {
     let decode_error = |error: postcard::Error| BodyError::Decode(error.to_string());
-    let (head, mut rest) = if version >= INBOX_FORMAT_VERSION {
+    let (head, mut rest): (BodyState, &[u8]) = if version >= INBOX_FORMAT_VERSION {
         postcard::take_from_bytes::<BodyState>(bytes).map_err(decode_error)?
     } else {
         let (old, rest) = postcard::take_from_bytes::<BodyStateV3>(bytes).map_err(decode_error)?;
         (BodyState::from(old), rest)
     };
-    // No reservation from the count read: a damaged count must not allocate.
-    let mut episodes = Vec::new();
-    for number in 0..head.episodes {
-        if rest.is_empty() {
-            return Err(BodyError::Truncated {
-                read: number,
-                count: head.episodes,
-            });
-        }
-        let (episode, after) =
-            postcard::take_from_bytes::<Episode>(rest).map_err(|error| BodyError::Episode {
-                number,
-                reason: error.to_string(),
-            })?;
-        episodes.push(episode);
-        rest = after;
-    }
+    let episodes = decode_episodes(&mut rest, head.episodes, 0)?;
     if !rest.is_empty() {
         return Err(BodyError::Trailing(rest.len()));
     }
@@ -183,5 +99,164 @@ pub fn decode(bytes: &[u8], version: u32) -> Result<SaveBody, BodyError> {
             pending: head.pending,
             inbox: head.inbox,
         },
+    })
+}
+
+/// Decodes `count` episodes from the start of `rest`, numbered from `first` in errors, and
+/// moves `rest` past them.
+fn decode_episodes(rest: &mut &[u8], count: u64, first: u64) -> Result<Vec<Episode>, BodyError> {
+    // No reservation from the count read: a damaged count must not allocate.
+    let mut episodes = Vec::new();
+    for number in 0..count {
+        if rest.is_empty() {
+            return Err(BodyError::Truncated {
+                read: number,
+                count,
+            });
+        }
+        let (episode, after) =
+            postcard::take_from_bytes::<Episode>(rest).map_err(|error| BodyError::Episode {
+                number: first + number,
+                reason: error.to_string(),
+            })?;
+        episodes.push(episode);
+        *rest = after;
+    }
+    Ok(episodes)
+}
+
+/// What a format-6 segment holds, as written: see the module's note.
+#[derive(Serialize)]
+struct SegmentRef<'a> {
+    first_episode: u64,
+    episodes: u64,
+    base: Option<BaseRef<'a>>,
+    points: &'a LoggedPoints,
+    first_evaluation: u64,
+    evaluations: &'a [Evaluation],
+    rng: &'a ChaCha8Rng,
+    pending: &'a Option<OperatorRequest>,
+    inbox: &'a Inbox,
+    budget: u64,
+    outputs: &'a OutputMarks,
+}
+
+/// What only the base segment holds, as written.
+#[derive(Serialize)]
+struct BaseRef<'a> {
+    spaces: &'a [OutcomeSpace],
+    interest: &'a InterestModel,
+}
+
+/// A format-6 segment as read, its episodes apart.
+#[derive(Deserialize)]
+struct SegmentState {
+    first_episode: u64,
+    episodes: u64,
+    base: Option<SegmentBase>,
+    points: LoggedPoints,
+    first_evaluation: u64,
+    evaluations: Vec<Evaluation>,
+    rng: ChaCha8Rng,
+    pending: Option<OperatorRequest>,
+    inbox: Inbox,
+    budget: u64,
+    outputs: OutputMarks,
+}
+
+/// What the base segment holds besides the others' parts: the spaces and the trees whole.
+#[derive(Debug, Deserialize)]
+pub struct SegmentBase {
+    pub spaces: Vec<OutcomeSpace>,
+    pub interest: InterestModel,
+}
+
+/// What a segment is encoded from.
+pub struct SegmentParts<'a> {
+    /// The number of its first episode (the episodes of the segments before it).
+    pub first_episode: usize,
+    /// Its episodes: those since the segment before (all of them in the base).
+    pub episodes: &'a [Episode],
+    /// The spaces and the trees, in the base only.
+    pub base: Option<(&'a [OutcomeSpace], &'a InterestModel)>,
+    /// The interest points recorded since the segment before (none in the base).
+    pub points: &'a LoggedPoints,
+    /// The number of its first evaluation.
+    pub first_evaluation: usize,
+    /// The evaluations made since the segment before.
+    pub evaluations: &'a [Evaluation],
+    /// The generator, as it stands.
+    pub rng: &'a ChaCha8Rng,
+    /// The open request, as it stands.
+    pub pending: &'a Option<OperatorRequest>,
+    /// The inbox, as it stands.
+    pub inbox: &'a Inbox,
+    /// The episode budget.
+    pub budget: usize,
+    /// Where the run's outputs stood.
+    pub outputs: &'a OutputMarks,
+}
+
+/// A segment as read, not checked.
+#[derive(Debug)]
+pub struct DecodedSegment {
+    pub first_episode: u64,
+    pub episodes: Vec<Episode>,
+    pub base: Option<SegmentBase>,
+    pub points: LoggedPoints,
+    pub first_evaluation: u64,
+    pub evaluations: Vec<Evaluation>,
+    pub rng: ChaCha8Rng,
+    pub pending: Option<OperatorRequest>,
+    pub inbox: Inbox,
+    pub budget: u64,
+    pub outputs: OutputMarks,
+}
+
+/// Encodes a segment's payload; fails only if a value refuses to serialise (a defect).
+pub fn encode_segment(parts: &SegmentParts<'_>) -> Result<Vec<u8>, BodyError> {
+    let encode_error = |error: postcard::Error| BodyError::Encode(error.to_string());
+    let mut bytes = postcard::to_allocvec(&SegmentRef {
+        first_episode: parts.first_episode as u64,
+        episodes: parts.episodes.len() as u64,
+        base: parts
+            .base
+            .map(|(spaces, interest)| BaseRef { spaces, interest }),
+        points: parts.points,
+        first_evaluation: parts.first_evaluation as u64,
+        evaluations: parts.evaluations,
+        rng: parts.rng,
+        pending: parts.pending,
+        inbox: parts.inbox,
+        budget: parts.budget as u64,
+        outputs: parts.outputs,
+    })
+    .map_err(encode_error)?;
+    for episode in parts.episodes {
+        bytes = postcard::to_extend(episode, bytes).map_err(encode_error)?;
+    }
+    Ok(bytes)
+}
+
+/// Decodes a segment's payload, which its parts must fill exactly.
+pub fn decode_segment(bytes: &[u8]) -> Result<DecodedSegment, BodyError> {
+    let (state, mut rest) = postcard::take_from_bytes::<SegmentState>(bytes)
+        .map_err(|error| BodyError::Decode(error.to_string()))?;
+    let episodes = decode_episodes(&mut rest, state.episodes, state.first_episode)?;
+    if !rest.is_empty() {
+        return Err(BodyError::Trailing(rest.len()));
+    }
+    Ok(DecodedSegment {
+        first_episode: state.first_episode,
+        episodes,
+        base: state.base,
+        points: state.points,
+        first_evaluation: state.first_evaluation,
+        evaluations: state.evaluations,
+        rng: state.rng,
+        pending: state.pending,
+        inbox: state.inbox,
+        budget: state.budget,
+        outputs: state.outputs,
     })
 }

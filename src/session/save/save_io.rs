@@ -1,9 +1,9 @@
-//! Saves (SPEC 4): everything needed to continue a session exactly. Format 4: a RON header
-//! a person can read, then a postcard body, checked by length and checksums
-//! ([`crate::session::save::save_frame`]); written atomically, under a lock, by a
-//! [`SaveWriter`]. Format 3 (the same without the operator's inbox) and format 2 (all RON)
-//! are still read, and resume in the waiting protocol they were made in. The indices are rebuilt from the
-//! episodes on load.
+//! Saves (SPEC 4): everything needed to continue a session exactly. Format 6: a RON head a
+//! person can read, then checksummed segments, a base and the autosaves appended to it
+//! ([`crate::session::save::segment_frame`]); written by a [`SaveWriter`], under a lock,
+//! whole and atomically or by appending. Formats 3 to 5 (a RON header and one postcard
+//! body) and format 2 (all RON) are still read; 2 and 3 resume in the waiting protocol
+//! they were made in. The indices are rebuilt from the episodes on load.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -14,7 +14,7 @@ use crate::learner::OperatorSettings;
 use crate::session::save::encoded_save::{EncodedSave, map_paths};
 use crate::session::save::legacy_save::{LEGACY_FORMAT_VERSION, parse_legacy};
 use crate::session::save::output_marks::OutputMarks;
-use crate::session::save::postcard_body::{EncodedEpisodes, INBOX_FORMAT_VERSION, decode};
+use crate::session::save::postcard_body::{INBOX_FORMAT_VERSION, decode};
 use crate::session::save::save_check::{check_save, check_settings};
 use crate::session::save::save_error::SaveError;
 use crate::session::save::save_file::read_save_file;
@@ -24,11 +24,13 @@ use crate::session::save::save_record::SaveRecord;
 use crate::session::save::save_world::SaveWorld;
 use crate::session::save::save_worlds::SaveWorlds;
 use crate::session::save::save_writer::SaveWriter;
+use crate::session::save::segment_frame::TornTail;
+use crate::session::save::segmented_save::read_segmented;
 use crate::session::scenario::Scenario;
 use crate::session::session::Session;
 
 use crate::learner::LEGACY_MIMICRY_NOISE;
-use crate::session::save::encoded_save::{MIMICRY_NOISE_FORMAT_VERSION, SAVE_FORMAT_VERSION};
+use crate::session::save::encoded_save::{MIMICRY_NOISE_FORMAT_VERSION, SEGMENTS_FORMAT_VERSION};
 use crate::session::save::save_header::last_errors;
 
 /// A loaded save: the restored session and what the run that wrote it recorded.
@@ -41,6 +43,9 @@ pub struct Restored {
     pub outputs: Option<OutputMarks>,
     /// The format version read.
     pub format_version: u32,
+    /// The cut segment set aside at the save's end: an autosave interrupted, so the save
+    /// is the one before it (to be said to the person resuming).
+    pub torn: Option<TornTail>,
 }
 
 /// What `sgim inspect` shows.
@@ -67,9 +72,11 @@ pub struct SaveSummary {
     pub pending_request: bool,
     /// The run folder recorded.
     pub run_folder: Option<PathBuf>,
+    /// The cut segment set aside at the save's end, if any.
+    pub torn: Option<TornTail>,
 }
 
-/// The bytes of a format-3 save of `session`. Paths in it are made absolute, so the save
+/// The bytes of a whole save of `session`. Paths in it are made absolute, so the save
 /// resumes from any working folder.
 pub fn save_bytes(
     session: &Session,
@@ -77,14 +84,7 @@ pub fn save_bytes(
     outputs: &OutputMarks,
     file: &str,
 ) -> Result<Vec<u8>, SaveError> {
-    EncodedSave::of(
-        session,
-        run_folder,
-        outputs,
-        file,
-        EncodedEpisodes::default(),
-    )?
-    .into_bytes()
+    EncodedSave::of(session, run_folder, outputs, file, None)?.into_bytes()
 }
 
 /// Saves a session to `path` once (checked, locked, atomic); on failure the previous file
@@ -118,6 +118,7 @@ pub fn load(path: &Path) -> Result<Restored, SaveError> {
         run_folder: save.run_folder,
         outputs: save.outputs,
         format_version: save.format_version,
+        torn: save.torn,
     })
 }
 
@@ -127,12 +128,28 @@ pub fn read_unchecked(path: &Path) -> Result<SaveRecord, SaveError> {
     read(path)
 }
 
-/// The header of a format-3 save, checked (the body's checksum too).
+/// The header of a save of format 3 or later, checked (the body's checksum too). Of a
+/// format-6 save, the header it would have as one body: the head's scenario and run folder
+/// with the segments' episodes, budget, errors and marks (the save read whole).
 pub fn read_header(path: &Path) -> Result<SaveHeader, SaveError> {
     let file = path.display().to_string();
     let (bytes, version) = read_save_file(path)?;
     match version {
-        FRAMED_FORMAT_VERSION..=SAVE_FORMAT_VERSION => Ok(unframe(&bytes, &file)?.0),
+        SEGMENTS_FORMAT_VERSION.. => {
+            let record = read_segmented(&bytes, &file)?;
+            Ok(SaveHeader {
+                format_version: record.format_version,
+                episodes: record.state.memory.episodes.len(),
+                budget: record.budget,
+                last_errors: last_errors(&record.state.memory.spaces, &record.evaluations),
+                run_folder: record.run_folder,
+                outputs: record.outputs.unwrap_or_default(),
+                body_bytes: bytes.len() as u64,
+                body_crc32: 0,
+                scenario: record.scenario,
+            })
+        }
+        FRAMED_FORMAT_VERSION.. => Ok(unframe(&bytes, &file)?.0),
         found => Err(SaveError::NotASave {
             file,
             reason: format!("format {found} has no header; it is all RON"),
@@ -184,6 +201,7 @@ pub fn inspect_with(path: &Path, worlds: &mut SaveWorlds) -> Result<SaveSummary,
         strategy_counts,
         pending_request: state.pending.is_some(),
         run_folder: save.run_folder,
+        torn: save.torn,
     })
 }
 
@@ -209,7 +227,8 @@ fn read(path: &Path) -> Result<SaveRecord, SaveError> {
     let file = path.display().to_string();
     let (bytes, version) = read_save_file(path)?;
     let mut save = match version {
-        FRAMED_FORMAT_VERSION..=SAVE_FORMAT_VERSION => {
+        SEGMENTS_FORMAT_VERSION.. => read_segmented(&bytes, &file)?,
+        FRAMED_FORMAT_VERSION.. => {
             let (header, body) = unframe(&bytes, &file)?;
             let body = decode(body, version).map_err(|error| SaveError::Damaged {
                 file: file.clone(),
@@ -233,6 +252,7 @@ fn read(path: &Path) -> Result<SaveRecord, SaveError> {
                 outputs: Some(header.outputs),
                 evaluations: body.evaluations,
                 state: body.state,
+                torn: None,
             }
         }
         _ => {
@@ -245,6 +265,7 @@ fn read(path: &Path) -> Result<SaveRecord, SaveError> {
                 outputs: None,
                 evaluations: legacy.evaluations,
                 state: legacy.state,
+                torn: None,
             }
         }
     };

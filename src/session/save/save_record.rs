@@ -7,6 +7,7 @@ use std::path::PathBuf;
 use crate::eval::evaluation::Evaluation;
 use crate::learner::LearnerRecord;
 use crate::session::save::output_marks::OutputMarks;
+use crate::session::save::segment_frame::TornTail;
 use crate::session::scenario::Scenario;
 
 /// What either save format holds, as read.
@@ -25,4 +26,6 @@ pub struct SaveRecord {
     pub evaluations: Vec<Evaluation>,
     /// The learner state, not checked.
     pub state: LearnerRecord,
+    /// The cut segment set aside at the end of a format-6 save (an append interrupted).
+    pub torn: Option<TornTail>,
 }

@@ -12,16 +12,22 @@
 //! snapshot, a thread writes, syncs and renames it while learning goes on, and the next
 //! save (or [`SaveWriter::finish`]) waits for it and reports its error. Syncing 25 MB
 //! costs tens of milliseconds that the learner need not wait for (docs/performance.md).
+//!
+//! After its first write the writer appends (format 6, issue 20): a save encoded as a
+//! segment is written at the end of the file the writer made, which it holds open and
+//! locked, then synced; a process killed meanwhile leaves a cut segment that the reader
+//! sets aside, so the save is the one before. A failed append is cut off again and the
+//! next save is written whole, atomically, as is any save after the file was replaced.
 
 use std::fs::{File, TryLockError};
-use std::os::unix::fs::MetadataExt;
+use std::os::unix::fs::{FileExt, MetadataExt};
 use std::path::{Path, PathBuf};
 use std::thread::JoinHandle;
 
 use crate::session::save::atomic_write::{WriteTarget, remove_stale_temporaries, write_atomically};
-use crate::session::save::encoded_save::EncodedSave;
-use crate::session::save::postcard_body::EncodedEpisodes;
+use crate::session::save::encoded_save::{EncodedSave, LaidOut};
 use crate::session::save::save_error::SaveError;
+use crate::session::save::save_mark::SaveMark;
 use crate::session::save::write_error::WriteError;
 
 /// Tries at taking the lock of a file that writers keep replacing.
@@ -32,13 +38,16 @@ const LOCK_TRIES: usize = 3;
 pub struct SaveWriter {
     path: PathBuf,
     lock: Option<File>,
-    episodes: EncodedEpisodes,
+    /// What the file holds, when this writer wrote it last and the write succeeded.
+    mark: Option<SaveMark>,
+    /// Bytes written by this writer's successful writes (whole files and segments).
+    written: u64,
     behind: Option<JoinHandle<WriteOutcome>>,
 }
 
-/// What a write behind gives back: the lock it ends with, the encoded episodes for the
-/// next save, and how it went.
-type WriteOutcome = (Option<File>, EncodedEpisodes, Result<(), SaveError>);
+/// What a write behind gives back: the lock it ends with, what the file then holds, the
+/// bytes it wrote, and how it went.
+type WriteOutcome = (Option<File>, Option<SaveMark>, u64, Result<(), SaveError>);
 
 impl SaveWriter {
     /// Checks `path` (a writable regular file, or nothing yet, in a folder that exists;
@@ -63,9 +72,16 @@ impl SaveWriter {
         Ok(Self {
             path: path.to_path_buf(),
             lock,
-            episodes: EncodedEpisodes::default(),
+            mark: None,
+            written: 0,
             behind: None,
         })
+    }
+
+    /// Bytes written by this writer so far (whole files and appended segments), once any
+    /// write behind has ended.
+    pub fn bytes_written(&self) -> u64 {
+        self.written
     }
 
     /// The save's path, as given.
@@ -73,11 +89,12 @@ impl SaveWriter {
         &self.path
     }
 
-    /// The episodes encoded by the previous save of this writer, to encode the next save
-    /// with (once any write behind has ended, whose error is returned instead).
-    pub fn take_episodes(&mut self) -> Result<EncodedEpisodes, SaveError> {
+    /// What the file holds after this writer's last write, to encode the next save with
+    /// (once any write behind has ended, whose error is returned instead); `None` before
+    /// the first write and after a failed one, when the next save is written whole.
+    pub fn take_mark(&mut self) -> Result<Option<SaveMark>, SaveError> {
         self.finish()?;
-        Ok(std::mem::take(&mut self.episodes))
+        Ok(self.mark.take())
     }
 
     /// Replaces the save with `save` on a thread of its own, which checksums and lays it
@@ -91,23 +108,35 @@ impl SaveWriter {
             let mut writer = SaveWriter {
                 path,
                 lock,
-                episodes: EncodedEpisodes::default(),
+                mark: None,
+                written: 0,
                 behind: None,
             };
             let result = writer.write_encoded(save);
-            let episodes = std::mem::take(&mut writer.episodes);
-            (writer.lock.take(), episodes, result)
+            (
+                writer.lock.take(),
+                writer.mark.take(),
+                writer.written,
+                result,
+            )
         }));
         Ok(())
     }
 
-    /// Replaces the save with `save` now, keeping its encoded episodes for the next one.
+    /// Writes `save` now: replaces the file with it, or appends its segment; on success
+    /// the writer knows what the file holds, for the next save.
     pub fn write_encoded(&mut self, save: EncodedSave) -> Result<(), SaveError> {
         self.finish()?;
-        let (head, state, episodes) = save.into_parts()?;
-        let result = self.write_now(&[&head, &state, episodes.bytes()]);
-        self.episodes = episodes;
-        result
+        self.mark = None;
+        let laid: LaidOut = save.lay_out()?;
+        if laid.append {
+            self.append_now(&laid)?;
+        } else {
+            self.write_now(&[&laid.head, &laid.frame, &laid.payload])?;
+        }
+        self.written += (laid.head.len() + laid.frame.len() + laid.payload.len()) as u64;
+        self.mark = Some(laid.mark);
+        Ok(())
     }
 
     /// Waits for the write behind, if any, and returns how it went.
@@ -116,9 +145,10 @@ impl SaveWriter {
             return Ok(());
         };
         match handle.join() {
-            Ok((lock, episodes, result)) => {
+            Ok((lock, mark, written, result)) => {
                 self.lock = lock;
-                self.episodes = episodes;
+                self.mark = mark;
+                self.written += written;
                 result
             }
             Err(_) => Err(SaveError::WriterStopped {
@@ -145,6 +175,46 @@ impl SaveWriter {
         }
         let file = write_atomically(&target, parts, true).map_err(error)?;
         self.lock = Some(file);
+        Ok(())
+    }
+}
+
+impl SaveWriter {
+    /// Appends a segment at the end of the file as this writer left it: through the file
+    /// it holds locked, which must still be the one under the name; a tail left by an
+    /// append that failed is cut off first, and so is this one if it fails.
+    fn append_now(&mut self, laid: &LaidOut) -> Result<(), SaveError> {
+        let path = self.path.clone();
+        let error = |source| write_error(&path, source);
+        let target = WriteTarget::check(&self.path).map_err(error)?;
+        let resolved = target.resolved().to_path_buf();
+        let file = self
+            .lock
+            .as_ref()
+            .ok_or(WriteError::Replaced)
+            .map_err(error)?;
+        let held = file
+            .metadata()
+            .map_err(WriteError::io("examine", &resolved))
+            .map_err(error)?;
+        let named = std::fs::metadata(&resolved)
+            .map_err(WriteError::io("examine", &resolved))
+            .map_err(error)?;
+        if (held.dev(), held.ino()) != (named.dev(), named.ino()) {
+            return Err(error(WriteError::Replaced));
+        }
+        let start = laid.mark.length - (laid.frame.len() + laid.payload.len()) as u64;
+        let written = file
+            .set_len(start)
+            .and_then(|()| file.write_all_at(&laid.frame, start))
+            .and_then(|()| file.write_all_at(&laid.payload, start + laid.frame.len() as u64))
+            .and_then(|()| file.sync_data());
+        if let Err(source) = written {
+            // The file as it was (best effort: a failed cut leaves a cut segment, which the
+            // reader sets aside).
+            let _ = file.set_len(start);
+            return Err(error(WriteError::io("append to", &resolved)(source)));
+        }
         Ok(())
     }
 }

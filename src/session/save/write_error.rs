@@ -28,6 +28,10 @@ pub enum WriteError {
         "another sgim process is writing this save (it holds its lock); wait for it to end or save elsewhere"
     )]
     Locked,
+    /// The save this writer appends to was replaced or removed by someone else since its
+    /// last write; the next save is written whole.
+    #[error("the save was replaced since the last write; it will be written whole next time")]
+    Replaced,
     /// Symbolic links that do not end.
     #[error("too many levels of symbolic links")]
     SymlinkLoop,

@@ -135,28 +135,57 @@ pub fn distance(a: &[Real], b: &[Real]) -> Real {
         .sqrt()
 }
 
-/// The separator line of a format-3 save, up to its checksum.
+/// The separator line of a save of formats 3 to 5, up to its checksum.
 pub const SEPARATOR: &str = "\n// sgim save body follows: postcard, header crc32 0x";
+/// The separator line of a format-6 save, up to its checksum.
+pub const SEGMENTS_SEPARATOR: &str = "\n// sgim save segments follow: postcard, header crc32 0x";
 
-/// A format-3 save split into its header text (with its last newline) and its body.
+/// A save of format 3 or later split into its header text (with its last newline) and
+/// what follows its separator line (a body, or segments).
 pub fn save_parts(bytes: &[u8]) -> (String, Vec<u8>) {
-    let at = bytes
-        .windows(SEPARATOR.len())
-        .position(|w| w == SEPARATOR.as_bytes())
-        .expect("a format-3 save");
+    let (at, separator) = [SEPARATOR, SEGMENTS_SEPARATOR]
+        .iter()
+        .find_map(|separator| {
+            bytes
+                .windows(separator.len())
+                .position(|w| w == separator.as_bytes())
+                .map(|at| (at, *separator))
+        })
+        .expect("a save of format 3 or later");
     let header = String::from_utf8(bytes[..at + 1].to_vec()).expect("a text header");
-    let body = bytes[at + SEPARATOR.len() + 9..].to_vec();
+    let body = bytes[at + separator.len() + 9..].to_vec();
     (header, body)
 }
 
-/// A format-3 save made of `header` and `body`, its header checksum computed anew (what a
+/// A save made of `header` and `body` (a format-6 head, saying `base_episodes`, and
+/// segments, or an older header and body), its header checksum computed anew (what a
 /// careful hand edit of the header would do).
 pub fn reframe(header: &str, body: &[u8]) -> Vec<u8> {
+    let separator = if header.contains("base_episodes:") {
+        SEGMENTS_SEPARATOR
+    } else {
+        SEPARATOR
+    };
     let crc = sgim::session::save::checksum::crc32(header.as_bytes());
     let mut bytes = header.as_bytes().to_vec();
-    bytes.extend_from_slice(format!("{}{crc:08x}\n", &SEPARATOR[1..]).as_bytes());
+    bytes.extend_from_slice(format!("{}{crc:08x}\n", &separator[1..]).as_bytes());
     bytes.extend_from_slice(body);
     bytes
+}
+
+/// The state a save holds (learner state, evaluations, budget, output marks), as bytes:
+/// the save read and encoded whole again without its head (whose scenario and run folder
+/// name where it came from). Two saves with the same state bytes continue the same way,
+/// however their segments fell.
+pub fn state_bytes(path: &std::path::Path) -> Vec<u8> {
+    let mut record =
+        sgim::session::read_unchecked(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    record.torn = None;
+    let bytes = sgim::session::EncodedSave::of_record(&record, "state")
+        .unwrap()
+        .into_bytes()
+        .unwrap();
+    save_parts(&bytes).1
 }
 
 /// The working folder of the tests, the package root, as a string.

@@ -1,0 +1,204 @@
+//! The segments of a format-6 save, after its RON head: each a fixed frame (magic, length,
+//! the payload's checksum, the frame's own checksum) and its postcard payload. The first
+//! segment is the base (the whole state at the last full write); each autosave after it
+//! appends one segment with what changed (issue 20).
+//!
+//! ```text
+//! "SGS6" | payload length: u64 LE | payload crc32: u32 LE | crc32 of the 16 bytes before: u32 LE
+//! <payload>
+//! ```
+//!
+//! A process killed while appending leaves a prefix of its segment at the end of the
+//! file: the reader stops before it and says so ([`TornTail`]), so the save is the state
+//! of its last complete segment. Anything else is refused: a frame whose own checksum
+//! fails (a flipped length cannot pass for a cut), a payload whose checksum fails, a base
+//! cut short, any byte after the frames that is not the start of a cut one.
+
+use crate::session::save::checksum::{Crc32, crc32};
+
+/// The first bytes of every frame.
+pub const MAGIC: &[u8; 4] = b"SGS6";
+/// Bytes of a frame before its payload.
+pub const FRAME_BYTES: usize = 20;
+
+/// A segment's frame and payload, ready to be written one after the other.
+pub fn frame(payload: &[u8]) -> [u8; FRAME_BYTES] {
+    let mut frame = [0u8; FRAME_BYTES];
+    frame[..4].copy_from_slice(MAGIC);
+    frame[4..12].copy_from_slice(&(payload.len() as u64).to_le_bytes());
+    frame[12..16].copy_from_slice(&crc32(payload).to_le_bytes());
+    let mut own = Crc32::new();
+    own.update(&frame[..16]);
+    frame[16..].copy_from_slice(&own.finalize().to_le_bytes());
+    frame
+}
+
+/// The end of a save cut inside its last segment: an append that did not finish.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct TornTail {
+    /// The segment that was cut (0-based; the base is 0).
+    pub segment: usize,
+    /// Where it starts in the file's segments, bytes.
+    pub offset: usize,
+    /// Bytes of it that are there.
+    pub present: usize,
+    /// Bytes it would have (frame and payload), when its frame is whole.
+    pub expected: Option<usize>,
+}
+
+impl std::fmt::Display for TornTail {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "its last segment ({}) is cut, {} ",
+            self.segment, self.present
+        )?;
+        match self.expected {
+            Some(expected) => write!(f, "of its {expected} bytes there")?,
+            None => write!(f, "bytes of its frame there")?,
+        }
+        write!(f, " (an autosave interrupted)")
+    }
+}
+
+/// The complete segments' payloads, in order, and the cut one after them, if any.
+#[derive(Debug)]
+pub struct Segments<'a> {
+    pub payloads: Vec<&'a [u8]>,
+    pub torn: Option<TornTail>,
+}
+
+/// Splits the bytes after a format-6 head into segments. A cut base is an error (there is
+/// no state before it); a cut later segment is a [`TornTail`].
+pub fn segments(bytes: &[u8]) -> Result<Segments<'_>, String> {
+    let mut payloads = Vec::new();
+    let mut at = 0;
+    while at < bytes.len() {
+        let segment = payloads.len();
+        let rest = &bytes[at..];
+        let torn = |expected: Option<usize>| TornTail {
+            segment,
+            offset: at,
+            present: rest.len(),
+            expected,
+        };
+        if rest.len() < FRAME_BYTES {
+            if !MAGIC.starts_with(&rest[..rest.len().min(4)]) {
+                return Err(format!("segment {segment}: not a segment frame"));
+            }
+            return cut_or_torn(payloads, torn(None));
+        }
+        let (head, own) = rest[..FRAME_BYTES].split_at(16);
+        if &head[..4] != MAGIC {
+            return Err(format!("segment {segment}: not a segment frame"));
+        }
+        if crc32(head) != le_u32(own) {
+            return Err(format!(
+                "segment {segment}: its frame's checksum fails (the frame was changed or damaged)"
+            ));
+        }
+        let length = le_u64(&head[4..12]);
+        let payload_crc = le_u32(&head[12..16]);
+        let available = (rest.len() - FRAME_BYTES) as u64;
+        if length > available {
+            let expected = usize::try_from(length)
+                .ok()
+                .and_then(|l| l.checked_add(FRAME_BYTES));
+            return cut_or_torn(payloads, torn(expected));
+        }
+        let payload = &rest[FRAME_BYTES..FRAME_BYTES + length as usize];
+        let found = crc32(payload);
+        if found != payload_crc {
+            return Err(format!(
+                "segment {segment}: its checksum is {found:08x}, its frame says {payload_crc:08x} (the segment was changed or damaged)"
+            ));
+        }
+        payloads.push(payload);
+        at += FRAME_BYTES + payload.len();
+    }
+    if payloads.is_empty() {
+        return Err("no segment follows the head: truncated".to_string());
+    }
+    Ok(Segments {
+        payloads,
+        torn: None,
+    })
+}
+
+/// The little-endian number in the first 4 bytes of `bytes`.
+fn le_u32(bytes: &[u8]) -> u32 {
+    let mut number = [0; 4];
+    number.copy_from_slice(&bytes[..4]);
+    u32::from_le_bytes(number)
+}
+
+/// The little-endian number in the first 8 bytes of `bytes`.
+fn le_u64(bytes: &[u8]) -> u64 {
+    let mut number = [0; 8];
+    number.copy_from_slice(&bytes[..8]);
+    u64::from_le_bytes(number)
+}
+
+/// A cut segment: the end of an interrupted append, unless it is the base.
+fn cut_or_torn(payloads: Vec<&[u8]>, torn: TornTail) -> Result<Segments<'_>, String> {
+    if payloads.is_empty() {
+        return Err(format!(
+            "truncated: the base segment has {} of its {} bytes",
+            torn.present,
+            torn.expected
+                .map_or_else(|| "(unknown)".to_string(), |e| e.to_string())
+        ));
+    }
+    Ok(Segments {
+        payloads,
+        torn: Some(torn),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn file(payloads: &[&[u8]]) -> Vec<u8> {
+        let mut bytes = Vec::new();
+        for payload in payloads {
+            bytes.extend_from_slice(&frame(payload));
+            bytes.extend_from_slice(payload);
+        }
+        bytes
+    }
+
+    #[test]
+    fn whole_segments_read_back_in_order() {
+        let bytes = file(&[b"base", b"", b"third"]);
+        let read = segments(&bytes).unwrap();
+        assert_eq!(read.payloads, vec![&b"base"[..], b"", b"third"]);
+        assert_eq!(read.torn, None);
+    }
+
+    #[test]
+    fn a_cut_at_every_byte_of_the_last_segment_is_a_torn_tail_and_of_the_base_an_error() {
+        let bytes = file(&[b"base payload", b"the appended one"]);
+        let base_end = FRAME_BYTES + 12;
+        for cut in base_end + 1..bytes.len() {
+            let read = segments(&bytes[..cut]).unwrap();
+            assert_eq!(read.payloads, vec![&b"base payload"[..]], "cut at {cut}");
+            let torn = read.torn.unwrap();
+            assert_eq!((torn.segment, torn.offset), (1, base_end));
+            assert_eq!(torn.present, cut - base_end);
+        }
+        for cut in 0..base_end {
+            assert!(segments(&bytes[..cut]).is_err(), "cut at {cut}");
+        }
+    }
+
+    #[test]
+    fn every_flipped_bit_is_refused() {
+        let bytes = file(&[b"base payload", b"the appended one"]);
+        for bit in 0..bytes.len() * 8 {
+            let mut flipped = bytes.clone();
+            flipped[bit / 8] ^= 1 << (bit % 8);
+            assert!(segments(&flipped).is_err(), "bit {bit} accepted");
+        }
+    }
+}
