@@ -176,15 +176,16 @@ fn bench_appends(
     Ok(appended)
 }
 
-/// One step, evaluating when due as a run does; whether an episode was made.
+/// Steps to the next episode, evaluating on the way when due as a run does; whether one
+/// was made (not when the budget is spent or the learner waits for the operator).
 fn step_once(session: &mut crate::session::Session) -> bool {
-    let before = session.learner().memory().len();
-    session.step();
-    if session.evaluation_due() {
-        let evaluation = session.evaluate();
-        session.push_evaluation(evaluation);
+    loop {
+        match session.step() {
+            crate::session::SessionStep::Episode(_) => return true,
+            crate::session::SessionStep::Evaluation(_) => {}
+            _ => return false,
+        }
     }
-    session.learner().memory().len() > before
 }
 
 fn file_length(path: &Path, file: &str) -> Result<u64, SaveError> {

@@ -1,4 +1,4 @@
-//! Fuzzing every loader of user files (issue 7): saves of both formats, scenarios, URDFs,
+//! Fuzzing every loader of user files (issue 7): saves of formats 2, 3 and 6, scenarios, URDFs,
 //! operator scripts and benchmark CSVs. Each target mutates a valid input (bit flips, byte
 //! insertions and deletions, token swaps and copies, numbers replaced by NaN, infinities,
 //! huge or negative values, truncation) and runs the loader on it: it must return, Ok or
@@ -343,6 +343,96 @@ fn fuzz_format_3_saves() {
                 resealed(&text, &body)
             }
             _ => mutated.to_vec(),
+        };
+        std::fs::write(&path, file).unwrap();
+        let _ = inspect_with(&path, &mut worlds.borrow_mut());
+    });
+}
+
+/// What separates the payloads of a format-6 save in the fuzzer's input: each part is
+/// framed anew (its length and checksums made right) after the mutation.
+const PAYLOADS_APART: &[u8] = b"\n--next segment--\n";
+
+/// A format-6 save of the quick scenario: the fixture's 20 episodes as its base, then three
+/// autosaves of 4 episodes appended (each with episodes, interest points and the state).
+fn appended_save(dir: &Path) -> Vec<u8> {
+    use sgim::session::{EncodedSave, OutputMarks, SaveWriter};
+    let path = dir.join("appended.save");
+    std::fs::copy(repo("tests/fixtures/saves/valid.save"), &path).unwrap();
+    let mut session = sgim::session::load(&path).unwrap().session;
+    session.set_budget(40);
+    let mut writer = SaveWriter::open(&path).unwrap();
+    for step in 0..4 {
+        for _ in 0..4 * usize::from(step > 0) {
+            session.step();
+        }
+        let mark = writer.take_mark().unwrap();
+        let save = EncodedSave::of(&session, None, &OutputMarks::default(), "f", mark).unwrap();
+        assert_eq!(save.is_append(), step > 0);
+        session.forget_logged_points(save.points_through());
+        writer.write_encoded(save).unwrap();
+    }
+    drop(writer);
+    std::fs::read(&path).unwrap()
+}
+
+/// The payloads of a format-6 save's segments (its frames parsed as written).
+fn payloads(segments: &[u8]) -> Vec<&[u8]> {
+    let mut parts = Vec::new();
+    let mut at = 0;
+    while at < segments.len() {
+        let length = u64::from_le_bytes(segments[at + 4..at + 12].try_into().unwrap()) as usize;
+        parts.push(&segments[at + 20..at + 20 + length]);
+        at += 20 + length;
+    }
+    parts
+}
+
+/// Frames each part of `joined` (split at [`PAYLOADS_APART`]) as a segment, after `head`.
+fn reframed_segments(head: &[u8], joined: &[u8]) -> Vec<u8> {
+    let mut file = head.to_vec();
+    let mut rest = joined;
+    loop {
+        let (part, next) = match rest
+            .windows(PAYLOADS_APART.len())
+            .position(|w| w == PAYLOADS_APART)
+        {
+            Some(at) => (&rest[..at], Some(&rest[at + PAYLOADS_APART.len()..])),
+            None => (rest, None),
+        };
+        file.extend_from_slice(&sgim::session::save::segment_frame::frame(part));
+        file.extend_from_slice(part);
+        match next {
+            Some(next) => rest = next,
+            None => return file,
+        }
+    }
+}
+
+#[test]
+fn fuzz_format_6_saves() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("fuzz.save");
+    let worlds = RefCell::new(SaveWorlds::default());
+    let bytes = appended_save(dir.path());
+    let (_, segments) = save_parts(&bytes);
+    let head = bytes[..bytes.len() - segments.len()].to_vec();
+    let joined = payloads(&segments).join(PAYLOADS_APART);
+    // Unmutated, the input frames back to the save itself, which loads.
+    assert_eq!(reframed_segments(&head, &joined), bytes);
+    std::fs::write(&path, &bytes).unwrap();
+    let summary = inspect_with(&path, &mut worlds.borrow_mut()).unwrap();
+    assert!(summary.episodes > 20, "{} episodes", summary.episodes);
+    assert_eq!(payloads(&segments).len(), 4);
+    // The input is the payloads joined: three quarters of the cases frame the mutated
+    // parts anew (so the mutation reaches the decoder, the replay of the points and the
+    // checks), a quarter put the mutated bytes after the head unframed (the frames'
+    // checksums must refuse them, or read a cut segment as a cut).
+    fuzz("save-format-6", &joined, |mutated| {
+        let file = if mutated.len() % 4 == 3 {
+            [&head[..], mutated].concat()
+        } else {
+            reframed_segments(&head, mutated)
         };
         std::fs::write(&path, file).unwrap();
         let _ = inspect_with(&path, &mut worlds.borrow_mut());
