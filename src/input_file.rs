@@ -9,8 +9,11 @@ use std::path::Path;
 /// The largest text file read (scenarios, URDFs, benchmarks, scripts): 64 MiB, far above
 /// any real one.
 pub const MAX_TEXT_BYTES: u64 = 64 << 20;
-/// The largest mesh file read: 256 MiB.
-pub const MAX_MESH_BYTES: u64 = 256 << 20;
+/// The largest mesh file read: 64 MiB, a binary STL of 1.4 million triangles (a robot's
+/// collision meshes have hundreds to thousands). Reading one takes about 4 s on the 2-core
+/// machine; at the 256 MiB this was, a mesh of points on a sphere took 18 s and 1.6 GB
+/// (issue 21).
+pub const MAX_MESH_BYTES: u64 = 64 << 20;
 
 /// Opens `path` for reading if it is a regular file of at most `cap` bytes; the error
 /// says what it is instead.

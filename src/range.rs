@@ -189,6 +189,26 @@ pub const MAX_RANDOM_PRIMITIVES: usize = 64;
 /// running for ever.
 pub const MAX_EPISODES: usize = 100_000_000;
 
+/// Most box obstacles a scenario may declare: each is tested against every shape of the
+/// arm at every step and in each of the collision model's 10,000 set-up postures, so the
+/// cost of a run grows with their number (a scenario of 64 MiB holds a million).
+pub const MAX_OBSTACLES: usize = 64;
+
+/// A scenario's obstacles, at most [`MAX_OBSTACLES`] of them.
+pub fn obstacle_list<'de, D: Deserializer<'de>, T: Deserialize<'de>>(
+    deserializer: D,
+) -> Result<Vec<T>, D::Error> {
+    let obstacles = Vec::<T>::deserialize(deserializer)?;
+    if obstacles.len() <= MAX_OBSTACLES {
+        Ok(obstacles)
+    } else {
+        Err(D::Error::custom(format!(
+            "{} obstacles: a scenario may have at most {MAX_OBSTACLES}",
+            obstacles.len()
+        )))
+    }
+}
+
 /// A random policy's largest size, between 1 and [`MAX_RANDOM_PRIMITIVES`].
 pub fn random_policy_size<'de, D: Deserializer<'de>>(deserializer: D) -> Result<usize, D::Error> {
     let value = usize::deserialize(deserializer)?;

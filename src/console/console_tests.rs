@@ -859,3 +859,64 @@ fn shift_and_an_arrow_moves_the_crosshair_five_centimetres_and_the_map_shows_whe
         "{screen}"
     );
 }
+
+#[test]
+fn the_last_episode_is_replayed_once_however_many_snapshots_show_it() {
+    // An idle console took a snapshot every 33 ms, each replaying the last episode: a
+    // 2,000-point injection kept both cores busy (issue 21).
+    let (mut worker, _dir) = worker_at_first_request();
+    let made = worker.episode_views_made();
+    let first = worker.snapshot().episode.expect("an episode to draw");
+    for _ in 0..5 {
+        assert_eq!(worker.snapshot().episode.as_ref(), Some(&first));
+    }
+    assert_eq!(worker.episode_views_made(), made + 1, "made once");
+    let number = first.number;
+    assert_eq!(
+        worker.driver().unwrap().episode_view(number).as_ref(),
+        Some(&first),
+        "the kept view is the episode's"
+    );
+    // The next episode is made once too.
+    let mut events = Vec::new();
+    worker.handle(Command::Act(OperatorAction::Decline), &mut events);
+    worker.handle(Command::StepOnce, &mut events);
+    worker.work(std::time::Duration::from_secs(1), &mut events);
+    let next = worker.snapshot().episode.expect("an episode to draw");
+    let _ = worker.snapshot();
+    assert!(next.number > number, "{} after {number}", next.number);
+    assert_eq!(worker.episode_views_made(), made + 2);
+}
+
+#[test]
+fn a_paste_beyond_the_line_cap_is_cut_and_says_so() {
+    use crate::console::pasted_text::MAX_TYPED_LINE;
+    // A 19 KB paste stalled the console's input for minutes (issue 21).
+    let pasted = "0.1 0.1 ".repeat(19 << 7);
+    for opening in [':', 'S'] {
+        let mut model = Model::new(false);
+        let _ = model.update(Message::Key(Key::Char(opening)));
+        let _ = model.update(Message::Key(Key::CtrlU));
+        let _ = model.update(Message::Paste(pasted.clone()));
+        let (Mode::CommandLine(line, error) | Mode::Path(_, line, error)) = &model.mode else {
+            panic!("the line closed: {:?}", model.mode)
+        };
+        assert_eq!(line.len(), MAX_TYPED_LINE);
+        let error = error.as_deref().unwrap_or_default();
+        assert!(
+            error.contains(&format!(
+                "paste cut: {} of its {} bytes left out",
+                pasted.len() - MAX_TYPED_LINE,
+                pasted.len()
+            )),
+            "{error}"
+        );
+        // Drawn at 80 columns, the line keeps to the message rows.
+        let mut terminal = Terminal::new(TestBackend::new(80, 24)).unwrap();
+        terminal
+            .draw(|f| {
+                let _ = view::draw(f, &model);
+            })
+            .unwrap();
+    }
+}

@@ -24,6 +24,7 @@ pub mod message;
 pub mod mode;
 pub mod model;
 pub mod panels;
+pub mod pasted_text;
 pub mod replay;
 pub mod snapshot;
 pub mod terminal;

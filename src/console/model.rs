@@ -21,6 +21,7 @@ use crate::console::keymap::{
 use crate::console::map_hit;
 use crate::console::message::{Key, Message, MouseKind};
 use crate::console::mode::{Confirm, Mode, Panel, PathPurpose};
+use crate::console::pasted_text::{MAX_TYPED_LINE, PastedText};
 use crate::console::replay::Replay;
 use crate::console::snapshot::{RunState, Snapshot};
 use crate::console::worker::WorkerEvent;
@@ -171,17 +172,20 @@ impl Model {
     }
 
     /// Pasted text goes into the line being typed, at once, on one line (a pasted newline
-    /// never runs the line: Enter does).
+    /// never runs the line: Enter does), up to the line's cap; what was cut is said beside
+    /// the line, where the eye is.
     fn paste(&mut self, text: &str) {
         self.replay = None;
-        let flat: String = text
-            .chars()
-            .map(|c| if c.is_control() { ' ' } else { c })
-            .collect();
         match &mut self.mode {
             Mode::CommandLine(line, error) | Mode::Path(_, line, error) => {
-                line.push_str(&flat);
-                *error = None;
+                let pasted = PastedText::append(line, text);
+                *error = (pasted.cut > 0).then(|| {
+                    format!(
+                        "paste cut: {} of its {} bytes left out (a typed line holds at most {MAX_TYPED_LINE})",
+                        pasted.cut,
+                        pasted.kept + pasted.cut
+                    )
+                });
             }
             _ => self.complain("nothing to paste into: `:` opens the command line, S a path"),
         }

@@ -4,6 +4,7 @@
 //! console benchmark) or on its own thread ([`spawn`]), where a panic is caught and
 //! reported, the last save kept.
 
+use std::cell::{Cell, RefCell};
 use std::collections::VecDeque;
 use std::panic::AssertUnwindSafe;
 use std::path::{Path, PathBuf};
@@ -30,6 +31,9 @@ pub const RECENT_EPISODES: usize = 1_000;
 pub const RECENT_GOALS: usize = 30;
 /// The longest the worker runs before looking at its commands again.
 pub const SLICE: Duration = Duration::from_millis(5);
+/// How often an idle worker (paused, waiting, finished) publishes a snapshot when nothing
+/// happened: only the clocks it shows ("saved 3 s ago", the pace falling to 0) change.
+pub const IDLE_SNAPSHOT: Duration = Duration::from_secs(1);
 
 /// What the worker tells the UI besides snapshots.
 #[derive(Clone, Debug, PartialEq)]
@@ -73,6 +77,13 @@ pub struct Worker {
     recent: VecDeque<usize>,
     recent_goals: VecDeque<(usize, Vec<Real>)>,
     last_episode: Option<usize>,
+    /// The map's view of the last episode, made once per episode: it replays the episode's
+    /// policy, and making it for every snapshot re-simulated a 2,000-point injection every
+    /// 33 ms of an idle console (issue 21).
+    /// (Kept behind a cell: a snapshot is taken from a shared worker.)
+    episode_view: RefCell<Option<EpisodeView>>,
+    /// Episode views made, for the tests of that cache.
+    episode_views_made: Cell<usize>,
     rate: VecDeque<(Instant, usize)>,
     saved_at: Option<Instant>,
     saved_episodes: usize,
@@ -99,6 +110,8 @@ impl Worker {
             recent: VecDeque::new(),
             recent_goals: VecDeque::new(),
             last_episode: None,
+            episode_view: RefCell::new(None),
+            episode_views_made: Cell::new(0),
             rate: VecDeque::new(),
             saved_at: None,
             saved_episodes: 0,
@@ -124,6 +137,8 @@ impl Worker {
             self.count(episode.strategy, goal);
         }
         self.last_episode = episodes.len().checked_sub(1);
+        // Another driver's episode of the same number is another episode.
+        self.episode_view = RefCell::new(None);
         self.saved_episodes = episodes.len();
         self.state = RunState::Running;
         self.driver = Some(driver);
@@ -413,8 +428,28 @@ impl Worker {
         self.driver.as_mut().map_or(0, |d| d.preview_inbox(most))
     }
 
+    /// The view of the last episode, made only when the last episode is another than the
+    /// one last made (a copy of the kept one otherwise).
+    fn last_episode_view(&self) -> Option<EpisodeView> {
+        let number = self.last_episode?;
+        let mut kept = self.episode_view.borrow_mut();
+        if kept.as_ref().is_none_or(|view| view.number != number) {
+            *kept = self.driver.as_ref()?.episode_view(number);
+            self.episode_views_made
+                .set(self.episode_views_made.get() + 1);
+        }
+        kept.clone()
+    }
+
+    /// How many episode views the worker has made (one per episode drawn, however many
+    /// snapshots show it).
+    pub fn episode_views_made(&self) -> usize {
+        self.episode_views_made.get()
+    }
+
     /// A copy of the state for drawing.
     pub fn snapshot(&self) -> Snapshot {
+        let episode = self.last_episode_view();
         let Some(driver) = &self.driver else {
             return Snapshot {
                 state: RunState::Finished,
@@ -455,7 +490,7 @@ impl Worker {
             timeout_s: scenario.operator_timeout_s,
             request: driver.pending_request(),
             inbox: driver.inbox().to_vec(),
-            episode: self.last_episode.and_then(|n| driver.episode_view(n)),
+            episode,
             map: session.world().yumi().map(|yumi| MapGeometry {
                 table: yumi.table().clone(),
                 base: yumi.table().to_table(0.0, 0.0),
@@ -548,6 +583,9 @@ fn worker_loop(
 ) {
     let mut out = Vec::new();
     let mut published = Instant::now() - frame * 4;
+    let mut was_idle = worker.idle();
+    // Whether the last snapshot previewed an inbox request (more may wait their turn).
+    let mut previewing = false;
     loop {
         let mut urgent = false;
         let first = if worker.idle() {
@@ -595,24 +633,32 @@ fn worker_loop(
         for event in out.drain(..) {
             let _ = events.send(event);
         }
-        let interval = if worker.speed == Speed::Max && !worker.idle() {
+        // Going idle or waking is shown at once; idle, nothing changes but the clocks.
+        let idle = worker.idle();
+        urgent |= idle != was_idle;
+        was_idle = idle;
+        let interval = if idle && !previewing {
+            IDLE_SNAPSHOT.max(frame)
+        } else if worker.speed == Speed::Max && !idle {
             frame.max(Duration::from_millis(100))
         } else {
             frame
         };
         if urgent || published.elapsed() >= interval {
-            publish(&mut worker, slot);
+            previewing = publish(&mut worker, slot);
             published = Instant::now();
         }
     }
 }
 
-fn publish(worker: &mut Worker, slot: &Mutex<Option<Snapshot>>) {
+/// Publishes a snapshot; whether it previewed an inbox request.
+fn publish(worker: &mut Worker, slot: &Mutex<Option<Snapshot>>) -> bool {
     // One request previewed per snapshot: what the person sees is previewed within a few
     // frames, and the learner's pace does not depend on how often it files.
-    worker.preview_inbox(1);
+    let previewed = worker.preview_inbox(1) > 0;
     let snapshot = worker.snapshot();
     if let Ok(mut slot) = slot.lock() {
         *slot = Some(snapshot);
     }
+    previewed
 }

@@ -18,6 +18,14 @@ pub const PAPER_ALGORITHMS: [Algorithm; 4] = [
     Algorithm::SgimPb,
 ];
 
+/// Most seeds an experiment may ask for: a comparison over seeds needs tens, and a plan of
+/// 2^64 - 1 seeds ran out of memory (issue 21).
+pub const MAX_SEEDS: u64 = 10_000;
+/// Most runs in one plan (scenarios x algorithms x operator arms x seeds x modes, the
+/// teachers reference included): counted before any run is planned, so a plan is never
+/// built only to be refused (a million seeds took 71 s and 3.1 GB).
+pub const MAX_RUNS: u64 = 100_000;
+
 /// What `sgim experiment` was asked for.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PlanRequest {
@@ -72,6 +80,15 @@ impl ExperimentPlan {
                 message: "0 seeds: give 1 or more".to_string(),
             });
         }
+        if request.seeds > MAX_SEEDS {
+            return Err(ExperimentError::Option {
+                option: "--seeds",
+                message: format!(
+                    "{} seeds: an experiment may have at most {MAX_SEEDS}",
+                    request.seeds
+                ),
+            });
+        }
         if let Some(from) = &request.from {
             return Self::branches(request, from);
         }
@@ -100,54 +117,8 @@ impl ExperimentPlan {
                 .chain(request.operators.iter().cloned().map(Some))
                 .collect()
         };
-        let mut runs = Vec::new();
-        let mut teachers_source = None;
-        for (path, scenario) in &sources {
-            let algorithms = match (&request.algorithms, path) {
-                (Some(algorithms), _) => algorithms.clone(),
-                (None, None) => PAPER_ALGORITHMS.to_vec(),
-                (None, Some(_)) => vec![scenario.algorithm],
-            };
-            let modes = request
-                .modes
-                .clone()
-                .unwrap_or_else(|| vec![scenario.evaluation.mode]);
-            if teachers_source.is_none() && matches!(scenario.world, WorldSettings::Arm(_)) {
-                teachers_source = Some((path.clone(), scenario.clone(), modes.clone()));
-            }
-            for algorithm in algorithms {
-                // The reference's demonstrations are seed-independent: one run per mode.
-                let seeds = if algorithm == Algorithm::Teachers {
-                    1
-                } else {
-                    request.seeds
-                };
-                // The reference replays demonstrations: no operator arm for it.
-                let arms = if algorithm == Algorithm::Teachers {
-                    &arms[..1]
-                } else {
-                    &arms[..]
-                };
-                for arm in arms {
-                    for seed in 0..seeds {
-                        for &mode in &modes {
-                            let what = (algorithm, seed, mode, arm.as_deref());
-                            runs.push(plan_run(request, path, scenario, what)?);
-                        }
-                    }
-                }
-            }
-        }
-        let has_teachers = runs.iter().any(|r| r.algorithm == Algorithm::Teachers);
-        if request.teachers
-            && !has_teachers
-            && let Some((path, scenario, modes)) = teachers_source
-        {
-            for mode in modes {
-                let what = (Algorithm::Teachers, 0, mode, None);
-                runs.push(plan_run(request, &path, &scenario, what)?);
-            }
-        }
+        runs_within(run_count(request, &sources, arms.len()))?;
+        let runs = scenario_runs(request, &sources, &arms)?;
         Self::checked(runs)
     }
 
@@ -192,6 +163,8 @@ impl ExperimentPlan {
             None => header.budget,
         };
         check_episodes(episodes)?;
+        let arm_count = 1 + from.operators.len() as u64;
+        runs_within(arm_count.saturating_mul(request.seeds))?;
         let stem = |path: &std::path::Path| stem_or(path, "branch");
         let arms = std::iter::once(None).chain(from.operators.iter().cloned().map(Some));
         let mode = header.scenario.evaluation.mode;
@@ -231,6 +204,110 @@ impl ExperimentPlan {
             .map(|(_, run)| run.clone())
             .collect()
     }
+}
+
+/// The runs of fresh starts from `sources`, in plan order: scenario, algorithm, operator
+/// arm, seed, mode; the teachers reference last when asked for and not among them.
+fn scenario_runs(
+    request: &PlanRequest,
+    sources: &[(Option<PathBuf>, Scenario)],
+    arms: &[Option<PathBuf>],
+) -> Result<Vec<PlannedRun>, ExperimentError> {
+    let mut runs = Vec::new();
+    let mut teachers_source = None;
+    for (path, scenario) in sources {
+        let algorithms = algorithms_of(request, path, scenario);
+        let modes = request
+            .modes
+            .clone()
+            .unwrap_or_else(|| vec![scenario.evaluation.mode]);
+        if teachers_source.is_none() && matches!(scenario.world, WorldSettings::Arm(_)) {
+            teachers_source = Some((path.clone(), scenario.clone(), modes.clone()));
+        }
+        for algorithm in algorithms {
+            // The reference's demonstrations are seed-independent: one run per mode.
+            let seeds = if algorithm == Algorithm::Teachers {
+                1
+            } else {
+                request.seeds
+            };
+            // The reference replays demonstrations: no operator arm for it.
+            let arms = if algorithm == Algorithm::Teachers {
+                &arms[..1]
+            } else {
+                arms
+            };
+            for arm in arms {
+                for seed in 0..seeds {
+                    for &mode in &modes {
+                        let what = (algorithm, seed, mode, arm.as_deref());
+                        runs.push(plan_run(request, path, scenario, what)?);
+                    }
+                }
+            }
+        }
+    }
+    let has_teachers = runs.iter().any(|r| r.algorithm == Algorithm::Teachers);
+    if request.teachers
+        && !has_teachers
+        && let Some((path, scenario, modes)) = teachers_source
+    {
+        for mode in modes {
+            let what = (Algorithm::Teachers, 0, mode, None);
+            runs.push(plan_run(request, &path, &scenario, what)?);
+        }
+    }
+    Ok(runs)
+}
+
+/// The algorithms a scenario runs with: those named, else the paper's four for the
+/// embedded default and a named scenario's own.
+fn algorithms_of(
+    request: &PlanRequest,
+    path: &Option<PathBuf>,
+    scenario: &Scenario,
+) -> Vec<Algorithm> {
+    match (&request.algorithms, path) {
+        (Some(algorithms), _) => algorithms.clone(),
+        (None, None) => PAPER_ALGORITHMS.to_vec(),
+        (None, Some(_)) => vec![scenario.algorithm],
+    }
+}
+
+/// The runs [`scenario_runs`] makes, counted before any is planned (the teachers reference
+/// once per mode, on one seed and no operator arm; counted once more when an algorithm
+/// list names it too), in saturating arithmetic.
+fn run_count(request: &PlanRequest, sources: &[(Option<PathBuf>, Scenario)], arms: usize) -> u64 {
+    let mut total: u64 = 0;
+    for (path, scenario) in sources {
+        let algorithms = algorithms_of(request, path, scenario);
+        let modes = request.modes.as_ref().map_or(1, Vec::len) as u64;
+        for algorithm in algorithms {
+            let per_mode = if algorithm == Algorithm::Teachers {
+                1
+            } else {
+                (arms as u64).saturating_mul(request.seeds)
+            };
+            total = total.saturating_add(per_mode.saturating_mul(modes));
+        }
+    }
+    if request.teachers {
+        total = total.saturating_add(request.modes.as_ref().map_or(1, Vec::len) as u64);
+    }
+    total
+}
+
+/// Refuses `runs` above [`MAX_RUNS`], naming `--seeds`, which multiplies the others.
+fn runs_within(runs: u64) -> Result<(), ExperimentError> {
+    if runs > MAX_RUNS {
+        return Err(ExperimentError::Option {
+            option: "--seeds",
+            message: format!(
+                "the plan would have {runs} runs (scenarios x algorithms x operator arms x seeds x modes); an experiment may have at most {MAX_RUNS}: give fewer seeds or split it"
+            ),
+        });
+    }
+    Ok(())
 }
 
 /// Refuses a run longer than any run may be, before the experiment starts.
@@ -458,5 +535,46 @@ mod tests {
             error.to_string().contains("two runs would write into"),
             "{error}"
         );
+    }
+
+    #[test]
+    fn seeds_and_runs_beyond_their_bounds_are_refused_before_planning() {
+        // 2^64 - 1 seeds ran out of memory while planning (issue 21).
+        let error = ExperimentPlan::new(&PlanRequest {
+            seeds: u64::MAX,
+            ..request()
+        })
+        .unwrap_err();
+        assert_eq!(
+            error.to_string(),
+            format!(
+                "--seeds: {} seeds: an experiment may have at most {MAX_SEEDS}",
+                u64::MAX
+            )
+        );
+        // Within the seeds' bound, the product may still pass the runs' bound.
+        let error = ExperimentPlan::new(&PlanRequest {
+            seeds: MAX_SEEDS,
+            algorithms: Some(vec![Algorithm::SgimPb; 6]),
+            modes: Some(vec![EvaluationMode::Nn, EvaluationMode::Exec]),
+            ..request()
+        })
+        .unwrap_err();
+        assert!(
+            error
+                .to_string()
+                .starts_with("--seeds: the plan would have 120002 runs"),
+            "{error}"
+        );
+        // The bound's own count matches the plan's where it is met.
+        let request = PlanRequest {
+            seeds: 7,
+            modes: Some(vec![EvaluationMode::Nn, EvaluationMode::Exec]),
+            ..request()
+        };
+        let planned = ExperimentPlan::new(&request).unwrap().runs.len() as u64;
+        let sources = vec![(None, Scenario::embedded_default())];
+        assert_eq!(run_count(&request, &sources, 1), planned);
+        assert_eq!(planned, 4 * 7 * 2 + 2);
     }
 }

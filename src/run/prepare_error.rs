@@ -46,9 +46,10 @@ pub enum PrepareError {
         folder: String,
         source: std::io::Error,
     },
-    /// A new run asked for more episodes than a run may have.
+    /// A new run asked for more episodes than a run may have (a scenario's own `episodes`
+    /// is refused when read, so this is the command line's).
     #[error(
-        "{episodes} episodes: a run may have at most {}",
+        "--episodes {episodes}: a run may have at most {} episodes",
         crate::range::MAX_EPISODES
     )]
     Episodes {

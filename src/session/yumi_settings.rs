@@ -46,7 +46,9 @@ pub struct YumiSettings {
     pub table: Table,
     /// DMP constants.
     pub dmp: DmpConstants,
-    /// Extra box obstacles, axis-aligned in the base frame.
+    /// Extra box obstacles, axis-aligned in the base frame, at most
+    /// [`crate::range::MAX_OBSTACLES`].
+    #[serde(deserialize_with = "crate::range::obstacle_list")]
     pub obstacles: Vec<BoxObstacle>,
     /// Height of the work surface in the base frame, metres. When omitted: the embedded
     /// YuMi's feet, 0.10 m below `yumi_body`; for an arm of the scenario's own URDF, its

@@ -630,9 +630,21 @@ const MIN_HULL_VOLUME: Real = 1e-9;
 /// every vertex of a polyhedron for each support point).
 pub const MAX_HULL_VERTICES: usize = 48;
 
+/// Most mesh vertices handed to the full hull. Above it the full hull is skipped and the
+/// support points are taken from the vertices themselves (one pass per direction), since
+/// parry's hull grows faster than linearly in the vertices that lie on it: a 15 MB STL of
+/// points on a sphere took 61 s, a 50 MB one was killed after 900 s at 3.3 GB (issue 21).
+/// The farthest vertex along a direction is the same whether it is sought among all the
+/// vertices or among the full hull's, so the hull kept is the same whenever the full
+/// hull would have had more than [`MAX_HULL_VERTICES`] vertices; a mesh of more vertices
+/// than this whose hull has fewer (a finely tessellated box) keeps the hull of its
+/// support points, which may lack a corner extreme along none of the directions. The
+/// shipped meshes have at most a few dozen vertices.
+pub const MAX_FULL_HULL_INPUT: usize = 10_000;
+
 /// The convex hull of `points` (a collision mesh's vertices in its frame), at most
 /// [`MAX_HULL_VERTICES`] vertices; `None` when the points span no volume (a flat or
-/// degenerate mesh).
+/// degenerate mesh). Linear in the points above [`MAX_FULL_HULL_INPUT`].
 ///
 /// A simplified hull is the hull of the farthest vertices along [`MAX_HULL_VERTICES`]
 /// directions spread evenly over the sphere (a Fibonacci lattice): it lies inside the
@@ -640,30 +652,15 @@ pub const MAX_HULL_VERTICES: usize = 48;
 /// features and is reported by `sgim check` as the hull sizes it prints.
 pub fn convex_hull(points: &[Point3]) -> Option<Vec<Point3>> {
     let vectors: Vec<Vector> = points.iter().map(|p| to_vector(&p.coords)).collect();
-    let full = parry3d_f64::transformation::try_convex_hull(&vectors).ok()?;
-    let (hull, faces) = if full.0.len() > MAX_HULL_VERTICES {
-        let golden = std::f64::consts::PI * (3.0 - (5.0 as Real).sqrt());
-        let mut support: Vec<Vector> = (0..MAX_HULL_VERTICES)
-            .filter_map(|i| {
-                let z = 1.0 - 2.0 * (i as Real + 0.5) / MAX_HULL_VERTICES as Real;
-                let ring = (1.0 - z * z).sqrt();
-                let angle = golden * i as Real;
-                let direction = Vector::new(ring * angle.cos(), ring * angle.sin(), z);
-                full.0
-                    .iter()
-                    .copied()
-                    .max_by(|a, b| a.dot(direction).total_cmp(&b.dot(direction)))
-            })
-            .collect();
-        support.sort_by(|a, b| {
-            a.to_array()
-                .partial_cmp(&b.to_array())
-                .unwrap_or(Ordering::Equal)
-        });
-        support.dedup();
-        parry3d_f64::transformation::try_convex_hull(&support).ok()?
+    let (hull, faces) = if vectors.len() > MAX_FULL_HULL_INPUT {
+        parry3d_f64::transformation::try_convex_hull(&support_points(&vectors)).ok()?
     } else {
-        full
+        let full = parry3d_f64::transformation::try_convex_hull(&vectors).ok()?;
+        if full.0.len() > MAX_HULL_VERTICES {
+            parry3d_f64::transformation::try_convex_hull(&support_points(&full.0)).ok()?
+        } else {
+            full
+        }
     };
     // A flat set of points has a hull of no volume: nothing to collide with. The volume
     // of a closed triangulated hull is the sum of its faces' signed tetrahedra.
@@ -678,6 +675,31 @@ pub fn convex_hull(points: &[Point3]) -> Option<Vec<Point3>> {
         return None;
     }
     Some(hull.iter().map(|v| Point3::new(v.x, v.y, v.z)).collect())
+}
+
+/// The farthest of `points` along each of [`MAX_HULL_VERTICES`] directions spread evenly
+/// over the sphere (a Fibonacci lattice), sorted and without repeats.
+fn support_points(points: &[Vector]) -> Vec<Vector> {
+    let golden = std::f64::consts::PI * (3.0 - (5.0 as Real).sqrt());
+    let mut support: Vec<Vector> = (0..MAX_HULL_VERTICES)
+        .filter_map(|i| {
+            let z = 1.0 - 2.0 * (i as Real + 0.5) / MAX_HULL_VERTICES as Real;
+            let ring = (1.0 - z * z).sqrt();
+            let angle = golden * i as Real;
+            let direction = Vector::new(ring * angle.cos(), ring * angle.sin(), z);
+            points
+                .iter()
+                .copied()
+                .max_by(|a, b| a.dot(direction).total_cmp(&b.dot(direction)))
+        })
+        .collect();
+    support.sort_by(|a, b| {
+        a.to_array()
+            .partial_cmp(&b.to_array())
+            .unwrap_or(Ordering::Equal)
+    });
+    support.dedup();
+    support
 }
 
 fn to_vector(v: &Vector3) -> Vector {

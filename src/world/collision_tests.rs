@@ -376,3 +376,26 @@ fn a_large_hull_is_simplified_to_its_support_points_and_a_flat_one_refused() {
     assert_eq!(convex_hull(&flat), None);
     assert_eq!(convex_hull(&sphere[..3]), None);
 }
+
+#[test]
+fn a_mesh_beyond_the_full_hull_cap_keeps_the_hull_the_full_one_would_reduce_to() {
+    // Points on a sphere: every one lies on the hull, the case whose full hull grew
+    // without bound (issue 21).
+    let mut rng = ChaCha8Rng::seed_from_u64(21);
+    let sphere: Vec<Point3> = (0..MAX_FULL_HULL_INPUT + 2_000)
+        .map(|_| {
+            let v = Vector3::from_fn(|_, _| rng.random_range(-1.0..1.0));
+            Point3::from(v.normalize() * 0.1)
+        })
+        .collect();
+    let capped = convex_hull(&sphere).expect("a sphere has a hull");
+    // What the full hull would have been reduced to: the hull of its support points.
+    let vectors: Vec<Vector> = sphere.iter().map(|p| to_vector(&p.coords)).collect();
+    let full = parry3d_f64::transformation::try_convex_hull(&vectors).unwrap();
+    assert!(full.0.len() > MAX_HULL_VERTICES);
+    let (reduced, _) =
+        parry3d_f64::transformation::try_convex_hull(&support_points(&full.0)).unwrap();
+    let as_points: Vec<Point3> = reduced.iter().map(|v| Point3::new(v.x, v.y, v.z)).collect();
+    assert_eq!(capped, as_points);
+    assert!(capped.len() <= MAX_HULL_VERTICES);
+}

@@ -12,6 +12,7 @@ pub mod dmp;
 pub mod environment;
 pub mod inverse_kinematics;
 pub mod kinematics;
+pub mod markup_problem;
 pub mod mesh_error;
 pub mod mesh_path;
 pub mod noise_key;

@@ -4,7 +4,14 @@
 //! Collision shapes: boxes, cylinders (as capsules), capsules and spheres as they are;
 //! STL and OBJ meshes as their convex hulls (what PyBullet does by default for collision
 //! meshes), at most [`crate::world::collision::MAX_HULL_VERTICES`] vertices. Joints:
-//! revolute, `continuous` (given the scenario's range) and fixed, any number of them.
+//! revolute, `continuous` (given the scenario's range) and fixed.
+//!
+//! Every size is capped before the work that grows with it (issue 21: a 10,000-joint URDF
+//! gave no output in 600 s): its elements before parsing
+//! ([`crate::world::markup_problem::MAX_XML_ELEMENTS`]), its links and joints
+//! ([`MAX_URDF_LINKS`], [`MAX_URDF_JOINTS`]) right after, the chain's moving joints
+//! ([`MAX_CHAIN_JOINTS`]) and the simulated links' collision shapes ([`MAX_ARM_SHAPES`],
+//! the collision model's set-up is quadratic in them) before any mesh is read.
 
 use std::collections::HashMap;
 
@@ -15,6 +22,7 @@ use crate::input_file::{MAX_TEXT_BYTES, read_text};
 use crate::math::{Isometry3, Point3, Real, UnitQuaternion, Vector3};
 use crate::world::arm::{ArmJoint, ArmModel, LinkShape, ShapeGeometry};
 use crate::world::collision::convex_hull;
+use crate::world::markup_problem::{MAX_XML_DEPTH, MAX_XML_ELEMENTS, MarkupProblem};
 use crate::world::mesh_error::MeshError;
 use crate::world::mesh_path::MeshSearch;
 use crate::world::obj_mesh::obj_vertices;
@@ -128,17 +136,41 @@ type Attachment<'a> = HashMap<&'a str, (usize, Isometry3)>;
 
 /// The URDF read and its numbers checked, with the tip link among its links.
 fn parse_robot(text: &str, file: &str, tip_link: &str) -> Result<urdf_rs::Robot, UrdfError> {
-    if let Some(depth) = nesting_beyond(text, MAX_XML_DEPTH) {
-        return Err(UrdfError::TooDeep {
-            file: file.to_string(),
-            depth,
-            limit: MAX_XML_DEPTH,
-        });
+    match MarkupProblem::of(text) {
+        Some(MarkupProblem::TooDeep(depth)) => {
+            return Err(UrdfError::TooDeep {
+                file: file.to_string(),
+                depth,
+                limit: MAX_XML_DEPTH,
+            });
+        }
+        Some(MarkupProblem::TooManyElements(count)) => {
+            return Err(UrdfError::TooMany {
+                file: file.to_string(),
+                what: "elements",
+                count,
+                limit: MAX_XML_ELEMENTS,
+            });
+        }
+        None => {}
     }
     let robot = urdf_rs::read_from_string(text).map_err(|error| UrdfError::Malformed {
         file: file.to_string(),
         message: error.to_string(),
     })?;
+    for (what, count, limit) in [
+        ("links", robot.links.len(), MAX_URDF_LINKS),
+        ("joints", robot.joints.len(), MAX_URDF_JOINTS),
+    ] {
+        if count > limit {
+            return Err(UrdfError::TooMany {
+                file: file.to_string(),
+                what,
+                count,
+                limit,
+            });
+        }
+    }
     if let Some((element, problem)) = structure_problem(&robot).or_else(|| number_problem(&robot)) {
         return Err(UrdfError::BadNumber {
             file: file.to_string(),
@@ -226,6 +258,18 @@ fn chain_joints<'a>(
     for joint in chain {
         let (frame, offset) = attachment[joint.parent.link.as_str()];
         let origin = offset * pose_of(&joint.origin);
+        if joints.len() == MAX_CHAIN_JOINTS && joint.joint_type != JointType::Fixed {
+            let count = chain
+                .iter()
+                .filter(|j| j.joint_type != JointType::Fixed)
+                .count();
+            return Err(UrdfError::TooManyJoints {
+                file: file.to_string(),
+                tip_link: options.tip_link.clone(),
+                count,
+                limit: MAX_CHAIN_JOINTS,
+            });
+        }
         match &joint.joint_type {
             JointType::Fixed => {
                 attachment.insert(joint.child.link.as_str(), (frame, origin));
@@ -316,6 +360,19 @@ fn collision_shapes(
     file: &str,
     search: &MeshSearch,
 ) -> Result<(Vec<LinkShape>, Vec<LinkShape>), UrdfError> {
+    let count: usize = robot
+        .links
+        .iter()
+        .filter(|link| attachment.contains_key(link.name.as_str()))
+        .map(|link| link.collision.len())
+        .sum();
+    if count > MAX_ARM_SHAPES {
+        return Err(UrdfError::TooManyShapes {
+            file: file.to_string(),
+            count,
+            limit: MAX_ARM_SHAPES,
+        });
+    }
     let mut link_shapes = Vec::new();
     let mut base_shapes = Vec::new();
     for link in &robot.links {
@@ -369,35 +426,17 @@ fn shape_geometry(
     })
 }
 
-/// Deepest element nesting read: a robot description nests four or five deep.
-pub const MAX_XML_DEPTH: usize = 64;
-
-/// The nesting depth of `text`'s elements if it goes beyond `limit` (counted on the raw
-/// text before any parsing: opening tags deepen, closing and self-closing ones do not).
-fn nesting_beyond(text: &str, limit: usize) -> Option<usize> {
-    let bytes = text.as_bytes();
-    let mut depth: usize = 0;
-    for (i, &byte) in bytes.iter().enumerate() {
-        if byte != b'<' {
-            continue;
-        }
-        match bytes.get(i + 1) {
-            Some(b'/') => depth = depth.saturating_sub(1),
-            Some(b'?' | b'!') => {}
-            _ => {
-                let end = bytes[i..].iter().position(|&b| b == b'>').map(|p| i + p);
-                let closes_itself = end.is_some_and(|e| e > 0 && bytes[e - 1] == b'/');
-                if !closes_itself {
-                    depth += 1;
-                    if depth > limit {
-                        return Some(depth);
-                    }
-                }
-            }
-        }
-    }
-    None
-}
+/// Most links a URDF may have: a whole humanoid with its hands has about a hundred.
+pub const MAX_URDF_LINKS: usize = 1_000;
+/// Most joints a URDF may have (a tree of [`MAX_URDF_LINKS`] links has one fewer).
+pub const MAX_URDF_JOINTS: usize = 1_000;
+/// Most moving joints in the chain to the tip: an arm has six or seven (the planar arm's
+/// cap is the same).
+pub const MAX_CHAIN_JOINTS: usize = 32;
+/// Most collision shapes on the simulated links (moving and base): the embedded YuMi has
+/// 14, the UR5 example 7. The collision model's set-up tests every pair in 10,000
+/// postures, so its cost grows with the square of this.
+pub const MAX_ARM_SHAPES: usize = 64;
 
 /// The first link named twice, or link that is the child of two joints: a tree needs one
 /// name per link and one parent each, and the chain found would depend on which one the

@@ -131,6 +131,44 @@ pub enum UrdfError {
         /// The deepest nesting read.
         limit: usize,
     },
+    /// More links or joints than any robot description has (the checks that follow grow
+    /// with them; issue 21).
+    #[error(
+        "{file}: {count} {what}; a URDF may have at most {limit} (far more than any robot description)"
+    )]
+    TooMany {
+        file: String,
+        /// `links` or `joints`.
+        what: &'static str,
+        /// How many the file has.
+        count: usize,
+        /// The most read.
+        limit: usize,
+    },
+    /// More moving joints in the chain to the tip than the simulator drives.
+    #[error(
+        "{file}: the chain to `{tip_link}` has {count} moving joints; at most {limit} are simulated"
+    )]
+    TooManyJoints {
+        file: String,
+        tip_link: String,
+        /// The chain's revolute and continuous joints.
+        count: usize,
+        /// The most simulated.
+        limit: usize,
+    },
+    /// More collision shapes on the simulated links than the collision model tests (its
+    /// set-up tests every pair of them in 10,000 postures).
+    #[error(
+        "{file}: the simulated links have {count} collision shapes; at most {limit} are tested (merge some, or leave the links off the chain)"
+    )]
+    TooManyShapes {
+        file: String,
+        /// Collision elements of the links that move with the chain or stand at its base.
+        count: usize,
+        /// The most tested.
+        limit: usize,
+    },
     /// The chain to the tip has no moving joint.
     #[error("{file}: the chain to `{tip_link}` has no revolute joint")]
     NoJoints { file: String, tip_link: String },

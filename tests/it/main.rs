@@ -38,5 +38,6 @@ mod teachers_in_the_world;
 mod teaching;
 mod terminal;
 mod ur5_example;
+mod work_bounds;
 mod world_execution;
 mod world_properties;

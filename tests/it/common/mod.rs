@@ -63,6 +63,41 @@ pub fn wait_for(path: &std::path::Path) {
     }
 }
 
+/// Runs `command` (stdin closed) under a watchdog: its output once it ends, or a failed
+/// test naming `what` if it is still running after `deadline`, the process killed then.
+/// Not a measure of speed: a bound on work that grew without one (issue 21).
+pub fn within_deadline(mut command: Command, deadline: std::time::Duration, what: &str) -> Output {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let (out, err) = (dir.path().join("stdout"), dir.path().join("stderr"));
+    let mut child = command
+        .stdin(Stdio::null())
+        .stdout(std::fs::File::create(&out).expect("stdout's file"))
+        .stderr(std::fs::File::create(&err).expect("stderr's file"))
+        .spawn()
+        .expect("sgim starts");
+    let started = std::time::Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().expect("the child is there") {
+            break status;
+        }
+        if started.elapsed() > deadline {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!(
+                "{what}: still running after {} s, killed by the watchdog; its stderr so far: {}",
+                deadline.as_secs(),
+                String::from_utf8_lossy(&std::fs::read(&err).unwrap_or_default())
+            );
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    };
+    Output {
+        status,
+        stdout: std::fs::read(&out).expect("stdout is read"),
+        stderr: std::fs::read(&err).expect("stderr is read"),
+    }
+}
+
 /// A temporary folder for one headless run: its run folder `out` and its save `save`,
 /// both inside, so that nothing is written into the checkout.
 pub struct RunFolder {

@@ -1,0 +1,323 @@
+//! Work that grew without bound on a small input (issue 21, class 6): each growth case of
+//! the issue, through the binary, finishes or is refused within [`DEADLINE`] under a
+//! watchdog ([`common::within_deadline`] kills it and fails the test). Not a measure of
+//! speed: before the caps these ran for minutes or ran out of memory. Every input is
+//! generated into a temporary folder.
+
+use crate::common;
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+use common::mesh_fixtures::write_ur5_meshes;
+
+/// The bound on each case (the issue's figure for the 2-core machine).
+const DEADLINE: Duration = Duration::from_secs(10);
+
+/// `sgim ARGS` under the watchdog.
+fn bounded(args: &[&std::ffi::OsStr], what: &str) -> std::process::Output {
+    let mut command = common::command();
+    command.args(args).env_remove("ROS_PACKAGE_PATH");
+    common::within_deadline(command, DEADLINE, what)
+}
+
+fn stderr(output: &std::process::Output) -> String {
+    String::from_utf8_lossy(&output.stderr).into_owned()
+}
+
+/// A refusal: non-zero exit, one line, no panic, holding every part of `expected`.
+fn assert_refused(output: &std::process::Output, expected: &[&str]) {
+    let message = stderr(output);
+    assert!(!output.status.success(), "accepted: {message}");
+    assert!(!message.contains("panicked"), "{message}");
+    for part in expected {
+        assert!(message.contains(part), "expected `{part}` in: {message}");
+    }
+}
+
+/// A binary STL of `triangles` triangles whose vertices are all distinct points of a
+/// sphere of `radius` metres (a Fibonacci lattice): every vertex lies on the hull.
+fn write_sphere_stl(path: &Path, triangles: u32, radius: f64) {
+    let mut file = std::io::BufWriter::new(std::fs::File::create(path).unwrap());
+    file.write_all(&[0; 80]).unwrap();
+    file.write_all(&triangles.to_le_bytes()).unwrap();
+    let points = 3.0 * f64::from(triangles);
+    let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
+    let mut i = 0.0;
+    for _ in 0..triangles {
+        file.write_all(&[0; 12]).unwrap();
+        for _ in 0..3 {
+            let z = 1.0 - 2.0 * (i + 0.5) / points;
+            let ring = (1.0 - z * z).sqrt();
+            let angle = golden * i;
+            for c in [ring * angle.cos(), ring * angle.sin(), z] {
+                file.write_all(&((c * radius) as f32).to_le_bytes())
+                    .unwrap();
+            }
+            i += 1.0;
+        }
+        file.write_all(&[0; 2]).unwrap();
+    }
+    file.flush().unwrap();
+}
+
+/// A scenario of an arm of its own URDF at `urdf` with `world` fields added.
+fn arm_scenario(dir: &Path, urdf: &Path, world: &str) -> PathBuf {
+    let path = dir.join("arm.ron");
+    std::fs::write(
+        &path,
+        format!(
+            "(name: \"bounded\", algorithm: \"random-policy\", episodes: 50, world: Arm(urdf: Some({:?}), {world}))",
+            urdf.display()
+        ),
+    )
+    .unwrap();
+    path
+}
+
+#[test]
+fn a_50_mb_stl_of_sphere_points_is_checked_within_the_deadline() {
+    // The issue's example: `sgim check` killed after 900 s at 3.3 GB (15 MB: 61 s).
+    let dir = tempfile::tempdir().unwrap();
+    let meshes = dir.path().join("packages/ur5_example/meshes");
+    write_ur5_meshes(&meshes);
+    // The UR5's last wrist box (0.04 x 0.03 x 0.04 m half extents) as a sphere inside it.
+    let sphere = meshes.join("wrist_3.stl");
+    write_sphere_stl(&sphere, 1 << 20, 0.03);
+    assert!(std::fs::metadata(&sphere).unwrap().len() > 50 << 20);
+    let urdf = dir.path().join("ur5.urdf");
+    std::fs::copy(
+        Path::new(common::root()).join("assets/ur5_example/ur5.urdf"),
+        &urdf,
+    )
+    .unwrap();
+    let scenario = arm_scenario(
+        dir.path(),
+        &urdf,
+        &format!(
+            "package_paths: [{:?}], tip_link: \"tool0\", tip_offset: (0.0, 0.0, 0.10), start_posture_deg: [0.0, -90.0, 90.0, -90.0, -90.0, 0.0], table: (centre: (0.45, 0.10))",
+            dir.path().join("packages").display()
+        ),
+    );
+    let output = bounded(&["check".as_ref(), scenario.as_os_str()], "a 50 MB STL");
+    let text = String::from_utf8_lossy(&output.stdout);
+    assert!(output.status.success(), "{}", stderr(&output));
+    assert!(
+        text.contains("mesh hulls: 7 (convex hulls of the collision meshes), 8 to "),
+        "{text}"
+    );
+    // A mesh file above the size read is refused before it is read (a sparse file: its
+    // length is all that is looked at).
+    std::fs::File::options()
+        .write(true)
+        .open(&sphere)
+        .unwrap()
+        .set_len((64 << 20) + 1)
+        .unwrap();
+    let output = bounded(&["check".as_ref(), scenario.as_os_str()], "a 64 MiB STL");
+    assert_refused(
+        &output,
+        &["wrist_3.stl`: it is larger than 64 MiB, the most read"],
+    );
+}
+
+/// A URDF of a chain of `joints` revolute joints straight up, 0.1 m apart, with
+/// `shapes_per_link` small boxes on each moving link.
+fn chain_urdf(joints: usize, shapes_per_link: usize) -> String {
+    let mut text =
+        String::from("<?xml version=\"1.0\"?>\n<robot name=\"chain\">\n<link name=\"link_0\"/>\n");
+    for i in 1..=joints {
+        text.push_str(&format!("<link name=\"link_{i}\">"));
+        for k in 0..shapes_per_link {
+            let x = 0.03 * k as f64;
+            text.push_str(&format!(
+                "<collision><origin xyz=\"{x} 0 0.05\" rpy=\"0 0 0\"/><geometry><box size=\"0.02 0.02 0.02\"/></geometry></collision>"
+            ));
+        }
+        text.push_str("</link>\n");
+        let axis = if i % 2 == 0 { "0 1 0" } else { "1 0 0" };
+        text.push_str(&format!(
+            "<joint name=\"joint_{i}\" type=\"revolute\"><parent link=\"link_{}\"/><child link=\"link_{i}\"/><origin xyz=\"0 0 0.1\" rpy=\"0 0 0\"/><axis xyz=\"{axis}\"/><limit lower=\"-0.5\" upper=\"0.5\" velocity=\"1\" effort=\"1\"/></joint>\n",
+            i - 1
+        ));
+    }
+    text.push_str("</robot>\n");
+    text
+}
+
+/// `sgim check` of a scenario on `urdf_text`, its tip the chain's last link.
+fn check_chain(urdf_text: &str, joints: usize, what: &str) -> std::process::Output {
+    let dir = tempfile::tempdir().unwrap();
+    let urdf = dir.path().join("chain.urdf");
+    std::fs::write(&urdf, urdf_text).unwrap();
+    let posture = vec!["0.0"; joints].join(", ");
+    let scenario = arm_scenario(
+        dir.path(),
+        &urdf,
+        &format!("tip_link: \"link_{joints}\", start_posture_deg: [{posture}]"),
+    );
+    bounded(&["check".as_ref(), scenario.as_os_str()], what)
+}
+
+#[test]
+fn a_10000_joint_urdf_is_refused_within_the_deadline_naming_the_cap() {
+    // The issue's example: no output in 600 s (the pair pruning is quadratic in shapes).
+    // Refused on its elements, counted before the parser (which took 10 s and 2.8 GB to
+    // read a 60 MB URDF before its links could be counted).
+    let output = check_chain(&chain_urdf(10_000, 1), 10_000, "a 10,000-joint URDF");
+    assert_refused(
+        &output,
+        &[
+            "chain.urdf: 110002 elements; a URDF may have at most 100000",
+            "arm.ron: world.urdf: ",
+        ],
+    );
+    // Variants under the elements' cap: the links, the chain's moving joints and the
+    // simulated shapes.
+    let output = check_chain(&chain_urdf(1_500, 0), 1_500, "a 1,500-joint URDF");
+    assert_refused(
+        &output,
+        &["chain.urdf: 1501 links; a URDF may have at most 1000"],
+    );
+    let output = check_chain(&chain_urdf(33, 1), 33, "a 33-joint chain");
+    assert_refused(
+        &output,
+        &["the chain to `link_33` has 33 moving joints; at most 32 are simulated"],
+    );
+    let output = check_chain(&chain_urdf(8, 9), 8, "72 shapes");
+    assert_refused(
+        &output,
+        &["the simulated links have 72 collision shapes; at most 64 are tested"],
+    );
+}
+
+#[test]
+fn an_arm_at_the_caps_is_checked_within_the_deadline() {
+    // The largest arm the caps let through: 32 moving joints, 64 shapes.
+    let output = check_chain(&chain_urdf(32, 2), 32, "32 joints and 64 shapes");
+    assert!(output.status.success(), "{}", stderr(&output));
+}
+
+#[test]
+fn a_urdf_of_many_unclosed_tags_is_refused_within_the_deadline() {
+    // A million `<a` before one `/>`: the nesting count looked for the next `>` from each
+    // (quadratic); now one pass counts them and refuses the elements.
+    let text = format!("<robot name=\"r\">{}/></robot>", "<a ".repeat(1_000_000));
+    let output = check_chain(&text, 1, "a million unclosed tags");
+    assert_refused(
+        &output,
+        &["chain.urdf: 1000001 elements; a URDF may have at most 100000"],
+    );
+}
+
+#[test]
+fn seeds_beyond_the_bound_are_refused_within_the_deadline() {
+    // The issue's example: `--seeds 18446744073709551615 --plan` ran out of memory.
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("experiment");
+    let plan = |seeds: &str, extra: &[&str], what: &str| {
+        let mut args: Vec<&std::ffi::OsStr> = vec![
+            "experiment".as_ref(),
+            "--plan".as_ref(),
+            "--out".as_ref(),
+            out.as_os_str(),
+            "--seeds".as_ref(),
+            seeds.as_ref(),
+        ];
+        args.extend(extra.iter().map(|a| std::ffi::OsStr::new(*a)));
+        bounded(&args, what)
+    };
+    let output = plan("18446744073709551615", &[], "2^64 - 1 seeds");
+    assert_refused(
+        &output,
+        &["--seeds: 18446744073709551615 seeds: an experiment may have at most 10000"],
+    );
+    // Seeds within their bound whose product with the rest is beyond the runs' bound.
+    let output = plan(
+        "10000",
+        &[
+            "--algorithms",
+            "random-policy,sagg-riac,sgim-acts,sgim-pb,sgim-pb,sgim-pb",
+            "--eval-mode",
+            "both",
+        ],
+        "120,002 runs",
+    );
+    assert_refused(
+        &output,
+        &["--seeds: the plan would have 120002 runs", "at most 100000"],
+    );
+    // At the seeds' bound, the plan is made and printed (80,002 runs).
+    let output = plan("10000", &["--eval-mode", "both"], "80,002 runs");
+    assert!(output.status.success(), "{}", stderr(&output));
+    assert_eq!(
+        String::from_utf8_lossy(&output.stdout).lines().count(),
+        80_002
+    );
+}
+
+#[test]
+fn episodes_beyond_the_bound_are_refused_within_the_deadline_naming_the_option() {
+    let run = common::RunFolder::new();
+    let mut command = run.run_command(["--episodes", "100000001"]);
+    command.env_remove("ROS_PACKAGE_PATH");
+    let output = common::within_deadline(command, DEADLINE, "sgim run --episodes");
+    assert_refused(
+        &output,
+        &["--episodes 100000001: a run may have at most 100000000 episodes"],
+    );
+    assert!(!run.save.exists(), "nothing written");
+    let output = bounded(
+        &[
+            "experiment".as_ref(),
+            "--plan".as_ref(),
+            "--out".as_ref(),
+            run.dir.path().join("experiment").as_os_str(),
+            "--episodes".as_ref(),
+            "18446744073709551615".as_ref(),
+        ],
+        "sgim experiment --episodes",
+    );
+    assert_refused(&output, &["--episodes: 18446744073709551615 episodes"]);
+    // A resume asked for more than a run may have.
+    common::ok(run.run([
+        &format!("{}/scenarios/quick.ron", common::root()),
+        "--episodes",
+        "5",
+    ]));
+    let output = bounded(
+        &[
+            "resume".as_ref(),
+            run.save.as_os_str(),
+            "--episodes".as_ref(),
+            "18446744073709551615".as_ref(),
+        ],
+        "sgim resume --episodes",
+    );
+    assert_refused(
+        &output,
+        &["--episodes 18446744073709551615: with the 5 episodes saved"],
+    );
+}
+
+#[test]
+fn obstacles_beyond_the_bound_are_refused_naming_the_field() {
+    // Each obstacle is tested at every step and in the 10,000 postures of the set-up.
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("many.ron");
+    let obstacle = "(centre: (0.5, -0.35, 0.1), half_extents: (0.01, 0.01, 0.01))";
+    std::fs::write(
+        &path,
+        format!(
+            "(name: \"many\", world: Arm(obstacles: [{}]))",
+            vec![obstacle; 65].join(", ")
+        ),
+    )
+    .unwrap();
+    let output = bounded(&["check".as_ref(), path.as_os_str()], "65 obstacles");
+    assert_refused(
+        &output,
+        &["many.ron", "65 obstacles: a scenario may have at most 64"],
+    );
+}
