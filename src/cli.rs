@@ -327,7 +327,8 @@ pub struct ExperimentArgs {
     /// sgim-acts, sgim-pb, goal-babbling, teachers).
     #[arg(long, value_delimiter = ',', value_parser = parse_algorithm)]
     pub algorithms: Option<Vec<Algorithm>>,
-    /// Seeds 0 to N-1 for each algorithm.
+    /// Seeds 0 to N-1 for each algorithm (at most 10,000, and at most 100,000 runs in
+    /// all).
     #[arg(long, default_value_t = 3)]
     pub seeds: u64,
     /// Episodes of every run (each scenario's budget when omitted; the teachers reference
