@@ -48,8 +48,8 @@ impl OperatorScript {
     }
 
     /// What the script holds that no world could use, checked when it loads so that a run
-    /// never meets it half-way: an empty procedure or
-    /// pointing, a number that is not finite.
+    /// never meets it half-way: an empty procedure or pointing, one longer than
+    /// [`MAX_ANSWER_STEPS`], a number that is not finite.
     fn problem(&self) -> Option<(String, String)> {
         let fixed = match &self.answer {
             AnswerRule::Fixed(answers) => answers.as_slice(),
@@ -179,12 +179,39 @@ impl OperatorScript {
     }
 }
 
+/// Most steps of a procedure, or points of a pointing, an operator's answer may have: a
+/// pointed point becomes five primitives, so 1,000 points run 5,001 primitives (a
+/// 2,000-point injection took 0.4 s), where a script of 64 MiB could hold millions and an
+/// episode of as many (issue 21).
+pub const MAX_ANSWER_STEPS: usize = 1_000;
+
+/// An answer's length if it is beyond [`MAX_ANSWER_STEPS`]: (what, how many).
+fn too_long(answer: &ScriptAnswer) -> Option<(&'static str, usize)> {
+    match answer {
+        ScriptAnswer::Procedure(steps) if steps.len() > MAX_ANSWER_STEPS => {
+            Some(("procedure steps", steps.len()))
+        }
+        ScriptAnswer::Pointing(points) if points.len() > MAX_ANSWER_STEPS => {
+            Some(("pointed points", points.len()))
+        }
+        _ => None,
+    }
+}
+
 /// A scripted answer as the learner takes it: space names resolved, pointing turned into a
-/// policy by inverse kinematics.
+/// policy by inverse kinematics; an answer longer than [`MAX_ANSWER_STEPS`] is refused
+/// first, however it came (a script, the console, a journal).
 pub fn to_answer(
     answer: &ScriptAnswer,
     world: &AnyWorld,
 ) -> Result<OperatorAnswer, ScriptAnswerError> {
+    if let Some((what, count)) = too_long(answer) {
+        return Err(ScriptAnswerError::TooLong {
+            what,
+            count,
+            limit: MAX_ANSWER_STEPS,
+        });
+    }
     match answer {
         ScriptAnswer::Decline => Ok(OperatorAnswer::Decline),
         ScriptAnswer::Procedure(steps) => {
@@ -227,6 +254,11 @@ pub fn to_answer(
 
 /// What makes a scripted answer unusable in any world, if anything.
 pub(crate) fn answer_problem(answer: &ScriptAnswer) -> Option<String> {
+    if let Some((what, count)) = too_long(answer) {
+        return Some(format!(
+            "{count} {what}: an answer may have at most {MAX_ANSWER_STEPS}"
+        ));
+    }
     match answer {
         ScriptAnswer::Decline => None,
         ScriptAnswer::Procedure(steps) if steps.is_empty() => {
@@ -299,6 +331,28 @@ mod tests {
         assert_eq!(
             script.save_files().collect::<Vec<_>>(),
             vec![(1, Path::new("a.save"))]
+        );
+    }
+
+    #[test]
+    fn an_answer_beyond_the_steps_bound_is_refused_however_it_comes() {
+        let world = crate::session::Scenario::embedded_default()
+            .build_world()
+            .unwrap();
+        let long = ScriptAnswer::Pointing(vec![[0.1, 0.1]; MAX_ANSWER_STEPS + 1]);
+        assert_eq!(
+            to_answer(&long, &world).unwrap_err(),
+            ScriptAnswerError::TooLong {
+                what: "pointed points",
+                count: MAX_ANSWER_STEPS + 1,
+                limit: MAX_ANSWER_STEPS
+            }
+        );
+        let steps = vec![("omega0".to_string(), vec![0.0, 0.0]); MAX_ANSWER_STEPS + 1];
+        let message = answer_problem(&ScriptAnswer::Procedure(steps)).unwrap();
+        assert_eq!(
+            message,
+            "1001 procedure steps: an answer may have at most 1000"
         );
     }
 }

@@ -43,4 +43,14 @@ pub enum ScriptAnswerError {
     /// Pointing and teachers need the YuMi table.
     #[error("pointing and procedural teachers need the YuMi world's table")]
     NeedsTable,
+    /// More steps or points than an answer may have.
+    #[error("{count} {what}: an answer may have at most {limit}")]
+    TooLong {
+        /// `procedure steps` or `pointed points`.
+        what: &'static str,
+        /// How many were given.
+        count: usize,
+        /// [`crate::session::operator_script::MAX_ANSWER_STEPS`].
+        limit: usize,
+    },
 }

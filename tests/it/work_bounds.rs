@@ -321,3 +321,29 @@ fn obstacles_beyond_the_bound_are_refused_naming_the_field() {
         &["many.ron", "65 obstacles: a scenario may have at most 64"],
     );
 }
+
+#[test]
+fn an_answer_beyond_the_bound_is_refused_before_the_run_naming_its_field() {
+    // A pointing of N points runs 5N + 1 primitives; a script may hold millions.
+    let run = common::RunFolder::new();
+    let script = run.dir.path().join("long.ron");
+    let points = vec!["(0.1, 0.1)"; 1_001].join(", ");
+    std::fs::write(
+        &script,
+        format!("(actions: [(episode: 5, action: Inject(Pointing([{points}])))])"),
+    )
+    .unwrap();
+    let quick = format!("{}/scenarios/quick.ron", common::root());
+    let mut command = run.run_command([quick.as_str(), "--operator", script.to_str().unwrap()]);
+    command.env_remove("ROS_PACKAGE_PATH");
+    let output = common::within_deadline(command, DEADLINE, "a 1,001-point injection");
+    assert_refused(
+        &output,
+        &[
+            "long.ron",
+            "actions[0].Inject",
+            "1001 pointed points: an answer may have at most 1000",
+        ],
+    );
+    assert!(!run.save.exists(), "nothing written");
+}
