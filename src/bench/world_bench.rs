@@ -35,6 +35,11 @@ pub struct WorldBenchReport {
     pub collision_share: Real,
 }
 
+/// Most primitives the benchmark runs: ten times the default. It keeps every posture the
+/// primitives visit for the kinematics pass (about 5.6 KB a primitive on the YuMi), so
+/// this bounds it near 1.1 GB.
+pub const MAX_PRIMITIVES: usize = 200_000;
+
 /// Runs the benchmark on `count` random primitives drawn from `seed`.
 pub fn bench_world(world: &YumiWorld, count: usize, seed: u64) -> WorldBenchReport {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);

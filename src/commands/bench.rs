@@ -8,8 +8,34 @@ use crate::cli::AllBenchArgs;
 use crate::cli::BenchTarget;
 use sgim::bench::{bench_learner, bench_save, bench_world};
 
+/// Refuses sizes beyond what any benchmark needs before one starts (issue 21: work that
+/// grows without bound): episodes beyond [`sgim::range::MAX_EPISODES`], primitives beyond
+/// [`sgim::bench::world_bench::MAX_PRIMITIVES`].
+fn check_sizes(episodes: Option<usize>, primitives: Option<usize>) -> Result<()> {
+    if let Some(episodes) = episodes.filter(|&e| e > sgim::range::MAX_EPISODES) {
+        anyhow::bail!(
+            "--episodes {episodes}: a run may have at most {} episodes",
+            sgim::range::MAX_EPISODES
+        );
+    }
+    let most = sgim::bench::world_bench::MAX_PRIMITIVES;
+    if let Some(primitives) = primitives.filter(|&p| p > most) {
+        anyhow::bail!(
+            "--primitives {primitives}: the world benchmark keeps every posture it visits, so it runs at most {most}"
+        );
+    }
+    Ok(())
+}
+
 /// `sgim bench [TARGET]`: every benchmark without a target, else that one.
 pub(crate) fn bench(target: Option<BenchTarget>, all: AllBenchArgs) -> Result<()> {
+    match &target {
+        None => check_sizes(all.episodes, Some(all.primitives))?,
+        Some(BenchTarget::Learner { episodes, .. }) => check_sizes(*episodes, None)?,
+        Some(BenchTarget::Console { episodes, .. }) => check_sizes(Some(*episodes), None)?,
+        Some(BenchTarget::World { primitives, .. }) => check_sizes(None, Some(*primitives))?,
+        Some(BenchTarget::Save { .. }) => {}
+    }
     match target {
         None => bench_all(all),
         Some(BenchTarget::Save { save, json }) => {

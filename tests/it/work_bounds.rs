@@ -347,3 +347,27 @@ fn an_answer_beyond_the_bound_is_refused_before_the_run_naming_its_field() {
     );
     assert!(!run.save.exists(), "nothing written");
 }
+
+#[test]
+fn benchmark_sizes_beyond_their_bounds_are_refused_within_the_deadline() {
+    // The world benchmark allocated every primitive and kept every posture visited.
+    let most = u64::MAX.to_string();
+    for (args, expected) in [
+        (
+            vec!["bench", "world", "--primitives", most.as_str()],
+            "--primitives 18446744073709551615: the world benchmark keeps every posture it visits, so it runs at most 200000",
+        ),
+        (
+            vec!["bench", "learner", "--episodes", most.as_str()],
+            "--episodes 18446744073709551615: a run may have at most 100000000 episodes",
+        ),
+        (
+            vec!["bench", "--episodes", most.as_str()],
+            "--episodes 18446744073709551615",
+        ),
+    ] {
+        let args: Vec<&std::ffi::OsStr> = args.iter().map(std::ffi::OsStr::new).collect();
+        let output = bounded(&args, expected);
+        assert_refused(&output, &[expected]);
+    }
+}
