@@ -194,17 +194,36 @@ pub const MAX_EPISODES: usize = 100_000_000;
 /// cost of a run grows with their number (a scenario of 64 MiB holds a million).
 pub const MAX_OBSTACLES: usize = 64;
 
+/// Most package folders a scenario may name: each mesh name is looked up in every one.
+pub const MAX_PACKAGE_PATHS: usize = 64;
+
 /// A scenario's obstacles, at most [`MAX_OBSTACLES`] of them.
 pub fn obstacle_list<'de, D: Deserializer<'de>, T: Deserialize<'de>>(
     deserializer: D,
 ) -> Result<Vec<T>, D::Error> {
-    let obstacles = Vec::<T>::deserialize(deserializer)?;
-    if obstacles.len() <= MAX_OBSTACLES {
-        Ok(obstacles)
+    list_at_most(deserializer, MAX_OBSTACLES, "obstacles")
+}
+
+/// A scenario's package folders, at most [`MAX_PACKAGE_PATHS`] of them.
+pub fn package_path_list<'de, D: Deserializer<'de>, T: Deserialize<'de>>(
+    deserializer: D,
+) -> Result<Vec<T>, D::Error> {
+    list_at_most(deserializer, MAX_PACKAGE_PATHS, "package paths")
+}
+
+/// A list of at most `most` items (`what` names them in the refusal).
+fn list_at_most<'de, D: Deserializer<'de>, T: Deserialize<'de>>(
+    deserializer: D,
+    most: usize,
+    what: &str,
+) -> Result<Vec<T>, D::Error> {
+    let items = Vec::<T>::deserialize(deserializer)?;
+    if items.len() <= most {
+        Ok(items)
     } else {
         Err(D::Error::custom(format!(
-            "{} obstacles: a scenario may have at most {MAX_OBSTACLES}",
-            obstacles.len()
+            "{} {what}: a scenario may have at most {most}",
+            items.len()
         )))
     }
 }

@@ -25,7 +25,9 @@ pub struct YumiSettings {
     /// A URDF file (relative to the scenario's folder); `None` uses the embedded YuMi arm.
     pub urdf: Option<PathBuf>,
     /// Folders holding ROS packages, for the URDF's `package://` mesh names (relative to
-    /// the scenario's folder), searched after the environment's `ROS_PACKAGE_PATH`.
+    /// the scenario's folder), searched after the environment's `ROS_PACKAGE_PATH`; at
+    /// most [`crate::range::MAX_PACKAGE_PATHS`].
+    #[serde(deserialize_with = "crate::range::package_path_list")]
     pub package_paths: Vec<PathBuf>,
     /// The range, degrees, given to the URDF's `continuous` joints (they have no limits).
     #[serde(deserialize_with = "crate::range::all_finite")]

@@ -302,7 +302,7 @@ fn episodes_beyond_the_bound_are_refused_within_the_deadline_naming_the_option()
 }
 
 #[test]
-fn obstacles_beyond_the_bound_are_refused_naming_the_field() {
+fn obstacles_and_package_folders_beyond_their_bounds_are_refused_naming_the_field() {
     // Each obstacle is tested at every step and in the 10,000 postures of the set-up.
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("many.ron");
@@ -319,6 +319,21 @@ fn obstacles_beyond_the_bound_are_refused_naming_the_field() {
     assert_refused(
         &output,
         &["many.ron", "65 obstacles: a scenario may have at most 64"],
+    );
+    // Every mesh name is looked up in each package folder.
+    let folders = vec!["\"packages\""; 65].join(", ");
+    std::fs::write(
+        &path,
+        format!("(name: \"many\", world: Arm(package_paths: [{folders}]))"),
+    )
+    .unwrap();
+    let output = bounded(&["check".as_ref(), path.as_os_str()], "65 package paths");
+    assert_refused(
+        &output,
+        &[
+            "many.ron",
+            "65 package paths: a scenario may have at most 64",
+        ],
     );
 }
 
