@@ -14,6 +14,11 @@ use crate::input_file::{MAX_TEXT_BYTES, open_regular};
 use crate::math::Real;
 use crate::space::OutcomeSpace;
 
+/// Most points a benchmark file may hold: every evaluation visits each (nn) or samples
+/// among them (exec), so its cost grows with them; ten times the built-in 18,800, where a
+/// 64 MiB file could hold some three million (issue 21).
+pub const MAX_BENCHMARK_POINTS: usize = 200_000;
+
 impl Benchmark {
     /// Reads a benchmark of `spaces` from the CSV file at `path`. Fields are trimmed and
     /// blank lines skipped; every value must be a finite number inside its space's bounds.
@@ -42,6 +47,13 @@ impl Benchmark {
         for record in records {
             let record = record.map_err(|error| read_error(&file, error))?;
             let line = record.position().map_or(0, |position| position.line());
+            if points.len() == MAX_BENCHMARK_POINTS {
+                return Err(BenchmarkError::TooManyPoints {
+                    file,
+                    line,
+                    limit: MAX_BENCHMARK_POINTS,
+                });
+            }
             points.push(parse_row(&file, line, &record, spaces)?);
         }
         if points.is_empty() {
@@ -309,6 +321,27 @@ mod tests {
         assert!(
             matches!(error, BenchmarkError::NotANumber { line: 2, .. }),
             "{error}"
+        );
+    }
+
+    #[test]
+    fn a_benchmark_beyond_the_points_bound_is_refused_at_the_first_point_beyond() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("many.csv");
+        let mut text = String::from("space,x0,x1\n");
+        text.push_str(&"omega0,0.0,0.0\n".repeat(MAX_BENCHMARK_POINTS));
+        std::fs::write(&path, &text).unwrap();
+        let spaces = yumi_spaces(&Table::default());
+        assert_eq!(
+            Benchmark::from_csv(&path, &spaces).unwrap().len(),
+            MAX_BENCHMARK_POINTS
+        );
+        text.push_str("omega0,0.0,0.0\n");
+        std::fs::write(&path, &text).unwrap();
+        let message = Benchmark::from_csv(&path, &spaces).unwrap_err().to_string();
+        assert!(
+            message.contains("many.csv:200002: more than 200000 points"),
+            "{message}"
         );
     }
 }

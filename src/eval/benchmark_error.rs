@@ -57,6 +57,17 @@ pub enum BenchmarkError {
     /// A header and no point.
     #[error("{file}:2: the header is followed by no point; add one row per point")]
     NoRows { file: String },
+    /// More points than a benchmark may have: every evaluation visits each one.
+    #[error(
+        "{file}:{line}: more than {limit} points; a benchmark may have at most {limit} (the built-in one has 18,800)"
+    )]
+    TooManyPoints {
+        file: String,
+        /// 1-based line of the first point beyond the bound.
+        line: u64,
+        /// [`crate::eval::benchmark_csv::MAX_BENCHMARK_POINTS`].
+        limit: usize,
+    },
     /// A row names a space the world does not have.
     #[error("{file}:{line}: unknown space `{name}`; the spaces are {known}")]
     UnknownSpace {
