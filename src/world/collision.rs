@@ -678,21 +678,29 @@ pub fn convex_hull(points: &[Point3]) -> Option<Vec<Point3>> {
 }
 
 /// The farthest of `points` along each of [`MAX_HULL_VERTICES`] directions spread evenly
-/// over the sphere (a Fibonacci lattice), sorted and without repeats.
+/// over the sphere (a Fibonacci lattice), sorted and without repeats. One pass over the
+/// points (a mesh's may be millions); of points equally far, the last is kept, as
+/// `Iterator::max_by` keeps it.
 fn support_points(points: &[Vector]) -> Vec<Vector> {
     let golden = std::f64::consts::PI * (3.0 - (5.0 as Real).sqrt());
-    let mut support: Vec<Vector> = (0..MAX_HULL_VERTICES)
-        .filter_map(|i| {
+    let directions: Vec<Vector> = (0..MAX_HULL_VERTICES)
+        .map(|i| {
             let z = 1.0 - 2.0 * (i as Real + 0.5) / MAX_HULL_VERTICES as Real;
             let ring = (1.0 - z * z).sqrt();
             let angle = golden * i as Real;
-            let direction = Vector::new(ring * angle.cos(), ring * angle.sin(), z);
-            points
-                .iter()
-                .copied()
-                .max_by(|a, b| a.dot(direction).total_cmp(&b.dot(direction)))
+            Vector::new(ring * angle.cos(), ring * angle.sin(), z)
         })
         .collect();
+    let mut farthest: Vec<Option<(Real, Vector)>> = vec![None; directions.len()];
+    for &point in points {
+        for (best, direction) in farthest.iter_mut().zip(&directions) {
+            let along = point.dot(*direction);
+            if best.is_none_or(|(most, _)| along.total_cmp(&most).is_ge()) {
+                *best = Some((along, point));
+            }
+        }
+    }
+    let mut support: Vec<Vector> = farthest.into_iter().flatten().map(|(_, p)| p).collect();
     support.sort_by(|a, b| {
         a.to_array()
             .partial_cmp(&b.to_array())

@@ -398,4 +398,28 @@ fn a_mesh_beyond_the_full_hull_cap_keeps_the_hull_the_full_one_would_reduce_to()
     let as_points: Vec<Point3> = reduced.iter().map(|v| Point3::new(v.x, v.y, v.z)).collect();
     assert_eq!(capped, as_points);
     assert!(capped.len() <= MAX_HULL_VERTICES);
+    // The one-pass support points are those of a search per direction (`max_by`), on the
+    // hull's vertices and on them doubled (every maximum then reached twice).
+    let golden = std::f64::consts::PI * (3.0 - (5.0 as Real).sqrt());
+    let doubled: Vec<Vector> = full.0.iter().chain(&full.0).copied().collect();
+    let mut searched: Vec<Vector> = (0..MAX_HULL_VERTICES)
+        .filter_map(|i| {
+            let z = 1.0 - 2.0 * (i as Real + 0.5) / MAX_HULL_VERTICES as Real;
+            let ring = (1.0 - z * z).sqrt();
+            let angle = golden * i as Real;
+            let direction = Vector::new(ring * angle.cos(), ring * angle.sin(), z);
+            doubled
+                .iter()
+                .copied()
+                .max_by(|a, b| a.dot(direction).total_cmp(&b.dot(direction)))
+        })
+        .collect();
+    searched.sort_by(|a, b| {
+        a.to_array()
+            .partial_cmp(&b.to_array())
+            .unwrap_or(Ordering::Equal)
+    });
+    searched.dedup();
+    assert_eq!(support_points(&doubled), searched);
+    assert_eq!(support_points(&full.0), searched);
 }
