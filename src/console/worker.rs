@@ -542,8 +542,9 @@ pub struct WorkerHandle {
 }
 
 /// Runs `worker` on its own thread; snapshots at most every `frame` (every 100 ms at full
-/// speed, where heavy panels need not follow each episode), and at once after a request,
-/// an evaluation or a command.
+/// speed, where heavy panels need not follow each episode; every [`IDLE_SNAPSHOT`] while
+/// idle, once the inbox is previewed), and at once after a request, an evaluation, a
+/// command, or when the worker goes idle or wakes.
 pub fn spawn(worker: Worker, frame: Duration) -> std::io::Result<WorkerHandle> {
     let (commands, command_rx) = std::sync::mpsc::channel();
     let (event_tx, events) = std::sync::mpsc::channel();
