@@ -58,10 +58,15 @@ impl DemoFolder {
 
 fn read_set(path: &Path) -> Result<DemoSet, DemoFolderError> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|cause| DemoFolderError::Read {
-        file: file.clone(),
-        cause,
-    })?;
+    // Read like every user's file: a regular file under the cap, so a FIFO does not hang
+    // the run and a huge file does not fill the memory (issue 21).
+    let text =
+        crate::input_file::read_text(path, crate::input_file::MAX_TEXT_BYTES).map_err(|cause| {
+            DemoFolderError::Read {
+                file: file.clone(),
+                cause,
+            }
+        })?;
     ron::from_str(&text).map_err(|error| DemoFolderError::Parse {
         file,
         line: error.span.start.line,

@@ -29,7 +29,11 @@ fn stderr(output: &std::process::Output) -> String {
 /// A refusal: non-zero exit, one line, no panic, holding every part of `expected`.
 fn assert_refused(output: &std::process::Output, expected: &[&str]) {
     let message = stderr(output);
-    assert!(!output.status.success(), "accepted: {message}");
+    assert!(
+        !output.status.success(),
+        "accepted: {message}{}",
+        String::from_utf8_lossy(&output.stdout)
+    );
     assert!(!message.contains("panicked"), "{message}");
     for part in expected {
         assert!(message.contains(part), "expected `{part}` in: {message}");
@@ -385,4 +389,55 @@ fn benchmark_sizes_beyond_their_bounds_are_refused_within_the_deadline() {
         let output = bounded(&args, expected);
         assert_refused(&output, &[expected]);
     }
+}
+
+#[test]
+fn a_demonstration_file_that_is_a_fifo_or_too_large_is_refused_within_the_deadline() {
+    // The demonstration sets were the one user's file read whole, without a cap: a FIFO
+    // hung the run, a huge file filled the memory.
+    use sgim::teacher::demo_generation::write_demo_sets;
+    use sgim::teacher::embedded_demo_sets;
+    let dir = tempfile::tempdir().unwrap();
+    let folder = dir.path().join("demos");
+    write_demo_sets(&embedded_demo_sets().unwrap(), &folder).unwrap();
+    let scenario = dir.path().join("own.ron");
+    std::fs::write(
+        &scenario,
+        format!(
+            "(name: \"own\", algorithm: \"sgim-acts\", episodes: 50, world: Arm(urdf: Some({:?}), demos: Some(\"demos\")))",
+            Path::new(common::root()).join("assets/yumi_right_arm.urdf")
+        ),
+    )
+    .unwrap();
+    let set = folder.join("policy_teacher_1.ron");
+    std::fs::remove_file(&set).unwrap();
+    let made = std::process::Command::new("mkfifo")
+        .arg(&set)
+        .status()
+        .unwrap();
+    assert!(made.success());
+    let run = common::RunFolder::new();
+    let start = |what: &str| {
+        let mut command = run.run_command([scenario.as_os_str()]);
+        command.env_remove("ROS_PACKAGE_PATH");
+        common::within_deadline(command, DEADLINE, what)
+    };
+    let output = start("a FIFO as demos");
+    assert_refused(
+        &output,
+        &[
+            "policy_teacher_1.ron: cannot read the demonstrations: it is not a regular file (a FIFO)",
+        ],
+    );
+    std::fs::remove_file(&set).unwrap();
+    std::fs::File::create(&set)
+        .unwrap()
+        .set_len((64 << 20) + 1)
+        .unwrap();
+    let output = start("a 64 MiB demo set");
+    assert_refused(
+        &output,
+        &["policy_teacher_1.ron: cannot read the demonstrations: it is larger than 64 MiB"],
+    );
+    assert!(!run.save.exists(), "nothing written");
 }
