@@ -25,7 +25,9 @@ pub struct YumiSettings {
     /// A URDF file (relative to the scenario's folder); `None` uses the embedded YuMi arm.
     pub urdf: Option<PathBuf>,
     /// Folders holding ROS packages, for the URDF's `package://` mesh names (relative to
-    /// the scenario's folder), searched after the environment's `ROS_PACKAGE_PATH`.
+    /// the scenario's folder), searched after the environment's `ROS_PACKAGE_PATH`; at
+    /// most [`crate::range::MAX_PACKAGE_PATHS`].
+    #[serde(deserialize_with = "crate::range::package_path_list")]
     pub package_paths: Vec<PathBuf>,
     /// The range, degrees, given to the URDF's `continuous` joints (they have no limits).
     #[serde(deserialize_with = "crate::range::all_finite")]
@@ -46,7 +48,9 @@ pub struct YumiSettings {
     pub table: Table,
     /// DMP constants.
     pub dmp: DmpConstants,
-    /// Extra box obstacles, axis-aligned in the base frame.
+    /// Extra box obstacles, axis-aligned in the base frame, at most
+    /// [`crate::range::MAX_OBSTACLES`].
+    #[serde(deserialize_with = "crate::range::obstacle_list")]
     pub obstacles: Vec<BoxObstacle>,
     /// Height of the work surface in the base frame, metres. When omitted: the embedded
     /// YuMi's feet, 0.10 m below `yumi_body`; for an arm of the scenario's own URDF, its
