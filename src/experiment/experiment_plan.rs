@@ -69,6 +69,32 @@ pub struct ExperimentPlan {
     pub runs: Vec<PlannedRun>,
 }
 
+impl PlanRequest {
+    /// Every path of the request is text: a plan prints its runs' commands and the record
+    /// names their files as text, and a path that is no UTF-8 would be printed with
+    /// U+FFFD in place of its bytes, a command that names another file (issue 21). Such a
+    /// path is refused, naming its option and its bytes escaped.
+    fn check_paths_are_text(&self) -> Result<(), ExperimentError> {
+        let mut paths: Vec<(&'static str, &PathBuf)> = vec![("--out", &self.out)];
+        paths.extend(self.scenarios.iter().map(|p| ("a scenario", p)));
+        paths.extend(self.operators.iter().map(|p| ("--operator", p)));
+        if let Some(from) = &self.from {
+            paths.push(("--from", &from.save));
+            paths.extend(from.operators.iter().map(|p| ("--operator", p)));
+        }
+        match paths.into_iter().find(|(_, path)| path.to_str().is_none()) {
+            Some((option, path)) => Err(ExperimentError::Option {
+                option,
+                message: format!(
+                    "the path {} is not UTF-8 text; the plan and the record name files as text: rename it",
+                    path.as_os_str().as_encoded_bytes().escape_ascii()
+                ),
+            }),
+            None => Ok(()),
+        }
+    }
+}
+
 impl ExperimentPlan {
     /// Plans `request`, reading every scenario and checking each run's changes first, so
     /// a bad scenario or an algorithm its world cannot run stops the experiment before its
@@ -89,6 +115,7 @@ impl ExperimentPlan {
                 ),
             });
         }
+        request.check_paths_are_text()?;
         if let Some(from) = &request.from {
             return Self::branches(request, from);
         }

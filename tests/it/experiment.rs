@@ -577,3 +577,50 @@ fn an_experiment_from_a_save_runs_every_arm_on_every_seed_and_leaves_the_save_al
         text(&refused.stderr)
     );
 }
+
+/// A path that is no UTF-8 text is refused before anything is made, naming its option and
+/// its bytes: `--plan` printed it with U+FFFD in their place, a command for another file.
+#[test]
+fn paths_that_are_not_text_are_refused_naming_the_option() {
+    use std::ffi::OsStr;
+    use std::os::unix::ffi::OsStrExt;
+    let dir = tempfile::tempdir().unwrap();
+    let odd = dir.path().join(OsStr::from_bytes(b"runs-\xff\xfe"));
+    std::fs::create_dir(&odd).unwrap();
+    let scenario = odd.join("quick.ron");
+    std::fs::copy(
+        concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/quick.ron"),
+        &scenario,
+    )
+    .unwrap();
+    let out = dir.path().join("out");
+    let cases: [(Vec<&OsStr>, &str); 2] = [
+        (
+            vec![scenario.as_os_str(), "--out".as_ref(), out.as_os_str()],
+            "a scenario: the path",
+        ),
+        (
+            vec![
+                "scenarios/quick.ron".as_ref(),
+                "--out".as_ref(),
+                odd.join("out").into_os_string().leak(),
+            ],
+            "--out: the path",
+        ),
+    ];
+    for (args, expected) in cases {
+        let output = common::command()
+            .arg("experiment")
+            .args(&args)
+            .args(["--seeds", "1", "--plan"])
+            .output()
+            .unwrap();
+        assert!(!output.status.success());
+        let message = text(&output.stderr);
+        assert!(message.contains(expected), "{message}");
+        assert!(message.contains(r"runs-\xff\xfe"), "{message}");
+        assert!(message.contains("is not UTF-8 text"), "{message}");
+        assert!(!message.contains('\u{fffd}'), "{message}");
+    }
+    assert!(!out.exists() && !odd.join("out").exists(), "nothing made");
+}
