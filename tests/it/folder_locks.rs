@@ -128,3 +128,146 @@ fn a_second_experiment_in_a_folder_being_written_is_refused_but_shards_share_it(
     assert!(out.join("quick-sgim-pb-1-nn/summary.json").is_file());
     stop(first);
 }
+
+/// Two runs started at once on one run folder, 20 times: exactly one runs, the other is
+/// refused (naming the first's process, or, when it came after the first had ended, the
+/// run the folder holds) and writes no save, and the one that ran wrote what a run alone
+/// writes, byte for byte.
+#[test]
+fn two_runs_started_at_once_on_one_folder_make_one_run_alone_twenty_times() {
+    let dir = tempfile::tempdir().unwrap();
+    let alone = dir.path().join("alone");
+    let alone_save = dir.path().join("alone.save");
+    let output = sgim_with(run_args("300", &alone, &alone_save, &[]));
+    assert!(output.status.success(), "{}", stderr(&output));
+    let mut locked = 0;
+    for round in 0..20 {
+        let out = dir.path().join(format!("run-{round}"));
+        let saves = [
+            dir.path().join(format!("a-{round}.save")),
+            dir.path().join(format!("b-{round}.save")),
+        ];
+        let children: Vec<Child> = saves
+            .iter()
+            .map(|save| {
+                common::command()
+                    .args(run_args("300", &out, save, &[]))
+                    .stdout(std::process::Stdio::null())
+                    .stderr(std::process::Stdio::piped())
+                    .spawn()
+                    .unwrap()
+            })
+            .collect();
+        let ids: Vec<u32> = children.iter().map(Child::id).collect();
+        let outputs: Vec<_> = children
+            .into_iter()
+            .map(|child| child.wait_with_output().unwrap())
+            .collect();
+        let ran: Vec<usize> = (0..2).filter(|&i| outputs[i].status.success()).collect();
+        assert_eq!(ran.len(), 1, "round {round}: {ran:?} ran");
+        let (winner, loser) = (ran[0], 1 - ran[0]);
+        let message = stderr(&outputs[loser]);
+        let by_lock = message.contains(&format!(
+            "being written by another sgim (process {})",
+            ids[winner]
+        ));
+        locked += usize::from(by_lock);
+        assert!(
+            by_lock || message.contains("holds its episodes"),
+            "round {round}: {message}"
+        );
+        assert!(
+            !saves[loser].exists(),
+            "round {round}: the refused run saved"
+        );
+        for csv in ["episodes.csv", "eval.csv", "policy_sizes.csv"] {
+            assert_eq!(
+                std::fs::read(out.join(csv)).unwrap(),
+                std::fs::read(alone.join(csv)).unwrap(),
+                "round {round}: {csv}"
+            );
+        }
+        assert_eq!(
+            common::state_bytes(&saves[winner]),
+            common::state_bytes(&alone_save),
+            "round {round}: the save"
+        );
+    }
+    // How many rounds the lock decided (the others: the second came after the first).
+    eprintln!("{locked} of 20 rounds refused by the folder's lock");
+}
+
+/// Two whole experiments started at once on one `--out`, 20 times: one makes the run, the
+/// other is refused naming the first's process (or, when it came after the first had
+/// ended, finds the run complete and makes none), and the run is what an experiment alone
+/// makes, byte for byte.
+#[test]
+fn two_experiments_started_at_once_on_one_out_make_one_experiment_alone_twenty_times() {
+    let dir = tempfile::tempdir().unwrap();
+    let experiment = |out: &Path| -> Vec<OsString> {
+        let mut args: Vec<OsString> = [
+            "experiment",
+            "scenarios/quick.ron",
+            "--algorithms",
+            "sgim-pb",
+            "--episodes",
+            "200",
+            "--seeds",
+            "1",
+            "--no-teachers",
+            "--jobs",
+            "1",
+            "--out",
+        ]
+        .iter()
+        .map(OsString::from)
+        .collect();
+        args.push(out.into());
+        args
+    };
+    let alone = dir.path().join("alone");
+    let output = sgim_with(experiment(&alone));
+    assert!(output.status.success(), "{}", stderr(&output));
+    let run = "quick-sgim-pb-0-nn";
+    for round in 0..20 {
+        let out = dir.path().join(format!("experiment-{round}"));
+        let children: Vec<Child> = (0..2)
+            .map(|_| {
+                common::command()
+                    .args(experiment(&out))
+                    .stdout(std::process::Stdio::piped())
+                    .stderr(std::process::Stdio::piped())
+                    .spawn()
+                    .unwrap()
+            })
+            .collect();
+        let ids: Vec<u32> = children.iter().map(Child::id).collect();
+        let outputs: Vec<_> = children
+            .into_iter()
+            .map(|child| child.wait_with_output().unwrap())
+            .collect();
+        let made: Vec<usize> = (0..2)
+            .filter(|&i| String::from_utf8_lossy(&outputs[i].stdout).contains("1 ran"))
+            .collect();
+        assert_eq!(made.len(), 1, "round {round}: {made:?} made the run");
+        let (winner, other) = (made[0], 1 - made[0]);
+        let refused = stderr(&outputs[other]).contains(&format!(
+            "this experiment is being written by another sgim (process {})",
+            ids[winner]
+        ));
+        let found_complete =
+            String::from_utf8_lossy(&outputs[other].stdout).contains("0 ran, 1 already complete");
+        assert!(
+            (refused && !outputs[other].status.success()) || found_complete,
+            "round {round}: {}",
+            stderr(&outputs[other])
+        );
+        for csv in ["episodes.csv", "eval.csv", "policy_sizes.csv"] {
+            assert_eq!(
+                std::fs::read(out.join(run).join(csv)).unwrap(),
+                std::fs::read(alone.join(run).join(csv)).unwrap(),
+                "round {round}: {csv}"
+            );
+        }
+    }
+}
