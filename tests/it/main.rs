@@ -16,6 +16,7 @@ mod console_worker;
 mod demos;
 mod existing_runs;
 mod experiment;
+mod finite_outputs;
 mod folder_locks;
 mod fuzz_loaders;
 mod inbox;
