@@ -493,3 +493,76 @@ fn fuzz_benchmark_csvs() {
         let _ = Benchmark::from_csv(&path, &spaces);
     });
 }
+
+/// The files of a run folder `sgim report` reads, in the order the fuzzer joins them.
+const REPORTED_FILES: &[&str] = &[
+    "summary.json",
+    "eval.csv",
+    "strategy_choices.csv",
+    "policy_sizes.csv",
+    "episodes.csv",
+];
+
+/// What separates the files of a run folder in the report fuzzer's input.
+const FILES_APART: &[u8] = b"\n--next file--\n";
+
+/// A run folder of 200 episodes of the quick scenario (episodes.csv cut to its first 40
+/// lines, to keep the cases small), made by the binary.
+fn small_run_folder(dir: &Path) -> PathBuf {
+    let out = dir.join("run");
+    let output = common::command()
+        .args(["run", "scenarios/quick.ron", "--episodes", "200", "--out"])
+        .arg(&out)
+        .arg("--save")
+        .arg(dir.join("run.save"))
+        .output()
+        .unwrap();
+    assert!(output.status.success());
+    let episodes = std::fs::read_to_string(out.join("episodes.csv")).unwrap();
+    let cut: String = episodes
+        .lines()
+        .take(40)
+        .map(|l| format!("{l}\n"))
+        .collect();
+    std::fs::write(out.join("episodes.csv"), cut).unwrap();
+    out
+}
+
+/// `sgim report`'s inputs (issue 21): a run folder whose summary and CSVs are mutated, one
+/// input holding them all, split back into the files (a file whose separator the mutation
+/// broke is merged with the next; the files it leaves out are kept as they were). The
+/// report is built and, when it builds, written with its figures: no panic, no hang.
+#[test]
+fn fuzz_report_inputs() {
+    let dir = tempfile::tempdir().unwrap();
+    let folder = small_run_folder(dir.path());
+    let originals: Vec<Vec<u8>> = REPORTED_FILES
+        .iter()
+        .map(|name| std::fs::read(folder.join(name)).unwrap())
+        .collect();
+    let joined = originals.join(FILES_APART);
+    let case = dir.path().join("case");
+    std::fs::create_dir(&case).unwrap();
+    let out = dir.path().join("report");
+    // Unmutated, the folder reports.
+    sgim::report::ExperimentReport::build(std::slice::from_ref(&folder)).unwrap();
+    fuzz("report-inputs", &joined, |mutated| {
+        let mut parts: Vec<&[u8]> = Vec::new();
+        let mut rest = mutated;
+        while let Some(at) = rest
+            .windows(FILES_APART.len())
+            .position(|w| w == FILES_APART)
+        {
+            parts.push(&rest[..at]);
+            rest = &rest[at + FILES_APART.len()..];
+        }
+        parts.push(rest);
+        for (index, name) in REPORTED_FILES.iter().enumerate() {
+            let bytes = parts.get(index).copied().unwrap_or(&originals[index]);
+            std::fs::write(case.join(name), bytes).unwrap();
+        }
+        if let Ok(report) = sgim::report::ExperimentReport::build(std::slice::from_ref(&case)) {
+            let _ = report.write(&out, &sgim::report::Findings::default());
+        }
+    });
+}
