@@ -14,7 +14,7 @@ fn cases() -> u32 {
     std::env::var("SGIM_PROPERTY_CASES")
         .ok()
         .and_then(|c| c.parse().ok())
-        .unwrap_or(48)
+        .unwrap_or(96)
 }
 
 fn magnitude() -> impl Strategy<Value = f64> {
@@ -59,6 +59,10 @@ fn scenario_text(values: &[f64]) -> Option<String> {
     settings.dmp.stiffness = values[9];
     settings.dmp.damping = values[10];
     settings.dmp.tau = values[11];
+    settings.dmp.dt = values[12];
+    settings.dmp.alpha_s = values[13];
+    settings.tip_offset = [values[14], values[15], values[16]];
+    settings.surface_z = Some(values[17]);
     ron::Options::default()
         .with_default_extension(ron::extensions::Extensions::UNWRAP_VARIANT_NEWTYPES)
         .to_string(&scenario)
@@ -74,9 +78,11 @@ proptest! {
         sizes in proptest::collection::vec(positive(), 2),
         radius in radius(),
         starts in proptest::collection::vec(-0.45..0.45f64, 4),
-        dmp in proptest::collection::vec(positive(), 3),
+        dmp in proptest::collection::vec(positive(), 5),
+        tip in proptest::collection::vec(magnitude(), 3),
+        surface in magnitude(),
     ) {
-        let values: Vec<f64> = [place, sizes, vec![radius], starts, dmp].concat();
+        let values: Vec<f64> = [place, sizes, vec![radius], starts, dmp, tip, vec![surface]].concat();
         let Some(text) = scenario_text(&values) else {
             return Ok(());
         };
