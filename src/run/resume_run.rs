@@ -26,6 +26,7 @@ use crate::run::prepared_run::{PreparedRun, default_out};
 use crate::run::run_outputs::{OutputStart, RunOutputs};
 use crate::run::{BranchOrigin, DriverSettings, RunProvenance};
 use crate::session::save::SAVE_FORMAT_VERSION;
+use crate::session::save::save_mark::SaveMark;
 use crate::session::save::segment_frame::TornTail;
 use crate::session::{OperatorScript, OutputMarks, Restored, SaveWriter, Session};
 
@@ -93,6 +94,7 @@ pub fn prepare_resume(run: ResumeRun<'_>) -> Result<PreparedRun, PrepareError> {
         outputs,
         format_version,
         torn,
+        layout,
     } = crate::session::load(run.save)?;
     let done = session.learner().memory().len();
     if let Some(more) = run.more {
@@ -102,6 +104,7 @@ pub fn prepare_resume(run: ResumeRun<'_>) -> Result<PreparedRun, PrepareError> {
             .ok_or(PrepareError::TooMany { more, done })?;
         session.set_budget(budget);
     }
+    let recorded_folder = run_folder.clone();
     let own = run_folder.unwrap_or_else(|| default_out(session.scenario()));
     let branch = match &run.branch {
         Some(new) => Branch::plan(run.save, new, run.out.clone(), &own)?,
@@ -119,7 +122,29 @@ pub fn prepare_resume(run: ResumeRun<'_>) -> Result<PreparedRun, PrepareError> {
     check_paths(&run, &session, branch.is_some(), &save_path, &out)?;
     let save_every = run.save_every.unwrap_or(session.scenario().autosave_every);
     // Only the save written into is opened (and locked): a branch leaves the original be.
-    let writer = SaveWriter::open(&save_path)?;
+    let mut writer = SaveWriter::open(&save_path)?;
+    // A plain resume of a format-6 save in the folder its head names appends to it: its
+    // first autosave is one segment, not the whole save again (with a large memory, the
+    // whole state a second time in memory). Elsewhere the head would name another folder,
+    // so the first save is written whole.
+    if let (None, Some(layout)) = (&branch, layout)
+        && recorded_folder.is_some_and(|folder| same_path(&folder, &out))
+    {
+        let interest = &session.learner().state.interest;
+        writer.adopt(
+            SaveMark {
+                lineage: interest.log().lineage(),
+                episodes: done,
+                points: interest.log().end(),
+                evaluations: session.evaluations().len(),
+                scenario: session.scenario().clone(),
+                run_folder: Some(out.clone()),
+                length: layout.length,
+                base_bytes: layout.base_bytes,
+            },
+            layout,
+        );
+    }
     if let Some(seed) = run.seed {
         session.reseed_learner(seed);
     }

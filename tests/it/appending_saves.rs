@@ -235,4 +235,32 @@ fn a_resume_of_a_cut_save_says_so_and_ends_as_a_straight_run() {
     }
     let straight_state = whole(&load(&straight).unwrap().session);
     assert_eq!(whole(&load(&cut).unwrap().session), straight_state);
+    // The resume appended to the save it loaded (its head and base are as they were, the
+    // cut segment gone): it did not write the whole save again.
+    let resumed = std::fs::read(&cut).unwrap();
+    assert_eq!(&resumed[..starts[1]], &bytes[..starts[1]]);
+    assert!(load(&cut).unwrap().torn.is_none());
+}
+
+/// A plain resume into another folder than the one its head names writes its first save
+/// whole (the head then names the new folder).
+#[test]
+fn a_resume_into_another_folder_writes_the_save_whole() {
+    let dir = tempfile::tempdir().unwrap();
+    let save = run_quick(dir.path(), "first", "200");
+    let before = std::fs::read(&save).unwrap();
+    let elsewhere = dir.path().join("elsewhere");
+    ok(sgim_with([
+        "resume",
+        save.to_str().unwrap(),
+        "--episodes",
+        "100",
+        "--out",
+        elsewhere.to_str().unwrap(),
+    ]));
+    let after = std::fs::read(&save).unwrap();
+    let (head, _) = save_parts(&after);
+    assert!(head.contains(elsewhere.to_str().unwrap()), "{head}");
+    assert_ne!(&after[..before.len().min(after.len())], &before[..]);
+    assert_eq!(load(&save).unwrap().session.learner().memory().len(), 300);
 }

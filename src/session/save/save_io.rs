@@ -20,7 +20,7 @@ use crate::session::save::save_error::SaveError;
 use crate::session::save::save_file::read_save_file;
 use crate::session::save::save_frame::unframe;
 use crate::session::save::save_header::SaveHeader;
-use crate::session::save::save_record::SaveRecord;
+use crate::session::save::save_record::{SaveRecord, SegmentLayout};
 use crate::session::save::save_world::SaveWorld;
 use crate::session::save::save_worlds::SaveWorlds;
 use crate::session::save::save_writer::SaveWriter;
@@ -46,6 +46,8 @@ pub struct Restored {
     /// The cut segment set aside at the save's end: an autosave interrupted, so the save
     /// is the one before it (to be said to the person resuming).
     pub torn: Option<TornTail>,
+    /// How a format-6 file was laid out, for the writer of a plain resume to append to.
+    pub layout: Option<SegmentLayout>,
 }
 
 /// What `sgim inspect` shows.
@@ -119,6 +121,7 @@ pub fn load(path: &Path) -> Result<Restored, SaveError> {
         outputs: save.outputs,
         format_version: save.format_version,
         torn: save.torn,
+        layout: save.layout,
     })
 }
 
@@ -136,7 +139,8 @@ pub fn read_header(path: &Path) -> Result<SaveHeader, SaveError> {
     let (bytes, version) = read_save_file(path)?;
     match version {
         SEGMENTS_FORMAT_VERSION.. => {
-            let record = read_segmented(&bytes, &file)?;
+            // Read as a resume reads it: relative paths taken from the save's folder.
+            let record = read(path)?;
             Ok(SaveHeader {
                 format_version: record.format_version,
                 episodes: record.state.memory.episodes.len(),
@@ -253,6 +257,7 @@ fn read(path: &Path) -> Result<SaveRecord, SaveError> {
                 evaluations: body.evaluations,
                 state: body.state,
                 torn: None,
+                layout: None,
             }
         }
         _ => {
@@ -266,6 +271,7 @@ fn read(path: &Path) -> Result<SaveRecord, SaveError> {
                 evaluations: legacy.evaluations,
                 state: legacy.state,
                 torn: None,
+                layout: None,
             }
         }
     };

@@ -28,4 +28,17 @@ pub struct SaveRecord {
     pub state: LearnerRecord,
     /// The cut segment set aside at the end of a format-6 save (an append interrupted).
     pub torn: Option<TornTail>,
+    /// How a format-6 file is laid out, for a writer that appends to it.
+    pub layout: Option<SegmentLayout>,
+}
+
+/// The layout of a format-6 file as read.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SegmentLayout {
+    /// Bytes of the head and the complete segments (a cut segment after them excluded).
+    pub length: u64,
+    /// Bytes of the head and the base segment.
+    pub base_bytes: u64,
+    /// Bytes of the file as read.
+    pub file_bytes: u64,
 }

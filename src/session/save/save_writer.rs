@@ -28,6 +28,7 @@ use crate::session::save::atomic_write::{WriteTarget, remove_stale_temporaries, 
 use crate::session::save::encoded_save::{EncodedSave, LaidOut};
 use crate::session::save::save_error::SaveError;
 use crate::session::save::save_mark::SaveMark;
+use crate::session::save::save_record::SegmentLayout;
 use crate::session::save::write_error::WriteError;
 
 /// Tries at taking the lock of a file that writers keep replacing.
@@ -87,6 +88,17 @@ impl SaveWriter {
     /// The save's path, as given.
     pub fn path(&self) -> &Path {
         &self.path
+    }
+
+    /// Takes the file as loaded, laid out as `layout`, to append to: `mark` says what it
+    /// holds (the session restored from it). Only if the file is still the length it was
+    /// read at (nobody wrote it since); else the next save is written whole, as always
+    /// after an open.
+    pub fn adopt(&mut self, mark: SaveMark, layout: SegmentLayout) {
+        let unchanged = std::fs::metadata(&self.path).is_ok_and(|m| m.len() == layout.file_bytes);
+        if unchanged && self.lock.is_some() && self.behind.is_none() {
+            self.mark = Some(mark);
+        }
     }
 
     /// What the file holds after this writer's last write, to encode the next save with
@@ -238,7 +250,12 @@ fn write_error(path: &Path, source: WriteError) -> SaveError {
 fn lock_existing(target: &WriteTarget) -> Result<File, WriteError> {
     let path = target.resolved();
     for _ in 0..LOCK_TRIES {
-        let file = File::open(path).map_err(WriteError::io("open", path))?;
+        // Read and write: the writer may append to it (a plain resume adopts the file).
+        let file = std::fs::OpenOptions::new()
+            .read(true)
+            .write(true)
+            .open(path)
+            .map_err(WriteError::io("open", path))?;
         match file.try_lock() {
             Ok(()) => {}
             Err(TryLockError::WouldBlock) => return Err(WriteError::Locked),

@@ -12,7 +12,8 @@ use crate::session::save::save_check_error::SaveCheckError;
 use crate::session::save::save_error::SaveError;
 use crate::session::save::save_frame::{SEGMENTS_SEPARATOR, split_head};
 use crate::session::save::save_head::SaveHead;
-use crate::session::save::save_record::SaveRecord;
+use crate::session::save::save_record::{SaveRecord, SegmentLayout};
+use crate::session::save::segment_frame::FRAME_BYTES;
 use crate::session::save::segment_frame::segments;
 
 /// The save a format-6 file holds, not checked against its world (its trees are checked
@@ -24,6 +25,21 @@ pub fn read_segmented(bytes: &[u8], file: &str) -> Result<SaveRecord, SaveError>
     };
     let (head, rest): (SaveHead, _) = split_head(bytes, SEGMENTS_SEPARATOR, file)?;
     let found = segments(rest).map_err(damaged)?;
+    let head_bytes = (bytes.len() - rest.len()) as u64;
+    let complete: u64 = found
+        .payloads
+        .iter()
+        .map(|p| (FRAME_BYTES + p.len()) as u64)
+        .sum();
+    let layout = SegmentLayout {
+        length: head_bytes + complete,
+        base_bytes: head_bytes
+            + found
+                .payloads
+                .first()
+                .map_or(0, |p| (FRAME_BYTES + p.len()) as u64),
+        file_bytes: bytes.len() as u64,
+    };
     let mut payloads = found.payloads.iter().enumerate();
     let Some((_, base)) = payloads.next() else {
         return Err(damaged("no segment follows the head".to_string()));
@@ -76,6 +92,7 @@ pub fn read_segmented(bytes: &[u8], file: &str) -> Result<SaveRecord, SaveError>
             inbox: base.inbox,
         },
         torn: found.torn,
+        layout: Some(layout),
     };
     for (number, payload) in payloads {
         let segment = decode(payload, number).map_err(damaged)?;
