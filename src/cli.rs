@@ -302,6 +302,10 @@ pub struct ConsoleArgs {
     /// Continue a save instead (its scenario, its run folder).
     #[arg(long)]
     pub resume: Option<PathBuf>,
+    /// With --resume: carry on although a file the save's world was built from changed
+    /// since the save (see `sgim resume --accept-changed`).
+    #[arg(long, requires = "resume")]
+    pub accept_changed: bool,
     /// An operator script whose timed actions and rule apply as in `sgim run` (the person
     /// at the console can change the rule); implies the operator strategies.
     #[arg(long)]
@@ -434,6 +438,13 @@ pub struct ResumeArgs {
     /// run).
     #[arg(long, value_name = "S", requires = "branch")]
     pub seed: Option<u64>,
+    /// Carry on although a file the save's world, teachers or benchmark were built from
+    /// (its URDF and meshes, a benchmark CSV, a demonstration folder) changed since the
+    /// save: without it the resume is refused naming the file, and nothing is written.
+    /// With it, each changed file is warned about, the run's summary.json lists them
+    /// (`accepted_changes`) and the next save records the files as they are now.
+    #[arg(long)]
+    pub accept_changed: bool,
 }
 
 /// Arguments of `sgim run`.

@@ -45,6 +45,7 @@ fn open_console(args: ConsoleArgs) -> Result<std::process::ExitCode> {
                 out: args.out.clone(),
                 operator: operator.zip(args.operator.as_deref()),
                 live: true,
+                accept_changed: args.accept_changed,
                 ..ResumeRun::of(save)
             })?;
             if let Some(resumed) = &prepared.resumed {

@@ -57,5 +57,8 @@ pub(crate) fn print_inspection(path: &Path) -> Result<()> {
     if let Some(torn) = &summary.torn {
         say!("{torn}: the save is what the segments before it hold");
     }
+    for change in &summary.changed_sources {
+        say!("{change}: a resume refuses it without --accept-changed");
+    }
     Ok(())
 }

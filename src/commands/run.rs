@@ -100,6 +100,7 @@ pub(crate) fn resume(args: ResumeArgs) -> Result<()> {
         save_every: args.save_every,
         operator: operator.zip(args.operator.as_deref()),
         seed: args.seed,
+        accept_changed: args.accept_changed,
         ..ResumeRun::of(save_path)
     })?;
     let resumed = resumed.unwrap_or_default();
@@ -133,9 +134,16 @@ pub(crate) fn resume(args: ResumeArgs) -> Result<()> {
     Ok(())
 }
 
-/// The warnings of a resume: a cut last segment set aside (an autosave interrupted), and
-/// the script's timed actions skipped, being before the save.
+/// The warnings of a resume: the files of the world changed since the save (accepted), a
+/// cut last segment set aside (an autosave interrupted), and the script's timed actions
+/// skipped, being before the save.
 pub(crate) fn warn_resumed(script: Option<&Path>, resumed: &Resumed, save: &Path) {
+    for change in &resumed.changed_sources {
+        sgim::warning::warn(format_args!(
+            "sgim: {}: carrying on in a changed world (--accept-changed): {change}",
+            save.display()
+        ));
+    }
     if let Some(torn) = &resumed.torn {
         sgim::warning::warn(format_args!(
             "sgim: {}: {torn}; resuming from the segment before it, at episode {}",

@@ -114,6 +114,7 @@ pub fn prepare_new(run: NewRun<'_>) -> Result<PreparedRun, PrepareError> {
             provenance: RunProvenance {
                 operator_script: operator_script.map(|p| p.display().to_string()),
                 branched_from: None,
+                accepted_changes: Vec::new(),
             },
         },
         writer,

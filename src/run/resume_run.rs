@@ -27,7 +27,9 @@ use crate::run::run_outputs::{OutputStart, RunOutputs};
 use crate::run::{BranchOrigin, DriverSettings, RunProvenance};
 use crate::session::save::SAVE_FORMAT_VERSION;
 use crate::session::save::segment_frame::TornTail;
-use crate::session::{OperatorScript, OutputMarks, Restored, SaveWriter, Session};
+use crate::session::{
+    LoadOptions, OperatorScript, OutputMarks, Restored, SaveWriter, Session, SourceChange,
+};
 
 /// What a resumed run is made from.
 pub struct ResumeRun<'a> {
@@ -47,6 +49,8 @@ pub struct ResumeRun<'a> {
     pub seed: Option<u64>,
     /// A person at the console answers requests.
     pub live: bool,
+    /// Carry on when a file the save's world was built from changed (else refused).
+    pub accept_changed: bool,
 }
 
 impl<'a> ResumeRun<'a> {
@@ -61,6 +65,7 @@ impl<'a> ResumeRun<'a> {
             operator: None,
             seed: None,
             live: false,
+            accept_changed: false,
         }
     }
 }
@@ -80,6 +85,8 @@ pub struct Resumed {
     pub skipped_actions: usize,
     /// The cut segment set aside at the save's end (an autosave interrupted).
     pub torn: Option<TornTail>,
+    /// The files of the world changed since the save, accepted (`--accept-changed`).
+    pub changed_sources: Vec<SourceChange>,
 }
 
 /// Prepares the continuation of a save. A plain resume continues into the save and its run
@@ -93,7 +100,13 @@ pub fn prepare_resume(run: ResumeRun<'_>) -> Result<PreparedRun, PrepareError> {
         outputs,
         format_version,
         torn,
-    } = crate::session::load(run.save)?;
+        changed_sources,
+    } = crate::session::load_with(
+        run.save,
+        LoadOptions {
+            accept_changed: run.accept_changed,
+        },
+    )?;
     let done = session.learner().memory().len();
     if let Some(more) = run.more {
         let budget = done
@@ -133,6 +146,7 @@ pub fn prepare_resume(run: ResumeRun<'_>) -> Result<PreparedRun, PrepareError> {
             episodes: done,
             seed: run.seed,
         }),
+        accepted_changes: changed_sources.clone(),
     };
     let converted = format_version < SAVE_FORMAT_VERSION;
     let continued = matches!(start, OutputStart::Continue(_));
@@ -155,6 +169,7 @@ pub fn prepare_resume(run: ResumeRun<'_>) -> Result<PreparedRun, PrepareError> {
             branch,
             skipped_actions,
             torn,
+            changed_sources,
         }),
     })
 }

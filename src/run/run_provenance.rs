@@ -1,8 +1,11 @@
-//! Where a run comes from beyond its scenario: the operator script that taught it, and for
-//! a branch the save it continued. `summary.json` records it, so that `sgim report` tells
+//! Where a run comes from beyond its scenario: the operator script that taught it, for
+//! a branch the save it continued, and for a resume told `--accept-changed` the files of
+//! its world that changed since the save (issue 21, class 7). `summary.json` records it, so that `sgim report` tells
 //! the arms of a "what if" comparison apart (one learner, taught two ways, from one save).
 
 use serde::{Deserialize, Serialize};
+
+use crate::session::SourceChange;
 
 /// The save a branch continued.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -24,6 +27,11 @@ pub struct RunProvenance {
     /// For a branch, the save it continued.
     #[serde(default)]
     pub branched_from: Option<BranchOrigin>,
+    /// The files the world, teachers or benchmark were built from that changed since the
+    /// save this run resumed, carried on with because the person said so: the run's
+    /// results after the save come from another world than those before it.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub accepted_changes: Vec<SourceChange>,
 }
 
 impl RunProvenance {

@@ -31,9 +31,9 @@ pub use operator_action::{AnswerRule, OperatorAction, ScriptAnswer, TimedAction}
 pub use operator_script::OperatorScript;
 pub use request_view::{RegionView, RequestView};
 pub use save::{
-    EncodedSave, OutputMarks, Restored, SaveCheckError, SaveError, SaveHeader, SaveRecord,
-    SaveSummary, SaveWorld, SaveWorlds, SaveWriter, WriteError, inspect, inspect_with, load,
-    read_header, read_unchecked, save, save_bytes,
+    EncodedSave, LoadOptions, OutputMarks, Restored, SaveCheckError, SaveError, SaveHeader,
+    SaveRecord, SaveSummary, SaveWorld, SaveWorlds, SaveWriter, SourceChange, WriteError, inspect,
+    inspect_with, load, load_with, read_header, read_unchecked, save, save_bytes,
 };
 pub use scenario::{EvaluationMode, EvaluationSettings, Scenario, WorldSettings};
 pub use scenario_changes::ScenarioChanges;

@@ -7,6 +7,7 @@ use crate::learner::{
     AnswerError, FiledRequest, InboxEvent, Learner, LearnerState, LearnerStep, OperatorAnswer,
     OperatorRequest,
 };
+use crate::session::save::source_digest::SourceDigest;
 use crate::session::scenario::{EvaluationMode, Scenario, WorldSettings};
 use crate::session::session_error::SessionError;
 use crate::teacher::{DemoFolder, DemoSet, PolicyTeacher, ProceduralTeacher, embedded_demo_sets};
@@ -34,18 +35,28 @@ pub struct Session {
     benchmark: Benchmark,
     evaluations: Vec<Evaluation>,
     budget: usize,
+    sources: Vec<SourceDigest>,
 }
 
 impl Session {
     /// Sets up the scenario's world, teachers, learner and benchmark.
     pub fn new(scenario: Scenario) -> Result<Self, SessionError> {
         let world = scenario.build_world()?;
+        // Every file read to build the session, in the order read, for the save's digests.
+        let mut files = world
+            .yumi()
+            .map(|w| w.arm().files.clone())
+            .unwrap_or_default();
         let benchmark = match (&scenario.evaluation.benchmark, &world) {
-            (Some(path), _) => Benchmark::from_csv(path, world.spaces())?,
+            (Some(path), _) => {
+                files.push(path.clone());
+                Benchmark::from_csv(path, world.spaces())?
+            }
             (None, AnyWorld::Yumi(_)) => Benchmark::yumi(world.spaces())?,
             (None, AnyWorld::PlanarArm(_)) => Benchmark::planar(world.spaces())?,
         };
-        let (policy_teachers, procedural_teachers) = teachers(&scenario, &world)?;
+        let (policy_teachers, procedural_teachers) = teachers(&scenario, &world, &mut files)?;
+        let sources = digests(&files)?;
         let learner = Learner::new(
             &world,
             scenario.algorithm,
@@ -67,6 +78,7 @@ impl Session {
             benchmark,
             evaluations: Vec::new(),
             budget,
+            sources,
         })
     }
 
@@ -215,6 +227,14 @@ impl Session {
         &self.benchmark
     }
 
+    /// The files the world, the teachers and the benchmark were read from, with their
+    /// digests taken when the session was built (none for the embedded YuMi, its
+    /// demonstrations and its benchmark): what a save records, so that a resume can tell
+    /// whether the world it would build is the one this session learned in.
+    pub fn sources(&self) -> &[SourceDigest] {
+        &self.sources
+    }
+
     /// Every evaluation so far.
     pub fn evaluations(&self) -> &[Evaluation] {
         &self.evaluations
@@ -234,10 +254,11 @@ impl Session {
 
 /// The policy teachers the algorithm asks (from the scenario's demonstration folder, or the
 /// embedded sets) and the procedural teachers, for the YuMi world; none for the planar
-/// arm.
+/// arm. The demonstration files read are added to `files`.
 fn teachers(
     scenario: &Scenario,
     world: &AnyWorld,
+    files: &mut Vec<std::path::PathBuf>,
 ) -> Result<(Vec<PolicyTeacher>, Vec<ProceduralTeacher>), SessionError> {
     let Some(yumi) = world.yumi() else {
         return Ok((Vec::new(), Vec::new()));
@@ -245,7 +266,8 @@ fn teachers(
     let names = scenario.algorithm.policy_teacher_names();
     let mut policy_teachers = Vec::new();
     if !names.is_empty() {
-        let sets = demo_sets(scenario, yumi)?;
+        let (sets, read) = demo_sets_read(scenario, yumi)?;
+        files.extend(read);
         for name in names {
             let set = sets
                 .iter()
@@ -268,23 +290,53 @@ pub fn demo_sets(
     scenario: &Scenario,
     world: &crate::world::YumiWorld,
 ) -> Result<Vec<DemoSet>, SessionError> {
+    Ok(demo_sets_read(scenario, world)?.0)
+}
+
+/// [`demo_sets`], and the files they were read from (none for the embedded sets).
+fn demo_sets_read(
+    scenario: &Scenario,
+    world: &crate::world::YumiWorld,
+) -> Result<(Vec<DemoSet>, Vec<std::path::PathBuf>), SessionError> {
+    let embedded = || {
+        embedded_demo_sets()
+            .map(|sets| (sets, Vec::new()))
+            .map_err(SessionError::Demonstrations)
+    };
     let WorldSettings::Arm(settings) = &scenario.world else {
-        return embedded_demo_sets().map_err(SessionError::Demonstrations);
+        return embedded();
     };
     match (&settings.demos, &settings.urdf) {
-        (Some(folder), _) => DemoFolder::new(folder)
-            .load(world.primitive_dims(), world.spaces().len())
-            .map_err(|problem| SessionError::DemoFolder {
-                file: scenario.source.clone(),
-                problem,
-            }),
+        (Some(folder), _) => {
+            let folder = DemoFolder::new(folder);
+            let sets = folder
+                .load(world.primitive_dims(), world.spaces().len())
+                .map_err(|problem| SessionError::DemoFolder {
+                    file: scenario.source.clone(),
+                    problem,
+                })?;
+            Ok((sets, folder.files()))
+        }
         (None, Some(urdf)) => Err(SessionError::DemosNeeded {
             file: scenario.source.clone(),
             algorithm: scenario.algorithm.name().to_string(),
             urdf: urdf.display().to_string(),
         }),
-        (None, None) => embedded_demo_sets().map_err(SessionError::Demonstrations),
+        (None, None) => embedded(),
     }
+}
+
+/// The digests of `files`, taken right after the session read them.
+fn digests(files: &[std::path::PathBuf]) -> Result<Vec<SourceDigest>, SessionError> {
+    files
+        .iter()
+        .map(|path| {
+            SourceDigest::of(path).map_err(|source| SessionError::SourceDigest {
+                file: path.display().to_string(),
+                source,
+            })
+        })
+        .collect()
 }
 
 /// The console's worker thread owns the session: it must be able to move there.

@@ -44,4 +44,12 @@ pub enum SessionError {
         /// The scenario's URDF.
         urdf: String,
     },
+    /// A file the session was just built from cannot be read again for its digest (it
+    /// went in between).
+    #[error("{file}: cannot read it again to record its digest in the save")]
+    SourceDigest {
+        /// The file.
+        file: String,
+        source: std::io::Error,
+    },
 }

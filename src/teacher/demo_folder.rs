@@ -26,6 +26,14 @@ impl DemoFolder {
         }
     }
 
+    /// The four files [`DemoFolder::load`] reads, in `POLICY_TEACHERS` order.
+    pub fn files(&self) -> Vec<PathBuf> {
+        POLICY_TEACHERS
+            .iter()
+            .map(|(_, file, _, _)| self.path.join(file))
+            .collect()
+    }
+
     /// Reads the four sets, in `POLICY_TEACHERS` order, checking each against an arm whose
     /// primitives have `primitive_dims` parameters in a world of `spaces` outcome spaces.
     pub fn load(
@@ -40,8 +48,8 @@ impl DemoFolder {
         }
         POLICY_TEACHERS
             .iter()
-            .map(|(teacher, file, _, _)| {
-                let path = self.path.join(file);
+            .zip(self.files())
+            .map(|((teacher, _, _, _), path)| {
                 let set = read_set(&path)?;
                 check_set(
                     &set,

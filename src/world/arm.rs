@@ -70,6 +70,10 @@ pub struct LinkShape {
 pub struct ArmModel {
     /// Where the model came from (a file path, or `embedded:` and the asset name).
     pub source: String,
+    /// The files it was read from, in the order read, each once: the URDF, then the mesh
+    /// files its collision shapes name (none for the embedded YuMi). A save records their
+    /// digests, so that a resume can tell the arm it would build is not the one saved.
+    pub files: Vec<std::path::PathBuf>,
     /// The moving joints in chain order.
     pub joints: Vec<ArmJoint>,
     /// The name of the link carrying the tool.

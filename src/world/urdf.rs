@@ -77,7 +77,9 @@ pub fn arm_from_file_with(
         source,
     })?;
     let search = MeshSearch::for_urdf(Some(path), &options.package_paths);
-    arm_from_text(&text, &file, options, &search)
+    let mut arm = arm_from_text(&text, &file, options, &search)?;
+    arm.files.insert(0, path.to_path_buf());
+    Ok(arm)
 }
 
 /// Builds the arm from URDF text; `file` names it in messages.
@@ -111,9 +113,12 @@ fn arm_from_text(
     debug_assert_eq!(tip_frame, joints.len());
     let tip_in_last_frame = tip_fixed * Point3::from(options.tip_offset);
     attach_fixed_links(&robot, &mut attachment);
-    let (link_shapes, base_shapes) = collision_shapes(&robot, &attachment, file, search)?;
+    let mut files = Vec::new();
+    let (link_shapes, base_shapes) =
+        collision_shapes(&robot, &attachment, file, search, &mut files)?;
     Ok(ArmModel {
         source: file.to_string(),
+        files,
         joints,
         tip_link: tip_link.to_string(),
         tip_in_last_frame,
@@ -309,12 +314,13 @@ fn attach_fixed_links<'a>(robot: &'a urdf_rs::Robot, attachment: &mut Attachment
 }
 
 /// The collision shapes of every simulated link: those that move (frame 1 on) and those of
-/// the base (frame 0).
+/// the base (frame 0); each mesh file read is added to `files`, once.
 fn collision_shapes(
     robot: &urdf_rs::Robot,
     attachment: &Attachment<'_>,
     file: &str,
     search: &MeshSearch,
+    files: &mut Vec<std::path::PathBuf>,
 ) -> Result<(Vec<LinkShape>, Vec<LinkShape>), UrdfError> {
     let mut link_shapes = Vec::new();
     let mut base_shapes = Vec::new();
@@ -327,7 +333,14 @@ fn collision_shapes(
             let shape = LinkShape {
                 link: link.name.clone(),
                 frame,
-                geometry: shape_geometry(&collision.geometry, &pose, file, &link.name, search)?,
+                geometry: shape_geometry(
+                    &collision.geometry,
+                    &pose,
+                    file,
+                    &link.name,
+                    search,
+                    files,
+                )?,
             };
             if frame == 0 {
                 base_shapes.push(shape);
@@ -339,13 +352,15 @@ fn collision_shapes(
     Ok((link_shapes, base_shapes))
 }
 
-/// One collision element's geometry, placed at `pose` in its frame.
+/// One collision element's geometry, placed at `pose` in its frame; a mesh is looked up
+/// with `search` and its file added to `files`.
 fn shape_geometry(
     geometry: &Geometry,
     pose: &Isometry3,
     file: &str,
     link: &str,
     search: &MeshSearch,
+    files: &mut Vec<std::path::PathBuf>,
 ) -> Result<ShapeGeometry, UrdfError> {
     Ok(match geometry {
         Geometry::Capsule { radius, length } | Geometry::Cylinder { radius, length } => {
@@ -364,7 +379,12 @@ fn shape_geometry(
             radius: *radius,
         },
         Geometry::Mesh { filename, scale } => {
-            mesh_geometry(file, link, filename, scale.as_ref(), pose, search)?
+            let (geometry, path) =
+                mesh_geometry(file, link, filename, scale.as_ref(), pose, search)?;
+            if !files.contains(&path) {
+                files.push(path);
+            }
+            geometry
         }
     })
 }
@@ -501,7 +521,8 @@ fn number_problem(robot: &urdf_rs::Robot) -> Option<(String, String)> {
     None
 }
 
-/// The hull of a mesh collision shape, scaled and placed by `pose` in its link's frame.
+/// The hull of a mesh collision shape, scaled and placed by `pose` in its link's frame, and
+/// the file it was read from.
 fn mesh_geometry(
     file: &str,
     link: &str,
@@ -509,7 +530,7 @@ fn mesh_geometry(
     scale: Option<&urdf_rs::Vec3>,
     pose: &Isometry3,
     search: &MeshSearch,
-) -> Result<ShapeGeometry, UrdfError> {
+) -> Result<(ShapeGeometry, std::path::PathBuf), UrdfError> {
     let scale = scale.map_or([1.0; 3], |s| s.0);
     if !scale.iter().all(|v| v.is_finite() && *v != 0.0) {
         return Err(UrdfError::MeshScale {
@@ -585,7 +606,7 @@ fn mesh_geometry(
             vertices.len()
         ))
     })?;
-    Ok(ShapeGeometry::Hull { points })
+    Ok((ShapeGeometry::Hull { points }, path))
 }
 
 /// URDF origin (xyz, fixed-axis rpy) as an isometry: R = Rz(yaw) Ry(pitch) Rx(roll).

@@ -9,6 +9,7 @@ mod branch;
 mod broken_corpus;
 mod broken_inputs;
 mod broken_saves;
+mod changed_world;
 mod cli;
 mod common;
 mod console_terminal;

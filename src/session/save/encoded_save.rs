@@ -23,6 +23,7 @@ use crate::session::save::save_head::SaveHead;
 use crate::session::save::save_mark::SaveMark;
 use crate::session::save::save_record::SaveRecord;
 use crate::session::save::segment_frame::{FRAME_BYTES, frame};
+use crate::session::save::source_digest::SourceDigest;
 use crate::session::scenario::{Scenario, WorldSettings};
 use crate::session::session::Session;
 use crate::space::OutcomeSpace;
@@ -91,6 +92,7 @@ impl EncodedSave {
                 inbox: &learner.inbox,
                 run_folder,
                 outputs,
+                sources: Some(session.sources()),
             },
             file,
             mark,
@@ -115,6 +117,7 @@ impl EncodedSave {
                 inbox: &state.inbox,
                 run_folder: record.run_folder.as_deref(),
                 outputs: &record.outputs.clone().unwrap_or_default(),
+                sources: record.sources.as_deref(),
             },
             file,
             None,
@@ -161,6 +164,7 @@ impl EncodedSave {
             scenario: map_paths(parts.scenario, absolute),
             run_folder: parts.run_folder.map(absolute),
             base_episodes: parts.episodes.len(),
+            sources: parts.sources.map(<[SourceDigest]>::to_vec),
         };
         Ok(Self {
             head: Some(head),
@@ -245,6 +249,7 @@ struct Parts<'a> {
     inbox: &'a Inbox,
     run_folder: Option<&'a Path>,
     outputs: &'a OutputMarks,
+    sources: Option<&'a [SourceDigest]>,
 }
 
 impl Parts<'_> {

@@ -26,6 +26,9 @@ use crate::session::save::save_worlds::SaveWorlds;
 use crate::session::save::save_writer::SaveWriter;
 use crate::session::save::segment_frame::TornTail;
 use crate::session::save::segmented_save::read_segmented;
+use crate::session::save::source_change::{
+    SourceChange, changed_sources, refuse_changes, unrecorded_sources,
+};
 use crate::session::scenario::Scenario;
 use crate::session::session::Session;
 
@@ -46,6 +49,17 @@ pub struct Restored {
     /// The cut segment set aside at the save's end: an autosave interrupted, so the save
     /// is the one before it (to be said to the person resuming).
     pub torn: Option<TornTail>,
+    /// The source files changed since the save, accepted by [`LoadOptions`] (to be said to
+    /// the person resuming, and recorded in the run's summary).
+    pub changed_sources: Vec<SourceChange>,
+}
+
+/// How [`load_with`] loads.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct LoadOptions {
+    /// Carry on when a file the world, teachers or benchmark were read from changed since
+    /// the save (else refused): the person knows, and the run records it.
+    pub accept_changed: bool,
 }
 
 /// What `sgim inspect` shows.
@@ -74,6 +88,8 @@ pub struct SaveSummary {
     pub run_folder: Option<PathBuf>,
     /// The cut segment set aside at the save's end, if any.
     pub torn: Option<TornTail>,
+    /// The source files that differ from the save's record (a resume would refuse them).
+    pub changed_sources: Vec<SourceChange>,
 }
 
 /// The bytes of a whole save of `session`. Paths in it are made absolute, so the save
@@ -101,16 +117,35 @@ pub fn save(session: &Session, path: &Path, run_folder: Option<&Path>) -> Result
 }
 
 /// Loads a save of either format, checks it against the world of its scenario and
-/// restores its session.
+/// restores its session; a file that world was built from and that changed since the save
+/// is refused ([`load_with`] can accept it).
 pub fn load(path: &Path) -> Result<Restored, SaveError> {
+    load_with(path, LoadOptions::default())
+}
+
+/// [`load`] as `options` say. The recorded files are compared with the files as they are
+/// before anything is built (a file gone is named, not met as a URDF that cannot be read),
+/// and the files the new session read with the record after.
+pub fn load_with(path: &Path, options: LoadOptions) -> Result<Restored, SaveError> {
     let file = path.display().to_string();
     let mut save = read(path)?;
     save.scenario.source = file.clone();
     check_settings(&save.scenario, &file)?;
+    let mut changes = save
+        .sources
+        .as_deref()
+        .map(changed_sources)
+        .unwrap_or_default();
+    refuse_changes(&changes, options.accept_changed, &file)?;
     let session = Session::new(save.scenario.clone()).map_err(|source| SaveError::Scenario {
         file: file.clone(),
         source: Box::new(source),
     })?;
+    if let Some(recorded) = &save.sources {
+        let unrecorded = unrecorded_sources(recorded, session.sources());
+        refuse_changes(&unrecorded, options.accept_changed, &file)?;
+        changes.extend(unrecorded);
+    }
     check_save(&save, &SaveWorld::of(&session), &file)?;
     let state = save.state.into_state(save.scenario.learner.inverse);
     Ok(Restored {
@@ -119,6 +154,7 @@ pub fn load(path: &Path) -> Result<Restored, SaveError> {
         outputs: save.outputs,
         format_version: save.format_version,
         torn: save.torn,
+        changed_sources: changes,
     })
 }
 
@@ -176,6 +212,11 @@ pub fn inspect_with(path: &Path, worlds: &mut SaveWorlds) -> Result<SaveSummary,
             source: Box::new(source),
         })?;
     check_save(&save, &world, &file)?;
+    let changed_sources = save
+        .sources
+        .as_deref()
+        .map(changed_sources)
+        .unwrap_or_default();
     let state = save.state.into_state(save.scenario.learner.inverse);
     let memory = &state.memory;
     let spaces = memory.spaces();
@@ -202,6 +243,7 @@ pub fn inspect_with(path: &Path, worlds: &mut SaveWorlds) -> Result<SaveSummary,
         pending_request: state.pending.is_some(),
         run_folder: save.run_folder,
         torn: save.torn,
+        changed_sources,
     })
 }
 
@@ -253,6 +295,7 @@ fn read(path: &Path) -> Result<SaveRecord, SaveError> {
                 evaluations: body.evaluations,
                 state: body.state,
                 torn: None,
+                sources: None,
             }
         }
         _ => {
@@ -266,6 +309,7 @@ fn read(path: &Path) -> Result<SaveRecord, SaveError> {
                 evaluations: legacy.evaluations,
                 state: legacy.state,
                 torn: None,
+                sources: None,
             }
         }
     };

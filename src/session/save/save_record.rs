@@ -8,6 +8,7 @@ use crate::eval::evaluation::Evaluation;
 use crate::learner::LearnerRecord;
 use crate::session::save::output_marks::OutputMarks;
 use crate::session::save::segment_frame::TornTail;
+use crate::session::save::source_digest::SourceDigest;
 use crate::session::scenario::Scenario;
 
 /// What either save format holds, as read.
@@ -28,4 +29,7 @@ pub struct SaveRecord {
     pub state: LearnerRecord,
     /// The cut segment set aside at the end of a format-6 save (an append interrupted).
     pub torn: Option<TornTail>,
+    /// The files the session was built from, as the save recorded them (format 6 only;
+    /// `None` when not recorded, and then not checked).
+    pub sources: Option<Vec<SourceDigest>>,
 }

@@ -76,6 +76,7 @@ pub fn read_segmented(bytes: &[u8], file: &str) -> Result<SaveRecord, SaveError>
             inbox: base.inbox,
         },
         torn: found.torn,
+        sources: head.sources,
     };
     for (number, payload) in payloads {
         let segment = decode(payload, number).map_err(damaged)?;
