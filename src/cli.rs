@@ -128,6 +128,8 @@ pub enum Command {
     /// branches of one save may run at once. Without a script or `--seed`, a branch equals
     /// the straight run; `--seed S` gives the learner a fresh generator seeded with S at
     /// the branch point (the world's execution noise stays keyed by the scenario's seed).
+    /// A file the save's world, teachers or benchmark were built from that changed since
+    /// the save is refused, naming it, unless `--accept-changed`.
     Resume(ResumeArgs),
     /// Compare algorithms over seeds: every scenario x algorithm x seed x evaluation mode
     /// as an independent headless run in its own folder of DIR, `--jobs` at a time, plus

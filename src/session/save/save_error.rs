@@ -108,7 +108,7 @@ pub enum SaveError {
     /// A file the saved world, teachers or benchmark were built from changed since the
     /// save (issue 21, class 7): the run would carry on in another world.
     #[error(
-        "{file}: resuming would carry on in another world: {changes}; nothing was resumed: put the file back as it was, or resume with --accept-changed to carry on with the files as they are now (the run's summary.json records it)"
+        "{file}: resuming would carry on in another world: {changes}; nothing was resumed: put the files back as they were, or resume with --accept-changed to carry on with the files as they are now (the run's summary.json records it)"
     )]
     SourcesChanged {
         file: String,
