@@ -45,10 +45,16 @@ pub fn changed_sources(recorded: &[SourceDigest]) -> Vec<SourceChange> {
         .collect()
 }
 
-/// The files a session read now that the save did not record.
+/// The files a session read now that the save did not record, neither by path nor by
+/// content: a copy of a recorded file under another name (a hand-edited save pointing at
+/// it) builds the same world, a mesh found in another package folder need not.
 pub fn unrecorded_sources(recorded: &[SourceDigest], read: &[SourceDigest]) -> Vec<SourceChange> {
     read.iter()
-        .filter(|source| !recorded.iter().any(|r| r.path == source.path))
+        .filter(|source| {
+            !recorded
+                .iter()
+                .any(|r| r.path == source.path || r.digest() == source.digest())
+        })
         .map(|source| SourceChange {
             file: source.path.clone(),
             was: None,
@@ -170,5 +176,8 @@ mod tests {
         assert_eq!(changes.len(), 1);
         assert_eq!(changes[0].was, None);
         assert!(changes[0].file.ends_with("b.stl"));
+        // A copy of a recorded file under another name is the same content.
+        std::fs::write(&new, "a").unwrap();
+        assert!(unrecorded_sources(&[recorded(&old)], &[recorded(&new)]).is_empty());
     }
 }
