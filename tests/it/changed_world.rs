@@ -12,6 +12,8 @@ use std::path::{Path, PathBuf};
 use common::mesh_fixtures::write_box_stl;
 use common::{RunFolder, ok, sgim_with};
 use sgim::math::Vector3;
+use sgim::teacher::demo_generation::write_demo_sets;
+use sgim::teacher::{DemoFolder, embedded_demo_sets};
 use sgim::world::urdf::EMBEDDED_YUMI_URDF;
 
 /// The hand's box in the embedded YuMi, which the test's URDF makes a mesh.
@@ -195,4 +197,25 @@ fn unchanged_files_resume_as_before() {
     assert!(!stderr.contains("changed"), "{stderr}");
     assert_eq!(summary(&run)["episodes"], 30);
     assert!(summary(&run).get("accepted_changes").is_none());
+}
+
+#[test]
+fn a_changed_demonstration_set_is_refused_naming_it() {
+    let run = RunFolder::new();
+    let demos = run.dir.path().join("demos");
+    write_demo_sets(&embedded_demo_sets().unwrap(), &demos).unwrap();
+    let scenario = run.dir.path().join("demos.ron");
+    std::fs::write(
+        &scenario,
+        format!(
+            "(name: \"changed_demos\", algorithm: \"sgim-pb\", episodes: 20, world: Arm(demos: Some({:?})), evaluation: (every: 10))",
+            demos.display()
+        ),
+    )
+    .unwrap();
+    ok(run.run([scenario.as_os_str()]));
+    // Another teacher's demonstrations written over the first one's file.
+    let files = DemoFolder::new(&demos).files();
+    std::fs::copy(&files[1], &files[0]).unwrap();
+    assert_resume_refused(&run, &files[0], "changed since the save");
 }
