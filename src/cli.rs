@@ -128,6 +128,8 @@ pub enum Command {
     /// branches of one save may run at once. Without a script or `--seed`, a branch equals
     /// the straight run; `--seed S` gives the learner a fresh generator seeded with S at
     /// the branch point (the world's execution noise stays keyed by the scenario's seed).
+    /// A file the save's world, teachers or benchmark were built from that changed since
+    /// the save is refused, naming it, unless `--accept-changed`.
     Resume(ResumeArgs),
     /// Compare algorithms over seeds: every scenario x algorithm x seed x evaluation mode
     /// as an independent headless run in its own folder of DIR, `--jobs` at a time, plus
@@ -302,6 +304,10 @@ pub struct ConsoleArgs {
     /// Continue a save instead (its scenario, its run folder).
     #[arg(long)]
     pub resume: Option<PathBuf>,
+    /// With --resume: carry on although a file the save's world was built from changed
+    /// since the save (see `sgim resume --accept-changed`).
+    #[arg(long, requires = "resume")]
+    pub accept_changed: bool,
     /// An operator script whose timed actions and rule apply as in `sgim run` (the person
     /// at the console can change the rule); implies the operator strategies.
     #[arg(long)]
@@ -435,6 +441,13 @@ pub struct ResumeArgs {
     /// run).
     #[arg(long, value_name = "S", requires = "branch")]
     pub seed: Option<u64>,
+    /// Carry on although a file the save's world, teachers or benchmark were built from
+    /// (its URDF and meshes, a benchmark CSV, a demonstration folder) changed since the
+    /// save: without it the resume is refused naming the file, and nothing is written.
+    /// With it, each changed file is warned about, the run's summary.json lists them
+    /// (`accepted_changes`) and the next save records the files as they are now.
+    #[arg(long)]
+    pub accept_changed: bool,
 }
 
 /// Arguments of `sgim run`.

@@ -27,8 +27,11 @@ use crate::run::run_outputs::{OutputStart, RunOutputs};
 use crate::run::{BranchOrigin, DriverSettings, RunProvenance};
 use crate::session::save::SAVE_FORMAT_VERSION;
 use crate::session::save::save_mark::SaveMark;
+use crate::session::save::save_record::SegmentLayout;
 use crate::session::save::segment_frame::TornTail;
-use crate::session::{OperatorScript, OutputMarks, Restored, SaveWriter, Session};
+use crate::session::{
+    LoadOptions, OperatorScript, OutputMarks, Restored, SaveWriter, Session, SourceChange,
+};
 
 /// What a resumed run is made from.
 pub struct ResumeRun<'a> {
@@ -48,6 +51,8 @@ pub struct ResumeRun<'a> {
     pub seed: Option<u64>,
     /// A person at the console answers requests.
     pub live: bool,
+    /// Carry on when a file the save's world was built from changed (else refused).
+    pub accept_changed: bool,
 }
 
 impl<'a> ResumeRun<'a> {
@@ -62,6 +67,7 @@ impl<'a> ResumeRun<'a> {
             operator: None,
             seed: None,
             live: false,
+            accept_changed: false,
         }
     }
 }
@@ -81,6 +87,8 @@ pub struct Resumed {
     pub skipped_actions: usize,
     /// The cut segment set aside at the save's end (an autosave interrupted).
     pub torn: Option<TornTail>,
+    /// The files of the world changed since the save, accepted (`--accept-changed`).
+    pub changed_sources: Vec<SourceChange>,
 }
 
 /// Prepares the continuation of a save. A plain resume continues into the save and its run
@@ -95,15 +103,15 @@ pub fn prepare_resume(run: ResumeRun<'_>) -> Result<PreparedRun, PrepareError> {
         format_version,
         torn,
         layout,
-    } = crate::session::load(run.save)?;
+        changed_sources,
+    } = crate::session::load_with(
+        run.save,
+        LoadOptions {
+            accept_changed: run.accept_changed,
+        },
+    )?;
     let done = session.learner().memory().len();
-    if let Some(more) = run.more {
-        let budget = done
-            .checked_add(more)
-            .filter(|b| *b <= crate::range::MAX_EPISODES)
-            .ok_or(PrepareError::TooMany { more, done })?;
-        session.set_budget(budget);
-    }
+    set_budget(&run, &mut session, done)?;
     let recorded_folder = run_folder.clone();
     let own = run_folder.unwrap_or_else(|| default_out(session.scenario()));
     let branch = match &run.branch {
@@ -123,27 +131,8 @@ pub fn prepare_resume(run: ResumeRun<'_>) -> Result<PreparedRun, PrepareError> {
     let save_every = run.save_every.unwrap_or(session.scenario().autosave_every);
     // Only the save written into is opened (and locked): a branch leaves the original be.
     let mut writer = SaveWriter::open(&save_path)?;
-    // A plain resume of a format-6 save in the folder its head names appends to it: its
-    // first autosave is one segment, not the whole save again (with a large memory, the
-    // whole state a second time in memory). Elsewhere the head would name another folder,
-    // so the first save is written whole.
-    if let (None, Some(layout)) = (&branch, layout)
-        && recorded_folder.is_some_and(|folder| same_path(&folder, &out))
-    {
-        let interest = &session.learner().state.interest;
-        writer.adopt(
-            SaveMark {
-                lineage: interest.log().lineage(),
-                episodes: done,
-                points: interest.log().end(),
-                evaluations: session.evaluations().len(),
-                scenario: session.scenario().clone(),
-                run_folder: Some(out.clone()),
-                length: layout.length,
-                base_bytes: layout.base_bytes,
-            },
-            layout,
-        );
+    if branch.is_none() {
+        adopt_loaded(&mut writer, &session, layout, recorded_folder, &out);
     }
     if let Some(seed) = run.seed {
         session.reseed_learner(seed);
@@ -158,6 +147,7 @@ pub fn prepare_resume(run: ResumeRun<'_>) -> Result<PreparedRun, PrepareError> {
             episodes: done,
             seed: run.seed,
         }),
+        accepted_changes: changed_sources.clone(),
     };
     let converted = format_version < SAVE_FORMAT_VERSION;
     let continued = matches!(start, OutputStart::Continue(_));
@@ -180,12 +170,59 @@ pub fn prepare_resume(run: ResumeRun<'_>) -> Result<PreparedRun, PrepareError> {
             branch,
             skipped_actions,
             torn,
+            changed_sources,
         }),
     })
 }
 
 /// Where the resumed run writes: a branch into its new save and folder, from scratch; a
 /// plain resume into the save itself and its folder, continuing the outputs where the save
+/// The budget of a resume given `--episodes N`: N past the episodes saved, within
+/// [`crate::range::MAX_EPISODES`].
+fn set_budget(run: &ResumeRun<'_>, session: &mut Session, done: usize) -> Result<(), PrepareError> {
+    if let Some(more) = run.more {
+        let budget = done
+            .checked_add(more)
+            .filter(|b| *b <= crate::range::MAX_EPISODES)
+            .ok_or(PrepareError::TooMany { more, done })?;
+        session.set_budget(budget);
+    }
+    Ok(())
+}
+
+/// A plain resume of a format-6 save in the folder its head names appends to it: its
+/// first autosave is one segment, not the whole save again (with a large memory, the whole
+/// state a second time in memory). Elsewhere the head would name another folder, so the
+/// first save is written whole.
+fn adopt_loaded(
+    writer: &mut SaveWriter,
+    session: &Session,
+    layout: Option<SegmentLayout>,
+    recorded_folder: Option<PathBuf>,
+    out: &Path,
+) {
+    let Some(layout) = layout else {
+        return;
+    };
+    if !recorded_folder.is_some_and(|folder| same_path(&folder, out)) {
+        return;
+    }
+    let interest = &session.learner().state.interest;
+    writer.adopt(
+        SaveMark {
+            lineage: interest.log().lineage(),
+            episodes: session.learner().memory().len(),
+            points: interest.log().end(),
+            evaluations: session.evaluations().len(),
+            scenario: session.scenario().clone(),
+            run_folder: Some(out.to_path_buf()),
+            length: layout.length,
+            base_bytes: layout.base_bytes,
+        },
+        layout,
+    );
+}
+
 /// left them when they are still there.
 fn destination(
     run: &ResumeRun<'_>,

@@ -93,6 +93,7 @@ pub fn read_segmented(bytes: &[u8], file: &str) -> Result<SaveRecord, SaveError>
         },
         torn: found.torn,
         layout: Some(layout),
+        sources: head.sources,
     };
     for (number, payload) in payloads {
         let segment = decode(payload, number).map_err(damaged)?;
