@@ -131,7 +131,9 @@ pub fn prepare_resume(run: ResumeRun<'_>) -> Result<PreparedRun, PrepareError> {
     let save_every = run.save_every.unwrap_or(session.scenario().autosave_every);
     // Only the save written into is opened (and locked): a branch leaves the original be.
     let mut writer = SaveWriter::open(&save_path)?;
-    if branch.is_none() {
+    // Not after accepted changes: the first save is whole, so that its head records the
+    // files as they are now.
+    if branch.is_none() && changed_sources.is_empty() {
         adopt_loaded(&mut writer, &session, layout, recorded_folder, &out);
     }
     if let Some(seed) = run.seed {
