@@ -129,6 +129,27 @@ fn a_second_experiment_in_a_folder_being_written_is_refused_but_shards_share_it(
     stop(first);
 }
 
+/// Starts one `sgim` per argument list, all at once, and waits for them: their process ids
+/// and outputs, in order.
+fn at_once(commands: impl Iterator<Item = Vec<OsString>>) -> (Vec<u32>, Vec<std::process::Output>) {
+    let children: Vec<Child> = commands
+        .map(|args| {
+            common::command()
+                .args(args)
+                .stdout(std::process::Stdio::piped())
+                .stderr(std::process::Stdio::piped())
+                .spawn()
+                .unwrap()
+        })
+        .collect();
+    let ids = children.iter().map(Child::id).collect();
+    let outputs = children
+        .into_iter()
+        .map(|child| child.wait_with_output().unwrap())
+        .collect();
+    (ids, outputs)
+}
+
 /// Two runs started at once on one run folder, 20 times: exactly one runs, the other is
 /// refused (naming the first's process, or, when it came after the first had ended, the
 /// run the folder holds) and writes no save, and the one that ran wrote what a run alone
@@ -147,22 +168,7 @@ fn two_runs_started_at_once_on_one_folder_make_one_run_alone_twenty_times() {
             dir.path().join(format!("a-{round}.save")),
             dir.path().join(format!("b-{round}.save")),
         ];
-        let children: Vec<Child> = saves
-            .iter()
-            .map(|save| {
-                common::command()
-                    .args(run_args("300", &out, save, &[]))
-                    .stdout(std::process::Stdio::null())
-                    .stderr(std::process::Stdio::piped())
-                    .spawn()
-                    .unwrap()
-            })
-            .collect();
-        let ids: Vec<u32> = children.iter().map(Child::id).collect();
-        let outputs: Vec<_> = children
-            .into_iter()
-            .map(|child| child.wait_with_output().unwrap())
-            .collect();
+        let (ids, outputs) = at_once(saves.iter().map(|save| run_args("300", &out, save, &[])));
         let ran: Vec<usize> = (0..2).filter(|&i| outputs[i].status.success()).collect();
         assert_eq!(ran.len(), 1, "round {round}: {ran:?} ran");
         let (winner, loser) = (ran[0], 1 - ran[0]);
@@ -231,21 +237,7 @@ fn two_experiments_started_at_once_on_one_out_make_one_experiment_alone_twenty_t
     let run = "quick-sgim-pb-0-nn";
     for round in 0..20 {
         let out = dir.path().join(format!("experiment-{round}"));
-        let children: Vec<Child> = (0..2)
-            .map(|_| {
-                common::command()
-                    .args(experiment(&out))
-                    .stdout(std::process::Stdio::piped())
-                    .stderr(std::process::Stdio::piped())
-                    .spawn()
-                    .unwrap()
-            })
-            .collect();
-        let ids: Vec<u32> = children.iter().map(Child::id).collect();
-        let outputs: Vec<_> = children
-            .into_iter()
-            .map(|child| child.wait_with_output().unwrap())
-            .collect();
+        let (ids, outputs) = at_once((0..2).map(|_| experiment(&out)));
         let made: Vec<usize> = (0..2)
             .filter(|&i| String::from_utf8_lossy(&outputs[i].stdout).contains("1 ran"))
             .collect();
