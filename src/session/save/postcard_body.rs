@@ -148,22 +148,6 @@ struct BaseRef<'a> {
     interest: &'a InterestModel,
 }
 
-/// A format-6 segment as read, its episodes apart.
-#[derive(Deserialize)]
-struct SegmentState {
-    first_episode: u64,
-    episodes: u64,
-    base: Option<SegmentBase>,
-    points: LoggedPoints,
-    first_evaluation: u64,
-    evaluations: Vec<Evaluation>,
-    rng: ChaCha8Rng,
-    pending: Option<OperatorRequest>,
-    inbox: Inbox,
-    budget: u64,
-    outputs: OutputMarks,
-}
-
 /// What the base segment holds besides the others' parts: the spaces and the trees whole.
 #[derive(Debug, Deserialize)]
 pub struct SegmentBase {
@@ -197,11 +181,13 @@ pub struct SegmentParts<'a> {
     pub outputs: &'a OutputMarks,
 }
 
-/// A segment as read, not checked.
-#[derive(Debug)]
+/// A segment as read, not checked: its fields in the order written, then its episodes
+/// (decoded after them, one by one).
+#[derive(Debug, Deserialize)]
 pub struct DecodedSegment {
     pub first_episode: u64,
-    pub episodes: Vec<Episode>,
+    /// The episodes the segment holds, as its state part counts them.
+    pub episode_count: u64,
     pub base: Option<SegmentBase>,
     pub points: LoggedPoints,
     pub first_evaluation: u64,
@@ -211,6 +197,8 @@ pub struct DecodedSegment {
     pub inbox: Inbox,
     pub budget: u64,
     pub outputs: OutputMarks,
+    #[serde(skip)]
+    pub episodes: Vec<Episode>,
 }
 
 /// Encodes a segment's payload; fails only if a value refuses to serialise (a defect).
@@ -240,23 +228,11 @@ pub fn encode_segment(parts: &SegmentParts<'_>) -> Result<Vec<u8>, BodyError> {
 
 /// Decodes a segment's payload, which its parts must fill exactly.
 pub fn decode_segment(bytes: &[u8]) -> Result<DecodedSegment, BodyError> {
-    let (state, mut rest) = postcard::take_from_bytes::<SegmentState>(bytes)
+    let (mut segment, mut rest) = postcard::take_from_bytes::<DecodedSegment>(bytes)
         .map_err(|error| BodyError::Decode(error.to_string()))?;
-    let episodes = decode_episodes(&mut rest, state.episodes, state.first_episode)?;
+    segment.episodes = decode_episodes(&mut rest, segment.episode_count, segment.first_episode)?;
     if !rest.is_empty() {
         return Err(BodyError::Trailing(rest.len()));
     }
-    Ok(DecodedSegment {
-        first_episode: state.first_episode,
-        episodes,
-        base: state.base,
-        points: state.points,
-        first_evaluation: state.first_evaluation,
-        evaluations: state.evaluations,
-        rng: state.rng,
-        pending: state.pending,
-        inbox: state.inbox,
-        budget: state.budget,
-        outputs: state.outputs,
-    })
+    Ok(segment)
 }

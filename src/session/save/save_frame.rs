@@ -32,12 +32,6 @@ pub const SEGMENTS_SEPARATOR: &str = "// sgim save segments follow: postcard, he
 /// Hexadecimal digits of a CRC-32.
 const CRC_DIGITS: usize = 8;
 
-/// The header text and the separator line, which the body follows (the header holds the
-/// body's length and checksum).
-pub fn frame_head(header: &SaveHeader, file: &str) -> Result<Vec<u8>, SaveError> {
-    head_with_separator(header, SEPARATOR, file)
-}
-
 /// A head's RON text and the separator line `separator` carrying its checksum.
 pub fn head_with_separator<T: serde::Serialize>(
     head: &T,
