@@ -173,10 +173,14 @@ fn two_runs_started_at_once_on_one_folder_make_one_run_alone_twenty_times() {
         assert_eq!(ran.len(), 1, "round {round}: {ran:?} ran");
         let (winner, loser) = (ran[0], 1 - ran[0]);
         let message = stderr(&outputs[loser]);
+        // Refused by the lock, naming the first's process, or saying it cannot see the
+        // holder (the first released the lock between the refusal and the look in
+        // /proc/locks); never naming another process.
         let by_lock = message.contains(&format!(
             "being written by another sgim (process {})",
             ids[winner]
-        ));
+        )) || message
+            .contains("being written by another sgim (a process this one cannot see)");
         locked += usize::from(by_lock);
         assert!(
             by_lock || message.contains("holds its episodes"),
@@ -243,10 +247,12 @@ fn two_experiments_started_at_once_on_one_out_make_one_experiment_alone_twenty_t
             .collect();
         assert_eq!(made.len(), 1, "round {round}: {made:?} made the run");
         let (winner, other) = (made[0], 1 - made[0]);
-        let refused = stderr(&outputs[other]).contains(&format!(
+        let message = stderr(&outputs[other]);
+        let refused = message.contains(&format!(
             "this experiment is being written by another sgim (process {})",
             ids[winner]
-        ));
+        )) || message
+            .contains("being written by another sgim (a process this one cannot see)");
         let found_complete =
             String::from_utf8_lossy(&outputs[other].stdout).contains("0 ran, 1 already complete");
         assert!(
