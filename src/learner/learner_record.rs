@@ -45,11 +45,7 @@ impl LearnerRecord {
     /// The learner state, its memory indexed episode by episode. Only for a record that
     /// passed the save's checks: indexing trusts the outcomes.
     pub fn into_state(self, rule: InverseRule) -> LearnerState {
-        let mut memory = Memory::new(self.memory.spaces);
-        memory.set_inverse_rule(rule);
-        for episode in self.memory.episodes {
-            memory.push(episode);
-        }
+        let memory = Memory::with_episodes(self.memory.spaces, rule, self.memory.episodes);
         LearnerState {
             memory,
             interest: self.interest,

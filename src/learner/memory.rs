@@ -110,6 +110,31 @@ impl Memory {
     /// Adds an episode and indexes what it reached; returns its number.
     pub fn push(&mut self, episode: Episode) -> usize {
         let number = self.episodes.len();
+        self.index(&episode, number);
+        self.episodes.push(episode);
+        number
+    }
+
+    /// A memory over `spaces` holding `episodes`, indexed in order: the memory that pushing
+    /// them one by one makes, without a second list of them while it is built (a restored
+    /// save's episodes move in whole; pushed one by one, the list they came from stayed
+    /// allocated beside the growing one, 128 MB at 615,000 episodes).
+    pub fn with_episodes(
+        spaces: Vec<OutcomeSpace>,
+        rule: InverseRule,
+        episodes: Vec<Episode>,
+    ) -> Self {
+        let mut memory = Self::new(spaces);
+        memory.set_inverse_rule(rule);
+        for (number, episode) in episodes.iter().enumerate() {
+            memory.index(episode, number);
+        }
+        memory.episodes = episodes;
+        memory
+    }
+
+    /// Indexes what episode `number` reached.
+    fn index(&mut self, episode: &Episode, number: usize) {
         for (space, point) in episode.outcome.reached_points() {
             let unit = self.spaces[space].normalise(point);
             let id = self.indices[space].insert(&unit, number);
@@ -125,8 +150,6 @@ impl Memory {
                 self.procedure_indices[space].insert(&unit, number);
             }
         }
-        self.episodes.push(episode);
-        number
     }
 
     /// The outcome spaces.

@@ -2,6 +2,8 @@
 //! for ever, `/dev/zero` would exhaust memory), up to a size no save reaches, and its first
 //! bytes must name a format version this build reads.
 
+use std::fs::File;
+use std::io::{BufReader, Read, Seek, SeekFrom};
 use std::path::Path;
 
 use crate::input_file::not_regular;
@@ -14,22 +16,43 @@ const HEADER_WINDOW: usize = 256;
 /// The largest file read as a save: far above any real one (about 25 MB per 25,000
 /// episodes), far below what would exhaust memory.
 const MAX_SAVE_BYTES: u64 = 8 << 30;
+/// The read buffer of a save: large reads, and one payload at a time besides it.
+const READ_BUFFER: usize = 1 << 20;
 
-/// The bytes of a save file and its format version: a regular file of at most
-/// [`MAX_SAVE_BYTES`], not empty, starting with a format version this build reads.
-pub fn read_save_file(path: &Path) -> Result<(Vec<u8>, u32), SaveError> {
-    let bytes = read_bytes(path)?;
-    let version = format_version(&bytes, &path.display().to_string())?;
-    Ok((bytes, version))
+/// A save file opened for reading: a regular file of at most [`MAX_SAVE_BYTES`], not
+/// empty, whose first bytes name a format version this build reads. Format 6 is read from
+/// it segment by segment; the older formats, whole.
+pub struct OpenedSave {
+    /// The file, at its first byte.
+    pub reader: BufReader<File>,
+    /// Its length, bytes.
+    pub length: u64,
+    /// Its format version.
+    pub version: u32,
 }
 
-/// The bytes of a regular file of at most [`MAX_SAVE_BYTES`], not empty.
-fn read_bytes(path: &Path) -> Result<Vec<u8>, SaveError> {
+impl OpenedSave {
+    /// The whole file's bytes (formats 2 to 5, one body each).
+    pub fn into_bytes(mut self, path: &Path) -> Result<Vec<u8>, SaveError> {
+        let mut bytes = Vec::with_capacity(usize::try_from(self.length).unwrap_or(0));
+        self.reader
+            .read_to_end(&mut bytes)
+            .map_err(|source| SaveError::Read {
+                file: path.display().to_string(),
+                source,
+            })?;
+        Ok(bytes)
+    }
+}
+
+/// Opens a save file (see [`OpenedSave`]).
+pub fn open_save_file(path: &Path) -> Result<OpenedSave, SaveError> {
     let file = path.display().to_string();
-    let meta = std::fs::metadata(path).map_err(|source| SaveError::Read {
+    let read_error = |source| SaveError::Read {
         file: file.clone(),
         source,
-    })?;
+    };
+    let meta = std::fs::metadata(path).map_err(read_error)?;
     if let Some(kind) = not_regular(&meta) {
         return Err(SaveError::NotAFile { file, kind });
     }
@@ -40,14 +63,22 @@ fn read_bytes(path: &Path) -> Result<Vec<u8>, SaveError> {
             limit: MAX_SAVE_BYTES,
         });
     }
-    let bytes = std::fs::read(path).map_err(|source| SaveError::Read {
-        file: file.clone(),
-        source,
-    })?;
-    if bytes.iter().all(u8::is_ascii_whitespace) {
+    let mut opened = File::open(path).map_err(read_error)?;
+    let mut start = Vec::with_capacity(HEADER_WINDOW);
+    (&mut opened)
+        .take(HEADER_WINDOW as u64)
+        .read_to_end(&mut start)
+        .map_err(read_error)?;
+    if start.iter().all(u8::is_ascii_whitespace) && meta.len() <= HEADER_WINDOW as u64 {
         return Err(SaveError::Empty { file });
     }
-    Ok(bytes)
+    let version = format_version(&start, &file)?;
+    opened.seek(SeekFrom::Start(0)).map_err(read_error)?;
+    Ok(OpenedSave {
+        reader: BufReader::with_capacity(READ_BUFFER, opened),
+        length: meta.len(),
+        version,
+    })
 }
 
 /// The format version of a save's first bytes: one this build reads, or why not.

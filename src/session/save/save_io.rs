@@ -17,7 +17,7 @@ use crate::session::save::output_marks::OutputMarks;
 use crate::session::save::postcard_body::{INBOX_FORMAT_VERSION, decode};
 use crate::session::save::save_check::{check_save, check_settings};
 use crate::session::save::save_error::SaveError;
-use crate::session::save::save_file::read_save_file;
+use crate::session::save::save_file::open_save_file;
 use crate::session::save::save_frame::unframe;
 use crate::session::save::save_header::SaveHeader;
 use crate::session::save::save_record::{SaveRecord, SegmentLayout};
@@ -172,9 +172,10 @@ pub fn read_unchecked(path: &Path) -> Result<SaveRecord, SaveError> {
 /// with the segments' episodes, budget, errors and marks (the save read whole).
 pub fn read_header(path: &Path) -> Result<SaveHeader, SaveError> {
     let file = path.display().to_string();
-    let (bytes, version) = read_save_file(path)?;
-    match version {
+    let opened = open_save_file(path)?;
+    match opened.version {
         SEGMENTS_FORMAT_VERSION.. => {
+            let length = opened.length;
             // Read as a resume reads it: relative paths taken from the save's folder.
             let record = read(path)?;
             Ok(SaveHeader {
@@ -184,12 +185,12 @@ pub fn read_header(path: &Path) -> Result<SaveHeader, SaveError> {
                 last_errors: last_errors(&record.state.memory.spaces, &record.evaluations),
                 run_folder: record.run_folder,
                 outputs: record.outputs.unwrap_or_default(),
-                body_bytes: bytes.len() as u64,
+                body_bytes: length,
                 body_crc32: 0,
                 scenario: record.scenario,
             })
         }
-        FRAMED_FORMAT_VERSION.. => Ok(unframe(&bytes, &file)?.0),
+        FRAMED_FORMAT_VERSION.. => Ok(unframe(&opened.into_bytes(path)?, &file)?.0),
         found => Err(SaveError::NotASave {
             file,
             reason: format!("format {found} has no header; it is all RON"),
@@ -271,9 +272,14 @@ fn older_protocol(mut scenario: Scenario, version: u32) -> Scenario {
 /// save's own folder.
 fn read(path: &Path) -> Result<SaveRecord, SaveError> {
     let file = path.display().to_string();
-    let (bytes, version) = read_save_file(path)?;
-    let mut save = match version {
-        SEGMENTS_FORMAT_VERSION.. => read_segmented(&bytes, &file)?,
+    let opened = open_save_file(path)?;
+    let version = opened.version;
+    if version >= SEGMENTS_FORMAT_VERSION {
+        let save = read_segmented(opened.reader, opened.length, &file)?;
+        return Ok(from_its_folder(save, path));
+    }
+    let bytes = opened.into_bytes(path)?;
+    let save = match version {
         FRAMED_FORMAT_VERSION.. => {
             let (header, body) = unframe(&bytes, &file)?;
             let body = decode(body, version).map_err(|error| SaveError::Damaged {
@@ -319,6 +325,11 @@ fn read(path: &Path) -> Result<SaveRecord, SaveError> {
             }
         }
     };
+    Ok(from_its_folder(save, path))
+}
+
+/// `save` with the relative paths in it taken from the folder of its file `path`.
+fn from_its_folder(mut save: SaveRecord, path: &Path) -> SaveRecord {
     let folder = match path.parent() {
         Some(parent) if !parent.as_os_str().is_empty() => parent.to_path_buf(),
         _ => PathBuf::from("."),
@@ -332,5 +343,5 @@ fn read(path: &Path) -> Result<SaveRecord, SaveError> {
     };
     save.scenario = map_paths(&save.scenario, from_folder);
     save.run_folder = save.run_folder.as_deref().map(from_folder);
-    Ok(save)
+    save
 }

@@ -61,34 +61,55 @@ impl std::fmt::Display for TornTail {
     }
 }
 
-/// The complete segments' payloads, in order, and the cut one after them, if any.
-#[derive(Debug)]
-pub struct Segments<'a> {
-    pub payloads: Vec<&'a [u8]>,
-    pub torn: Option<TornTail>,
+/// The segments of a save read one at a time from the bytes after its head, so that a
+/// load holds one payload at a time rather than the whole file (a million-episode save is
+/// a gigabyte: read whole, it was on top of the state decoded from it, issue 20).
+pub struct SegmentReader<R> {
+    source: R,
+    /// Bytes after the head not read yet (a payload longer than this is cut, never
+    /// allocated).
+    remaining: u64,
+    /// Where the next segment starts, bytes after the head.
+    at: usize,
+    /// Segments read whole.
+    read: usize,
+    /// The cut segment the reader stopped at, if it did.
+    torn: Option<TornTail>,
 }
 
-/// Splits the bytes after a format-6 head into segments. A cut base is an error (there is
-/// no state before it); a cut later segment is a [`TornTail`].
-pub fn segments(bytes: &[u8]) -> Result<Segments<'_>, String> {
-    let mut payloads = Vec::new();
-    let mut at = 0;
-    while at < bytes.len() {
-        let segment = payloads.len();
-        let rest = &bytes[at..];
-        let torn = |expected: Option<usize>| TornTail {
-            segment,
-            offset: at,
-            present: rest.len(),
-            expected,
-        };
-        if rest.len() < FRAME_BYTES {
-            if !MAGIC.starts_with(&rest[..rest.len().min(4)]) {
+impl<R: std::io::Read> SegmentReader<R> {
+    /// A reader of the `length` bytes of `source` after a format-6 head.
+    pub fn new(source: R, length: u64) -> Self {
+        Self {
+            source,
+            remaining: length,
+            at: 0,
+            read: 0,
+            torn: None,
+        }
+    }
+
+    /// The next whole segment's payload, its checksum checked; `None` at the end, or at a
+    /// cut last segment ([`SegmentReader::torn`]). A cut base is an error (there is no
+    /// state before it), and so is any byte after the frames that is not the start of one.
+    pub fn next_payload(&mut self) -> Result<Option<Vec<u8>>, String> {
+        if self.torn.is_some() || self.remaining == 0 {
+            return if self.read == 0 {
+                Err("no segment follows the head: truncated".to_string())
+            } else {
+                Ok(None)
+            };
+        }
+        let segment = self.read;
+        let mut frame = [0u8; FRAME_BYTES];
+        let present = self.fill(&mut frame)?;
+        if present < FRAME_BYTES {
+            if !MAGIC.starts_with(&frame[..present.min(4)]) {
                 return Err(format!("segment {segment}: not a segment frame"));
             }
-            return cut_or_torn(payloads, torn(None));
+            return self.cut(present, None);
         }
-        let (head, own) = rest[..FRAME_BYTES].split_at(16);
+        let (head, own) = frame.split_at(16);
         if &head[..4] != MAGIC {
             return Err(format!("segment {segment}: not a segment frame"));
         }
@@ -99,30 +120,72 @@ pub fn segments(bytes: &[u8]) -> Result<Segments<'_>, String> {
         }
         let length = le_u64(&head[4..12]);
         let payload_crc = le_u32(&head[12..16]);
-        let available = (rest.len() - FRAME_BYTES) as u64;
-        if length > available {
+        if length > self.remaining {
             let expected = usize::try_from(length)
                 .ok()
                 .and_then(|l| l.checked_add(FRAME_BYTES));
-            return cut_or_torn(payloads, torn(expected));
+            return self.cut(FRAME_BYTES + self.remaining as usize, expected);
         }
-        let payload = &rest[FRAME_BYTES..FRAME_BYTES + length as usize];
-        let found = crc32(payload);
+        // At most the file's own length, which the loader bounds.
+        let mut payload = vec![0u8; length as usize];
+        if self.fill(&mut payload)? < payload.len() {
+            return Err(format!(
+                "segment {segment}: the file ended while it was read"
+            ));
+        }
+        let found = crc32(&payload);
         if found != payload_crc {
             return Err(format!(
                 "segment {segment}: its checksum is {found:08x}, its frame says {payload_crc:08x} (the segment was changed or damaged)"
             ));
         }
-        payloads.push(payload);
-        at += FRAME_BYTES + payload.len();
+        self.read += 1;
+        self.at += FRAME_BYTES + payload.len();
+        Ok(Some(payload))
     }
-    if payloads.is_empty() {
-        return Err("no segment follows the head: truncated".to_string());
+
+    /// The cut segment the reader stopped at, once [`SegmentReader::next_payload`] gave
+    /// `None`.
+    pub fn torn(&self) -> Option<&TornTail> {
+        self.torn.as_ref()
     }
-    Ok(Segments {
-        payloads,
-        torn: None,
-    })
+
+    /// Reads into `buffer` as far as the bytes go (no further than `remaining`); the count
+    /// read.
+    fn fill(&mut self, buffer: &mut [u8]) -> Result<usize, String> {
+        let wanted = buffer
+            .len()
+            .min(usize::try_from(self.remaining).unwrap_or(usize::MAX));
+        let mut filled = 0;
+        while filled < wanted {
+            match self.source.read(&mut buffer[filled..wanted]) {
+                Ok(0) => break,
+                Ok(n) => filled += n,
+                Err(error) if error.kind() == std::io::ErrorKind::Interrupted => {}
+                Err(error) => return Err(format!("segment {}: {error}", self.read)),
+            }
+        }
+        self.remaining -= filled as u64;
+        Ok(filled)
+    }
+
+    /// The segment being read is cut, `present` of its bytes there: the end of an
+    /// interrupted append, unless it is the base.
+    fn cut(&mut self, present: usize, expected: Option<usize>) -> Result<Option<Vec<u8>>, String> {
+        if self.read == 0 {
+            return Err(format!(
+                "truncated: the base segment has {present} of its {} bytes",
+                expected.map_or_else(|| "(unknown)".to_string(), |e| e.to_string())
+            ));
+        }
+        self.torn = Some(TornTail {
+            segment: self.read,
+            offset: self.at,
+            present,
+            expected,
+        });
+        Ok(None)
+    }
 }
 
 /// The little-endian number in the first 4 bytes of `bytes`.
@@ -139,25 +202,19 @@ fn le_u64(bytes: &[u8]) -> u64 {
     u64::from_le_bytes(number)
 }
 
-/// A cut segment: the end of an interrupted append, unless it is the base.
-fn cut_or_torn(payloads: Vec<&[u8]>, torn: TornTail) -> Result<Segments<'_>, String> {
-    if payloads.is_empty() {
-        return Err(format!(
-            "truncated: the base segment has {} of its {} bytes",
-            torn.present,
-            torn.expected
-                .map_or_else(|| "(unknown)".to_string(), |e| e.to_string())
-        ));
-    }
-    Ok(Segments {
-        payloads,
-        torn: Some(torn),
-    })
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Every whole payload of `bytes` and the cut segment after them, or the first error.
+    fn segments(bytes: &[u8]) -> Result<(Vec<Vec<u8>>, Option<TornTail>), String> {
+        let mut reader = SegmentReader::new(bytes, bytes.len() as u64);
+        let mut payloads = Vec::new();
+        while let Some(payload) = reader.next_payload()? {
+            payloads.push(payload);
+        }
+        Ok((payloads, reader.torn().cloned()))
+    }
 
     fn file(payloads: &[&[u8]]) -> Vec<u8> {
         let mut bytes = Vec::new();
@@ -171,9 +228,9 @@ mod tests {
     #[test]
     fn whole_segments_read_back_in_order() {
         let bytes = file(&[b"base", b"", b"third"]);
-        let read = segments(&bytes).unwrap();
-        assert_eq!(read.payloads, vec![&b"base"[..], b"", b"third"]);
-        assert_eq!(read.torn, None);
+        let (payloads, torn) = segments(&bytes).unwrap();
+        assert_eq!(payloads, vec![b"base".to_vec(), vec![], b"third".to_vec()]);
+        assert_eq!(torn, None);
     }
 
     #[test]
@@ -181,9 +238,9 @@ mod tests {
         let bytes = file(&[b"base payload", b"the appended one"]);
         let base_end = FRAME_BYTES + 12;
         for cut in base_end + 1..bytes.len() {
-            let read = segments(&bytes[..cut]).unwrap();
-            assert_eq!(read.payloads, vec![&b"base payload"[..]], "cut at {cut}");
-            let torn = read.torn.unwrap();
+            let (payloads, torn) = segments(&bytes[..cut]).unwrap();
+            assert_eq!(payloads, vec![b"base payload".to_vec()], "cut at {cut}");
+            let torn = torn.unwrap();
             assert_eq!((torn.segment, torn.offset), (1, base_end));
             assert_eq!(torn.present, cut - base_end);
         }

@@ -6,6 +6,8 @@
 //! twice is refused. A cut last segment is the end of an append that did not finish: the
 //! save is what the segments before it hold, and the record says so.
 
+use std::io::{BufRead, Read};
+
 use crate::learner::{LearnerRecord, MemoryRecord};
 use crate::session::save::postcard_body::{DecodedSegment, decode_segment};
 use crate::session::save::save_check_error::SaveCheckError;
@@ -13,38 +15,34 @@ use crate::session::save::save_error::SaveError;
 use crate::session::save::save_frame::{SEGMENTS_SEPARATOR, split_head};
 use crate::session::save::save_head::SaveHead;
 use crate::session::save::save_record::{SaveRecord, SegmentLayout};
-use crate::session::save::segment_frame::FRAME_BYTES;
-use crate::session::save::segment_frame::segments;
+use crate::session::save::segment_frame::{FRAME_BYTES, SegmentReader};
 
-/// The save a format-6 file holds, not checked against its world (its trees are checked
-/// before points are added to them).
-pub fn read_segmented(bytes: &[u8], file: &str) -> Result<SaveRecord, SaveError> {
+/// The most bytes a format-6 head may have (a scenario's RON and the files it names): far
+/// above any real one, and a bound on what is read looking for its separator line.
+const MAX_HEAD_BYTES: u64 = 64 << 20;
+
+/// The save a format-6 file of `length` bytes holds, read from `source` at its first byte,
+/// one segment at a time; not checked against its world (its trees are checked before
+/// points are added to them).
+pub fn read_segmented(
+    mut source: impl BufRead,
+    length: u64,
+    file: &str,
+) -> Result<SaveRecord, SaveError> {
     let damaged = |reason: String| SaveError::Damaged {
         file: file.to_string(),
         reason,
     };
-    let (head, rest): (SaveHead, _) = split_head(bytes, SEGMENTS_SEPARATOR, file)?;
-    let found = segments(rest).map_err(damaged)?;
-    let head_bytes = (bytes.len() - rest.len()) as u64;
-    let complete: u64 = found
-        .payloads
-        .iter()
-        .map(|p| (FRAME_BYTES + p.len()) as u64)
-        .sum();
-    let layout = SegmentLayout {
-        length: head_bytes + complete,
-        base_bytes: head_bytes
-            + found
-                .payloads
-                .first()
-                .map_or(0, |p| (FRAME_BYTES + p.len()) as u64),
-        file_bytes: bytes.len() as u64,
-    };
-    let mut payloads = found.payloads.iter().enumerate();
-    let Some((_, base)) = payloads.next() else {
+    let head_bytes = read_head(&mut source, file)?;
+    let (head, _): (SaveHead, _) = split_head(&head_bytes, SEGMENTS_SEPARATOR, file)?;
+    let head_length = head_bytes.len() as u64;
+    drop(head_bytes);
+    let mut reader = SegmentReader::new(source, length.saturating_sub(head_length));
+    let Some(base) = reader.next_payload().map_err(damaged)? else {
         return Err(damaged("no segment follows the head".to_string()));
     };
-    let base = decode(base, 0).map_err(damaged)?;
+    let base_bytes = head_length + (FRAME_BYTES + base.len()) as u64;
+    let base = decode(&base, 0).map_err(damaged)?;
     if base.first_episode != 0 || base.first_evaluation != 0 {
         return Err(damaged(
             "segment 0 does not start at episode 0 and evaluation 0".to_string(),
@@ -91,16 +89,47 @@ pub fn read_segmented(bytes: &[u8], file: &str) -> Result<SaveRecord, SaveError>
             pending: base.pending,
             inbox: base.inbox,
         },
-        torn: found.torn,
-        layout: Some(layout),
+        torn: None,
+        layout: None,
         sources: head.sources,
     };
-    for (number, payload) in payloads {
-        let segment = decode(payload, number).map_err(damaged)?;
+    let mut complete = base_bytes;
+    let mut number = 1;
+    while let Some(payload) = reader.next_payload().map_err(damaged)? {
+        complete += (FRAME_BYTES + payload.len()) as u64;
+        let segment = decode(&payload, number).map_err(damaged)?;
+        drop(payload);
         add_segment(&mut record, segment)
             .map_err(|reason| damaged(format!("segment {number}: {reason}")))?;
+        number += 1;
     }
+    record.torn = reader.torn().cloned();
+    record.layout = Some(SegmentLayout {
+        length: complete,
+        base_bytes,
+        file_bytes: length,
+    });
     Ok(record)
+}
+
+/// The head's bytes, through its separator line: read a line at a time, at most
+/// [`MAX_HEAD_BYTES`] of them.
+fn read_head(source: &mut impl BufRead, file: &str) -> Result<Vec<u8>, SaveError> {
+    let mut head = Vec::new();
+    let mut bounded = source.take(MAX_HEAD_BYTES);
+    loop {
+        let start = head.len();
+        let read = bounded
+            .read_until(b'\n', &mut head)
+            .map_err(|source| SaveError::Read {
+                file: file.to_string(),
+                source,
+            })?;
+        if head[start..].starts_with(SEGMENTS_SEPARATOR.as_bytes()) || read == 0 {
+            // At the separator line, or at the end (which `split_head` reports).
+            return Ok(head);
+        }
+    }
 }
 
 fn decode(payload: &[u8], number: usize) -> Result<DecodedSegment, String> {
