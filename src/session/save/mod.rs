@@ -7,7 +7,7 @@
 //! Formats 3 to 5 (one postcard body, `save_header`) and 2 (all RON, `legacy_save`) are
 //! still read. A format-6 head lists the files the world, teachers and benchmark were
 //! read from with their digests (`source_digest`, `file_digest`); a load refuses a changed
-//! one unless told to accept it (`source_change`).
+//! one unless told to accept it (`source_change`). A resume loads through `load_options`.
 //!
 //! May import: the session (the state it encodes), `learner`, `eval` and below. Never `run`
 //! or a front end: who writes a save is the caller's business, what a save is is ours.
@@ -21,6 +21,7 @@ pub mod file_digest;
 mod history_check;
 mod interest_check;
 pub mod legacy_save;
+pub mod load_options;
 mod memory_check;
 pub mod output_marks;
 pub mod postcard_body;
@@ -45,13 +46,13 @@ pub mod write_error;
 
 pub use encoded_save::{EncodedSave, SAVE_FORMAT_VERSION};
 pub use file_digest::FileDigest;
+pub use load_options::{LoadOptions, Restored, load, load_with};
 pub use output_marks::OutputMarks;
 pub use save_check_error::SaveCheckError;
 pub use save_error::SaveError;
 pub use save_header::SaveHeader;
 pub use save_io::{
-    LoadOptions, Restored, SaveSummary, inspect, inspect_with, load, load_with, read_header,
-    read_unchecked, save, save_bytes,
+    SaveSummary, inspect, inspect_with, read_header, read_unchecked, save, save_bytes,
 };
 pub use save_record::SaveRecord;
 pub use save_world::SaveWorld;

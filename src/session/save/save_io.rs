@@ -3,7 +3,8 @@
 //! ([`crate::session::save::segment_frame`]); written by a [`SaveWriter`], under a lock,
 //! whole and atomically or by appending. Formats 3 to 5 (a RON header and one postcard
 //! body) and format 2 (all RON) are still read; 2 and 3 resume in the waiting protocol
-//! they were made in. The indices are rebuilt from the episodes on load.
+//! they were made in. The indices are rebuilt from the episodes on load; the load that
+//! runs a save is `load_options`'s, on the reading here.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -20,49 +21,18 @@ use crate::session::save::save_error::SaveError;
 use crate::session::save::save_file::read_save_file;
 use crate::session::save::save_frame::unframe;
 use crate::session::save::save_header::SaveHeader;
-use crate::session::save::save_record::{SaveRecord, SegmentLayout};
-use crate::session::save::save_world::SaveWorld;
+use crate::session::save::save_record::SaveRecord;
 use crate::session::save::save_worlds::SaveWorlds;
 use crate::session::save::save_writer::SaveWriter;
 use crate::session::save::segment_frame::TornTail;
 use crate::session::save::segmented_save::read_segmented;
-use crate::session::save::source_change::{
-    SourceChange, changed_sources, refuse_changes, unrecorded_sources,
-};
+use crate::session::save::source_change::{SourceChange, changed_sources};
 use crate::session::scenario::Scenario;
 use crate::session::session::Session;
 
 use crate::learner::LEGACY_MIMICRY_NOISE;
 use crate::session::save::encoded_save::{MIMICRY_NOISE_FORMAT_VERSION, SEGMENTS_FORMAT_VERSION};
 use crate::session::save::save_header::last_errors;
-
-/// A loaded save: the restored session and what the run that wrote it recorded.
-pub struct Restored {
-    /// The session, ready to step.
-    pub session: Session,
-    /// The run folder recorded in the save, if it came from a headless run.
-    pub run_folder: Option<PathBuf>,
-    /// Where the run's outputs stood at the save (format 3 only).
-    pub outputs: Option<OutputMarks>,
-    /// The format version read.
-    pub format_version: u32,
-    /// The cut segment set aside at the save's end: an autosave interrupted, so the save
-    /// is the one before it (to be said to the person resuming).
-    pub torn: Option<TornTail>,
-    /// How a format-6 file was laid out, for the writer of a plain resume to append to.
-    pub layout: Option<SegmentLayout>,
-    /// The source files changed since the save, accepted by [`LoadOptions`] (to be said to
-    /// the person resuming, and recorded in the run's summary).
-    pub changed_sources: Vec<SourceChange>,
-}
-
-/// How [`load_with`] loads.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct LoadOptions {
-    /// Carry on when a file the world, teachers or benchmark were read from changed since
-    /// the save (else refused): the person knows, and the run records it.
-    pub accept_changed: bool,
-}
 
 /// What `sgim inspect` shows.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -118,51 +88,9 @@ pub fn save(session: &Session, path: &Path, run_folder: Option<&Path>) -> Result
     writer.write(&bytes)
 }
 
-/// Loads a save of either format, checks it against the world of its scenario and
-/// restores its session; a file that world was built from and that changed since the save
-/// is refused ([`load_with`] can accept it).
-pub fn load(path: &Path) -> Result<Restored, SaveError> {
-    load_with(path, LoadOptions::default())
-}
-
-/// [`load`] as `options` say. The recorded files are compared with the files as they are
-/// before anything is built (a file gone is named, not met as a URDF that cannot be read),
-/// and the files the new session read with the record after.
-pub fn load_with(path: &Path, options: LoadOptions) -> Result<Restored, SaveError> {
-    let file = path.display().to_string();
-    let mut save = read(path)?;
-    save.scenario.source = file.clone();
-    check_settings(&save.scenario, &file)?;
-    let mut changes = save
-        .sources
-        .as_deref()
-        .map(changed_sources)
-        .unwrap_or_default();
-    refuse_changes(&changes, options.accept_changed, &file)?;
-    let session = Session::new(save.scenario.clone()).map_err(|source| SaveError::Scenario {
-        file: file.clone(),
-        source: Box::new(source),
-    })?;
-    if let Some(recorded) = &save.sources {
-        let unrecorded = unrecorded_sources(recorded, session.sources());
-        refuse_changes(&unrecorded, options.accept_changed, &file)?;
-        changes.extend(unrecorded);
-    }
-    check_save(&save, &SaveWorld::of(&session), &file)?;
-    let state = save.state.into_state(save.scenario.learner.inverse);
-    Ok(Restored {
-        session: session.with_restored(state, save.evaluations, save.budget),
-        run_folder: save.run_folder,
-        outputs: save.outputs,
-        format_version: save.format_version,
-        torn: save.torn,
-        layout: save.layout,
-        changed_sources: changes,
-    })
-}
-
 /// Reads a save of either format without checking its content against a world: for tools
-/// and tests that examine or edit a save as plain data. Use [`load`] to run it.
+/// and tests that examine or edit a save as plain data. Use
+/// [`load`](crate::session::save::load) to run it.
 pub fn read_unchecked(path: &Path) -> Result<SaveRecord, SaveError> {
     read(path)
 }
@@ -197,7 +125,8 @@ pub fn read_header(path: &Path) -> Result<SaveHeader, SaveError> {
     }
 }
 
-/// Summarises a save without restoring it (checked as [`load`] checks it).
+/// Summarises a save without restoring it (checked as
+/// [`load`](crate::session::save::load) checks it).
 pub fn inspect(path: &Path) -> Result<SaveSummary, SaveError> {
     inspect_with(path, &mut SaveWorlds::default())
 }
@@ -269,7 +198,7 @@ fn older_protocol(mut scenario: Scenario, version: u32) -> Scenario {
 
 /// Reads and checks a save of either format; relative paths in it are taken from the
 /// save's own folder.
-fn read(path: &Path) -> Result<SaveRecord, SaveError> {
+pub(super) fn read(path: &Path) -> Result<SaveRecord, SaveError> {
     let file = path.display().to_string();
     let (bytes, version) = read_save_file(path)?;
     let mut save = match version {
