@@ -445,7 +445,8 @@ pub struct ResumeArgs {
     /// (its URDF and meshes, a benchmark CSV, a demonstration folder) changed since the
     /// save: without it the resume is refused naming the file, and nothing is written.
     /// With it, each changed file is warned about, the run's summary.json lists them
-    /// (`accepted_changes`) and the next save records the files as they are now.
+    /// (`accepted_changes`) and the next save records the files as they are now, and the
+    /// changes too: every later summary of the run (or of a branch of it) lists them.
     #[arg(long)]
     pub accept_changed: bool,
 }

@@ -149,7 +149,7 @@ pub fn prepare_resume(run: ResumeRun<'_>) -> Result<PreparedRun, PrepareError> {
             episodes: done,
             seed: run.seed,
         }),
-        accepted_changes: changed_sources.clone(),
+        accepted_changes: session.accepted_changes().to_vec(),
     };
     let converted = format_version < SAVE_FORMAT_VERSION;
     let continued = matches!(start, OutputStart::Continue(_));
@@ -177,8 +177,6 @@ pub fn prepare_resume(run: ResumeRun<'_>) -> Result<PreparedRun, PrepareError> {
     })
 }
 
-/// Where the resumed run writes: a branch into its new save and folder, from scratch; a
-/// plain resume into the save itself and its folder, continuing the outputs where the save
 /// The budget of a resume given `--episodes N`: N past the episodes saved, within
 /// [`crate::range::MAX_EPISODES`].
 fn set_budget(run: &ResumeRun<'_>, session: &mut Session, done: usize) -> Result<(), PrepareError> {
@@ -225,6 +223,8 @@ fn adopt_loaded(
     );
 }
 
+/// Where the resumed run writes: a branch into its new save and folder, from scratch; a
+/// plain resume into the save itself and its folder, continuing the outputs where the save
 /// left them when they are still there.
 fn destination(
     run: &ResumeRun<'_>,

@@ -1,7 +1,8 @@
 //! Where a run comes from beyond its scenario: the operator script that taught it, for
 //! a branch the save it continued, and for a resume told `--accept-changed` the files of
-//! its world that changed since the save (issue 21, class 7). `summary.json` records it, so that `sgim report` tells
-//! the arms of a "what if" comparison apart (one learner, taught two ways, from one save).
+//! its world that changed since a save (issue 21, class 7), at this resume or an earlier
+//! one of its history. `summary.json` records it, so that `sgim report` tells the arms of
+//! a "what if" comparison apart (one learner, taught two ways, from one save).
 
 use serde::{Deserialize, Serialize};
 
@@ -27,9 +28,10 @@ pub struct RunProvenance {
     /// For a branch, the save it continued.
     #[serde(default)]
     pub branched_from: Option<BranchOrigin>,
-    /// The files the world, teachers or benchmark were built from that changed since the
+    /// The files the world, teachers or benchmark were built from that changed since a
     /// save this run resumed, carried on with because the person said so: the run's
-    /// results after the save come from another world than those before it.
+    /// results after it come from another world than those before it. Every resume's,
+    /// oldest first, carried by the save, so a later resume still lists them.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub accepted_changes: Vec<SourceChange>,
 }

@@ -7,6 +7,7 @@ use crate::learner::{
     AnswerError, FiledRequest, InboxEvent, Learner, LearnerState, LearnerStep, OperatorAnswer,
     OperatorRequest,
 };
+use crate::session::save::source_change::SourceChange;
 use crate::session::save::source_digest::SourceDigest;
 use crate::session::scenario::{EvaluationMode, Scenario, WorldSettings};
 use crate::session::session_error::SessionError;
@@ -36,6 +37,7 @@ pub struct Session {
     evaluations: Vec<Evaluation>,
     budget: usize,
     sources: Vec<SourceDigest>,
+    accepted_changes: Vec<SourceChange>,
 }
 
 impl Session {
@@ -79,6 +81,7 @@ impl Session {
             evaluations: Vec::new(),
             budget,
             sources,
+            accepted_changes: Vec::new(),
         })
     }
 
@@ -233,6 +236,20 @@ impl Session {
     /// whether the world it would build is the one this session learned in.
     pub fn sources(&self) -> &[SourceDigest] {
         &self.sources
+    }
+
+    /// The source files found changed, and carried on with, at the resumes of this
+    /// session's history, oldest first (none for a fresh session): its results after each
+    /// come from another world than those before, which every later save and summary
+    /// must still say, though [`Self::sources`] then records the files as they are.
+    pub fn accepted_changes(&self) -> &[SourceChange] {
+        &self.accepted_changes
+    }
+
+    /// This session with `changes` as the changes accepted in its history.
+    pub fn with_accepted_changes(mut self, changes: Vec<SourceChange>) -> Self {
+        self.accepted_changes = changes;
+        self
     }
 
     /// Every evaluation so far.

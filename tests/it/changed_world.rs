@@ -1,8 +1,9 @@
 //! A resumed world that changed (issue 21, class 7): a save records the length and CRC-32
 //! of every file its world, teachers and benchmark were read from, and a resume refuses a
 //! file edited, replaced or gone since, naming it and writing nothing, unless told
-//! `--accept-changed` (then it warns, `summary.json` lists the changes and the next save
-//! records the files as they are). Every test runs the binary in a temporary folder.
+//! `--accept-changed` (then it warns, `summary.json` lists the changes, the next save
+//! records the files as they are and carries the changes to every later summary). Every
+//! test runs the binary in a temporary folder.
 
 use crate::common;
 
@@ -135,14 +136,63 @@ fn an_edited_urdf_is_refused_naming_it_unless_accepted() {
         std::fs::metadata(&urdf).unwrap().len()
     );
 
-    // The save now records the URDF as it is: the next resume needs no flag.
+    // The save now records the URDF as it is: the next resume needs no flag, and its
+    // summary still says that the run's world changed.
     let output = ok(resume(&run, &[]));
     assert!(
         !String::from_utf8_lossy(&output.stderr).contains("changed world"),
         "{}",
         String::from_utf8_lossy(&output.stderr)
     );
-    assert!(summary(&run).get("accepted_changes").is_none());
+    assert_eq!(summary(&run)["accepted_changes"].as_array(), Some(accepted));
+}
+
+/// The bug: the change accepted at one resume was in that resume's `summary.json` only;
+/// the next plain resume rewrote the summary without it, and the record that the run's
+/// world changed was lost. The save carries it, so every later summary lists every change
+/// accepted in the run's history, oldest first.
+#[test]
+fn accepted_changes_are_still_listed_after_later_plain_resumes() {
+    let (run, urdf, _, benchmark) = saved_run();
+    let text = std::fs::read_to_string(&urdf).unwrap();
+    std::fs::write(&urdf, text.replace("0.084 0.07 0.094", "0.084 0.07 0.124")).unwrap();
+    ok(resume(&run, &["--accept-changed"]));
+    let first = summary(&run)["accepted_changes"].clone();
+    assert_eq!(first.as_array().map(Vec::len), Some(1), "{first}");
+    let head = String::from_utf8_lossy(&std::fs::read(&run.save).unwrap()).into_owned();
+    assert!(head.contains("accepted_changes"), "{head}");
+
+    ok(resume(&run, &[]));
+    assert_eq!(summary(&run)["accepted_changes"], first);
+    assert_eq!(summary(&run)["episodes"], 40);
+
+    // A second change, accepted at a later resume, comes after the first.
+    let text = std::fs::read_to_string(&benchmark).unwrap();
+    std::fs::write(&benchmark, text.replace("omega0,0.1,", "omega0,0.3,")).unwrap();
+    ok(resume(&run, &["--accept-changed"]));
+    ok(resume(&run, &[]));
+    let both = summary(&run)["accepted_changes"].clone();
+    let both = both.as_array().expect("accepted_changes listed");
+    assert_eq!(both.len(), 2, "{both:?}");
+    assert_eq!(both[0], first[0]);
+    assert_eq!(both[1]["file"], benchmark.display().to_string());
+    assert_eq!(summary(&run)["episodes"], 60);
+
+    // A branch continues the same history, so it lists them too.
+    let branch = run.dir.path().join("branch.save");
+    let branch_out = run.dir.path().join("branch");
+    ok(resume(
+        &run,
+        &[
+            "--save",
+            branch.to_str().unwrap(),
+            "--out",
+            branch_out.to_str().unwrap(),
+        ],
+    ));
+    let branch_summary: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(branch_out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(branch_summary["accepted_changes"].as_array(), Some(both));
 }
 
 #[test]

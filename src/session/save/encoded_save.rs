@@ -23,6 +23,7 @@ use crate::session::save::save_head::SaveHead;
 use crate::session::save::save_mark::SaveMark;
 use crate::session::save::save_record::SaveRecord;
 use crate::session::save::segment_frame::{FRAME_BYTES, frame};
+use crate::session::save::source_change::SourceChange;
 use crate::session::save::source_digest::SourceDigest;
 use crate::session::scenario::{Scenario, WorldSettings};
 use crate::session::session::Session;
@@ -93,6 +94,7 @@ impl EncodedSave {
                 run_folder,
                 outputs,
                 sources: Some(session.sources()),
+                accepted_changes: session.accepted_changes(),
             },
             file,
             mark,
@@ -118,6 +120,7 @@ impl EncodedSave {
                 run_folder: record.run_folder.as_deref(),
                 outputs: &record.outputs.clone().unwrap_or_default(),
                 sources: record.sources.as_deref(),
+                accepted_changes: &record.accepted_changes,
             },
             file,
             None,
@@ -165,6 +168,7 @@ impl EncodedSave {
             run_folder: parts.run_folder.map(absolute),
             base_episodes: parts.episodes.len(),
             sources: parts.sources.map(<[SourceDigest]>::to_vec),
+            accepted_changes: parts.accepted_changes.to_vec(),
         };
         Ok(Self {
             head: Some(head),
@@ -250,6 +254,7 @@ struct Parts<'a> {
     run_folder: Option<&'a Path>,
     outputs: &'a OutputMarks,
     sources: Option<&'a [SourceDigest]>,
+    accepted_changes: &'a [SourceChange],
 }
 
 impl Parts<'_> {

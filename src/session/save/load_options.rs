@@ -42,7 +42,8 @@ pub struct Restored {
     /// How a format-6 file was laid out, for the writer of a plain resume to append to.
     pub layout: Option<SegmentLayout>,
     /// The source files changed since the save, accepted by [`LoadOptions`] (to be said to
-    /// the person resuming, and recorded in the run's summary).
+    /// the person resuming); the session's [`Session::accepted_changes`] has them after
+    /// those of earlier resumes, for the run's summary.
     pub changed_sources: Vec<SourceChange>,
 }
 
@@ -78,8 +79,14 @@ pub fn load_with(path: &Path, options: LoadOptions) -> Result<Restored, SaveErro
     }
     check_save(&save, &SaveWorld::of(&session), &file)?;
     let state = save.state.into_state(save.scenario.learner.inverse);
+    // The history's accepted changes, then this resume's: the save's `sources` will record
+    // the files as they are, and this list what they were before.
+    let mut accepted = save.accepted_changes;
+    accepted.extend(changes.iter().cloned());
     Ok(Restored {
-        session: session.with_restored(state, save.evaluations, save.budget),
+        session: session
+            .with_restored(state, save.evaluations, save.budget)
+            .with_accepted_changes(accepted),
         run_folder: save.run_folder,
         outputs: save.outputs,
         format_version: save.format_version,

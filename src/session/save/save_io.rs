@@ -230,6 +230,7 @@ pub(super) fn read(path: &Path) -> Result<SaveRecord, SaveError> {
                 torn: None,
                 layout: None,
                 sources: None,
+                accepted_changes: Vec::new(),
             }
         }
         _ => {
@@ -245,6 +246,7 @@ pub(super) fn read(path: &Path) -> Result<SaveRecord, SaveError> {
                 torn: None,
                 layout: None,
                 sources: None,
+                accepted_changes: Vec::new(),
             }
         }
     };

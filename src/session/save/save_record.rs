@@ -8,6 +8,7 @@ use crate::eval::evaluation::Evaluation;
 use crate::learner::LearnerRecord;
 use crate::session::save::output_marks::OutputMarks;
 use crate::session::save::segment_frame::TornTail;
+use crate::session::save::source_change::SourceChange;
 use crate::session::save::source_digest::SourceDigest;
 use crate::session::scenario::Scenario;
 
@@ -32,6 +33,9 @@ pub struct SaveRecord {
     /// The files the session was built from, as the save recorded them (format 6 only;
     /// `None` when not recorded, and then not checked).
     pub sources: Option<Vec<SourceDigest>>,
+    /// The changes of source files accepted at earlier resumes (format 6 only; none
+    /// before they were recorded).
+    pub accepted_changes: Vec<SourceChange>,
     /// How a format-6 file is laid out, for a writer that appends to it.
     pub layout: Option<SegmentLayout>,
 }

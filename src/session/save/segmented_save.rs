@@ -25,21 +25,7 @@ pub fn read_segmented(bytes: &[u8], file: &str) -> Result<SaveRecord, SaveError>
     };
     let (head, rest): (SaveHead, _) = split_head(bytes, SEGMENTS_SEPARATOR, file)?;
     let found = segments(rest).map_err(damaged)?;
-    let head_bytes = (bytes.len() - rest.len()) as u64;
-    let complete: u64 = found
-        .payloads
-        .iter()
-        .map(|p| (FRAME_BYTES + p.len()) as u64)
-        .sum();
-    let layout = SegmentLayout {
-        length: head_bytes + complete,
-        base_bytes: head_bytes
-            + found
-                .payloads
-                .first()
-                .map_or(0, |p| (FRAME_BYTES + p.len()) as u64),
-        file_bytes: bytes.len() as u64,
-    };
+    let layout = layout_of(bytes.len(), rest.len(), &found.payloads);
     let mut payloads = found.payloads.iter().enumerate();
     let Some((_, base)) = payloads.next() else {
         return Err(damaged("no segment follows the head".to_string()));
@@ -94,6 +80,7 @@ pub fn read_segmented(bytes: &[u8], file: &str) -> Result<SaveRecord, SaveError>
         torn: found.torn,
         layout: Some(layout),
         sources: head.sources,
+        accepted_changes: head.accepted_changes,
     };
     for (number, payload) in payloads {
         let segment = decode(payload, number).map_err(damaged)?;
@@ -101,6 +88,18 @@ pub fn read_segmented(bytes: &[u8], file: &str) -> Result<SaveRecord, SaveError>
             .map_err(|reason| damaged(format!("segment {number}: {reason}")))?;
     }
     Ok(record)
+}
+
+/// The layout of a file of `file_bytes` whose segments (`rest_bytes` of it, after the
+/// head) hold the complete `payloads` (a cut one after them excluded).
+fn layout_of(file_bytes: usize, rest_bytes: usize, payloads: &[&[u8]]) -> SegmentLayout {
+    let head_bytes = (file_bytes - rest_bytes) as u64;
+    let framed = |payload: &&[u8]| (FRAME_BYTES + payload.len()) as u64;
+    SegmentLayout {
+        length: head_bytes + payloads.iter().map(framed).sum::<u64>(),
+        base_bytes: head_bytes + payloads.first().map_or(0, framed),
+        file_bytes: file_bytes as u64,
+    }
 }
 
 fn decode(payload: &[u8], number: usize) -> Result<DecodedSegment, String> {
