@@ -28,6 +28,7 @@ mod mimicry;
 mod own_arm;
 mod own_files;
 mod partial_benchmark;
+mod relative_world_paths;
 mod report_claims;
 mod report_inputs;
 mod run;

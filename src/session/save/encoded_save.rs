@@ -282,13 +282,21 @@ impl Parts<'_> {
     }
 }
 
-/// The scenario with `change` applied to its file paths (URDF, benchmark).
+/// The scenario with `change` applied to its file paths: the URDF, the demonstration
+/// folder, the package folders and the benchmark, every path the world is read from (the
+/// demonstration and package folders were left as given, so a save made from a relative
+/// scenario path named them relative to the working folder of its run, and a resume from
+/// another one did not find them).
 pub(crate) fn map_paths(scenario: &Scenario, change: impl Fn(&Path) -> PathBuf) -> Scenario {
     let mut scenario = scenario.clone();
-    if let WorldSettings::Arm(settings) = &mut scenario.world
-        && let Some(urdf) = settings.urdf.as_mut()
-    {
-        *urdf = change(urdf);
+    if let WorldSettings::Arm(settings) = &mut scenario.world {
+        for path in [settings.urdf.as_mut(), settings.demos.as_mut()]
+            .into_iter()
+            .flatten()
+            .chain(settings.package_paths.iter_mut())
+        {
+            *path = change(path);
+        }
     }
     if let Some(benchmark) = scenario.evaluation.benchmark.as_mut() {
         *benchmark = change(benchmark);
