@@ -252,14 +252,22 @@ pub fn episode_count<'de, D: Deserializer<'de>>(deserializer: D) -> Result<usize
     }
 }
 
-/// Benchmark points re-executed per space, between 1 and 1,000,000.
+/// Most benchmark points an `exec` evaluation re-executes per space
+/// (`evaluation.exec_sample`): every one is a whole policy run in the simulator, at every
+/// evaluation, so the sample sets the cost of each. 10,000 is the largest space of the
+/// built-in benchmark (`omega3`'s 10^4 cells), so it can still be executed whole; the cap
+/// was 1,000,000, which with a 200,000-point `--benchmark` let one evaluation run
+/// 200,000 policies (the episodes of a long run).
+pub const MAX_EXEC_SAMPLE: usize = 10_000;
+
+/// Benchmark points re-executed per space, between 1 and [`MAX_EXEC_SAMPLE`].
 pub fn sample_size<'de, D: Deserializer<'de>>(deserializer: D) -> Result<usize, D::Error> {
     let value = usize::deserialize(deserializer)?;
-    if (1..=1_000_000).contains(&value) {
+    if (1..=MAX_EXEC_SAMPLE).contains(&value) {
         Ok(value)
     } else {
         Err(D::Error::custom(format!(
-            "{value} is out of range: expected 1 to 1000000 points"
+            "evaluation.exec_sample {value} is out of range: expected 1 to {MAX_EXEC_SAMPLE} points per space (each re-executed at every exec evaluation)"
         )))
     }
 }

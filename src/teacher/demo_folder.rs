@@ -83,7 +83,14 @@ fn read_set(path: &Path) -> Result<DemoSet, DemoFolderError> {
     })
 }
 
-/// Refuses a set of another teacher, an empty set, or one made for another arm or world.
+/// Most demonstrations a set may hold: the committed sets have 8 to 73, `sgim demos`
+/// makes a few dozen; a 64 MiB file holds about a hundred thousand, each replayed by the
+/// `teachers` reference (its budget is their count) and checked here.
+pub const MAX_DEMONSTRATIONS: usize = 10_000;
+
+/// Refuses a set of another teacher, an empty set, one of more than
+/// [`MAX_DEMONSTRATIONS`] (counted before any is checked), or one made for another arm or
+/// world.
 fn check_set(
     set: &DemoSet,
     teacher: &str,
@@ -101,6 +108,13 @@ fn check_set(
     }
     if set.demos.is_empty() {
         return Err(DemoFolderError::Empty { file });
+    }
+    if set.demos.len() > MAX_DEMONSTRATIONS {
+        return Err(DemoFolderError::TooMany {
+            file,
+            count: set.demos.len(),
+            limit: MAX_DEMONSTRATIONS,
+        });
     }
     for (index, demo) in set.demos.iter().enumerate() {
         if let Some(primitive) = demo

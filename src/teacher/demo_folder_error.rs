@@ -37,6 +37,17 @@ pub enum DemoFolderError {
         /// The teacher its name stands for.
         expected: String,
     },
+    /// A set with more demonstrations than a teacher is given (issue 21, class 6).
+    #[error(
+        "{file}: holds {count} demonstrations; a set may hold at most {limit} (the `teachers` reference replays each, and mimicry chooses among them)"
+    )]
+    TooMany {
+        file: String,
+        /// The demonstrations in the file.
+        count: usize,
+        /// The most a set may hold.
+        limit: usize,
+    },
     /// A set with no demonstration (a teacher could not answer).
     #[error("{file}: holds no demonstrations")]
     Empty { file: String },

@@ -22,18 +22,38 @@ pub struct MeshNotFound {
     pub hint: String,
 }
 
+/// Most folders of `ROS_PACKAGE_PATH` a search takes (issue 21, class 6): each
+/// `package://` mesh is looked up in every one (with a URDF's 64 shapes and the scenario's
+/// 64 folders, at most about 68,000 lookups), and the variable can list tens of thousands
+/// of folders in its 128 KiB. ROS workspaces list a few.
+pub const MAX_ROS_PACKAGE_PATHS: usize = 1_000;
+
+/// `ROS_PACKAGE_PATH` lists more folders than a search takes.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct TooManyRosPackagePaths {
+    /// The folders it lists.
+    pub count: usize,
+}
+
 impl MeshSearch {
     /// The search of a URDF at `urdf` (a file), with the scenario's `package_paths` and the
-    /// environment's `ROS_PACKAGE_PATH` (its folders first, as ROS tools search them).
-    pub fn for_urdf(urdf: Option<&Path>, package_paths: &[PathBuf]) -> Self {
+    /// environment's `ROS_PACKAGE_PATH` (its folders first, as ROS tools search them, at
+    /// most [`MAX_ROS_PACKAGE_PATHS`], counted before any mesh is looked up).
+    pub fn for_urdf(
+        urdf: Option<&Path>,
+        package_paths: &[PathBuf],
+    ) -> Result<Self, TooManyRosPackagePaths> {
         let mut paths: Vec<PathBuf> = std::env::var_os("ROS_PACKAGE_PATH")
             .map(|value| std::env::split_paths(&value).collect())
             .unwrap_or_default();
+        if paths.len() > MAX_ROS_PACKAGE_PATHS {
+            return Err(TooManyRosPackagePaths { count: paths.len() });
+        }
         paths.extend(package_paths.iter().cloned());
-        Self {
+        Ok(Self {
             urdf_folder: urdf.map(|u| u.parent().unwrap_or(Path::new(".")).to_path_buf()),
             package_paths: paths,
-        }
+        })
     }
 
     /// The file a URDF `filename` names, if something is there: a FIFO or a device is

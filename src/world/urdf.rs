@@ -24,7 +24,7 @@ use crate::world::arm::{ArmJoint, ArmModel, LinkShape, ShapeGeometry};
 use crate::world::collision::convex_hull;
 use crate::world::markup_problem::{MAX_XML_DEPTH, MAX_XML_ELEMENTS, MarkupProblem};
 use crate::world::mesh_error::MeshError;
-use crate::world::mesh_path::MeshSearch;
+use crate::world::mesh_path::{MAX_ROS_PACKAGE_PATHS, MeshSearch};
 use crate::world::obj_mesh::obj_vertices;
 use crate::world::stl_mesh::stl_vertices;
 use crate::world::urdf_error::UrdfError;
@@ -84,7 +84,13 @@ pub fn arm_from_file_with(
         file: file.clone(),
         source,
     })?;
-    let search = MeshSearch::for_urdf(Some(path), &options.package_paths);
+    let search = MeshSearch::for_urdf(Some(path), &options.package_paths).map_err(|too_many| {
+        UrdfError::TooManyRosPackagePaths {
+            file: file.clone(),
+            count: too_many.count,
+            limit: MAX_ROS_PACKAGE_PATHS,
+        }
+    })?;
     let mut arm = arm_from_text(&text, &file, options, &search)?;
     arm.files.insert(0, path.to_path_buf());
     Ok(arm)
@@ -98,7 +104,13 @@ pub fn arm_from_str(
     tip_offset: Vector3,
 ) -> Result<ArmModel, UrdfError> {
     let options = UrdfOptions::new(tip_link, tip_offset);
-    arm_from_text(text, file, &options, &MeshSearch::for_urdf(None, &[]))
+    let search =
+        MeshSearch::for_urdf(None, &[]).map_err(|too_many| UrdfError::TooManyRosPackagePaths {
+            file: file.to_string(),
+            count: too_many.count,
+            limit: MAX_ROS_PACKAGE_PATHS,
+        })?;
+    arm_from_text(text, file, &options, &search)
 }
 
 fn arm_from_text(

@@ -169,6 +169,17 @@ pub enum UrdfError {
         /// The most tested.
         limit: usize,
     },
+    /// The environment's `ROS_PACKAGE_PATH` lists more folders than a mesh search takes.
+    #[error(
+        "{file}: ROS_PACKAGE_PATH lists {count} folders; at most {limit} are searched for package:// meshes (shorten it, or name the folders in the scenario's `world.package_paths`)"
+    )]
+    TooManyRosPackagePaths {
+        file: String,
+        /// The folders it lists.
+        count: usize,
+        /// The most searched.
+        limit: usize,
+    },
     /// The chain to the tip has no moving joint.
     #[error("{file}: the chain to `{tip_link}` has no revolute joint")]
     NoJoints { file: String, tip_link: String },

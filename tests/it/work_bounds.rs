@@ -443,3 +443,114 @@ fn a_demonstration_file_that_is_a_fifo_or_too_large_is_refused_within_the_deadli
     );
     assert!(!run.save.exists(), "nothing written");
 }
+
+#[test]
+fn an_exec_sample_beyond_the_bound_is_refused_naming_the_field() {
+    // Every sampled point is a whole policy run at every exec evaluation: with a
+    // 200,000-point benchmark, 1,000,000 (the old cap) ran 200,000 policies each time.
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("sample.ron");
+    let write = |sample: usize| {
+        std::fs::write(
+            &path,
+            format!("(name: \"sample\", evaluation: (mode: \"exec\", exec_sample: {sample}))"),
+        )
+        .unwrap();
+    };
+    write(10_001);
+    let output = bounded(&["check".as_ref(), path.as_os_str()], "exec_sample 10,001");
+    assert_refused(
+        &output,
+        &[
+            "sample.ron:1:",
+            "evaluation.exec_sample 10001 is out of range: expected 1 to 10000 points per space",
+        ],
+    );
+    // At the cap the built-in benchmark's largest space (10^4 points) is executed whole.
+    write(10_000);
+    common::ok(bounded(
+        &["check".as_ref(), path.as_os_str()],
+        "exec_sample 10,000",
+    ));
+}
+
+#[test]
+fn a_demonstration_set_beyond_the_bound_is_refused_within_the_deadline() {
+    // The `teachers` reference replays every demonstration (its budget is their count)
+    // and mimicry chooses among them; a 64 MiB file holds about a hundred thousand.
+    use sgim::teacher::demo_folder::MAX_DEMONSTRATIONS;
+    use sgim::teacher::demo_generation::write_demo_sets;
+    use sgim::teacher::embedded_demo_sets;
+    let dir = tempfile::tempdir().unwrap();
+    let folder = dir.path().join("demos");
+    let mut sets = embedded_demo_sets().unwrap();
+    let one = sets[1].demos[0].clone();
+    sets[1].demos = vec![one; MAX_DEMONSTRATIONS + 1];
+    write_demo_sets(&sets, &folder).unwrap();
+    let scenario = dir.path().join("many.ron");
+    std::fs::write(
+        &scenario,
+        "(name: \"many\", algorithm: \"sgim-acts\", episodes: 5, world: Arm(demos: Some(\"demos\")))",
+    )
+    .unwrap();
+    let run = common::RunFolder::new();
+    let start = |what: &str| {
+        let mut command = run.run_command([scenario.as_os_str()]);
+        command.env_remove("ROS_PACKAGE_PATH");
+        common::within_deadline(command, DEADLINE, what)
+    };
+    let output = start("10,001 demonstrations");
+    assert_refused(
+        &output,
+        &["policy_teacher_1.ron: holds 10001 demonstrations; a set may hold at most 10000"],
+    );
+    assert!(!run.save.exists(), "nothing written");
+    // At the cap the set is read and checked, and the run made.
+    sets[1].demos.truncate(MAX_DEMONSTRATIONS);
+    write_demo_sets(&sets, &folder).unwrap();
+    common::ok(start("10,000 demonstrations"));
+    assert!(run.save.exists());
+}
+
+#[test]
+fn a_ros_package_path_beyond_the_bound_is_refused_naming_the_variable() {
+    // Each package:// mesh is looked up in every folder of the variable.
+    use common::mesh_fixtures::write_box_stl;
+    use sgim::math::Vector3;
+    use sgim::world::mesh_path::MAX_ROS_PACKAGE_PATHS;
+    use sgim::world::urdf::EMBEDDED_YUMI_URDF;
+    let dir = tempfile::tempdir().unwrap();
+    let hand = "<box size=\"0.084 0.07 0.094\"/>";
+    assert!(EMBEDDED_YUMI_URDF.contains(hand));
+    let urdf = dir.path().join("arm.urdf");
+    std::fs::write(
+        &urdf,
+        EMBEDDED_YUMI_URDF.replace(
+            hand,
+            "<mesh filename=\"package://hand/hand.stl\" scale=\"0.084 0.07 0.094\"/>",
+        ),
+    )
+    .unwrap();
+    let packages = dir.path().join("packages");
+    std::fs::create_dir_all(packages.join("hand")).unwrap();
+    write_box_stl(&packages.join("hand/hand.stl"), Vector3::repeat(0.5));
+    let scenario = arm_scenario(dir.path(), &urdf, "surface_z: -0.10, left_arm: true");
+    // The package's folder last, after folders that are not there.
+    let check = |folders: usize, what: &str| {
+        let mut paths: Vec<PathBuf> = (1..folders)
+            .map(|i| dir.path().join(format!("none/{i}")))
+            .collect();
+        paths.push(packages.clone());
+        let mut command = common::command();
+        command
+            .args(["check".as_ref(), scenario.as_os_str()])
+            .env("ROS_PACKAGE_PATH", std::env::join_paths(paths).unwrap());
+        common::within_deadline(command, DEADLINE, what)
+    };
+    let output = check(MAX_ROS_PACKAGE_PATHS + 1, "1,001 package folders");
+    assert_refused(
+        &output,
+        &["arm.urdf: ROS_PACKAGE_PATH lists 1001 folders; at most 1000 are searched"],
+    );
+    common::ok(check(MAX_ROS_PACKAGE_PATHS, "1,000 package folders"));
+}
