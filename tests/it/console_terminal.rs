@@ -1,7 +1,8 @@
 //! The console end to end in a real terminal, through tmux: answering by keys, injecting
 //! by the command line, saving, quitting, and what the run leaves behind; resizing
-//! mid-run; the terminal given back in cooked mode after a panic; and the refusal to open
-//! without a terminal. Every session runs on a tmux server of its own (`-L`, no user
+//! mid-run; the terminal given back in cooked mode after a panic; the refusal to open
+//! without a terminal; and a resume of a save whose world changed, refused naming the file
+//! unless `--accept-changed`. Every session runs on a tmux server of its own (`-L`, no user
 //! configuration), writes only into a temporary folder, and is killed when its test ends,
 //! also when it fails.
 // The console is the `tui` feature; without it (`--no-default-features`) there is none.
@@ -602,4 +603,90 @@ fn a_second_console_on_a_running_sessions_save_is_refused_and_the_first_runs_on(
     });
     let closed = first.quit();
     assert!(closed.contains(&format!("{AFTER_CONSOLE} 0")), "{closed}");
+}
+
+/// A 20-episode headless run of the YuMi as a URDF of the test's own in `dir`, saved as
+/// `dir/console.save` with its run folder `dir/run`; returns the URDF.
+fn saved_own_arm_run(dir: &Path) -> std::path::PathBuf {
+    let urdf = dir.join("arm.urdf");
+    std::fs::write(&urdf, sgim::world::urdf::EMBEDDED_YUMI_URDF).unwrap();
+    let scenario = dir.join("arm.ron");
+    std::fs::write(
+        &scenario,
+        format!(
+            "(name: \"own_arm\", algorithm: \"random-policy\", episodes: 40, world: Arm(urdf: Some({:?}), surface_z: -0.10, left_arm: true), evaluation: (every: 10))",
+            urdf.display()
+        ),
+    )
+    .unwrap();
+    common::ok(common::sgim_with([
+        "run".as_ref(),
+        scenario.as_os_str(),
+        "--episodes".as_ref(),
+        "20".as_ref(),
+        "--out".as_ref(),
+        dir.join("run").as_os_str(),
+        "--save".as_ref(),
+        dir.join("console.save").as_os_str(),
+    ]));
+    urdf
+}
+
+/// `sgim console --resume dir/console.save EXTRA`, then the exit code, as a shell command.
+fn resume_command(dir: &Path, extra: &str) -> String {
+    format!(
+        "{SGIM} console --resume '{}' {extra}; echo \"{AFTER_CONSOLE} $?\"; sleep 600",
+        dir.join("console.save").display()
+    )
+}
+
+#[test]
+fn a_resume_of_a_changed_world_is_refused_naming_the_file_unless_accepted() {
+    let dir = tempfile::tempdir().unwrap();
+    let urdf = saved_own_arm_run(dir.path());
+    // The hand's box made taller between the save and the resume.
+    let text = std::fs::read_to_string(&urdf).unwrap();
+    let edited = text.replacen("0.084 0.07 0.094", "0.084 0.07 0.124", 1);
+    assert_ne!(edited, text, "the URDF has the hand's box");
+    std::fs::write(&urdf, edited).unwrap();
+    let save = std::fs::read(dir.path().join("console.save")).unwrap();
+
+    let refused = TmuxSession::start("changed", 160, 50, &resume_command(dir.path(), ""));
+    let screen = refused.wait_for_text(AFTER_CONSOLE);
+    assert_no_panic(&screen);
+    // The message may wrap: compare it without the line breaks.
+    let joined = screen.replace('\n', "");
+    assert!(
+        joined.contains(&format!("{}: changed since the save", urdf.display()))
+            && joined.contains("--accept-changed"),
+        "{screen}"
+    );
+    assert!(!screen.contains(&format!("{AFTER_CONSOLE} 0")), "{screen}");
+    assert!(
+        std::fs::read(dir.path().join("console.save")).unwrap() == save,
+        "the refused console changed the save"
+    );
+
+    let accepted = TmuxSession::start(
+        "accepted",
+        160,
+        50,
+        &resume_command(dir.path(), "--accept-changed"),
+    );
+    // The save's budget is its 20 episodes: the console opens on the finished run.
+    let screen = accepted.wait_for("the resumed console", |s| {
+        status_line(s).contains("own_arm · random-policy") && episodes_shown(s) == 20
+    });
+    assert_no_panic(&screen);
+    let closed = accepted.quit();
+    assert!(closed.contains(&format!("{AFTER_CONSOLE} 0")), "{closed}");
+    accepted.assert_terminal_given_back();
+    let summary: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.path().join("run/summary.json")).unwrap())
+            .unwrap();
+    assert_eq!(
+        summary["accepted_changes"][0]["file"],
+        urdf.display().to_string(),
+        "{summary}"
+    );
 }
