@@ -23,6 +23,7 @@ use crate::session::save::save_head::SaveHead;
 use crate::session::save::save_mark::SaveMark;
 use crate::session::save::save_record::SaveRecord;
 use crate::session::save::segment_frame::{FRAME_BYTES, frame};
+use crate::session::save::source_change::SourceChange;
 use crate::session::save::source_digest::SourceDigest;
 use crate::session::scenario::{Scenario, WorldSettings};
 use crate::session::session::Session;
@@ -93,6 +94,7 @@ impl EncodedSave {
                 run_folder,
                 outputs,
                 sources: Some(session.sources()),
+                accepted_changes: session.accepted_changes(),
             },
             file,
             mark,
@@ -118,6 +120,7 @@ impl EncodedSave {
                 run_folder: record.run_folder.as_deref(),
                 outputs: &record.outputs.clone().unwrap_or_default(),
                 sources: record.sources.as_deref(),
+                accepted_changes: &record.accepted_changes,
             },
             file,
             None,
@@ -165,6 +168,7 @@ impl EncodedSave {
             run_folder: parts.run_folder.map(absolute),
             base_episodes: parts.episodes.len(),
             sources: parts.sources.map(<[SourceDigest]>::to_vec),
+            accepted_changes: parts.accepted_changes.to_vec(),
         };
         Ok(Self {
             head: Some(head),
@@ -250,6 +254,7 @@ struct Parts<'a> {
     run_folder: Option<&'a Path>,
     outputs: &'a OutputMarks,
     sources: Option<&'a [SourceDigest]>,
+    accepted_changes: &'a [SourceChange],
 }
 
 impl Parts<'_> {
@@ -277,13 +282,21 @@ impl Parts<'_> {
     }
 }
 
-/// The scenario with `change` applied to its file paths (URDF, benchmark).
+/// The scenario with `change` applied to its file paths: the URDF, the demonstration
+/// folder, the package folders and the benchmark, every path the world is read from (the
+/// demonstration and package folders were left as given, so a save made from a relative
+/// scenario path named them relative to the working folder of its run, and a resume from
+/// another one did not find them).
 pub(crate) fn map_paths(scenario: &Scenario, change: impl Fn(&Path) -> PathBuf) -> Scenario {
     let mut scenario = scenario.clone();
-    if let WorldSettings::Arm(settings) = &mut scenario.world
-        && let Some(urdf) = settings.urdf.as_mut()
-    {
-        *urdf = change(urdf);
+    if let WorldSettings::Arm(settings) = &mut scenario.world {
+        for path in [settings.urdf.as_mut(), settings.demos.as_mut()]
+            .into_iter()
+            .flatten()
+            .chain(settings.package_paths.iter_mut())
+        {
+            *path = change(path);
+        }
     }
     if let Some(benchmark) = scenario.evaluation.benchmark.as_mut() {
         *benchmark = change(benchmark);

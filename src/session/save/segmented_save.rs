@@ -92,6 +92,7 @@ pub fn read_segmented(
         torn: None,
         layout: None,
         sources: head.sources,
+        accepted_changes: head.accepted_changes,
     };
     let mut complete = base_bytes;
     let mut number = 1;
