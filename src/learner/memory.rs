@@ -118,7 +118,8 @@ impl Memory {
     /// A memory over `spaces` holding `episodes`, indexed in order: the memory that pushing
     /// them one by one makes, without a second list of them while it is built (a restored
     /// save's episodes move in whole; pushed one by one, the list they came from stayed
-    /// allocated beside the growing one, 128 MB at 615,000 episodes).
+    /// allocated beside the growing one: `sgim inspect` of a 615,000-episode save peaked at
+    /// 1.80 GB that way, 1.68 GB this way, `docs/performance.md`).
     pub fn with_episodes(
         spaces: Vec<OutcomeSpace>,
         rule: InverseRule,
