@@ -15,9 +15,8 @@ use serde::Serialize;
 use crate::math::Real;
 use crate::session::OutputMarks;
 use crate::session::save::atomic_write::{WriteTarget, write_atomically};
-use crate::session::save::encoded_save::EncodedSave;
 use crate::session::save::legacy_save::legacy_text;
-use crate::session::save::{load, save_bytes};
+use crate::session::save::load;
 use crate::session::{SaveError, SaveWriter, WriteError};
 
 /// Autosaves appended after the full write.
@@ -72,8 +71,11 @@ pub fn bench_save(path: &Path) -> Result<SaveBenchReport, SaveError> {
 
     let started = Instant::now();
     let marks = input.outputs.clone().unwrap_or_default();
-    let bytes = save_bytes(session, run_folder, &marks, &copy_name)?;
-    SaveWriter::open(&copy)?.write(&bytes)?;
+    let mut writer = SaveWriter::open(&copy)?;
+    let whole = writer.encode(session, run_folder, &marks)?;
+    let bytes = whole.written_bytes();
+    writer.write_encoded(whole)?;
+    drop(writer);
     let save_seconds = started.elapsed().as_secs_f64();
     let started = Instant::now();
     let again = load(&copy)?;
@@ -103,7 +105,7 @@ pub fn bench_save(path: &Path) -> Result<SaveBenchReport, SaveError> {
         episodes,
         input_format: input.format_version,
         input_load_seconds,
-        bytes: bytes.len() as u64,
+        bytes,
         load_seconds,
         save_seconds,
         ron_bytes: text.len() as u64,
@@ -142,7 +144,7 @@ fn bench_appends(
     session.set_budget(start + APPENDS * every);
     let file = path.display().to_string();
     let mut writer = SaveWriter::open(path)?;
-    let whole = EncodedSave::of(&session, run_folder, marks, &file, None)?;
+    let whole = writer.encode(&session, run_folder, marks)?;
     session.forget_logged_points(whole.points_through());
     writer.write_encoded(whole)?;
     let mut appended = Appended {
@@ -160,8 +162,7 @@ fn bench_appends(
         }
         let before = file_length(path, &file)?;
         let started = Instant::now();
-        let mark = writer.take_mark()?;
-        let save = EncodedSave::of(&session, run_folder, marks, &file, mark)?;
+        let save = writer.encode(&session, run_folder, marks)?;
         session.forget_logged_points(save.points_through());
         let append = save.is_append();
         writer.write_encoded(save)?;

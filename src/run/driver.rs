@@ -27,7 +27,6 @@ use crate::session::episode_view::EpisodeView;
 use crate::session::operator_action::{AnswerRule, OperatorAction, ScriptAnswer, TimedAction};
 use crate::session::operator_script::{OperatorScript, to_answer};
 use crate::session::request_view::RequestView;
-use crate::session::save::encoded_save::EncodedSave;
 use crate::session::save::save_writer::SaveWriter;
 use crate::session::script_answer_error::ScriptAnswerError;
 use crate::session::session::{Session, SessionStep};
@@ -1001,9 +1000,7 @@ impl Driver {
         };
         let saving = Instant::now();
         let marks = self.outputs.marks()?;
-        let file = writer.path().display().to_string();
-        let mark = writer.take_mark()?;
-        let save = EncodedSave::of(&self.session, Some(&self.out), &marks, &file, mark)?;
+        let save = writer.encode(&self.session, Some(&self.out), &marks)?;
         // The save holds the interest points logged so far (appended or in its base).
         self.session.forget_logged_points(save.points_through());
         if behind {

@@ -5,9 +5,7 @@
 
 use std::path::Path;
 
-use sgim::session::{
-    EncodedSave, OutputMarks, SaveWriter, Scenario, Session, load, read_unchecked, save_bytes,
-};
+use sgim::session::{OutputMarks, SaveWriter, Scenario, Session, load, read_unchecked, save_bytes};
 
 use crate::common::{ok, save_parts, sgim_with, state_bytes};
 
@@ -35,9 +33,10 @@ fn step_to(session: &mut Session, episodes: usize) {
 
 /// Writes the next save of `session` through `writer` as a driver does (behind, the
 /// logged points forgotten once encoded); whether it was an append.
-fn autosave(writer: &mut SaveWriter, session: &mut Session, file: &str) -> bool {
-    let mark = writer.take_mark().unwrap();
-    let encoded = EncodedSave::of(session, None, &OutputMarks::default(), file, mark).unwrap();
+fn autosave(writer: &mut SaveWriter, session: &mut Session) -> bool {
+    let encoded = writer
+        .encode(session, None, &OutputMarks::default())
+        .unwrap();
     let append = encoded.is_append();
     session.forget_logged_points(encoded.points_through());
     writer.write_behind(encoded).unwrap();
@@ -60,7 +59,7 @@ fn a_save_appended_100_times_loads_to_the_state_of_one_written_at_once() {
     let mut writer = SaveWriter::open(&path).unwrap();
     step_to(&mut session, 300);
     assert!(
-        !autosave(&mut writer, &mut session, "appended.save"),
+        !autosave(&mut writer, &mut session),
         "the first save is whole"
     );
     let head = std::fs::read(&path).unwrap();
@@ -68,7 +67,7 @@ fn a_save_appended_100_times_loads_to_the_state_of_one_written_at_once() {
     for append in 1..=100 {
         step_to(&mut session, 300 + 3 * append);
         assert!(
-            autosave(&mut writer, &mut session, "appended.save"),
+            autosave(&mut writer, &mut session),
             "save {append} appended"
         );
         let bytes = std::fs::read(&path).unwrap();
@@ -94,6 +93,70 @@ fn a_save_appended_100_times_loads_to_the_state_of_one_written_at_once() {
     assert_eq!(whole(&continued), whole(&session));
 }
 
+/// The names in `folder`, sorted.
+fn names(folder: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(folder)
+        .unwrap()
+        .map(|entry| entry.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}
+
+#[test]
+fn a_whole_save_streamed_into_its_file_is_the_one_encoded_in_memory() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("streamed.save");
+    let mut session = quick();
+    session.set_budget(2_000);
+    step_to(&mut session, 2_000);
+    let mut writer = SaveWriter::open(&path).unwrap();
+    let encoded = writer
+        .encode(&session, None, &OutputMarks::default())
+        .unwrap();
+    assert!(!encoded.is_append(), "a writer's first save is whole");
+    assert_eq!(
+        names(dir.path()).len(),
+        1,
+        "the whole save waits in a temporary file beside the save"
+    );
+    writer.write_encoded(encoded).unwrap();
+    let streamed = std::fs::read(&path).unwrap();
+    let in_memory = save_bytes(&session, None, &OutputMarks::default(), "x").unwrap();
+    assert!(
+        streamed.len() > 1 << 20,
+        "more than one chunk of the stream: {} bytes",
+        streamed.len()
+    );
+    assert_eq!(streamed, in_memory, "byte for byte");
+    assert_eq!(names(dir.path()), ["streamed.save"], "no temporary is left");
+    assert_eq!(writer.bytes_written(), streamed.len() as u64);
+    assert_eq!(whole(&load(&path).unwrap().session), whole(&session));
+}
+
+#[test]
+fn a_streamed_save_whose_name_became_a_folder_is_refused_and_leaves_no_temporary() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("taken.save");
+    let mut session = quick();
+    step_to(&mut session, 100);
+    let mut writer = SaveWriter::open(&path).unwrap();
+    let encoded = writer
+        .encode(&session, None, &OutputMarks::default())
+        .unwrap();
+    std::fs::create_dir(&path).unwrap();
+    let refused = sgim::warning::error_chain(&writer.write_encoded(encoded).unwrap_err());
+    assert!(
+        refused.contains("taken.save") && refused.contains("it is a folder"),
+        "{refused}"
+    );
+    assert_eq!(
+        names(dir.path()),
+        ["taken.save"],
+        "the temporary is removed"
+    );
+}
+
 #[test]
 fn a_save_cut_at_every_byte_of_its_last_segment_reads_as_the_segment_before() {
     let dir = tempfile::tempdir().unwrap();
@@ -101,13 +164,13 @@ fn a_save_cut_at_every_byte_of_its_last_segment_reads_as_the_segment_before() {
     let mut session = quick();
     let mut writer = SaveWriter::open(&path).unwrap();
     step_to(&mut session, 60);
-    autosave(&mut writer, &mut session, "cut.save");
+    autosave(&mut writer, &mut session);
     step_to(&mut session, 80);
-    assert!(autosave(&mut writer, &mut session, "cut.save"));
+    assert!(autosave(&mut writer, &mut session));
     let before = whole(&load(&path).unwrap().session);
     let complete = std::fs::metadata(&path).unwrap().len() as usize;
     step_to(&mut session, 81);
-    assert!(autosave(&mut writer, &mut session, "cut.save"));
+    assert!(autosave(&mut writer, &mut session));
     drop(writer);
     let bytes = std::fs::read(&path).unwrap();
     let before_record = encode_record(&path, &bytes[..complete]);
@@ -145,10 +208,10 @@ fn every_flipped_bit_of_an_appended_save_is_refused() {
     let mut session = quick();
     let mut writer = SaveWriter::open(&path).unwrap();
     step_to(&mut session, 10);
-    autosave(&mut writer, &mut session, "flip.save");
+    autosave(&mut writer, &mut session);
     let base = std::fs::metadata(&path).unwrap().len() as usize;
     step_to(&mut session, 12);
-    assert!(autosave(&mut writer, &mut session, "flip.save"));
+    assert!(autosave(&mut writer, &mut session));
     drop(writer);
     let bytes = std::fs::read(&path).unwrap();
     let flipped_path = dir.path().join("flipped.save");

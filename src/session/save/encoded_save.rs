@@ -1,6 +1,9 @@
-//! A session encoded for saving, not yet checksummed nor laid out: the part of a save that
-//! must happen between two episodes (the state changes with the next one). The rest, the
-//! checksum, the head's text and the write, can follow on another thread.
+//! A session encoded for saving: the part of a save that must happen between two
+//! episodes (the state changes with the next one). The write, sync and rename can follow
+//! on another thread. A segment to append is encoded into memory (a thousand episodes, a
+//! megabyte); a whole save is streamed into a temporary file beside the save, so that the
+//! state is never held a second time as bytes (issue 20: a branch of a million-episode
+//! save peaked at 3.72 GB when it was encoded into one buffer).
 //!
 //! Format 6 (issue 20): a save is written whole (its head and a base segment holding the
 //! whole state) the first time a writer writes it, and after that appended: one segment
@@ -9,26 +12,28 @@
 //! changed scenario, points the log no longer holds) or not wise (five times the base
 //! appended), and the save is written whole again.
 
+use std::io::Cursor;
 use std::path::{Path, PathBuf};
 
-use crate::eval::evaluation::Evaluation;
-use crate::learner::interest::{InterestModel, LoggedPoints};
-use crate::learner::{Episode, Inbox, OperatorRequest};
+use tempfile::NamedTempFile;
+
+use crate::learner::interest::LoggedPoints;
+use crate::session::save::atomic_write::{WriteTarget, create_temporary};
 use crate::session::save::body_error::BodyError;
 use crate::session::save::output_marks::OutputMarks;
-use crate::session::save::postcard_body::{SegmentParts, encode_segment};
+use crate::session::save::postcard_body::encode_segment;
 use crate::session::save::save_error::SaveError;
 use crate::session::save::save_frame::{SEGMENTS_SEPARATOR, head_with_separator};
 use crate::session::save::save_head::SaveHead;
 use crate::session::save::save_mark::SaveMark;
+use crate::session::save::save_parts::SaveParts;
 use crate::session::save::save_record::SaveRecord;
 use crate::session::save::segment_frame::{FRAME_BYTES, frame};
-use crate::session::save::source_change::SourceChange;
 use crate::session::save::source_digest::SourceDigest;
+use crate::session::save::whole_write::write_whole;
+use crate::session::save::write_error::WriteError;
 use crate::session::scenario::{Scenario, WorldSettings};
 use crate::session::session::Session;
-use crate::space::OutcomeSpace;
-use rand_chacha::ChaCha8Rng;
 
 /// The format this build writes. Version 3: a RON header and a postcard body; version 4
 /// adds the operator's inbox to the body; version 5 has the scenario's
@@ -45,27 +50,24 @@ pub const SEGMENTS_FORMAT_VERSION: u32 = 6;
 /// A session's save, encoded: a whole file (a head and a base segment) or one segment to
 /// append to the file its writer wrote last.
 pub struct EncodedSave {
-    /// The head of a whole file; `None` for a segment to append.
-    head: Option<SaveHead>,
-    payload: Vec<u8>,
-    /// What the file holds once this is written (its length still without this save's
-    /// bytes, which laying it out adds).
+    bytes: EncodedBytes,
+    /// What the file holds once this is written.
     mark: SaveMark,
-    file: String,
 }
 
-/// A save laid out: the bytes to write, in order, and what the file then holds.
-pub struct LaidOut {
-    /// The head's text and separator line (empty for an append).
-    pub head: Vec<u8>,
-    /// The segment's frame.
-    pub frame: [u8; FRAME_BYTES],
-    /// The segment's payload.
-    pub payload: Vec<u8>,
-    /// Whether the bytes are appended to the file as it stands.
-    pub append: bool,
-    /// What the file holds once they are written.
-    pub mark: SaveMark,
+/// The bytes of an encoded save, and where they are.
+pub enum EncodedBytes {
+    /// A segment to append to the file as it stands: its frame and payload.
+    Segment {
+        frame: [u8; FRAME_BYTES],
+        payload: Vec<u8>,
+    },
+    /// A whole file, in memory (tools and tests).
+    Whole(Vec<u8>),
+    /// A whole file already written into a temporary file beside the save, to be synced
+    /// and renamed onto it: a save's writer streams a whole save there rather than hold
+    /// it in memory beside the state (issue 20).
+    Staged(NamedTempFile),
 }
 
 impl EncodedSave {
@@ -79,25 +81,29 @@ impl EncodedSave {
         file: &str,
         mark: Option<SaveMark>,
     ) -> Result<Self, SaveError> {
-        let learner = &session.learner().state;
         Self::of_parts(
-            &Parts {
-                scenario: session.scenario(),
-                budget: session.budget(),
-                evaluations: session.evaluations(),
-                episodes: learner.memory.episodes(),
-                spaces: learner.memory.spaces(),
-                interest: &learner.interest,
-                rng: &learner.rng,
-                pending: &learner.pending,
-                inbox: &learner.inbox,
-                run_folder,
-                outputs,
-                sources: Some(session.sources()),
-                accepted_changes: session.accepted_changes(),
-            },
+            &SaveParts::of_session(session, run_folder, outputs),
             file,
             mark,
+            None,
+        )
+    }
+
+    /// The same, a whole save streamed into a new temporary file of `target` (the save's
+    /// own folder) instead of memory.
+    pub fn staged(
+        session: &Session,
+        run_folder: Option<&Path>,
+        outputs: &OutputMarks,
+        file: &str,
+        mark: Option<SaveMark>,
+        target: &WriteTarget,
+    ) -> Result<Self, SaveError> {
+        Self::of_parts(
+            &SaveParts::of_session(session, run_folder, outputs),
+            file,
+            mark,
+            Some(target),
         )
     }
 
@@ -107,7 +113,7 @@ impl EncodedSave {
     pub fn of_record(record: &SaveRecord, file: &str) -> Result<Self, SaveError> {
         let state = &record.state;
         Self::of_parts(
-            &Parts {
+            &SaveParts {
                 scenario: &record.scenario,
                 budget: record.budget,
                 evaluations: &record.evaluations,
@@ -124,10 +130,18 @@ impl EncodedSave {
             },
             file,
             None,
+            None,
         )
     }
 
-    fn of_parts(parts: &Parts<'_>, file: &str, mark: Option<SaveMark>) -> Result<Self, SaveError> {
+    /// Encodes `parts`: a segment to append to the file `mark` describes when it can be,
+    /// else whole, into a temporary file of `staging` if given, else into memory.
+    fn of_parts(
+        parts: &SaveParts<'_>,
+        file: &str,
+        mark: Option<SaveMark>,
+        staging: Option<&WriteTarget>,
+    ) -> Result<Self, SaveError> {
         let encode_error = |error: BodyError| SaveError::Encode {
             file: file.to_string(),
             reason: error.to_string(),
@@ -151,17 +165,16 @@ impl EncodedSave {
                 &points,
             ))
             .map_err(encode_error)?;
+            let mut mark = next(Some(&previous));
+            mark.length += (FRAME_BYTES + payload.len()) as u64;
             return Ok(Self {
-                head: None,
-                payload,
-                mark: next(Some(&previous)),
-                file: file.to_string(),
+                bytes: EncodedBytes::Segment {
+                    frame: frame(&payload),
+                    payload,
+                },
+                mark,
             });
         }
-        let none = LoggedPoints::default();
-        let payload =
-            encode_segment(&parts.segment(0, 0, Some((parts.spaces, parts.interest)), &none))
-                .map_err(encode_error)?;
         let head = SaveHead {
             format_version: SAVE_FORMAT_VERSION,
             scenario: map_paths(parts.scenario, absolute),
@@ -170,17 +183,34 @@ impl EncodedSave {
             sources: parts.sources.map(<[SourceDigest]>::to_vec),
             accepted_changes: parts.accepted_changes.to_vec(),
         };
-        Ok(Self {
-            head: Some(head),
-            payload,
-            mark: next(None),
-            file: file.to_string(),
-        })
+        let head = head_with_separator(&head, SEGMENTS_SEPARATOR, file)?;
+        let none = LoggedPoints::default();
+        let base = parts.segment(0, 0, Some((parts.spaces, parts.interest)), &none);
+        let (bytes, length) = match staging {
+            Some(target) => {
+                let temporary = create_temporary(target).map_err(|source| SaveError::Write {
+                    file: file.to_string(),
+                    source,
+                })?;
+                let path = temporary.path().to_path_buf();
+                let (temporary, length) = write_whole(&head, &base, temporary, file, &path)?;
+                (EncodedBytes::Staged(temporary), length)
+            }
+            None => {
+                let memory = Cursor::new(Vec::new());
+                let (memory, length) = write_whole(&head, &base, memory, file, Path::new(file))?;
+                (EncodedBytes::Whole(memory.into_inner()), length)
+            }
+        };
+        let mut mark = next(None);
+        mark.length = length;
+        mark.base_bytes = length;
+        Ok(Self { bytes, mark })
     }
 
     /// Whether this is a segment to append (else a whole file).
     pub fn is_append(&self) -> bool {
-        self.head.is_none()
+        matches!(self.bytes, EncodedBytes::Segment { .. })
     }
 
     /// The interest log's sequence number up to which the save holds the points: the
@@ -189,35 +219,31 @@ impl EncodedSave {
         self.mark.points
     }
 
-    /// Checksums the segment and lays the save out.
-    pub fn lay_out(self) -> Result<LaidOut, SaveError> {
-        let head = match &self.head {
-            Some(head) => head_with_separator(head, SEGMENTS_SEPARATOR, &self.file)?,
-            None => Vec::new(),
-        };
-        let frame = frame(&self.payload);
-        let mut mark = self.mark;
-        let written = (head.len() + FRAME_BYTES + self.payload.len()) as u64;
-        mark.length += written;
-        if self.head.is_some() {
-            mark.base_bytes = written;
+    /// Bytes this save writes: the segment appended, or the whole file.
+    pub fn written_bytes(&self) -> u64 {
+        match &self.bytes {
+            EncodedBytes::Segment { payload, .. } => (FRAME_BYTES + payload.len()) as u64,
+            EncodedBytes::Whole(_) | EncodedBytes::Staged(_) => self.mark.length,
         }
-        Ok(LaidOut {
-            head,
-            frame,
-            payload: self.payload,
-            append: self.head.is_none(),
-            mark,
-        })
+    }
+
+    /// The bytes to write and what the file holds once they are written.
+    pub fn into_parts(self) -> (EncodedBytes, SaveMark) {
+        (self.bytes, self.mark)
     }
 
     /// The bytes to write in one buffer: the whole file, or the segment to append.
     pub fn into_bytes(self) -> Result<Vec<u8>, SaveError> {
-        let laid = self.lay_out()?;
-        let mut bytes = laid.head;
-        bytes.extend_from_slice(&laid.frame);
-        bytes.extend_from_slice(&laid.payload);
-        Ok(bytes)
+        match self.bytes {
+            EncodedBytes::Segment { frame, payload } => Ok([&frame[..], &payload].concat()),
+            EncodedBytes::Whole(bytes) => Ok(bytes),
+            EncodedBytes::Staged(temporary) => {
+                std::fs::read(temporary.path()).map_err(|source| SaveError::Write {
+                    file: temporary.path().display().to_string(),
+                    source: WriteError::io("read back", temporary.path())(source),
+                })
+            }
+        }
     }
 }
 
@@ -225,7 +251,7 @@ impl EncodedSave {
 /// mark describes: the same session's model (its log's lineage) with the points since the
 /// mark still logged, the memory and the evaluations grown from the mark's, the same
 /// scenario and run folder, and not so much appended already that a full write is due.
-fn appendable(mark: Option<SaveMark>, parts: &Parts<'_>) -> Option<(SaveMark, LoggedPoints)> {
+fn appendable(mark: Option<SaveMark>, parts: &SaveParts<'_>) -> Option<(SaveMark, LoggedPoints)> {
     let mark = mark?;
     let same = mark.lineage == parts.interest.log().lineage()
         && mark.episodes <= parts.episodes.len()
@@ -238,48 +264,6 @@ fn appendable(mark: Option<SaveMark>, parts: &Parts<'_>) -> Option<(SaveMark, Lo
     }
     let points = parts.interest.logged_since(mark.points)?;
     Some((mark, points))
-}
-
-/// What a save is encoded from.
-struct Parts<'a> {
-    scenario: &'a Scenario,
-    budget: usize,
-    evaluations: &'a [Evaluation],
-    episodes: &'a [Episode],
-    spaces: &'a [OutcomeSpace],
-    interest: &'a InterestModel,
-    rng: &'a ChaCha8Rng,
-    pending: &'a Option<OperatorRequest>,
-    inbox: &'a Inbox,
-    run_folder: Option<&'a Path>,
-    outputs: &'a OutputMarks,
-    sources: Option<&'a [SourceDigest]>,
-    accepted_changes: &'a [SourceChange],
-}
-
-impl Parts<'_> {
-    /// The segment holding the episodes and evaluations from the given numbers on.
-    fn segment<'b>(
-        &'b self,
-        first_episode: usize,
-        first_evaluation: usize,
-        base: Option<(&'b [OutcomeSpace], &'b InterestModel)>,
-        points: &'b LoggedPoints,
-    ) -> SegmentParts<'b> {
-        SegmentParts {
-            first_episode,
-            episodes: &self.episodes[first_episode..],
-            base,
-            points,
-            first_evaluation,
-            evaluations: &self.evaluations[first_evaluation..],
-            rng: self.rng,
-            pending: self.pending,
-            inbox: self.inbox,
-            budget: self.budget,
-            outputs: self.outputs,
-        }
-    }
 }
 
 /// The scenario with `change` applied to its file paths: the URDF, the demonstration

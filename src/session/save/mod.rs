@@ -1,7 +1,7 @@
 //! The save format (SPEC 4): everything needed to continue a session exactly. Format 6 is
 //! a RON head a person can read (`save_head`, `save_frame`), then checksummed segments
 //! (`segment_frame`): a base written whole and the autosaves appended after it
-//! (`encoded_save`, `save_mark`, read by `segmented_save`); checked field by field
+//! (`encoded_save`, `save_mark`, streamed by `whole_write`, read by `segmented_save`); checked field by field
 //! against the world that would run it (`save_check` and its `*_check` parts) and written
 //! under a lock, whole and atomically or by appending (`save_writer`, `atomic_write`).
 //! Formats 3 to 5 (one postcard body, `save_header`) and 2 (all RON, `legacy_save`) are
@@ -24,6 +24,7 @@ pub mod legacy_save;
 pub mod load_options;
 mod memory_check;
 pub mod output_marks;
+mod payload_writer;
 pub mod postcard_body;
 pub mod save_check;
 pub mod save_check_error;
@@ -33,7 +34,9 @@ pub mod save_frame;
 pub mod save_head;
 pub mod save_header;
 pub mod save_io;
+mod save_lock;
 pub mod save_mark;
+mod save_parts;
 pub mod save_record;
 pub mod save_world;
 pub mod save_worlds;
@@ -42,6 +45,7 @@ pub mod segment_frame;
 pub mod segmented_save;
 pub mod source_change;
 pub mod source_digest;
+mod whole_write;
 pub mod write_error;
 
 pub use encoded_save::{EncodedSave, SAVE_FORMAT_VERSION};

@@ -203,27 +203,43 @@ pub struct DecodedSegment {
 
 /// Encodes a segment's payload; fails only if a value refuses to serialise (a defect).
 pub fn encode_segment(parts: &SegmentParts<'_>) -> Result<Vec<u8>, BodyError> {
+    encode_segment_into(parts, Vec::new())
+}
+
+/// Encodes a segment's payload into `out`, value by value, and gives `out` back: how a
+/// whole save streams into its file instead of a buffer the size of the save (issue 20).
+/// An error of `out` comes back as [`BodyError::Encode`] (postcard does not keep it: a
+/// writer that must report it keeps it itself, as [`PayloadWriter`] does).
+///
+/// [`PayloadWriter`]: crate::session::save::payload_writer::PayloadWriter
+pub fn encode_segment_into<W: std::io::Write>(
+    parts: &SegmentParts<'_>,
+    out: W,
+) -> Result<W, BodyError> {
     let encode_error = |error: postcard::Error| BodyError::Encode(error.to_string());
-    let mut bytes = postcard::to_allocvec(&SegmentRef {
-        first_episode: parts.first_episode as u64,
-        episodes: parts.episodes.len() as u64,
-        base: parts
-            .base
-            .map(|(spaces, interest)| BaseRef { spaces, interest }),
-        points: parts.points,
-        first_evaluation: parts.first_evaluation as u64,
-        evaluations: parts.evaluations,
-        rng: parts.rng,
-        pending: parts.pending,
-        inbox: parts.inbox,
-        budget: parts.budget as u64,
-        outputs: parts.outputs,
-    })
+    let mut out = postcard::to_io(
+        &SegmentRef {
+            first_episode: parts.first_episode as u64,
+            episodes: parts.episodes.len() as u64,
+            base: parts
+                .base
+                .map(|(spaces, interest)| BaseRef { spaces, interest }),
+            points: parts.points,
+            first_evaluation: parts.first_evaluation as u64,
+            evaluations: parts.evaluations,
+            rng: parts.rng,
+            pending: parts.pending,
+            inbox: parts.inbox,
+            budget: parts.budget as u64,
+            outputs: parts.outputs,
+        },
+        out,
+    )
     .map_err(encode_error)?;
     for episode in parts.episodes {
-        bytes = postcard::to_extend(episode, bytes).map_err(encode_error)?;
+        out = postcard::to_io(episode, out).map_err(encode_error)?;
     }
-    Ok(bytes)
+    Ok(out)
 }
 
 /// Decodes a segment's payload, which its parts must fill exactly.

@@ -9,9 +9,11 @@
 //! just replaced checks that it still is the one under the name.
 //!
 //! Autosaves are written behind ([`SaveWriter::write_behind`]): the caller encodes the
-//! snapshot, a thread writes, syncs and renames it while learning goes on, and the next
-//! save (or [`SaveWriter::finish`]) waits for it and reports its error. Syncing 25 MB
-//! costs tens of milliseconds that the learner need not wait for (docs/performance.md).
+//! snapshot ([`SaveWriter::encode`]: a whole save is streamed into a temporary file beside
+//! the save then, so it is never held in memory), a thread appends it or syncs and
+//! renames it while learning goes on, and the next save (or [`SaveWriter::finish`]) waits
+//! for it and reports its error. Syncing 25 MB costs tens of milliseconds that the
+//! learner need not wait for (docs/performance.md).
 //!
 //! After its first write the writer appends (format 6, issue 20): a save encoded as a
 //! segment is written at the end of the file the writer made, which it holds open and
@@ -19,20 +21,22 @@
 //! sets aside, so the save is the one before. A failed append is cut off again and the
 //! next save is written whole, atomically, as is any save after the file was replaced.
 
-use std::fs::{File, TryLockError};
+use std::fs::File;
 use std::os::unix::fs::{FileExt, MetadataExt};
 use std::path::{Path, PathBuf};
 use std::thread::JoinHandle;
 
-use crate::session::save::atomic_write::{WriteTarget, remove_stale_temporaries, write_atomically};
-use crate::session::save::encoded_save::{EncodedSave, LaidOut};
+use crate::session::save::atomic_write::{
+    WriteTarget, commit, remove_stale_temporaries, write_atomically,
+};
+use crate::session::save::encoded_save::{EncodedBytes, EncodedSave};
+use crate::session::save::output_marks::OutputMarks;
 use crate::session::save::save_error::SaveError;
+use crate::session::save::save_lock::lock_existing;
 use crate::session::save::save_mark::SaveMark;
 use crate::session::save::save_record::SegmentLayout;
 use crate::session::save::write_error::WriteError;
-
-/// Tries at taking the lock of a file that writers keep replacing.
-const LOCK_TRIES: usize = 3;
+use crate::session::session::Session;
 
 /// A save being written by this process.
 #[derive(Debug)]
@@ -109,8 +113,8 @@ impl SaveWriter {
         Ok(self.mark.take())
     }
 
-    /// Replaces the save with `save` on a thread of its own, which checksums and lays it
-    /// out too, after the write behind before it has ended (whose error, if any, is
+    /// Writes `save` (see [`Self::write_encoded`]) on a thread of its own, after the
+    /// write behind before it has ended (whose error, if any, is
     /// returned instead).
     pub fn write_behind(&mut self, save: EncodedSave) -> Result<(), SaveError> {
         self.finish()?;
@@ -135,19 +139,43 @@ impl SaveWriter {
         Ok(())
     }
 
+    /// Encodes `session`'s save for this file, once any write behind has ended: a segment
+    /// to append when the file allows it, else the whole save, streamed into a temporary
+    /// file beside this one (see [`EncodedSave::staged`]).
+    pub fn encode(
+        &mut self,
+        session: &Session,
+        run_folder: Option<&Path>,
+        outputs: &OutputMarks,
+    ) -> Result<EncodedSave, SaveError> {
+        let mark = self.take_mark()?;
+        let target =
+            WriteTarget::check(&self.path).map_err(|source| write_error(&self.path, source))?;
+        let file = self.path.display().to_string();
+        EncodedSave::staged(session, run_folder, outputs, &file, mark, &target)
+    }
+
     /// Writes `save` now: replaces the file with it, or appends its segment; on success
     /// the writer knows what the file holds, for the next save.
     pub fn write_encoded(&mut self, save: EncodedSave) -> Result<(), SaveError> {
         self.finish()?;
         self.mark = None;
-        let laid: LaidOut = save.lay_out()?;
-        if laid.append {
-            self.append_now(&laid)?;
-        } else {
-            self.write_now(&[&laid.head, &laid.frame, &laid.payload])?;
+        let written = save.written_bytes();
+        let (bytes, mark) = save.into_parts();
+        match bytes {
+            EncodedBytes::Segment { frame, payload } => {
+                let start = mark.length - written;
+                self.append_now(&frame, &payload, start)?;
+            }
+            EncodedBytes::Whole(bytes) => {
+                self.replace_now(|target| write_atomically(target, &[&bytes], true))?;
+            }
+            EncodedBytes::Staged(temporary) => {
+                self.replace_now(|target| commit(target, temporary, true))?;
+            }
         }
-        self.written += (laid.head.len() + laid.frame.len() + laid.payload.len()) as u64;
-        self.mark = Some(laid.mark);
+        self.written += written;
+        self.mark = Some(mark);
         Ok(())
     }
 
@@ -173,10 +201,15 @@ impl SaveWriter {
     /// failure the previous save is kept.
     pub fn write(&mut self, bytes: &[u8]) -> Result<(), SaveError> {
         self.finish()?;
-        self.write_now(&[bytes])
+        self.replace_now(|target| write_atomically(target, &[bytes], true))
     }
 
-    fn write_now(&mut self, parts: &[&[u8]]) -> Result<(), SaveError> {
+    /// Replaces the save by `replace` (which writes a locked file atomically onto the
+    /// target it is given), taking the lock of a save another process made meanwhile.
+    fn replace_now(
+        &mut self,
+        replace: impl FnOnce(&WriteTarget) -> Result<File, WriteError>,
+    ) -> Result<(), SaveError> {
         let path = self.path.clone();
         let error = |source| write_error(&path, source);
         // Checked again: the path may have been replaced since the last write.
@@ -185,17 +218,18 @@ impl SaveWriter {
             // Another process made the save since this one opened it.
             self.lock = Some(lock_existing(&target).map_err(error)?);
         }
-        let file = write_atomically(&target, parts, true).map_err(error)?;
+        let file = replace(&target).map_err(error)?;
         self.lock = Some(file);
         Ok(())
     }
 }
 
 impl SaveWriter {
-    /// Appends a segment at the end of the file as this writer left it: through the file
-    /// it holds locked, which must still be the one under the name; a tail left by an
-    /// append that failed is cut off first, and so is this one if it fails.
-    fn append_now(&mut self, laid: &LaidOut) -> Result<(), SaveError> {
+    /// Appends a segment (`frame`, `payload`) at `start`, the end of the file as this
+    /// writer left it: through the file it holds locked, which must still be the one under
+    /// the name; a tail left by an append that failed is cut off first, and so is this one
+    /// if it fails.
+    fn append_now(&mut self, frame: &[u8], payload: &[u8], start: u64) -> Result<(), SaveError> {
         let path = self.path.clone();
         let error = |source| write_error(&path, source);
         let target = WriteTarget::check(&self.path).map_err(error)?;
@@ -215,11 +249,10 @@ impl SaveWriter {
         if (held.dev(), held.ino()) != (named.dev(), named.ino()) {
             return Err(error(WriteError::Replaced));
         }
-        let start = laid.mark.length - (laid.frame.len() + laid.payload.len()) as u64;
         let written = file
             .set_len(start)
-            .and_then(|()| file.write_all_at(&laid.frame, start))
-            .and_then(|()| file.write_all_at(&laid.payload, start + laid.frame.len() as u64))
+            .and_then(|()| file.write_all_at(frame, start))
+            .and_then(|()| file.write_all_at(payload, start + frame.len() as u64))
             .and_then(|()| file.sync_data());
         if let Err(source) = written {
             // The file as it was (best effort: a failed cut leaves a cut segment, which the
@@ -245,71 +278,6 @@ fn write_error(path: &Path, source: WriteError) -> SaveError {
     }
 }
 
-/// Opens the file of `target` and takes its lock without waiting; the lock must be on the
-/// file that the name still points at.
-fn lock_existing(target: &WriteTarget) -> Result<File, WriteError> {
-    let path = target.resolved();
-    for _ in 0..LOCK_TRIES {
-        // Read and write: the writer may append to it (a plain resume adopts the file).
-        let file = std::fs::OpenOptions::new()
-            .read(true)
-            .write(true)
-            .open(path)
-            .map_err(WriteError::io("open", path))?;
-        match file.try_lock() {
-            Ok(()) => {}
-            Err(TryLockError::WouldBlock) => return Err(WriteError::Locked),
-            Err(TryLockError::Error(error)) => return Err(WriteError::io("lock", path)(error)),
-        }
-        let locked = file.metadata().map_err(WriteError::io("examine", path))?;
-        let current = std::fs::metadata(path).map_err(WriteError::io("examine", path))?;
-        if (locked.dev(), locked.ino()) == (current.dev(), current.ino()) {
-            return Ok(file);
-        }
-    }
-    Err(WriteError::Locked)
-}
-
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn a_second_writer_of_the_same_save_is_refused_until_the_first_ends() {
-        let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("run.save");
-        let mut first = SaveWriter::open(&path).unwrap();
-        first.write(b"one").unwrap();
-        let refused = SaveWriter::open(&path).unwrap_err();
-        assert!(
-            matches!(
-                refused,
-                SaveError::Write {
-                    source: WriteError::Locked,
-                    ..
-                }
-            ),
-            "{refused:?}"
-        );
-        first.write(b"two").unwrap();
-        assert!(
-            SaveWriter::open(&path).is_err(),
-            "the new file is locked too"
-        );
-        drop(first);
-        let mut second = SaveWriter::open(&path).unwrap();
-        second.write(b"three").unwrap();
-        assert_eq!(std::fs::read(&path).unwrap(), b"three");
-    }
-
-    #[test]
-    fn a_writer_that_finds_the_save_made_by_another_takes_its_lock_or_is_refused() {
-        let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("run.save");
-        let mut late = SaveWriter::open(&path).unwrap();
-        let mut early = SaveWriter::open(&path).unwrap();
-        early.write(b"early").unwrap();
-        assert!(late.write(b"late").is_err());
-        assert_eq!(std::fs::read(&path).unwrap(), b"early");
-    }
-}
+#[path = "save_writer_tests.rs"]
+mod tests;

@@ -21,12 +21,18 @@ pub const MAGIC: &[u8; 4] = b"SGS6";
 /// Bytes of a frame before its payload.
 pub const FRAME_BYTES: usize = 20;
 
-/// A segment's frame and payload, ready to be written one after the other.
+/// The frame of `payload`, to be written before it.
 pub fn frame(payload: &[u8]) -> [u8; FRAME_BYTES] {
+    frame_of(payload.len() as u64, crc32(payload))
+}
+
+/// The frame of a payload of `length` bytes whose CRC-32 is `crc`: for a payload streamed
+/// into its file, whose frame is written last, in the place kept for it.
+pub fn frame_of(length: u64, crc: u32) -> [u8; FRAME_BYTES] {
     let mut frame = [0u8; FRAME_BYTES];
     frame[..4].copy_from_slice(MAGIC);
-    frame[4..12].copy_from_slice(&(payload.len() as u64).to_le_bytes());
-    frame[12..16].copy_from_slice(&crc32(payload).to_le_bytes());
+    frame[4..12].copy_from_slice(&length.to_le_bytes());
+    frame[12..16].copy_from_slice(&crc.to_le_bytes());
     let mut own = Crc32::new();
     own.update(&frame[..16]);
     frame[16..].copy_from_slice(&own.finalize().to_le_bytes());
