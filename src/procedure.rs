@@ -62,7 +62,7 @@ impl Procedure {
                 offset += dims;
                 ProcedureStep {
                     space,
-                    point: spaces[space].denormalise(&clipped),
+                    point: spaces[space].denormalise(&clipped).into_vec(),
                 }
             })
             .collect();

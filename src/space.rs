@@ -1,8 +1,19 @@
 //! Outcome spaces: their names, bounds and the normalisation the learner works in.
 
 use serde::{Deserialize, Serialize};
+use smallvec::SmallVec;
 
 use crate::math::{Real, normalised_distance};
+
+/// Coordinates a point keeps inline before it goes to the heap: every space of the worlds
+/// has at most 6 (the YuMi's two disks and the sound).
+const INLINE_DIMS: usize = 8;
+
+/// A point of a space (in its units or mapped to `[0, 1]^n`) on the stack: most are
+/// looked up and dropped within one step (a nearest outcome, an index insert), and a
+/// heap allocation for each was a fifth of the planar arm's step (issue 20).
+/// `.into_vec()` makes the one a point kept needs.
+pub type SpacePoint = SmallVec<[Real; INLINE_DIMS]>;
 
 /// One outcome space of a world: a named box `[lower, upper]` of `dims()` dimensions.
 ///
@@ -50,7 +61,7 @@ impl OutcomeSpace {
     }
 
     /// Maps a point to `[0, 1]^n`.
-    pub fn normalise(&self, point: &[Real]) -> Vec<Real> {
+    pub fn normalise(&self, point: &[Real]) -> SpacePoint {
         point
             .iter()
             .zip(self.lower.iter().zip(&self.upper))
@@ -59,7 +70,7 @@ impl OutcomeSpace {
     }
 
     /// Maps a point of `[0, 1]^n` back to the space's units.
-    pub fn denormalise(&self, unit: &[Real]) -> Vec<Real> {
+    pub fn denormalise(&self, unit: &[Real]) -> SpacePoint {
         unit.iter()
             .zip(self.lower.iter().zip(&self.upper))
             .map(|(u, (lo, hi))| lo + u * (hi - lo))

@@ -9,6 +9,7 @@ use crate::learner::regression::locally_weighted;
 use crate::learner::strategy::Strategy;
 use crate::math::Real;
 use crate::procedure::Procedure;
+use crate::space::SpacePoint;
 use crate::world::{ComplexPolicy, Primitive, World};
 
 /// Perturbation of local policy exploration, normalised units.
@@ -147,8 +148,8 @@ impl Learner {
         let rng = &mut self.state.rng;
         let mut draw = || {
             let space = reached[rng.random_range(0..reached.len())];
-            let unit: Vec<Real> = (0..spaces[space].dims()).map(|_| rng.random()).collect();
-            (space, spaces[space].denormalise(&unit))
+            let unit: SpacePoint = (0..spaces[space].dims()).map(|_| rng.random()).collect();
+            (space, spaces[space].denormalise(&unit).into_vec())
         };
         let first = draw();
         let second = draw();

@@ -23,6 +23,7 @@ use crate::learner::operator_settings::{OperatorMode, OperatorSettings};
 use crate::learner::strategy::Strategy;
 use crate::math::Real;
 use crate::procedure::Procedure;
+use crate::space::SpacePoint;
 use crate::teacher::{PolicyTeacher, ProceduralTeacher};
 use crate::world::{ComplexPolicy, World, episode_noise_key};
 
@@ -265,7 +266,7 @@ impl Learner {
             request,
             filed_at: self.state.memory.len(),
             ran_as,
-            unit,
+            unit: unit.into_vec(),
             interest,
             lower,
             upper,
@@ -321,7 +322,7 @@ impl Learner {
         let unit = world.spaces()[goal.space].normalise(&goal.point);
         self.state
             .interest
-            .record(goal.space, filed.request.strategy, unit, 0.0);
+            .record(goal.space, filed.request.strategy, unit.into_vec(), 0.0);
         self.inbox_events
             .push(InboxEvent::Left(filed, Departure::Dismissed));
         Ok(())
@@ -343,9 +344,12 @@ impl Learner {
         let result = match answer {
             OperatorAnswer::Decline => {
                 let unit = world.spaces()[request.goal.space].normalise(&request.goal.point);
-                self.state
-                    .interest
-                    .record(request.goal.space, request.strategy, unit, 0.0);
+                self.state.interest.record(
+                    request.goal.space,
+                    request.strategy,
+                    unit.into_vec(),
+                    0.0,
+                );
                 None
             }
             // Credited to the operator strategy of the kind given, whichever the request
@@ -499,8 +503,8 @@ impl Learner {
             Algorithm::GoalBabbling => {
                 let rng = &mut self.state.rng;
                 let space = rng.random_range(0..spaces.len());
-                let unit: Vec<Real> = (0..spaces[space].dims()).map(|_| rng.random()).collect();
-                let point = spaces[space].denormalise(&unit);
+                let unit: SpacePoint = (0..spaces[space].dims()).map(|_| rng.random()).collect();
+                let point = spaces[space].denormalise(&unit).into_vec();
                 let goal = EpisodeGoal {
                     goal: Goal { space, point },
                     choice: ChoiceMode::Uniform,
@@ -544,7 +548,7 @@ impl Learner {
             .map(|g| competence(memory, g.goal.space, &g.goal.point));
         let noise_key = episode_noise_key(self.seed, self.state.memory.len());
         let outcome = world.execute_keyed(&policy, noise_key);
-        let novelties: Vec<(usize, Vec<Real>, Real)> = outcome
+        let novelties: Vec<(usize, SpacePoint, Real)> = outcome
             .reached_points()
             .filter(|_| interested)
             .map(|(space, point)| {
@@ -565,10 +569,12 @@ impl Learner {
             let unit = world.spaces()[goal.space].normalise(&goal.point);
             self.state
                 .interest
-                .record(goal.space, strategy, unit, before - after);
+                .record(goal.space, strategy, unit.into_vec(), before - after);
         }
         for (space, unit, novelty) in novelties {
-            self.state.interest.record(space, strategy, unit, novelty);
+            self.state
+                .interest
+                .record(space, strategy, unit.into_vec(), novelty);
         }
         number
     }

@@ -13,7 +13,7 @@ use crate::learner::episode::Episode;
 use crate::learner::inverse_rule::InverseRule;
 use crate::learner::outcome_index::OutcomeIndex;
 use crate::math::Real;
-use crate::space::OutcomeSpace;
+use crate::space::{OutcomeSpace, SpacePoint};
 
 /// The memory of a learner.
 pub struct Memory {
@@ -209,7 +209,7 @@ impl Memory {
     }
 
     /// The nearest reached outcome to `point` (own units) and its normalised distance.
-    pub fn nearest_outcome(&self, space: usize, point: &[Real]) -> Option<(Vec<Real>, Real)> {
+    pub fn nearest_outcome(&self, space: usize, point: &[Real]) -> Option<(SpacePoint, Real)> {
         let unit = self.spaces[space].normalise(point);
         let found = self.indices[space].nearest_one(&unit)?;
         let dims = self.spaces[space].dims() as Real;

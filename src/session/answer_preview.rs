@@ -124,7 +124,7 @@ pub fn preview(
                     Some(PreviewStep {
                         space: *space,
                         asked: point.clone(),
-                        adapted,
+                        adapted: adapted.into_vec(),
                         distance,
                     })
                 })

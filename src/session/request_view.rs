@@ -164,8 +164,8 @@ fn region(
         .position(|(t, r, _)| (*t, *r) == (tree_index, id))
         .map(|i| i + 1);
     Some(RegionView {
-        lower: spec.denormalise(&leaf.lower),
-        upper: spec.denormalise(&leaf.upper),
+        lower: spec.denormalise(&leaf.lower).into_vec(),
+        upper: spec.denormalise(&leaf.upper).into_vec(),
         interest: leaf.interest(),
         rank,
     })

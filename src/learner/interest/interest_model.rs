@@ -204,7 +204,7 @@ impl InterestModel {
             return Choice {
                 space,
                 strategy,
-                goal: spaces[space].denormalise(&unit),
+                goal: spaces[space].denormalise(&unit).into_vec(),
                 mode: ChoiceMode::Uniform,
             };
         }
@@ -238,7 +238,7 @@ impl InterestModel {
         Choice {
             space,
             strategy,
-            goal: spaces[space].denormalise(&unit),
+            goal: spaces[space].denormalise(&unit).into_vec(),
             mode,
         }
     }
