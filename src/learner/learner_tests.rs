@@ -112,7 +112,10 @@ fn local_procedure_exploration_regresses_the_procedure_of_a_linear_relation() {
         learner.state.memory.push(Episode {
             strategy: Strategy::ProcedureExploration,
             goal: None,
-            procedure: Some(Procedure::pair((0, reached.clone()), (0, mirror.into_vec()))),
+            procedure: Some(Procedure::pair(
+                (0, reached.clone()),
+                (0, mirror.into_vec()),
+            )),
             policy,
             outcome,
             operator_made: false,
