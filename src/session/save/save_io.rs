@@ -104,8 +104,10 @@ pub fn read_header(path: &Path) -> Result<SaveHeader, SaveError> {
     match opened.version {
         SEGMENTS_FORMAT_VERSION.. => {
             let length = opened.length;
-            // Read as a resume reads it: relative paths taken from the save's folder.
-            let record = read(path)?;
+            // Read as a resume reads it (relative paths taken from the save's folder),
+            // from the file already open.
+            let record = read_segmented(opened.reader, length, &file)?;
+            let record = from_its_folder(record, path);
             Ok(SaveHeader {
                 format_version: record.format_version,
                 episodes: record.state.memory.episodes.len(),
