@@ -158,6 +158,48 @@ fn a_streamed_save_whose_name_became_a_folder_is_refused_and_leaves_no_temporary
 }
 
 #[test]
+fn a_save_grown_five_fold_since_its_base_is_written_whole_again_streamed() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("compacted.save");
+    let mut session = quick();
+    step_to(&mut session, 20);
+    let mut writer = SaveWriter::open(&path).unwrap();
+    assert!(
+        !autosave(&mut writer, &mut session),
+        "the first save is whole"
+    );
+    let base = std::fs::metadata(&path).unwrap().len();
+    let mut appended = 0;
+    loop {
+        let before = std::fs::metadata(&path).unwrap().len();
+        let next = session.learner().memory().len() + 20;
+        step_to(&mut session, next);
+        if !autosave(&mut writer, &mut session) {
+            // Due once the appended bytes passed four times the base's.
+            assert!(
+                before - base > 4 * base,
+                "{before} bytes on a base of {base}"
+            );
+            break;
+        }
+        appended += 1;
+        assert!(appended < 1_000, "never written whole again");
+    }
+    assert!(appended > 0, "segments were appended first");
+    let bytes = std::fs::read(&path).unwrap();
+    let in_memory = save_bytes(&session, None, &OutputMarks::default(), "x").unwrap();
+    assert_eq!(
+        bytes, in_memory,
+        "one base segment, as a save written at once"
+    );
+    assert_eq!(whole(&load(&path).unwrap().session), whole(&session));
+    assert!(
+        autosave(&mut writer, &mut session),
+        "and appended to again after"
+    );
+}
+
+#[test]
 fn a_save_cut_at_every_byte_of_its_last_segment_reads_as_the_segment_before() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("cut.save");
