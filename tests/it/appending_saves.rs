@@ -7,7 +7,7 @@ use std::path::Path;
 
 use sgim::session::{OutputMarks, SaveWriter, Scenario, Session, load, read_unchecked, save_bytes};
 
-use crate::common::{ok, save_parts, sgim_with, state_bytes};
+use crate::common::{names, ok, save_parts, sgim_with, state_bytes};
 
 fn quick() -> Session {
     let scenario = Scenario::from_file(Path::new(concat!(
@@ -91,16 +91,6 @@ fn a_save_appended_100_times_loads_to_the_state_of_one_written_at_once() {
     step_to(&mut continued, 650);
     step_to(&mut session, 650);
     assert_eq!(whole(&continued), whole(&session));
-}
-
-/// The names in `folder`, sorted.
-fn names(folder: &Path) -> Vec<String> {
-    let mut names: Vec<String> = std::fs::read_dir(folder)
-        .unwrap()
-        .map(|entry| entry.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    names.sort();
-    names
 }
 
 #[test]

@@ -423,15 +423,7 @@ fn the_save_benchmark_writes_only_in_a_scratch_folder_and_reports_the_format_in_
     for name in ["s.bench.ron", "s.bench.bin"] {
         std::fs::write(dir.path().join(name), b"the user's").unwrap();
     }
-    let listing = |dir: &Path| {
-        let mut names: Vec<String> = std::fs::read_dir(dir)
-            .unwrap()
-            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-            .collect();
-        names.sort();
-        names
-    };
-    let before = listing(dir.path());
+    let before = crate::common::names(dir.path());
     let saved = std::fs::read(&save).unwrap();
     let output = sgim(&["bench", "save", save.to_str().unwrap(), "--json"]);
     assert!(
@@ -477,7 +469,11 @@ fn the_save_benchmark_writes_only_in_a_scratch_folder_and_reports_the_format_in_
         assert!(report[key].as_f64().unwrap() > 0.0, "{key}: {report}");
     }
     assert!(report["ron_bytes"].as_u64().unwrap() > report["bytes"].as_u64().unwrap());
-    assert_eq!(listing(dir.path()), before, "nothing left, nothing deleted");
+    assert_eq!(
+        crate::common::names(dir.path()),
+        before,
+        "nothing left, nothing deleted"
+    );
     for name in ["s.bench.ron", "s.bench.bin"] {
         assert_eq!(std::fs::read(dir.path().join(name)).unwrap(), b"the user's");
     }

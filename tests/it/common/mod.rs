@@ -4,7 +4,7 @@
 pub mod mesh_fixtures;
 
 use std::ffi::OsStr;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Output, Stdio};
 
 use sgim::math::Real;
@@ -262,4 +262,14 @@ pub fn assert_refused(file: &std::path::Path, expected: &[&str]) {
         "{} was changed",
         file.display()
     );
+}
+
+/// The names in `folder`, sorted: what a command left there.
+pub fn names(folder: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(folder)
+        .unwrap()
+        .map(|entry| entry.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
 }
