@@ -10,7 +10,7 @@ use serde::Serialize;
 use crate::math::Real;
 use crate::world::kinematics::{ArmPose, forward_kinematics};
 use crate::world::trace::ExecutionTrace;
-use crate::world::{Cancellation, ComplexPolicy, Primitive, World, YumiWorld};
+use crate::world::{Cancellation, ComplexPolicy, World, YumiWorld};
 
 /// The figures of one world benchmark (the `--json` keys).
 #[derive(Clone, Debug, Serialize)]
@@ -45,10 +45,7 @@ pub fn bench_world(world: &YumiWorld, count: usize, seed: u64) -> WorldBenchRepo
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let dims = world.primitive_dims();
     let policies: Vec<ComplexPolicy> = (0..count)
-        .map(|_| {
-            let parameters = (0..dims).map(|_| rng.random_range(-1.0..=1.0)).collect();
-            ComplexPolicy(vec![Primitive(parameters)])
-        })
+        .map(|_| ComplexPolicy::from_fn(1, dims, || rng.random_range(-1.0..=1.0)))
         .collect();
 
     // Untimed pass: what the primitives do, and the postures they visit.

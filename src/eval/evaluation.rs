@@ -279,7 +279,7 @@ mod tests {
         }
 
         fn execute(&self, policy: &ComplexPolicy) -> Outcome {
-            let Some(Primitive(p)) = policy.primitives().first() else {
+            let Some(p) = policy.primitive(0) else {
                 let why = Cancellation::TableBlocked { primitive: 0 };
                 return Outcome::cancelled(3, why);
             };
@@ -389,7 +389,7 @@ mod tests {
     fn execution_measures_what_the_policy_reaches() {
         let mut memory = Memory::new(spaces());
         // Memory says b = 0.5, but the policy reaches b = 1.5.
-        let policy = ComplexPolicy(vec![Primitive(vec![0.5, 0.5, 1.5])]);
+        let policy = ComplexPolicy::single(Primitive(vec![0.5, 0.5, 1.5]));
         memory.push(episode(
             vec![Some(vec![0.5, 0.5]), Some(vec![0.5]), None],
             policy,
@@ -412,7 +412,7 @@ mod tests {
             vec![Some(vec![0.5, 0.5]), None, None],
             ComplexPolicy::default(),
         ));
-        let misses_b = ComplexPolicy(vec![Primitive(vec![1.5, 0.5, -1.0])]);
+        let misses_b = ComplexPolicy::single(Primitive(vec![1.5, 0.5, -1.0]));
         memory.push(episode(vec![None, Some(vec![2.5]), None], misses_b));
         let world = EchoWorld(spaces());
         let evaluation = evaluate_execution(&memory, &world, &benchmark(), 100, 0, 0);
@@ -424,7 +424,7 @@ mod tests {
     #[test]
     fn execution_samples_are_seeded_and_capped_per_space() {
         let mut memory = Memory::new(spaces());
-        let policy = ComplexPolicy(vec![Primitive(vec![0.5, 0.5, 0.5])]);
+        let policy = ComplexPolicy::single(Primitive(vec![0.5, 0.5, 0.5]));
         memory.push(episode(
             vec![Some(vec![0.5, 0.5]), Some(vec![0.5]), None],
             policy,
@@ -475,7 +475,7 @@ mod tests {
     #[test]
     fn every_point_and_every_evaluation_gets_its_own_noise_key() {
         let mut memory = Memory::new(spaces());
-        let policy = ComplexPolicy(vec![Primitive(vec![0.5, 0.5, 0.5])]);
+        let policy = ComplexPolicy::single(Primitive(vec![0.5, 0.5, 0.5]));
         memory.push(episode(
             vec![Some(vec![0.5, 0.5]), Some(vec![0.5]), None],
             policy,
@@ -501,9 +501,9 @@ mod tests {
         let mut memory = Memory::new(arm.spaces().to_vec());
         let mut rng = ChaCha8Rng::seed_from_u64(4);
         for number in 0..episodes {
-            let policy = ComplexPolicy(vec![Primitive(
+            let policy = ComplexPolicy::single(Primitive(
                 (0..7).map(|_| rng.random_range(-1.0..=1.0)).collect(),
-            )]);
+            ));
             let outcome = arm.execute_keyed(&policy, episode_noise_key(4, number));
             memory.push(episode(outcome.points, policy));
         }

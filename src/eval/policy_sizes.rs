@@ -61,7 +61,7 @@ mod tests {
     use crate::space::OutcomeSpace;
     use crate::world::table::Table;
     use crate::world::yumi_world::yumi_spaces;
-    use crate::world::{ComplexPolicy, Outcome, Primitive};
+    use crate::world::{ComplexPolicy, Outcome};
 
     /// An episode that reached `points` with a policy of `size` primitives.
     fn episode(points: Vec<Option<Vec<Real>>>, size: usize) -> Episode {
@@ -69,7 +69,7 @@ mod tests {
             strategy: Strategy::PolicyExploration,
             goal: None,
             procedure: None,
-            policy: ComplexPolicy(vec![Primitive(vec![0.0; 14]); size]),
+            policy: ComplexPolicy::from_fn(size, 14, || 0.0),
             outcome: Outcome {
                 points,
                 cancelled: None,

@@ -9,7 +9,7 @@ use crate::learner::regression::locally_weighted;
 use crate::learner::strategy::Strategy;
 use crate::math::Real;
 use crate::procedure::Procedure;
-use crate::world::{ComplexPolicy, Primitive, World};
+use crate::world::{ComplexPolicy, World};
 
 /// Perturbation of local policy exploration, normalised units.
 pub const LOCAL_POLICY_NOISE: Real = 0.1;
@@ -122,11 +122,7 @@ impl Learner {
         let dims = self.primitive_dims();
         let rng = &mut self.state.rng;
         let size = rng.random_range(1..=max);
-        ComplexPolicy(
-            (0..size)
-                .map(|_| Primitive((0..dims).map(|_| rng.random_range(-1.0..=1.0)).collect()))
-                .collect(),
-        )
+        ComplexPolicy::from_fn(size, dims, || rng.random_range(-1.0..=1.0))
     }
 
     /// Every parameter plus N(0, sigma^2), clipped to [-1, 1].

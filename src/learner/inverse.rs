@@ -128,13 +128,14 @@ impl Memory {
     /// space, and the policy is the concatenation of L at those outcomes. `None` if a step's
     /// space was never reached.
     pub fn adapt(&self, procedure: &Procedure) -> Option<ComplexPolicy> {
-        let mut primitives = Vec::new();
+        let mut policies = Vec::with_capacity(procedure.0.len());
         for step in &procedure.0 {
             let (known, _) = self.nearest_outcome(step.space, &step.point)?;
-            let policy = self.inverse_policy(step.space, &known)?;
-            primitives.extend(policy.primitives().iter().cloned());
+            policies.push(self.inverse_policy(step.space, &known)?);
         }
-        Some(ComplexPolicy(primitives))
+        // The memory's policies all have the world's primitive size (a save's are checked).
+        ComplexPolicy::from_primitives(policies.into_iter().flat_map(ComplexPolicy::primitives))
+            .ok()
     }
 }
 

@@ -5,7 +5,7 @@ use super::*;
 use crate::learner::outcome_index::OutcomeIndex;
 use crate::learner::{Episode, Strategy};
 use crate::space::OutcomeSpace;
-use crate::world::{ComplexPolicy, Outcome, Primitive};
+use crate::world::{ComplexPolicy, Outcome};
 
 /// A memory over one space, [0, 1]^2, under `rule`.
 fn memory(rule: InverseRule) -> Memory {
@@ -20,7 +20,7 @@ fn reach(memory: &mut Memory, point: [Real; 2], size: usize) -> usize {
         strategy: Strategy::PolicyExploration,
         goal: None,
         procedure: None,
-        policy: ComplexPolicy(vec![Primitive(vec![0.0]); size]),
+        policy: ComplexPolicy::from_fn(size, 1, || 0.0),
         outcome: Outcome {
             points: vec![Some(point.to_vec())],
             cancelled: None,

@@ -431,16 +431,12 @@ impl Learner {
                 if policy.is_empty() {
                     return Err(AnswerError::Empty);
                 }
-                if let Some((i, p)) = policy
-                    .primitives()
-                    .iter()
-                    .enumerate()
-                    .find(|(_, p)| p.0.len() != self.primitive_dims)
-                {
+                // A policy's primitives all have one size: the first is wrong or none is.
+                if policy.width() != self.primitive_dims {
                     return Err(AnswerError::WrongPrimitive {
-                        primitive: i + 1,
+                        primitive: 1,
                         expected: self.primitive_dims,
-                        found: p.0.len(),
+                        found: policy.width(),
                     });
                 }
                 (policy, None)

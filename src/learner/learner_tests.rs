@@ -65,7 +65,7 @@ fn policy_exploration_turns_local_near_a_well_known_goal() {
     let known = Primitive(vec![0.1, -0.2, 0.3, 0.0, 0.1, 0.2, -0.1]);
     for i in 0..400 {
         let policy = if i == 200 {
-            ComplexPolicy(vec![known.clone()])
+            ComplexPolicy::single(known.clone())
         } else {
             learner.random_policy()
         };
@@ -83,7 +83,7 @@ fn policy_exploration_turns_local_near_a_well_known_goal() {
     assert!((850..950).contains(&local), "{local} local choices of 1000");
     let policy = learner.explore_policy_for_test(&at_goal);
     assert_eq!(policy.len(), 1, "L chose the size-1 policy at the goal");
-    for (x, y) in policy.0[0].0.iter().zip(&known.0) {
+    for (x, y) in policy.parameters().iter().zip(&known.0) {
         assert!((x - y).abs() < 0.5, "perturbed by N(0, 0.1^2): {x} vs {y}");
     }
 }
@@ -97,9 +97,9 @@ fn local_procedure_exploration_regresses_the_procedure_of_a_linear_relation() {
     // its mirror: the regression from outcome to procedure is linear.
     let mut rng = ChaCha8Rng::seed_from_u64(5);
     for _ in 0..60 {
-        let policy = ComplexPolicy(vec![Primitive(
+        let policy = ComplexPolicy::single(Primitive(
             (0..7).map(|_| rng.random_range(-0.3..0.3)).collect(),
-        )]);
+        ));
         let outcome = world.execute(&policy);
         let reached = outcome.points[0].clone().unwrap();
         let mirror = space.denormalise(
@@ -177,7 +177,7 @@ fn an_operator_request_waits_and_a_bad_answer_keeps_it_open() {
     ));
     assert_eq!(learner.state.pending, Some(request.clone()));
     assert_eq!(learner.memory().len(), episodes, "nothing ran");
-    let policy = ComplexPolicy(vec![Primitive(vec![0.0; 7])]);
+    let policy = ComplexPolicy::single(Primitive(vec![0.0; 7]));
     let number = learner
         .answer(&world, OperatorAnswer::Policy(policy.clone()))
         .unwrap()
@@ -223,7 +223,7 @@ fn the_same_seed_gives_the_same_episodes_bit_for_bit() {
         episodes
             .iter()
             .flat_map(|e| {
-                let policy = e.policy.0.iter().flat_map(|p| p.0.clone());
+                let policy = e.policy.parameters().iter().copied();
                 let outcome = e.outcome.points.iter().flatten().flatten().copied();
                 policy.chain(outcome).map(Real::to_bits).collect::<Vec<_>>()
             })
@@ -246,7 +246,7 @@ fn the_same_seed_gives_the_same_episodes_bit_for_bit() {
 #[test]
 fn a_repeated_policy_gets_fresh_noise_keyed_by_the_seed_and_the_episode() {
     let world = arm();
-    let policy = ComplexPolicy(vec![Primitive(vec![0.1, -0.2, 0.3, 0.0, 0.1, 0.2, -0.1])]);
+    let policy = ComplexPolicy::single(Primitive(vec![0.1, -0.2, 0.3, 0.0, 0.1, 0.2, -0.1]));
     let replays = |seed: u64| {
         let settings = LearnerSettings::default();
         let mut learner = Learner::new(&world, Algorithm::SaggRiac, settings, vec![], vec![], seed);
@@ -309,7 +309,7 @@ impl World for EchoWorld {
     }
 
     fn execute(&self, policy: &ComplexPolicy) -> Outcome {
-        let p = &policy.primitives()[0].0;
+        let p = policy.primitive(0).unwrap();
         Outcome {
             points: vec![Some(vec![p[0], p[1]]), (p[2] >= 0.0).then(|| vec![p[2]])],
             cancelled: None,
@@ -355,7 +355,7 @@ fn aim(
         goal: Goal { space, point },
         choice: ChoiceMode::Region,
     });
-    let policy = ComplexPolicy(vec![Primitive(reach.to_vec())]);
+    let policy = ComplexPolicy::single(Primitive(reach.to_vec()));
     learner.execute(
         world,
         Strategy::PolicyExploration,
@@ -556,7 +556,7 @@ fn an_answer_by_number_runs_toward_its_goal_credited_to_the_kind_given() {
     let mut learner = learner_with_inbox(&world, 2);
     let _ = learner.take_inbox_events();
     let chosen = learner.inbox()[1].clone();
-    let policy = ComplexPolicy(vec![Primitive(vec![0.0; 7])]);
+    let policy = ComplexPolicy::single(Primitive(vec![0.0; 7]));
     assert_eq!(
         learner.answer_request(&world, 999, OperatorAnswer::Policy(policy.clone())),
         Err(AnswerError::NoSuchRequest(999))

@@ -41,9 +41,11 @@ pub fn composition(world: &YumiWorld, first: &DemoSet, second: &DemoSet) -> Comp
     for a in &first.demos {
         for b in &second.demos {
             for (x, y) in [(&a.policy, &b.policy), (&b.policy, &a.policy)] {
-                let policy = ComplexPolicy([x.0.clone(), y.0.clone()].concat());
+                // Two demonstrations of different primitive sizes make no policy, and
+                // count as a pair that did not move both objects.
+                let policy = ComplexPolicy::from_primitives(x.primitives().chain(y.primitives()));
                 pairs += 1;
-                if world.execute(&policy).points[BOTH_MOVED].is_some() {
+                if policy.is_ok_and(|p| world.execute(&p).points[BOTH_MOVED].is_some()) {
                     both_moved += 1;
                 }
             }

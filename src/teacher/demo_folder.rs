@@ -117,16 +117,11 @@ fn check_set(
         });
     }
     for (index, demo) in set.demos.iter().enumerate() {
-        if let Some(primitive) = demo
-            .policy
-            .primitives()
-            .iter()
-            .find(|p| p.0.len() != primitive_dims)
-        {
+        if let Some(primitive) = demo.policy.primitives().find(|p| p.len() != primitive_dims) {
             return Err(DemoFolderError::WrongArm {
                 file,
                 index,
-                found: primitive.0.len(),
+                found: primitive.len(),
                 expected: primitive_dims,
             });
         }

@@ -163,7 +163,10 @@ pub fn demo_policy_within(
         let touch = aimed_touch(world, &policy, aim, budget, rng, report, cache)
             .map_err(|best| (step, best))?;
         errors.push((aim.is_pick(), touch.error));
-        policy.0.push(touch.primitive);
+        // Found after `policy` by the search, so of its size: never refused.
+        policy
+            .push(&touch.primitive.0)
+            .map_err(|_| (step, Some(touch.error)))?;
     }
     for (pick, error) in errors {
         if pick {
@@ -231,8 +234,12 @@ fn aimed_touch(
                 };
                 let refined = refine(world, &touch.primitive, &noisy, refine_budget, rng);
                 let mut policy = prefix.clone();
-                policy.0.push(refined.primitive.clone());
-                let candidate = match touch_of(world, &policy) {
+                // A refined primitive keeps its size: the push is never refused.
+                let reached = policy
+                    .push(&refined.primitive.0)
+                    .ok()
+                    .and_then(|()| touch_of(world, &policy));
+                let candidate = match reached {
                     Some(reached) if distance(reached, aim.target) <= aim.tolerance => Touch {
                         primitive: refined.primitive,
                         reached,

@@ -107,7 +107,7 @@ pub fn refine(
         // The distance of a copy's touch, `None` when it does not touch the table or is
         // cancelled.
         let touched = |values: Vec<Real>| {
-            touch_of(world, &ComplexPolicy(vec![Primitive(values)]))
+            touch_of(world, &ComplexPolicy::single(Primitive(values)))
                 .map(|point| distance(point, target))
         };
         let nominal = touched(parameters.to_vec());

@@ -123,19 +123,22 @@ pub fn search_touch(
         return None;
     }
     add_random_weights(&mut seeds, settings.random_seeds, rng);
+    // The seeds come from the world's `primitive_to`, as the prefix's primitives did: a
+    // prefix of another size makes no policy, and no touch.
     let mut policy = prefix.clone();
-    policy.0.push(seeds[0].clone());
-    let last = prefix.len();
+    policy.push(&seeds[0].0).ok()?;
     let mut cost = |parameters: &[Real]| {
-        policy.0[last].0.copy_from_slice(parameters);
+        if let Some(last) = policy.last_primitive_mut() {
+            last.copy_from_slice(parameters);
+        }
         touch_cost(world, &policy, target)
     };
     let (_, best, evaluations) = evolve(&mut cost, seeds, settings, rng);
     let mut policy = prefix.clone();
-    policy.0.push(Primitive(best));
+    policy.push(&best).ok()?;
     let reached = touch_of(world, &policy)?;
     Some(Touch {
-        primitive: policy.0.pop()?,
+        primitive: Primitive(best),
         reached,
         error: distance(reached, target),
         evaluations,

@@ -210,8 +210,8 @@ impl PlanarArm {
     pub fn noise_free_hand(&self, policy: &ComplexPolicy) -> Option<[Real; 2]> {
         policy
             .primitives()
-            .last()
-            .map(|last| self.hand(&self.angles(&last.0)))
+            .next_back()
+            .map(|last| self.hand(&self.angles(last)))
     }
 
     /// The two standard normal draws of the execution keyed by `noise_key`.
@@ -244,14 +244,14 @@ impl World for PlanarArm {
     fn execute_keyed(&self, policy: &ComplexPolicy, noise_key: u64) -> Outcome {
         let spaces = self.spaces.len();
         let expected = self.primitive_dims();
-        for (index, primitive) in policy.primitives().iter().enumerate() {
-            if primitive.0.len() != expected {
+        for (index, primitive) in policy.primitives().enumerate() {
+            if primitive.len() != expected {
                 return Outcome::cancelled(
                     spaces,
                     Cancellation::MalformedPrimitive {
                         primitive: index,
                         expected,
-                        found: primitive.0.len(),
+                        found: primitive.len(),
                     },
                 );
             }
@@ -301,7 +301,7 @@ mod tests {
     }
 
     fn single(parameters: Vec<Real>) -> ComplexPolicy {
-        ComplexPolicy(vec![Primitive(parameters)])
+        ComplexPolicy::single(Primitive(parameters))
     }
 
     fn random_policy(rng: &mut ChaCha8Rng, joints: usize) -> ComplexPolicy {
@@ -473,7 +473,9 @@ mod tests {
             ..PlanarArmSettings::default()
         })
         .unwrap();
-        let policy = ComplexPolicy(vec![Primitive(vec![0.7; 7]), Primitive(vec![0.0; 7])]);
+        let policy =
+            ComplexPolicy::from_primitives([Primitive(vec![0.7; 7]), Primitive(vec![0.0; 7])])
+                .unwrap();
         let point = arm.execute(&policy).point(0).unwrap().to_vec();
         assert!((point[0] - 1.0).abs() < 1e-12 && point[1].abs() < 1e-12);
         let empty = arm.execute(&ComplexPolicy::default());
@@ -484,13 +486,15 @@ mod tests {
     #[test]
     fn wrong_size_primitive_is_cancelled() {
         let arm = arm();
-        let policy = ComplexPolicy(vec![Primitive(vec![0.0; 7]), Primitive(vec![0.0; 6])]);
+        // A policy's primitives share one size (a ragged one cannot be built), so the
+        // first primitive is the one reported.
+        let policy = ComplexPolicy::from_fn(2, 6, || 0.0);
         let outcome = arm.execute(&policy);
         assert_eq!(outcome.points, vec![None]);
         assert_eq!(
             outcome.cancelled,
             Some(Cancellation::MalformedPrimitive {
-                primitive: 1,
+                primitive: 0,
                 expected: 7,
                 found: 6
             })
@@ -563,7 +567,8 @@ mod tests {
         // Two policies with the same last posture: same noise-free hand, and under one key
         // the same outcome (the earlier primitive does not change the draw).
         let a = single(vec![0.2; 7]);
-        let b = ComplexPolicy(vec![Primitive(vec![0.5; 7]), Primitive(vec![0.2; 7])]);
+        let b = ComplexPolicy::from_primitives([Primitive(vec![0.5; 7]), Primitive(vec![0.2; 7])])
+            .unwrap();
         assert_eq!(arm.noise_free_hand(&a), arm.noise_free_hand(&b));
         assert_eq!(
             bits(&arm.execute_keyed(&a, 8)),

@@ -12,14 +12,14 @@
 
 use crate::math::{Point3, Real};
 use crate::world::inverse_kinematics::{IkSettings, solve_tip};
-use crate::world::{ComplexPolicy, Primitive, World, YumiWorld};
+use crate::world::{ComplexPolicy, Primitive, RaggedPolicy, World, YumiWorld};
 
 /// A complex policy being built touch by touch.
 pub struct TouchScript<'w> {
     world: &'w YumiWorld,
     posture: Vec<Real>,
     at: [Real; 2],
-    primitives: Vec<Primitive>,
+    policy: ComplexPolicy,
 }
 
 impl<'w> TouchScript<'w> {
@@ -47,11 +47,14 @@ impl<'w> TouchScript<'w> {
                 world,
                 posture: world.start_posture().to_vec(),
                 at: point,
-                primitives: Vec::new(),
+                policy: ComplexPolicy::default(),
             };
             script.go(point, height)?;
-            let policy = ComplexPolicy(script.primitives.clone());
-            world.execute(&policy).cancelled.is_none().then_some(script)
+            world
+                .execute(&script.policy)
+                .cancelled
+                .is_none()
+                .then_some(script)
         })
     }
 
@@ -77,7 +80,10 @@ impl<'w> TouchScript<'w> {
             solve_tip(self.world, &target, &self.posture, settings)
                 .or_else(|| solve_tip(self.world, &target, start, settings))
         })?;
-        self.primitives.push(self.world.primitive_to(&self.posture));
+        // Every primitive comes from the world's `primitive_to`: one size throughout.
+        self.policy
+            .push(&self.world.primitive_to(&self.posture).0)
+            .ok()?;
         self.at = point;
         Some(())
     }
@@ -105,23 +111,23 @@ impl<'w> TouchScript<'w> {
         &self.posture
     }
 
-    /// Appends a primitive.
-    pub fn push(&mut self, primitive: Primitive) {
-        self.primitives.push(primitive);
+    /// Appends a primitive; an error if its size is not the world's.
+    pub fn push(&mut self, primitive: Primitive) -> Result<(), RaggedPolicy> {
+        self.policy.push(&primitive.0)
     }
 
     /// Number of primitives so far.
     pub fn len(&self) -> usize {
-        self.primitives.len()
+        self.policy.len()
     }
 
     /// Whether no primitive has been added.
     pub fn is_empty(&self) -> bool {
-        self.primitives.is_empty()
+        self.policy.is_empty()
     }
 
     /// The policy built.
     pub fn into_policy(self) -> ComplexPolicy {
-        ComplexPolicy(self.primitives)
+        self.policy
     }
 }

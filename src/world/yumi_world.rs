@@ -258,14 +258,14 @@ impl YumiWorld {
         // that did not touch ended, or the start of one that tapped (it retraces its path).
         let mut posture = self.start_posture.clone();
         let mut duration = 0.0;
-        for (index, primitive) in policy.primitives().iter().enumerate() {
-            if primitive.0.len() != self.primitive_dims() {
+        for (index, primitive) in policy.primitives().enumerate() {
+            if primitive.len() != self.primitive_dims() {
                 return Outcome::cancelled(
                     spaces,
                     Cancellation::MalformedPrimitive {
                         primitive: index,
                         expected: self.primitive_dims(),
-                        found: primitive.0.len(),
+                        found: primitive.len(),
                     },
                 );
             }
@@ -336,12 +336,12 @@ impl YumiWorld {
     fn approach(
         &self,
         from: &[Real],
-        primitive: &Primitive,
+        primitive: &[Real],
         scratch: &mut Scratch,
         mut record: Option<&mut PrimitiveTrace>,
         keep_postures: bool,
     ) -> Approach {
-        self.dmp_parameters_into(&primitive.0, &mut scratch.goal, &mut scratch.weight);
+        self.dmp_parameters_into(primitive, &mut scratch.goal, &mut scratch.weight);
         // Taken out of `scratch` for the loop (an empty rollout allocates nothing), so that
         // the crossing's bisection can borrow the rest.
         let mut rollout = std::mem::take(&mut scratch.rollout);

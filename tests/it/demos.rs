@@ -81,7 +81,7 @@ fn every_set_has_its_teacher_spaces_and_sizes() {
         assert_eq!(set.demos.len(), count, "{file}");
         for (index, demo) in set.demos.iter().enumerate() {
             assert_eq!(demo.policy.len(), primitives, "{file} demo {index}");
-            assert!(demo.policy.primitives().iter().all(|p| p.0.len() == 14));
+            assert_eq!(demo.policy.width(), 14);
             assert_eq!(demo.outcome.len(), YUMI_SPACE_NAMES.len());
         }
     }
@@ -234,13 +234,13 @@ fn a_policy_teacher_one_demo_then_a_policy_teacher_two_demo_moves_both_objects()
         .flat_map(|a| (0..second.demos.len()).map(move |b| (a, b)))
         .max_by(|&(a, b), &(c, d)| apart(a, b).total_cmp(&apart(c, d)))
         .unwrap();
-    let policy = sgim::world::ComplexPolicy(
-        [
-            first.demos[a].policy.0.clone(),
-            second.demos[b].policy.0.clone(),
-        ]
-        .concat(),
-    );
+    let policy = sgim::world::ComplexPolicy::from_primitives(
+        first.demos[a]
+            .policy
+            .primitives()
+            .chain(second.demos[b].policy.primitives()),
+    )
+    .unwrap();
     let outcome = world.execute(&policy);
     assert_eq!(outcome.cancelled, None);
     assert_eq!(outcome.point(1), first.demos[a].outcome[1].as_deref());

@@ -18,6 +18,7 @@ use sgim::range::MAX_EPISODES;
 use sgim::session::{
     EncodedSave, SaveCheckError, SaveError, SaveRecord, SessionStep, load, read_unchecked,
 };
+use sgim::world::ComplexPolicy;
 
 fn fixture(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -70,8 +71,13 @@ const FORMAT_2: &[(&str, &str, &str)] = &[
     ),
     (
         "primitive_size.ron",
-        "a primitive of 13 parameters where the YuMi takes 14",
+        "a policy of primitives of 13 parameters where the YuMi takes 14 (each primitive's first value removed)",
         ": state.memory.episodes[0].policy[0]: 13 values where 14 are expected",
+    ),
+    (
+        "primitive_ragged.ron",
+        "a policy's first primitive of 13 parameters, the others of 14 (a flat policy cannot hold it)",
+        ":1:1890: the save is truncated or corrupt: primitive 1 of a policy holds 14 values where the primitives before it hold 13: every primitive of a policy has the same number of parameters",
     ),
     (
         "procedure_dims.ron",
@@ -243,12 +249,17 @@ fn format_3_cases() -> Vec<(&'static str, Damage, &'static str)> {
         ),
         (
             "primitive_size",
-            |r| first_episode(r).policy.0[0].0.pop().map(drop).unwrap_or(()),
+            |r| {
+                // Every primitive one value short: a flat policy cannot be ragged.
+                let policy = &mut first_episode(r).policy;
+                let short = policy.primitives().map(|p| &p[..p.len() - 1]);
+                *policy = ComplexPolicy::from_primitives(short).unwrap();
+            },
             ": state.memory.episodes[0].policy[0]: 13 values where 14 are expected",
         ),
         (
             "primitive_nan",
-            |r| first_episode(r).policy.0[0].0[5] = f64::NAN,
+            |r| first_episode(r).policy.parameters_mut()[5] = f64::NAN,
             ": state.memory.episodes[0].policy[0]: NaN is not a finite number",
         ),
         (

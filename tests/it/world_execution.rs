@@ -52,7 +52,7 @@ fn a_primitive_back_to_the_start_posture_touches_nothing() {
     let world = world();
     let stay = world.primitive_to(world.start_posture());
     let (outcome, trace) =
-        world.execute_traced(&ComplexPolicy(vec![stay]), ExecutionTrace::default());
+        world.execute_traced(&ComplexPolicy::single(stay), ExecutionTrace::default());
     assert_eq!(outcome.cancelled, None);
     assert!(outcome.points.iter().all(Option::is_none));
     assert_eq!(trace.steps(), 100);
@@ -180,9 +180,9 @@ fn a_tap_is_one_contact_and_brings_the_arm_back_to_where_its_primitive_started()
     let script = TouchScript::new(&world).unwrap();
     let down = posture_at(&world, [0.05, 0.1], -0.02, script.posture());
     let mut policy = script.into_policy();
-    let tap = policy.0.len();
-    policy.0.push(world.primitive_to(&down));
-    policy.0.push(world.primitive_to(&down));
+    let tap = policy.len();
+    policy.push(&world.primitive_to(&down).0).unwrap();
+    policy.push(&world.primitive_to(&down).0).unwrap();
     let (outcome, trace) = world.execute_traced(&policy, ExecutionTrace::with_postures());
     assert_eq!(outcome.cancelled, None);
     for index in [tap, tap + 1] {
@@ -215,8 +215,8 @@ fn a_primitive_that_never_reaches_the_surface_leaves_the_arm_where_it_ends() {
     let script = TouchScript::new(&world).unwrap();
     let high = posture_at(&world, [0.1, 0.1], 0.12, script.posture());
     let mut policy = script.into_policy();
-    policy.0.push(world.primitive_to(&high));
-    policy.0.push(world.primitive_to(&high));
+    policy.push(&world.primitive_to(&high).0).unwrap();
+    policy.push(&world.primitive_to(&high).0).unwrap();
     let (outcome, trace) = world.execute_traced(&policy, ExecutionTrace::with_postures());
     assert_eq!(outcome.cancelled, None);
     let n = trace.primitives.len();
@@ -251,27 +251,28 @@ fn a_pick_and_a_place_are_separate_primitives() {
 fn a_policy_reports_its_robot_time_within_the_joint_velocity_limits() {
     let world = world();
     // Back to the start posture: no motion, the nominal 1 s.
-    let stay = ComplexPolicy(vec![world.primitive_to(world.start_posture())]);
+    let stay = ComplexPolicy::single(world.primitive_to(world.start_posture()));
     assert_eq!(world.execute(&stay).duration_s, Some(1.0));
     // A fast roll of the wrist across its range needs more than the nominal second.
     let mut far = world.start_posture().to_vec();
     far[6] = 3.9;
-    let swing = ComplexPolicy(vec![world.primitive_to(&far)]);
+    let swing = ComplexPolicy::single(world.primitive_to(&far));
     let outcome = world.execute(&swing);
     assert_eq!(outcome.cancelled, None);
     let seconds = outcome.duration_s.unwrap();
     assert!(seconds > 1.0, "{seconds}");
     // Two such primitives take twice as long.
-    let twice = ComplexPolicy(vec![
-        swing.0[0].clone(),
-        world.primitive_to(world.start_posture()),
-    ]);
+    let twice = ComplexPolicy::from_primitives([
+        swing.primitive(0).unwrap(),
+        &world.primitive_to(world.start_posture()).0,
+    ])
+    .unwrap();
     assert!(world.execute(&twice).duration_s.unwrap() > seconds);
 }
 
 #[test]
 fn a_primitive_of_the_wrong_size_is_refused_not_executed() {
-    let outcome = world().execute(&ComplexPolicy(vec![Primitive(vec![0.0; 3])]));
+    let outcome = world().execute(&ComplexPolicy::single(Primitive(vec![0.0; 3])));
     assert_eq!(
         outcome.cancelled,
         Some(Cancellation::MalformedPrimitive {

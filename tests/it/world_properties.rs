@@ -34,7 +34,7 @@ fn policies() -> impl Strategy<Value = ComplexPolicy> {
         prop::collection::vec(-1.0f64..=1.0, 14).prop_map(Primitive),
         1..=4,
     )
-    .prop_map(ComplexPolicy)
+    .prop_map(|primitives| ComplexPolicy::from_primitives(primitives).unwrap())
 }
 
 const OBJECT_1: [Real; 2] = [-0.12, 0.0];
@@ -179,7 +179,7 @@ static TOUCHES: LazyLock<Vec<Primitive>> = LazyLock::new(|| {
         .expect("PolicyTeacher0")
         .demos
         .into_iter()
-        .map(|d| d.policy.0[0].clone())
+        .map(|d| Primitive(d.policy.primitive(0).unwrap().to_vec()))
         .collect()
 });
 
@@ -209,7 +209,7 @@ proptest! {
     ) {
         use sgim::world::trace::ExecutionTrace;
         let world = &*WORLD;
-        let policy = ComplexPolicy(vec![moved_touch(index, &offsets), next]);
+        let policy = ComplexPolicy::from_primitives([moved_touch(index, &offsets), next]).unwrap();
         let (_, trace) = world.execute_traced(&policy, ExecutionTrace::with_postures());
         let first = &trace.primitives[0];
         let Some(touch) = first.touch.as_ref() else { return Ok(()) };
@@ -230,7 +230,7 @@ proptest! {
     ) {
         use sgim::world::trace::ExecutionTrace;
         let world = &*WORLD;
-        let policy = ComplexPolicy(vec![first, moved_touch(index, &[0.0; 14])]);
+        let policy = ComplexPolicy::from_primitives([first, moved_touch(index, &[0.0; 14])]).unwrap();
         let (_, trace) = world.execute_traced(&policy, ExecutionTrace::with_postures());
         prop_assume!(trace.primitives.len() == 2 && trace.primitives[0].touch.is_none());
         prop_assert_eq!(
@@ -250,7 +250,7 @@ fn most_moved_demonstration_touches_tap_the_table_so_the_tap_property_is_not_vac
         let offsets: Vec<Real> = (0..14)
             .map(|k| 0.02 * (((index * 14 + k) * 7919 % 13) as Real / 6.0 - 1.0))
             .collect();
-        let policy = ComplexPolicy(vec![moved_touch(index, &offsets)]);
+        let policy = ComplexPolicy::single(moved_touch(index, &offsets));
         let (_, trace) = world.execute_traced(&policy, ExecutionTrace::default());
         tapped += usize::from(trace.primitives[0].touch.is_some());
     }

@@ -53,10 +53,10 @@ pub(crate) fn check_episode(
             check.space_point(&field, part.space, &part.point)?;
         }
     }
-    for (index, primitive) in episode.policy.primitives().iter().enumerate() {
+    for (index, primitive) in episode.policy.primitives().enumerate() {
         let field = format!("{at}.policy[{index}]");
-        check.dimension(&field, check.world.primitive_dims, primitive.0.len())?;
-        check.finite(&field, &primitive.0)?;
+        check.dimension(&field, check.world.primitive_dims, primitive.len())?;
+        check.finite(&field, primitive)?;
     }
     let outcome = &episode.outcome;
     let points = format!("{at}.outcome.points");
