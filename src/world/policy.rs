@@ -3,10 +3,11 @@
 //!
 //! A policy keeps all its parameters in one allocation, primitive after primitive, with no
 //! spare capacity, and lends its primitives out as slices. A memory holds one policy per
-//! episode: with one `Vec` per primitive, a restored 30,000-episode state spent 29.0 MB on
-//! primitives, about 164 bytes for each primitive's 112 bytes of numbers (issue 20). Saves
-//! still write a policy as a sequence of sequences, byte for byte as before
-//! ([`policy_serde`](super::policy_serde)).
+//! episode: with one `Vec` per primitive, a restored 30,000-episode state spent 29.0 MB of
+//! heap on its 213,074 primitives, 136 bytes for each one's 112 bytes of numbers before
+//! the allocator's own overhead; flat, 23.9 MB, the numbers alone (issue 20,
+//! `docs/performance.md`). Saves still write a policy as a sequence of sequences, byte
+//! for byte as before ([`policy_serde`](super::policy_serde)).
 
 use rand::Rng;
 use rand_distr::{Distribution, Normal};

@@ -1,7 +1,7 @@
 //! How a [`ComplexPolicy`] is written and read: exactly as when it was a newtype of a list
-//! of `Primitive(Vec<f64>)` newtypes, so that every save (postcard in format 6, RON in
-//! format 2 and before) reads and writes byte for byte as before. The newtype names are
-//! kept too: RON writes them when asked for struct names.
+//! of `Primitive(Vec<f64>)` newtypes, so that every save (postcard bodies from format 3
+//! on, all RON in format 2) and demonstration file reads and writes byte for byte as
+//! before. The newtype names are kept too: RON writes them when asked for struct names.
 //!
 //! Reading appends every primitive's values to one list, refusing a primitive whose size
 //! differs from the first's with [`RaggedPolicy`]'s message (no flat policy can hold it);
@@ -167,6 +167,10 @@ impl<'de> Visitor<'de> for Values<'_> {
 
     fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<usize, A::Error> {
         let start = self.0.len();
+        // The first primitive's announced length sizes the policy's list for it alone (a
+        // one-primitive policy then needs no shrinking); the rest is reserved after it.
+        self.0
+            .reserve_exact(seq.size_hint().unwrap_or(0).min(MAX_RESERVED));
         while let Some(value) = seq.next_element::<Real>()? {
             self.0.push(value);
         }
