@@ -183,7 +183,7 @@ fn the_indices_by_size_equal_one_index_per_size_built_alone_when_a_second_size_a
             .entry(*size)
             .or_insert_with(|| OutcomeIndex::new(2))
             .insert(point, number);
-        let kept = memory.indices_by_size(0);
+        let kept: Vec<_> = memory.indices_by_size(0).collect();
         assert_eq!(
             kept.iter().map(|(s, _)| *s).collect::<Vec<_>>(),
             alone.keys().copied().collect::<Vec<_>>()

@@ -554,14 +554,19 @@ impl Learner {
             .collect();
         let number = self.state.memory.push(Episode {
             strategy,
-            goal: goal.clone(),
+            goal,
             procedure,
             policy,
             outcome,
             operator_made,
         });
-        if let (Some(EpisodeGoal { goal, .. }), Some(before)) = (goal, before) {
-            let after = competence(&self.state.memory, goal.space, &goal.point);
+        // The goal as the memory now keeps it (not a copy made to keep it here too).
+        let memory = &self.state.memory;
+        if let (Some(EpisodeGoal { goal, .. }), Some(before)) = (
+            memory.episodes().get(number).and_then(|e| e.goal.as_ref()),
+            before,
+        ) {
+            let after = competence(memory, goal.space, &goal.point);
             let unit = world.spaces()[goal.space].normalise(&goal.point);
             self.state
                 .interest

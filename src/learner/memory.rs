@@ -199,13 +199,21 @@ impl Memory {
         self.shortest[space][id]
     }
 
-    /// A space's outcomes per policy size, smallest size first.
-    pub fn indices_by_size(&self, space: usize) -> Vec<(usize, &OutcomeIndex)> {
-        match &self.by_size[space] {
-            SizeIndices::None => Vec::new(),
-            SizeIndices::One(size) => vec![(*size, &self.indices[space])],
-            SizeIndices::Many(by_size) => by_size.iter().map(|(s, index)| (*s, index)).collect(),
-        }
+    /// A space's outcomes per policy size, smallest size first (an iterator, not a list:
+    /// the inverse model asks at every episode, issue 20's lean loop).
+    pub fn indices_by_size(
+        &self,
+        space: usize,
+    ) -> impl Iterator<Item = (usize, &OutcomeIndex)> + '_ {
+        let (one, many) = match &self.by_size[space] {
+            SizeIndices::None => (None, None),
+            SizeIndices::One(size) => (Some((*size, &self.indices[space])), None),
+            SizeIndices::Many(by_size) => (None, Some(by_size)),
+        };
+        one.into_iter().chain(
+            many.into_iter()
+                .flat_map(|by_size| by_size.iter().map(|(s, index)| (*s, index))),
+        )
     }
 
     /// The nearest reached outcome to `point` (own units) and its normalised distance.
