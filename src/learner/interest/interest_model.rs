@@ -178,15 +178,14 @@ impl InterestModel {
 
     /// The 10 leaves of highest positive interest over all trees: (tree, region, interest).
     pub fn top_regions(&self) -> Vec<(usize, usize, Real)> {
-        let mut regions: Vec<(usize, usize, Real)> = self
-            .trees
-            .iter()
-            .enumerate()
-            .flat_map(|(t, tree)| {
-                tree.top(TOP_REGIONS)
-                    .map(move |(r, interest)| (t, r, interest))
-            })
-            .collect();
+        // Sized once: collected from a flat map, the list grew by reallocation, 3.4 blocks
+        // at every choice of the YuMi (issue 20's lean loop).
+        let mut regions: Vec<(usize, usize, Real)> =
+            Vec::with_capacity(self.trees.len() * TOP_REGIONS);
+        regions.extend(self.trees.iter().enumerate().flat_map(|(t, tree)| {
+            tree.top(TOP_REGIONS)
+                .map(move |(r, interest)| (t, r, interest))
+        }));
         regions.sort_by(|a, b| b.2.total_cmp(&a.2).then((a.0, a.1).cmp(&(b.0, b.1))));
         regions.truncate(TOP_REGIONS);
         regions
