@@ -6,7 +6,7 @@ use smallvec::SmallVec;
 use crate::math::{Real, normalised_distance};
 
 /// Coordinates a point keeps inline before it goes to the heap: every space of the worlds
-/// has at most 6 (the YuMi's two disks and the sound).
+/// has at most 4 (the YuMi's two disks together); a larger one spills to the heap.
 const INLINE_DIMS: usize = 8;
 
 /// A point of a space (in its units or mapped to `[0, 1]^n`) on the stack: most are

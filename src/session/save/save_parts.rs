@@ -16,25 +16,25 @@ use crate::space::OutcomeSpace;
 use rand_chacha::ChaCha8Rng;
 
 /// What a save is encoded from.
-pub(crate) struct SaveParts<'a> {
-    pub(crate) scenario: &'a Scenario,
-    pub(crate) budget: usize,
-    pub(crate) evaluations: &'a [Evaluation],
-    pub(crate) episodes: &'a [Episode],
-    pub(crate) spaces: &'a [OutcomeSpace],
-    pub(crate) interest: &'a InterestModel,
-    pub(crate) rng: &'a ChaCha8Rng,
-    pub(crate) pending: &'a Option<OperatorRequest>,
-    pub(crate) inbox: &'a Inbox,
-    pub(crate) run_folder: Option<&'a Path>,
-    pub(crate) outputs: &'a OutputMarks,
-    pub(crate) sources: Option<&'a [SourceDigest]>,
-    pub(crate) accepted_changes: &'a [SourceChange],
+pub(super) struct SaveParts<'a> {
+    pub(super) scenario: &'a Scenario,
+    pub(super) budget: usize,
+    pub(super) evaluations: &'a [Evaluation],
+    pub(super) episodes: &'a [Episode],
+    pub(super) spaces: &'a [OutcomeSpace],
+    pub(super) interest: &'a InterestModel,
+    pub(super) rng: &'a ChaCha8Rng,
+    pub(super) pending: &'a Option<OperatorRequest>,
+    pub(super) inbox: &'a Inbox,
+    pub(super) run_folder: Option<&'a Path>,
+    pub(super) outputs: &'a OutputMarks,
+    pub(super) sources: Option<&'a [SourceDigest]>,
+    pub(super) accepted_changes: &'a [SourceChange],
 }
 
 impl<'a> SaveParts<'a> {
     /// The parts of `session`'s save.
-    pub(crate) fn of_session(
+    pub(super) fn of_session(
         session: &'a Session,
         run_folder: Option<&'a Path>,
         outputs: &'a OutputMarks,
@@ -58,7 +58,7 @@ impl<'a> SaveParts<'a> {
     }
 
     /// The segment holding the episodes and evaluations from the given numbers on.
-    pub(crate) fn segment<'b>(
+    pub(super) fn segment<'b>(
         &'b self,
         first_episode: usize,
         first_evaluation: usize,
