@@ -173,8 +173,15 @@ impl Learner {
                 let Some(procedure) = &memory.episodes()[episode].procedure else {
                     continue;
                 };
-                let these = procedure.spaces();
-                if kinds.get_or_insert_with(|| these.clone()) != &these {
+                // Compared in place: a list per candidate was a temporary of every
+                // regression (issue 20's lean loop).
+                let kinds = kinds.get_or_insert_with(|| procedure.spaces());
+                if !procedure
+                    .0
+                    .iter()
+                    .map(|s| s.space)
+                    .eq(kinds.iter().copied())
+                {
                     continue;
                 }
                 inputs.push(index.point(found.id).to_vec());

@@ -2,6 +2,8 @@
 //! Algorithm 1), on top of the memory. L compares the whole memory by default, or the k
 //! nearest entries ([`InverseRule`]); both count distances below 1% as 1%.
 
+use smallvec::SmallVec;
+
 use crate::learner::inverse_rule::InverseRule;
 use crate::learner::memory::Memory;
 use crate::math::Real;
@@ -128,7 +130,7 @@ impl Memory {
     /// space, and the policy is the concatenation of L at those outcomes. `None` if a step's
     /// space was never reached.
     pub fn adapt(&self, procedure: &Procedure) -> Option<ComplexPolicy> {
-        let mut policies = Vec::with_capacity(procedure.0.len());
+        let mut policies: SmallVec<[&ComplexPolicy; 4]> = SmallVec::new();
         for step in &procedure.0 {
             let (known, _) = self.nearest_outcome(step.space, &step.point)?;
             policies.push(self.inverse_policy(step.space, &known)?);

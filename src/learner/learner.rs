@@ -7,6 +7,7 @@
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
+use smallvec::SmallVec;
 
 use crate::goal::Goal;
 use crate::learner::algorithm::Algorithm;
@@ -544,7 +545,8 @@ impl Learner {
             .map(|g| competence(memory, g.goal.space, &g.goal.point));
         let noise_key = episode_noise_key(self.seed, self.state.memory.len());
         let outcome = world.execute_keyed(&policy, noise_key);
-        let novelties: Vec<(usize, SpacePoint, Real)> = outcome
+        // On the stack for up to the YuMi's five spaces (issue 20's lean loop).
+        let novelties: SmallVec<[(usize, SpacePoint, Real); 5]> = outcome
             .reached_points()
             .filter(|_| interested)
             .map(|(space, point)| {

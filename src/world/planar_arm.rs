@@ -176,8 +176,13 @@ impl PlanarArm {
             self.lengths.len(),
             "one angle per joint expected"
         );
+        self.hand_at(angles.iter().copied())
+    }
+
+    /// The hand for angles as they come, one per joint.
+    fn hand_at(&self, angles: impl Iterator<Item = Real>) -> [Real; 2] {
         let (mut x, mut y, mut phi) = (0.0, 0.0, 0.0);
-        for (angle, length) in angles.iter().zip(&self.lengths) {
+        for (angle, length) in angles.zip(&self.lengths) {
             phi += angle;
             x += length * phi.cos();
             y += length * phi.sin();
@@ -185,13 +190,15 @@ impl PlanarArm {
         [x, y]
     }
 
+    /// The joint angle of one normalised parameter.
+    fn angle_of(&self, parameter: Real) -> Real {
+        parameter.clamp(-1.0, 1.0) * self.settings.joint_limit
+    }
+
     /// The joint angles, radians, of a primitive's normalised parameters (each clipped to
     /// `[-1, 1]` first, then scaled by the joint limit).
     pub fn angles(&self, parameters: &[Real]) -> Vec<Real> {
-        parameters
-            .iter()
-            .map(|p| p.clamp(-1.0, 1.0) * self.settings.joint_limit)
-            .collect()
+        parameters.iter().map(|&p| self.angle_of(p)).collect()
     }
 
     /// The primitive that sets `angles` (radians, clipped to the joint limits): the inverse
@@ -206,12 +213,14 @@ impl PlanarArm {
     }
 
     /// The hand position of `policy` without noise (the last primitive's posture), or
-    /// `None` for the empty policy. Does not check primitive sizes.
+    /// `None` for the empty policy. Does not check primitive sizes: `execute_keyed` has.
     pub fn noise_free_hand(&self, policy: &ComplexPolicy) -> Option<[Real; 2]> {
+        // The angles as they come: a list of them was the last temporary of the goal
+        // babbling loop (issue 20's lean loop).
         policy
             .primitives()
             .next_back()
-            .map(|last| self.hand(&self.angles(last)))
+            .map(|last| self.hand_at(last.iter().map(|&p| self.angle_of(p))))
     }
 
     /// The two standard normal draws of the execution keyed by `noise_key`.

@@ -11,6 +11,7 @@
 
 use rand::Rng;
 use rand_distr::{Distribution, Normal};
+use smallvec::SmallVec;
 
 use crate::math::Real;
 use crate::world::{Primitive, RaggedPolicy};
@@ -51,7 +52,10 @@ impl ComplexPolicy {
     pub fn from_primitives<P: AsRef<[Real]>>(
         primitives: impl IntoIterator<Item = P>,
     ) -> Result<Self, RaggedPolicy> {
-        let mut parameters = Vec::new();
+        // Gathered first, so that the parameters are allocated once at their size (a
+        // procedure's adapted policy grew by reallocation, issue 20's lean loop).
+        let primitives: SmallVec<[P; 4]> = primitives.into_iter().collect();
+        let mut parameters = Vec::with_capacity(primitives.iter().map(|p| p.as_ref().len()).sum());
         let (mut count, mut width) = (0, 0);
         for primitive in primitives {
             let values = primitive.as_ref();

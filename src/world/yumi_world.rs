@@ -38,6 +38,8 @@ struct Scratch {
     largest_step: Vec<Real>,
     crossing: Vec<Real>,
     end: Vec<Real>,
+    /// Where the current primitive starts (`YumiWorld::run_in`).
+    posture: Vec<Real>,
 }
 
 impl Scratch {
@@ -52,7 +54,8 @@ impl Scratch {
             previous: zeros.clone(),
             largest_step: zeros.clone(),
             crossing: zeros.clone(),
-            end: zeros,
+            end: zeros.clone(),
+            posture: zeros,
         }
     }
 
@@ -241,7 +244,11 @@ impl YumiWorld {
 
     fn run(&self, policy: &ComplexPolicy, trace: Option<&mut ExecutionTrace>) -> Outcome {
         let mut scratch = Scratch::take(self.arm.dof());
-        let outcome = self.run_in(policy, trace, &mut scratch);
+        // Taken out for the run, so that `approach` can borrow the rest of the scratch.
+        let mut posture = std::mem::take(&mut scratch.posture);
+        posture.clone_from(&self.start_posture);
+        let outcome = self.run_in(policy, trace, &mut scratch, &mut posture);
+        scratch.posture = posture;
         scratch.give_back();
         outcome
     }
@@ -251,12 +258,12 @@ impl YumiWorld {
         policy: &ComplexPolicy,
         mut trace: Option<&mut ExecutionTrace>,
         scratch: &mut Scratch,
+        posture: &mut [Real],
     ) -> Outcome {
         let spaces = self.spaces.len();
         let mut state = TableState::reset(&self.table);
         // Where the current primitive starts: the start posture, then wherever a primitive
         // that did not touch ended, or the start of one that tapped (it retraces its path).
-        let mut posture = self.start_posture.clone();
         let mut duration = 0.0;
         for (index, primitive) in policy.primitives().enumerate() {
             if primitive.len() != self.primitive_dims() {
@@ -272,7 +279,7 @@ impl YumiWorld {
             let keep_postures = trace.as_ref().is_some_and(|t| t.keep_postures);
             let mut record = trace.as_ref().map(|_| PrimitiveTrace::default());
             let approach =
-                self.approach(&posture, primitive, scratch, record.as_mut(), keep_postures);
+                self.approach(posture, primitive, scratch, record.as_mut(), keep_postures);
             duration += approach.duration;
             let push = |trace: &mut Option<&mut ExecutionTrace>, record: Option<PrimitiveTrace>| {
                 if let (Some(trace), Some(record)) = (trace.as_deref_mut(), record) {

@@ -1,15 +1,18 @@
 //! The interest model (SPEC 2.5): one region tree per (space, strategy), fed with progress
 //! and novelty, and the choice of the next (space, strategy, goal).
 
+use std::cmp::Ordering;
+
 use rand::Rng;
 use rand_distr::{Distribution, StandardNormal};
 use serde::{Deserialize, Serialize};
+use smallvec::SmallVec;
 
 use crate::learner::interest::record_log::{LoggedPoints, RecordLog};
 use crate::learner::interest::region_tree::{InterestPoint, RegionTree};
 use crate::learner::strategy::Strategy;
 use crate::math::Real;
-use crate::space::OutcomeSpace;
+use crate::space::{OutcomeSpace, SpacePoint};
 
 /// Probability of a uniform (space, strategy) and goal.
 pub const UNIFORM_SHARE: Real = 0.2;
@@ -17,6 +20,9 @@ pub const UNIFORM_SHARE: Real = 0.2;
 pub const REGION_SHARE: Real = 0.6;
 /// Interesting regions the draw is made among.
 pub const TOP_REGIONS: usize = 10;
+
+/// What [`InterestModel::top_regions`] returns: (tree, region, interest), on the stack.
+pub type TopRegions = SmallVec<[(usize, usize, Real); TOP_REGIONS]>;
 /// Largest offset around a region's best point, as a share of the space's diagonal.
 pub const OFFSET_SHARE: Real = 0.05;
 
@@ -176,18 +182,31 @@ impl InterestModel {
         self.log.since(from)
     }
 
-    /// The 10 leaves of highest positive interest over all trees: (tree, region, interest).
-    pub fn top_regions(&self) -> Vec<(usize, usize, Real)> {
-        // Sized once: collected from a flat map, the list grew by reallocation, 3.4 blocks
-        // at every choice of the YuMi (issue 20's lean loop).
-        let mut regions: Vec<(usize, usize, Real)> =
-            Vec::with_capacity(self.trees.len() * TOP_REGIONS);
-        regions.extend(self.trees.iter().enumerate().flat_map(|(t, tree)| {
-            tree.top(TOP_REGIONS)
-                .map(move |(r, interest)| (t, r, interest))
-        }));
-        regions.sort_by(|a, b| b.2.total_cmp(&a.2).then((a.0, a.1).cmp(&(b.0, b.1))));
-        regions.truncate(TOP_REGIONS);
+    /// The 10 leaves of highest positive interest over all trees: (tree, region, interest),
+    /// highest first, ties by tree then region.
+    pub fn top_regions(&self) -> TopRegions {
+        // Kept sorted as the trees' tops come, on the stack: the same ten in the same order
+        // as sorting all of them (the order is total: no two share a tree and region),
+        // without the list of every tree's top ten at every choice (issue 20's lean loop).
+        let order = |a: &(usize, usize, Real), b: &(usize, usize, Real)| {
+            b.2.total_cmp(&a.2).then((a.0, a.1).cmp(&(b.0, b.1)))
+        };
+        let mut regions = TopRegions::new();
+        for (t, tree) in self.trees.iter().enumerate() {
+            for (r, interest) in tree.top(TOP_REGIONS) {
+                let candidate = (t, r, interest);
+                if regions.len() == TOP_REGIONS {
+                    match regions.last() {
+                        Some(last) if order(&candidate, last) == Ordering::Less => {
+                            regions.pop();
+                        }
+                        _ => continue,
+                    }
+                }
+                let at = regions.partition_point(|kept| order(kept, &candidate) == Ordering::Less);
+                regions.insert(at, candidate);
+            }
+        }
         regions
     }
 
@@ -199,7 +218,7 @@ impl InterestModel {
         let top = self.top_regions();
         if draw < UNIFORM_SHARE || top.is_empty() {
             let (space, strategy) = self.pairs[rng.random_range(0..self.pairs.len())];
-            let unit: Vec<Real> = (0..spaces[space].dims()).map(|_| rng.random()).collect();
+            let unit: SpacePoint = (0..spaces[space].dims()).map(|_| rng.random()).collect();
             return Choice {
                 space,
                 strategy,
@@ -245,9 +264,9 @@ impl InterestModel {
 
 /// `centre` plus a random direction of length U(0, 0.05 x the diagonal), clipped to the
 /// unit box (whose diagonal is sqrt(n)).
-fn offset_around<R: Rng>(centre: &[Real], rng: &mut R) -> Vec<Real> {
+fn offset_around<R: Rng>(centre: &[Real], rng: &mut R) -> SpacePoint {
     let dims = centre.len();
-    let direction: Vec<Real> = (0..dims).map(|_| StandardNormal.sample(rng)).collect();
+    let direction: SpacePoint = (0..dims).map(|_| StandardNormal.sample(rng)).collect();
     let norm = direction
         .iter()
         .map(|d| d * d)
@@ -376,6 +395,48 @@ mod tests {
         ];
         for (points, expected) in cases {
             assert_eq!(model.replay(&points).unwrap_err(), expected);
+        }
+    }
+
+    /// Every tree's leaves of positive interest, fully sorted as the choice ranked them
+    /// before the top ten were merged as they came.
+    fn sorted_over_all_trees(model: &InterestModel) -> Vec<(usize, usize, Real)> {
+        let mut all: Vec<(usize, usize, Real)> = model
+            .trees()
+            .iter()
+            .enumerate()
+            .flat_map(|(t, tree)| {
+                tree.leaves()
+                    .map(move |(r, region)| (t, r, region.interest()))
+                    .filter(|(_, _, interest)| *interest > 0.0)
+            })
+            .collect();
+        all.sort_by(|a, b| b.2.total_cmp(&a.2).then((a.0, a.1).cmp(&(b.0, b.1))));
+        all.truncate(TOP_REGIONS);
+        all
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(48))]
+        #[test]
+        fn the_merged_top_regions_equal_a_full_sort_of_every_tree(
+            points in proptest::collection::vec(
+                (0..2usize, 0..3usize, 0.0..1.0f64, 0.0..1.0f64, 0..8u8), 1..600),
+        ) {
+            let strategies = [
+                Strategy::PolicyExploration,
+                Strategy::ProcedureExploration,
+                Strategy::GoalBabbling,
+            ];
+            let mut model = InterestModel::new(&spaces(), &strategies);
+            for (space, strategy, x, y, level) in points {
+                // Progress on a few levels, so that leaves of different trees tie.
+                let progress = Real::from(level) / 4.0 - 0.5;
+                let unit = if space == 0 { vec![x, y] } else { vec![x] };
+                model.record(space, strategies[strategy], unit, progress);
+                let merged: Vec<(usize, usize, Real)> = model.top_regions().into_iter().collect();
+                proptest::prop_assert_eq!(merged, sorted_over_all_trees(&model));
+            }
         }
     }
 }

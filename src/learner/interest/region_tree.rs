@@ -11,6 +11,7 @@ use std::cmp::Ordering;
 use std::collections::BTreeSet;
 
 use serde::{Deserialize, Serialize};
+use smallvec::SmallVec;
 
 use crate::math::Real;
 
@@ -78,7 +79,9 @@ impl Region {
 
     fn trimmed_interest(&self) -> Real {
         let start = self.points.len().saturating_sub(RECENT_INTERESTS);
-        let mut recent: Vec<Real> = self.points[start..].iter().map(|p| p.interest).collect();
+        // On the stack: this runs at every point added (issue 20's lean loop).
+        let mut recent: SmallVec<[Real; RECENT_INTERESTS]> =
+            self.points[start..].iter().map(|p| p.interest).collect();
         if recent.is_empty() {
             return 0.0;
         }
