@@ -138,27 +138,38 @@ pub struct CollisionScratch {
     rotations: Vec<Rotation>,
     /// Each shape's bounding centre at this step.
     centres: Vec<Vector3>,
-    /// Each shape's exact bounds, computed when a test first needs them, and the step they
-    /// were computed at (`exact[i]` holds this step's bounds when `stamps[i] == step`).
-    exact: Vec<(Vector3, Vector3)>,
+    /// Each shape's exact bounds at this step, when a test has needed them.
+    exact: ExactBounds,
+}
+
+/// Each shape's exact bounds, computed when a test first needs them, and the step they
+/// were computed at (`bounds[i]` holds this step's bounds when `stamps[i] == step`). A
+/// field of its own, so that the step's rotations can be read while it is filled.
+#[derive(Clone, Debug, Default)]
+struct ExactBounds {
+    bounds: Vec<(Vector3, Vector3)>,
     stamps: Vec<u64>,
     step: u64,
 }
 
-impl CollisionScratch {
+impl ExactBounds {
+    /// A new step for `shapes` shapes: every bound computed before is stale.
+    fn next_step(&mut self, shapes: usize) {
+        // Stamps start at 0 and steps count from 1, so no stale bounds are ever used.
+        self.step += 1;
+        self.bounds
+            .resize(shapes, (Vector3::zeros(), Vector3::zeros()));
+        self.stamps.resize(shapes, 0);
+    }
+
     /// The exact bounds of `shape` (the `index`-th) with its frame at `frame`, computed once
     /// per step.
-    fn exact(
-        &mut self,
-        index: usize,
-        shape: &MovingShape,
-        frame: &Isometry3,
-    ) -> (Vector3, Vector3) {
+    fn get(&mut self, index: usize, shape: &MovingShape, frame: &Isometry3) -> (Vector3, Vector3) {
         if self.stamps[index] != self.step {
-            self.exact[index] = bounds(&shape.geometry, frame);
+            self.bounds[index] = bounds(&shape.geometry, frame);
             self.stamps[index] = self.step;
         }
-        self.exact[index]
+        self.bounds[index]
     }
 }
 
@@ -330,25 +341,19 @@ impl CollisionModel {
         scratch: &mut CollisionScratch,
     ) -> Option<Contact> {
         frame_rotations(pose, &mut scratch.rotations);
-        // Stamps start at 0 and steps count from 1, so no stale bounds are ever used.
-        scratch.step += 1;
-        scratch
-            .exact
-            .resize(self.shapes.len(), (Vector3::zeros(), Vector3::zeros()));
-        scratch.stamps.resize(self.shapes.len(), 0);
+        scratch.exact.next_step(self.shapes.len());
         scratch.centres.clear();
         // Each test runs on the bounding ball and box first (module docs), then on the exact
         // bounds and in parry as it always did.
         for (index, shape) in self.shapes.iter().enumerate() {
             let frame = &pose.frames[shape.frame];
-            // A copy, so that the exact bounds can be cached in `scratch` meanwhile.
-            let rotation = &scratch.rotations[shape.frame].clone();
+            let rotation = &scratch.rotations[shape.frame];
             let bounding = &shape.bounding;
             let centre = bounding.centre(rotation, &frame.translation.vector);
             scratch.centres.push(centre);
             // The exact bounds are exact in z for capsules, balls and boxes.
             if centre.z - bounding.radius() - MARGIN < self.surface_z
-                && scratch.exact(index, shape, frame).0.z < self.surface_z
+                && scratch.exact.get(index, shape, frame).0.z < self.surface_z
             {
                 return Some(Contact {
                     link: shape.link.clone(),
@@ -372,7 +377,7 @@ impl CollisionModel {
                         .get_or_insert_with(|| bounding.placed(rotation, &centre))
                         .apart(&obstacle.bounding)
                     && {
-                        let (lower, upper) = scratch.exact(index, shape, frame);
+                        let (lower, upper) = scratch.exact.get(index, shape, frame);
                         boxes_overlap(&lower, &upper, &obstacle.lower, &obstacle.upper)
                     }
                     && hits_obstacle(shape, frame, obstacle)
@@ -410,8 +415,8 @@ impl CollisionModel {
                 continue;
             }
             let (frame_a, frame_b) = (&pose.frames[shape.frame], &pose.frames[other.frame]);
-            let (exact_lower_a, exact_upper_a) = scratch.exact(a, shape, frame_a);
-            let (exact_lower_b, exact_upper_b) = scratch.exact(b, other, frame_b);
+            let (exact_lower_a, exact_upper_a) = scratch.exact.get(a, shape, frame_a);
+            let (exact_lower_b, exact_upper_b) = scratch.exact.get(b, other, frame_b);
             if boxes_overlap(
                 &exact_lower_a,
                 &exact_upper_a,
