@@ -1,9 +1,13 @@
 //! The collision model on the embedded YuMi: the start posture, the surface, the torso,
 //! the left arm, self-collision and the pair rules.
 
+use std::cmp::Ordering;
+
+use parry3d_f64::math::Vector;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
+use super::parry_shapes::support_points;
 use super::*;
 use crate::world::kinematics::pose_at;
 use crate::world::test_arm::{start_posture as start, yumi};
