@@ -64,10 +64,11 @@ fn open_console(args: ConsoleArgs) -> Result<std::process::ExitCode> {
     let out = prepared.settings.out.clone();
     let save_path = prepared.writer.path().to_path_buf();
     let driver = Driver::new(prepared.session, prepared.settings, Some(prepared.writer))?;
-    let loader: Loader = Box::new(|path| {
+    let loader: Loader = Box::new(|request| {
         let prepared = prepare_resume(ResumeRun {
             live: true,
-            ..ResumeRun::of(path)
+            accept_changed: request.accept_changed,
+            ..ResumeRun::of(&request.path)
         })?;
         Ok(Driver::new(
             prepared.session,

@@ -2,8 +2,7 @@
 //! session's driver (and its journal); the rest steers the worker (pause, speed, what the
 //! snapshots show) and changes no result.
 
-use std::path::PathBuf;
-
+use crate::console::load_request::LoadRequest;
 use crate::session::interest_view::StrategyFilter;
 use crate::session::{OperatorAction, ScriptAnswer};
 
@@ -92,7 +91,7 @@ pub enum Command {
     /// Change what the interest panel shows.
     View(ViewSelection),
     /// Replace the session by a save's (the UI has confirmed).
-    Load(PathBuf),
+    Load(LoadRequest),
     /// Finish the run (last evaluation, save, end-of-run files) and stop.
     Quit,
 }

@@ -6,9 +6,13 @@ use std::path::PathBuf;
 
 use crate::console::command::Speed;
 use crate::console::command_line_error::CommandLineError;
+use crate::console::load_request::LoadRequest;
 use crate::math::Real;
 use crate::session::{AnswerRule, OperatorAction, ScriptAnswer};
 use crate::teacher::{ProceduralTeacherId, UnknownTeacherError};
+
+/// The option of `:load` that accepts a world changed since the save.
+const ACCEPT_CHANGED: &str = "--accept-changed";
 
 /// A typed command.
 #[derive(Clone, Debug, PartialEq)]
@@ -16,7 +20,7 @@ pub enum TypedCommand {
     /// An operator action.
     Act(OperatorAction),
     /// Load a save (after confirmation when episodes are unsaved).
-    Load(PathBuf),
+    Load(LoadRequest),
     /// Change the speed.
     Speed(Speed),
     /// Quit (after confirmation when episodes are unsaved).
@@ -65,10 +69,26 @@ pub fn parse_command(line: &str) -> Result<TypedCommand, CommandLineError> {
                 rest.join(" "),
             )))),
         },
-        "load" => match rest.as_slice() {
-            [] => Err(bad(command, "load PATH: name the save to load")),
-            _ => Ok(TypedCommand::Load(PathBuf::from(rest.join(" ")))),
-        },
+        "load" => {
+            // The option anywhere on the line, as `sgim resume` takes it; the rest is the path.
+            let accept_changed = rest.contains(&ACCEPT_CHANGED);
+            let path: Vec<&str> = rest
+                .iter()
+                .copied()
+                .filter(|w| *w != ACCEPT_CHANGED)
+                .collect();
+            if path.is_empty() {
+                Err(bad(
+                    command,
+                    "load PATH [--accept-changed]: name the save to load",
+                ))
+            } else {
+                Ok(TypedCommand::Load(LoadRequest {
+                    path: PathBuf::from(path.join(" ")),
+                    accept_changed,
+                }))
+            }
+        }
         "budget" => match rest.as_slice() {
             [n] => n
                 .replace(['_', ','], "")
@@ -226,8 +246,22 @@ mod tests {
         );
         assert_eq!(
             parse_command(":load x.save"),
-            Ok(TypedCommand::Load("x.save".into()))
+            Ok(TypedCommand::Load(LoadRequest::of("x.save")))
         );
+        // The option before or after the path, which may hold spaces.
+        let accepting = Ok(TypedCommand::Load(LoadRequest {
+            path: "my runs/x.save".into(),
+            accept_changed: true,
+        }));
+        assert_eq!(
+            parse_command(":load my runs/x.save --accept-changed"),
+            accepting
+        );
+        assert_eq!(
+            parse_command(":load --accept-changed my runs/x.save"),
+            accepting
+        );
+        assert!(parse_command(":load --accept-changed").is_err());
         assert_eq!(
             parse_command(":budget 30_000"),
             Ok(TypedCommand::Act(OperatorAction::Budget(30_000)))

@@ -9,6 +9,7 @@ use ratatui::buffer::Buffer;
 use crate::console::command::Command;
 use crate::console::form::FormPurpose;
 use crate::console::load_error::LoadError;
+use crate::console::load_request::LoadRequest;
 use crate::console::message::{Key, Message};
 use crate::console::mode::{Confirm, Mode, PathPurpose};
 use crate::console::model::Model;
@@ -197,7 +198,7 @@ fn whole_screens_running_paused_help_save_as_load_and_too_small() {
     );
     assert_eq!(
         model.mode,
-        Mode::Confirm(Confirm::Load("saves/other.save".into()))
+        Mode::Confirm(Confirm::Load(LoadRequest::of("saves/other.save")))
     );
     screens("load_confirmation", &mut model);
 
@@ -364,7 +365,7 @@ fn a_panic_on_the_worker_thread_is_caught_and_reported() {
         crate::console::worker::spawn(worker, std::time::Duration::from_millis(10)).unwrap();
     handle
         .commands
-        .send(Command::Load("any.save".into()))
+        .send(Command::Load(LoadRequest::of("any.save")))
         .unwrap();
     let event = handle
         .events

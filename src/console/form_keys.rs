@@ -2,14 +2,13 @@
 //! command line and a path. Each key is an action of its mode (`keymap.rs`); every entry is
 //! checked at once and the message shown beside it.
 
-use std::path::PathBuf;
-
 use crate::console::command::Command;
 use crate::console::command_line::{TypedCommand, parse_command};
 use crate::console::form::{Form, FormKind, FormPurpose};
 use crate::console::keymap::{
     FORM_KEYS, FormAction, LineAction, action_of, edit_line, line_action,
 };
+use crate::console::load_request::LoadRequest;
 use crate::console::message::Key;
 use crate::console::mode::{Mode, PathPurpose};
 use crate::console::model::Model;
@@ -150,7 +149,7 @@ impl Model {
                 }
                 commands.push(Command::Act(action));
             }
-            TypedCommand::Load(path) => self.load(path, commands),
+            TypedCommand::Load(request) => self.load(request, commands),
             TypedCommand::Speed(speed) => {
                 self.speed = Some(speed);
                 commands.push(Command::Speed(speed));
@@ -179,7 +178,7 @@ impl Model {
                         commands.push(Command::Act(OperatorAction::Save(Some(path))));
                         self.say("saving");
                     }
-                    PathPurpose::Load => self.load(PathBuf::from(path), commands),
+                    PathPurpose::Load => self.load(LoadRequest::of(path), commands),
                 }
                 return;
             }

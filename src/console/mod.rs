@@ -19,6 +19,7 @@ mod form_keys;
 mod inbox_choice;
 pub mod keymap;
 pub mod load_error;
+pub mod load_request;
 pub mod map_hit;
 pub mod message;
 pub mod mode;
@@ -33,6 +34,7 @@ pub mod worker;
 
 pub use app::{ConsoleExit, run};
 pub use command::{Command, Speed, ViewSelection};
+pub use load_request::LoadRequest;
 pub use message::{Key, Message, MouseKind};
 pub use mode::{Confirm, Mode, Panel, PathPurpose};
 pub use model::Model;

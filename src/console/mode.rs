@@ -1,8 +1,7 @@
 //! What the keys go to (the mode) and which panel has the focus.
 
-use std::path::PathBuf;
-
 use crate::console::form::Form;
+use crate::console::load_request::LoadRequest;
 
 /// The panels `Tab` cycles through (the reduced layout shows one of them beside the map).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -53,7 +52,7 @@ pub enum PathPurpose {
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Confirm {
     /// Loading this save discards the unsaved episodes.
-    Load(PathBuf),
+    Load(LoadRequest),
     /// Quitting (the run is saved on quit; the question is whether to stop).
     Quit,
 }

@@ -6,7 +6,6 @@
 //! `event_wording.rs`.
 
 use std::collections::VecDeque;
-use std::path::PathBuf;
 
 use ratatui::layout::Rect;
 
@@ -18,6 +17,7 @@ use crate::console::form_keys::decline_action;
 use crate::console::keymap::{
     CONFIRM_KEYS, ConfirmAction, HELP_CLOSE_KEYS, NORMAL_KEYS, NormalAction, action_of,
 };
+use crate::console::load_request::LoadRequest;
 use crate::console::map_hit;
 use crate::console::message::{Key, Message, MouseKind};
 use crate::console::mode::{Confirm, Mode, Panel, PathPurpose};
@@ -123,6 +123,16 @@ impl Model {
     pub(super) fn say(&mut self, text: impl Into<String>) {
         self.message = Some((text.into(), false));
         self.message_age = 0.0;
+    }
+
+    /// A routine message (an autosave done): shown unless a complaint is still showing, so
+    /// that an error the person just caused is not replaced before it is read (the events
+    /// panel has both).
+    fn note(&mut self, text: impl Into<String>) {
+        let complaining = matches!(self.message, Some((_, true)));
+        if !complaining {
+            self.say(text);
+        }
     }
 
     pub(super) fn complain(&mut self, text: impl Into<String>) {
@@ -261,9 +271,9 @@ impl Model {
             },
             Mode::Confirm(what) => match action_of(CONFIRM_KEYS, key) {
                 Some(ConfirmAction::Yes) => match what {
-                    Confirm::Load(path) => {
-                        self.say(format!("loading {}", path.display()));
-                        commands.push(Command::Load(path));
+                    Confirm::Load(request) => {
+                        self.say(format!("loading {}", request.path.display()));
+                        commands.push(Command::Load(request));
                     }
                     Confirm::Quit => self.quit(commands, true),
                 },
@@ -395,11 +405,11 @@ impl Model {
         commands.push(Command::View(self.view));
     }
 
-    pub(super) fn load(&mut self, path: PathBuf, commands: &mut Vec<Command>) {
+    pub(super) fn load(&mut self, request: LoadRequest, commands: &mut Vec<Command>) {
         if self.snapshot.unsaved > 0 {
-            self.mode = Mode::Confirm(Confirm::Load(path));
+            self.mode = Mode::Confirm(Confirm::Load(request));
         } else {
-            commands.push(Command::Load(path));
+            commands.push(Command::Load(request));
         }
     }
 
@@ -498,7 +508,7 @@ impl Model {
 
     fn session_event(&mut self, event: SessionEvent) {
         match &event {
-            SessionEvent::Saved(report) => self.say(format!("saved {}", report.path.display())),
+            SessionEvent::Saved(report) => self.note(format!("saved {}", report.path.display())),
             SessionEvent::Error(message) => self.complain(message.clone()),
             SessionEvent::RequestLeft {
                 id,

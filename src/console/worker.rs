@@ -15,6 +15,7 @@ use std::time::{Duration, Instant};
 
 use crate::console::command::{Command, Speed, ViewSelection};
 use crate::console::load_error::LoadError;
+use crate::console::load_request::LoadRequest;
 use crate::console::snapshot::{ErrorPoint, MapGeometry, RunState, Snapshot};
 use crate::math::Real;
 use crate::run::driver::{Driver, Progress};
@@ -60,7 +61,7 @@ pub enum WorkerEvent {
 pub const WORKER_THREAD: &str = "sgim-worker";
 
 /// Builds the driver of a save the operator loads.
-pub type Loader = Box<dyn Fn(&Path) -> Result<Driver, LoadError> + Send>;
+pub type Loader = Box<dyn Fn(&LoadRequest) -> Result<Driver, LoadError> + Send>;
 
 /// The worker's state.
 pub struct Worker {
@@ -215,7 +216,7 @@ impl Worker {
                 self.credited_at = Instant::now();
             }
             Command::View(view) => self.view = view,
-            Command::Load(path) => self.load(&path, events),
+            Command::Load(request) => self.load(&request, events),
             Command::Quit => self.end(events),
         }
     }
@@ -248,14 +249,15 @@ impl Worker {
         }
     }
 
-    fn load(&mut self, path: &Path, events: &mut Vec<WorkerEvent>) {
+    fn load(&mut self, request: &LoadRequest, events: &mut Vec<WorkerEvent>) {
+        let path = request.path.as_path();
         let same = self.driver.as_ref().and_then(|d| d.save_path()) == Some(path);
         // The save being written by this session is finished first (its lock released);
         // another one is loaded first, so a refused load leaves this session running.
         if same {
             self.end(events);
         }
-        match (self.loader)(path) {
+        match (self.loader)(request) {
             Ok(driver) => {
                 if !same {
                     self.end(events);
@@ -265,10 +267,18 @@ impl Worker {
                 self.take(driver);
                 events.push(WorkerEvent::Loaded(path.to_path_buf()));
             }
-            Err(message) => events.push(WorkerEvent::Refused(format!(
-                "cannot load {}: {message}",
-                path.display()
-            ))),
+            Err(error) => {
+                let path = path.display();
+                // The save's own message names `sgim resume`'s option, and runs past the
+                // message rows with a run's paths; here the command is named, first.
+                let message = match error.changed_world() {
+                    Some(changes) => format!(
+                        "cannot load {path}: its world changed since the save ({changes}); nothing was loaded: `:load {path} --accept-changed` carries on with the files as they are now"
+                    ),
+                    None => format!("cannot load {path}: {error}"),
+                };
+                events.push(WorkerEvent::Refused(message));
+            }
         }
     }
 

@@ -690,3 +690,72 @@ fn a_resume_of_a_changed_world_is_refused_naming_the_file_unless_accepted() {
         "{summary}"
     );
 }
+
+#[test]
+fn a_load_of_a_changed_world_is_refused_naming_the_command_that_accepts_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let own = dir.path().join("own");
+    std::fs::create_dir(&own).unwrap();
+    let urdf = saved_own_arm_run(&own);
+    let text = std::fs::read_to_string(&urdf).unwrap();
+    let edited = text.replacen("0.084 0.07 0.094", "0.084 0.07 0.124", 1);
+    assert_ne!(edited, text, "the URDF has the hand's box");
+    std::fs::write(&urdf, edited).unwrap();
+    let saved = own.join("console.save");
+    let before = std::fs::read(&saved).unwrap();
+
+    let console = TmuxSession::start("load-changed", 160, 50, &console_command(dir.path(), ""));
+    console.wait_for("the console running", |s| episodes_shown(s) > 0);
+    // Answered the question of the unsaved episodes, when there is one.
+    let load = |line: &str, what: &str, done: &dyn Fn(&str) -> bool| {
+        console.command_line(line);
+        let confirmed = std::cell::Cell::new(false);
+        console.wait_for(what, |s| {
+            if !confirmed.get() && s.contains("and leave this run") {
+                console.keys(&["y"]);
+                confirmed.set(true);
+            }
+            done(s)
+        })
+    };
+    let refused = load(
+        &format!("load {}", saved.display()),
+        "the load refused",
+        &|s| s.replace('\n', "").contains("nothing was loaded"),
+    );
+    assert_no_panic(&refused);
+    // The message wraps over the rows above the keys: read them as one line.
+    let rows: Vec<&str> = refused.lines().collect();
+    let message = rows[rows.len().saturating_sub(5)..rows.len() - 1].join(" ");
+    let joined = message.split_whitespace().collect::<Vec<_>>().join(" ");
+    assert!(
+        joined.contains(&format!("{}: changed since the save", urdf.display()))
+            && joined.contains(&format!(":load {} --accept-changed", saved.display())),
+        "{refused}"
+    );
+    assert!(
+        std::fs::read(&saved).unwrap() == before,
+        "the refused load changed the save"
+    );
+    // The running session goes on.
+    let shown = episodes_shown(&refused);
+    console.wait_for("the console still running", |s| {
+        status_line(s).contains("yumi_operator") && episodes_shown(s) > shown
+    });
+
+    let loaded = load(
+        &format!("load {} --accept-changed", saved.display()),
+        "the changed save loaded",
+        &|s| status_line(s).contains("own_arm · random-policy") && episodes_shown(s) == 20,
+    );
+    assert_no_panic(&loaded);
+    let closed = console.quit();
+    assert!(closed.contains(&format!("{AFTER_CONSOLE} 0")), "{closed}");
+    let summary: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(own.join("run/summary.json")).unwrap()).unwrap();
+    assert_eq!(
+        summary["accepted_changes"][0]["file"],
+        urdf.display().to_string(),
+        "{summary}"
+    );
+}

@@ -20,7 +20,7 @@ pub const MORE_HELP: [&str; 17] = [
     "  :inject procedure omega1 X Y | omega2 X Y    :inject pointing X Y [X Y ...]",
     "  :answer procedure ...   :answer pointing ...   :decline",
     "  :rule ask|decline|teacher N   :budget N   :speed N|max",
-    "  :save [PATH]   :load PATH   :quit",
+    "  :save [PATH]   :load PATH [--accept-changed]   :quit",
     "",
     "Table coordinates are metres from the table's centre; the pointer's",
     "are shown under the map. Every action is journaled into the run",

@@ -59,9 +59,14 @@ fn message_line(model: &Model) -> Line<'static> {
             "quit? the {} episodes not saved yet are saved, evaluated and drawn first: y (or q) quits, n stays",
             model.snapshot.unsaved
         )),
-        Mode::Confirm(Confirm::Load(path)) => Line::from(format!(
-            "load {} and leave this run ({} episodes since its last save; it is saved first)? y / n",
-            path.display(),
+        Mode::Confirm(Confirm::Load(request)) => Line::from(format!(
+            "load {}{} and leave this run ({} episodes since its last save; it is saved first)? y / n",
+            request.path.display(),
+            if request.accept_changed {
+                ", accepting its world's changes,"
+            } else {
+                ""
+            },
             model.snapshot.unsaved
         )),
         _ => match &model.message {
