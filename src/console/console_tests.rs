@@ -682,6 +682,43 @@ fn a_message_fades_after_a_few_seconds_and_an_error_after_twice_that() {
 }
 
 #[test]
+fn an_autosave_does_not_hide_a_complaint_still_showing() {
+    let mut model = Model::new(false);
+    let saved = || {
+        Message::Worker(Box::new(WorkerEvent::Session(Box::new(
+            crate::session::SessionEvent::Saved(crate::session::session_event::SaveReport {
+                path: "saves/a.save".into(),
+                episodes: 100,
+                seconds: 0.0,
+                behind: true,
+            }),
+        ))))
+    };
+    let _ = model.update(Message::Worker(Box::new(WorkerEvent::Refused(
+        "cannot load b.save: its world changed since the save".to_string(),
+    ))));
+    let _ = model.update(saved());
+    assert_eq!(
+        model.message,
+        Some((
+            "cannot load b.save: its world changed since the save".to_string(),
+            true
+        ))
+    );
+    // Once the complaint has faded, the next one shows.
+    let _ = model.update(Message::Tick(11.0));
+    let _ = model.update(saved());
+    assert_eq!(
+        model.message,
+        Some(("saved saves/a.save".to_string(), false))
+    );
+    // What the person does next is said at once, whatever shows.
+    model.complain("point 1 lies off the table");
+    model.say("sent");
+    assert_eq!(model.message, Some(("sent".to_string(), false)));
+}
+
+#[test]
 fn typed_lines_edit_as_in_a_shell_and_a_paste_is_one_edit() {
     let mut model = Model::new(false);
     let _ = model.update(Message::Key(Key::Char(':')));
