@@ -220,7 +220,10 @@ impl PlanarArm {
         policy
             .primitives()
             .next_back()
-            .map(|last| self.hand_at(last.iter().map(|&p| self.angle_of(p))))
+            .map(|last| {
+                debug_assert_eq!(last.len(), self.lengths.len(), "one angle per joint");
+                self.hand_at(last.iter().map(|&p| self.angle_of(p)))
+            })
     }
 
     /// The two standard normal draws of the execution keyed by `noise_key`.
