@@ -7,19 +7,6 @@ use crate::run::output_error::OutputError;
 use crate::run::prepare_error::PrepareError;
 use crate::session::save::save_error::SaveError;
 
-impl LoadError {
-    /// What changed, when the save was refused because its world's files changed since (a
-    /// load with `--accept-changed` would carry on).
-    pub fn changed_world(&self) -> Option<&str> {
-        match self {
-            Self::Prepare(PrepareError::Save(SaveError::SourcesChanged { changes, .. })) => {
-                Some(changes)
-            }
-            _ => None,
-        }
-    }
-}
-
 /// A save that cannot be loaded into the console.
 #[derive(Debug, Error)]
 pub enum LoadError {
@@ -32,4 +19,17 @@ pub enum LoadError {
     /// This console loads no saves (the benchmark's).
     #[error("{0}")]
     Unavailable(&'static str),
+}
+
+impl LoadError {
+    /// What changed, when the save was refused because its world's files changed since (a
+    /// load with `--accept-changed` would carry on).
+    pub fn changed_world(&self) -> Option<&str> {
+        match self {
+            Self::Prepare(PrepareError::Save(SaveError::SourcesChanged { changes, .. })) => {
+                Some(changes)
+            }
+            _ => None,
+        }
+    }
 }
