@@ -217,13 +217,10 @@ impl PlanarArm {
     pub fn noise_free_hand(&self, policy: &ComplexPolicy) -> Option<[Real; 2]> {
         // The angles as they come: a list of them was the last temporary of the goal
         // babbling loop (issue 20's lean loop).
-        policy
-            .primitives()
-            .next_back()
-            .map(|last| {
-                debug_assert_eq!(last.len(), self.lengths.len(), "one angle per joint");
-                self.hand_at(last.iter().map(|&p| self.angle_of(p)))
-            })
+        policy.primitives().next_back().map(|last| {
+            debug_assert_eq!(last.len(), self.lengths.len(), "one angle per joint");
+            self.hand_at(last.iter().map(|&p| self.angle_of(p)))
+        })
     }
 
     /// The two standard normal draws of the execution keyed by `noise_key`.
