@@ -2,17 +2,12 @@
 //! plus what only the console does (load, speed, quit). Parsing is exact: every mistake
 //! says which word is wrong and what was expected.
 
-use std::path::PathBuf;
-
 use crate::console::command::Speed;
 use crate::console::command_line_error::CommandLineError;
 use crate::console::load_request::LoadRequest;
 use crate::math::Real;
 use crate::session::{AnswerRule, OperatorAction, ScriptAnswer};
 use crate::teacher::{ProceduralTeacherId, UnknownTeacherError};
-
-/// The option of `:load` that accepts a world changed since the save.
-const ACCEPT_CHANGED: &str = "--accept-changed";
 
 /// A typed command.
 #[derive(Clone, Debug, PartialEq)]
@@ -69,26 +64,15 @@ pub fn parse_command(line: &str) -> Result<TypedCommand, CommandLineError> {
                 rest.join(" "),
             )))),
         },
-        "load" => {
-            // The option anywhere on the line, as `sgim resume` takes it; the rest is the path.
-            let accept_changed = rest.contains(&ACCEPT_CHANGED);
-            let path: Vec<&str> = rest
-                .iter()
-                .copied()
-                .filter(|w| *w != ACCEPT_CHANGED)
-                .collect();
-            if path.is_empty() {
-                Err(bad(
+        // The option before or after the path, as `sgim resume` takes it.
+        "load" => LoadRequest::from_text(&rest.join(" "))
+            .map(TypedCommand::Load)
+            .ok_or_else(|| {
+                bad(
                     command,
                     "load PATH [--accept-changed]: name the save to load",
-                ))
-            } else {
-                Ok(TypedCommand::Load(LoadRequest {
-                    path: PathBuf::from(path.join(" ")),
-                    accept_changed,
-                }))
-            }
-        }
+                )
+            }),
         "budget" => match rest.as_slice() {
             [n] => n
                 .replace(['_', ','], "")

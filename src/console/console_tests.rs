@@ -202,6 +202,23 @@ fn whole_screens_running_paused_help_save_as_load_and_too_small() {
     );
     screens("load_confirmation", &mut model);
 
+    // The load prompt (`o`) takes `:load`'s option too; with nothing unsaved, it loads.
+    let mut saved = snapshot.clone();
+    saved.unsaved = 0;
+    let mut model = model_of(saved);
+    let _ = model.update(Message::Key(Key::Char('o')));
+    for c in "saves/other.save --accept-changed".chars() {
+        let _ = model.update(Message::Key(Key::Char(c)));
+    }
+    let commands = model.update(Message::Key(Key::Enter));
+    assert_eq!(
+        commands,
+        vec![Command::Load(LoadRequest {
+            path: "saves/other.save".into(),
+            accept_changed: true,
+        })]
+    );
+
     let mut finished = snapshot.clone();
     finished.state = RunState::Finished;
     let mut model = model_of(finished);

@@ -178,7 +178,14 @@ impl Model {
                         commands.push(Command::Act(OperatorAction::Save(Some(path))));
                         self.say("saving");
                     }
-                    PathPurpose::Load => self.load(LoadRequest::of(path), commands),
+                    // The prompt takes `:load`'s option too; the text is not empty here.
+                    PathPurpose::Load => match LoadRequest::from_text(&path) {
+                        Some(request) => self.load(request, commands),
+                        None => {
+                            self.mode = Mode::Path(purpose, text, Some("type a path".to_string()));
+                            return;
+                        }
+                    },
                 }
                 return;
             }
