@@ -1,5 +1,6 @@
-//! The only user of urdf-rs: reads a URDF into an [`ArmModel`], refusing what the simulator
-//! cannot drive with a message naming the file and the problem.
+//! With its children `urdf_checks.rs` and `urdf_shapes.rs`, the only user of urdf-rs:
+//! reads a URDF into an [`ArmModel`], refusing what the simulator cannot drive with a
+//! message naming the file and the problem.
 //!
 //! Collision shapes: boxes, cylinders (as capsules), capsules and spheres as they are;
 //! STL and OBJ meshes as their convex hulls (what PyBullet does by default for collision
@@ -16,17 +17,13 @@
 use std::collections::HashMap;
 
 use nalgebra::{Translation3, Unit};
-use urdf_rs::{Geometry, JointType};
+use urdf_rs::JointType;
 
 use crate::input_file::{MAX_TEXT_BYTES, read_text};
 use crate::math::{Isometry3, Point3, Real, UnitQuaternion, Vector3};
-use crate::world::arm::{ArmJoint, ArmModel, LinkShape, ShapeGeometry};
-use crate::world::collision::convex_hull;
+use crate::world::arm::{ArmJoint, ArmModel};
 use crate::world::markup_problem::{MAX_XML_DEPTH, MAX_XML_ELEMENTS, MarkupProblem};
-use crate::world::mesh_error::MeshError;
 use crate::world::mesh_path::{MAX_ROS_PACKAGE_PATHS, MeshSearch};
-use crate::world::obj_mesh::obj_vertices;
-use crate::world::stl_mesh::stl_vertices;
 use crate::world::urdf_error::UrdfError;
 
 /// The embedded default arm: the right arm of an ABB YuMi.
@@ -369,297 +366,6 @@ fn attach_fixed_links<'a>(robot: &'a urdf_rs::Robot, attachment: &mut Attachment
     }
 }
 
-/// The collision shapes of every simulated link: those that move (frame 1 on) and those of
-/// the base (frame 0); each mesh file read is added to `files`, once.
-fn collision_shapes(
-    robot: &urdf_rs::Robot,
-    attachment: &Attachment<'_>,
-    file: &str,
-    search: &MeshSearch,
-    files: &mut Vec<std::path::PathBuf>,
-) -> Result<(Vec<LinkShape>, Vec<LinkShape>), UrdfError> {
-    let count: usize = robot
-        .links
-        .iter()
-        .filter(|link| attachment.contains_key(link.name.as_str()))
-        .map(|link| link.collision.len())
-        .sum();
-    if count > MAX_ARM_SHAPES {
-        return Err(UrdfError::TooManyShapes {
-            file: file.to_string(),
-            count,
-            limit: MAX_ARM_SHAPES,
-        });
-    }
-    let mut link_shapes = Vec::new();
-    let mut base_shapes = Vec::new();
-    for link in &robot.links {
-        let Some(&(frame, offset)) = attachment.get(link.name.as_str()) else {
-            continue;
-        };
-        for collision in &link.collision {
-            let pose = offset * pose_of(&collision.origin);
-            let shape = LinkShape {
-                link: link.name.clone(),
-                frame,
-                geometry: shape_geometry(
-                    &collision.geometry,
-                    &pose,
-                    file,
-                    &link.name,
-                    search,
-                    files,
-                )?,
-            };
-            if frame == 0 {
-                base_shapes.push(shape);
-            } else {
-                link_shapes.push(shape);
-            }
-        }
-    }
-    Ok((link_shapes, base_shapes))
-}
-
-/// One collision element's geometry, placed at `pose` in its frame; a mesh is looked up
-/// with `search` and its file added to `files`.
-fn shape_geometry(
-    geometry: &Geometry,
-    pose: &Isometry3,
-    file: &str,
-    link: &str,
-    search: &MeshSearch,
-    files: &mut Vec<std::path::PathBuf>,
-) -> Result<ShapeGeometry, UrdfError> {
-    Ok(match geometry {
-        Geometry::Capsule { radius, length } | Geometry::Cylinder { radius, length } => {
-            ShapeGeometry::Capsule {
-                a: pose * Point3::new(0.0, 0.0, -length / 2.0),
-                b: pose * Point3::new(0.0, 0.0, length / 2.0),
-                radius: *radius,
-            }
-        }
-        Geometry::Box { size } => ShapeGeometry::Cuboid {
-            pose: *pose,
-            half_extents: Vector3::from(size.0) / 2.0,
-        },
-        Geometry::Sphere { radius } => ShapeGeometry::Ball {
-            centre: pose * Point3::origin(),
-            radius: *radius,
-        },
-        Geometry::Mesh { filename, scale } => {
-            let (geometry, path) =
-                mesh_geometry(file, link, filename, scale.as_ref(), pose, search)?;
-            if !files.contains(&path) {
-                files.push(path);
-            }
-            geometry
-        }
-    })
-}
-
-/// Most links a URDF may have: a whole humanoid with its hands has about a hundred.
-pub const MAX_URDF_LINKS: usize = 1_000;
-/// Most joints a URDF may have (a tree of [`MAX_URDF_LINKS`] links has one fewer).
-pub const MAX_URDF_JOINTS: usize = 1_000;
-/// Most moving joints in the chain to the tip: an arm has six or seven (the planar arm's
-/// cap is the same).
-pub const MAX_CHAIN_JOINTS: usize = 32;
-/// Most collision shapes on the simulated links (moving and base): the embedded YuMi has
-/// 14, the UR5 example 7. The collision model's set-up tests every pair in 10,000
-/// postures, so its cost grows with the square of this.
-pub const MAX_ARM_SHAPES: usize = 64;
-
-/// The first link named twice, or link that is the child of two joints: a tree needs one
-/// name per link and one parent each, and the chain found would depend on which one the
-/// search met first (issue 21).
-fn structure_problem(robot: &urdf_rs::Robot) -> Option<(String, String)> {
-    let mut names = std::collections::BTreeSet::new();
-    for link in &robot.links {
-        if !names.insert(link.name.as_str()) {
-            return Some((
-                format!("link `{}`", link.name),
-                "is named twice; every link needs a name of its own".to_string(),
-            ));
-        }
-    }
-    let mut parents: std::collections::BTreeMap<&str, &str> = std::collections::BTreeMap::new();
-    for joint in &robot.joints {
-        if let Some(first) = parents.insert(joint.child.link.as_str(), joint.name.as_str()) {
-            return Some((
-                format!("link `{}`", joint.child.link),
-                format!(
-                    "is the child of two joints, `{first}` and `{}`; a link has one parent",
-                    joint.name
-                ),
-            ));
-        }
-    }
-    None
-}
-
-/// The first number of the description that cannot be used: origins, axes and limits not
-/// finite or beyond [`crate::range::MAX_MAGNITUDE`], a zero axis, and shape sizes that
-/// are not positive.
-fn number_problem(robot: &urdf_rs::Robot) -> Option<(String, String)> {
-    let finite = |values: &[Real]| values.iter().all(|v| crate::range::bounded(*v));
-    let origin = |pose: &urdf_rs::Pose| finite(&pose.xyz.0) && finite(&pose.rpy.0);
-    for joint in &robot.joints {
-        let name = |what: &str| format!("joint `{}` {what}", joint.name);
-        if !origin(&joint.origin) {
-            return Some((
-                name("origin"),
-                format!(
-                    "xyz {:?} rpy {:?} must be numbers between -{m} and {m}",
-                    joint.origin.xyz.0,
-                    joint.origin.rpy.0,
-                    m = crate::range::MAX_MAGNITUDE
-                ),
-            ));
-        }
-        let axis = joint.axis.xyz.0;
-        if !finite(&axis) || Vector3::from(axis).norm() < 1e-9 {
-            return Some((
-                name("axis"),
-                format!("{axis:?} must be a finite, non-zero direction"),
-            ));
-        }
-        let limit = &joint.limit;
-        if limit.velocity.is_nan() || limit.velocity < 0.0 {
-            return Some((
-                name("limit velocity"),
-                format!("{} must be a number of at least 0", limit.velocity),
-            ));
-        }
-    }
-    for link in &robot.links {
-        for collision in &link.collision {
-            let name = |what: &str| format!("link `{}` collision {what}", link.name);
-            if !origin(&collision.origin) {
-                return Some((
-                    name("origin"),
-                    format!(
-                        "xyz {:?} rpy {:?} must be numbers between -{m} and {m}",
-                        collision.origin.xyz.0,
-                        collision.origin.rpy.0,
-                        m = crate::range::MAX_MAGNITUDE
-                    ),
-                ));
-            }
-            let positive = |v: Real| crate::range::bounded(v) && v > 0.0;
-            let problem = match &collision.geometry {
-                Geometry::Box { size } if !size.0.iter().all(|&v| positive(v)) => Some(format!(
-                    "box size {:?} must be three numbers greater than 0",
-                    size.0
-                )),
-                Geometry::Cylinder { radius, length } | Geometry::Capsule { radius, length }
-                    if !(positive(*radius) && crate::range::bounded(*length) && *length >= 0.0) =>
-                {
-                    Some(format!(
-                        "radius {radius} and length {length} must be a number greater than 0 and one of at least 0"
-                    ))
-                }
-                Geometry::Sphere { radius } if !positive(*radius) => {
-                    Some(format!("sphere radius {radius} must be greater than 0"))
-                }
-                _ => None,
-            };
-            if let Some(problem) = problem {
-                return Some((name("geometry"), problem));
-            }
-        }
-    }
-    None
-}
-
-/// The hull of a mesh collision shape, scaled and placed by `pose` in its link's frame, and
-/// the file it was read from.
-fn mesh_geometry(
-    file: &str,
-    link: &str,
-    filename: &str,
-    scale: Option<&urdf_rs::Vec3>,
-    pose: &Isometry3,
-    search: &MeshSearch,
-) -> Result<(ShapeGeometry, std::path::PathBuf), UrdfError> {
-    let scale = scale.map_or([1.0; 3], |s| s.0);
-    if !scale.iter().all(|v| v.is_finite() && *v != 0.0) {
-        return Err(UrdfError::MeshScale {
-            file: file.to_string(),
-            link: link.to_string(),
-            scale,
-        });
-    }
-    let extension = std::path::Path::new(filename)
-        .extension()
-        .map(|e| e.to_string_lossy().to_ascii_lowercase())
-        .unwrap_or_default();
-    let read: fn(&std::path::Path) -> Result<Vec<Point3>, MeshError> = match extension.as_str() {
-        "stl" => stl_vertices,
-        "obj" => obj_vertices,
-        other => {
-            let advice = if other == "dae" {
-                " (convert it, for instance with Blender or meshlabserver, and point the URDF at the STL)"
-            } else {
-                ""
-            };
-            return Err(UrdfError::MeshFormat {
-                file: file.to_string(),
-                link: link.to_string(),
-                mesh: filename.to_string(),
-                format: if other.is_empty() {
-                    "without an extension".to_string()
-                } else {
-                    format!("a .{other} file")
-                },
-                advice: advice.to_string(),
-            });
-        }
-    };
-    let path = search
-        .resolve(filename)
-        .map_err(|missing| UrdfError::MeshNotFound {
-            file: file.to_string(),
-            link: link.to_string(),
-            mesh: filename.to_string(),
-            tried: if missing.tried.is_empty() {
-                "nothing".to_string()
-            } else {
-                missing
-                    .tried
-                    .iter()
-                    .map(|p| p.display().to_string())
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            },
-            hint: missing.hint,
-        })?;
-    let unusable = |reason: String| UrdfError::MeshUnusable {
-        file: file.to_string(),
-        link: link.to_string(),
-        mesh: path.display().to_string(),
-        reason,
-    };
-    let vertices = read(&path).map_err(|error| unusable(error.to_string()))?;
-    if let Some(bad) = vertices
-        .iter()
-        .find(|v| !v.coords.iter().all(|c| c.is_finite()))
-    {
-        return Err(unusable(format!("a vertex is not finite ({bad:?})")));
-    }
-    let placed: Vec<Point3> = vertices
-        .iter()
-        .map(|v| pose * Point3::new(v.x * scale[0], v.y * scale[1], v.z * scale[2]))
-        .collect();
-    let points = convex_hull(&placed).ok_or_else(|| {
-        unusable(format!(
-            "its {} vertices enclose no volume (a flat or empty mesh)",
-            vertices.len()
-        ))
-    })?;
-    Ok((ShapeGeometry::Hull { points }, path))
-}
-
 /// URDF origin (xyz, fixed-axis rpy) as an isometry: R = Rz(yaw) Ry(pitch) Rx(roll).
 fn pose_of(pose: &urdf_rs::Pose) -> Isometry3 {
     let [x, y, z] = pose.xyz.0;
@@ -670,9 +376,19 @@ fn pose_of(pose: &urdf_rs::Pose) -> Isometry3 {
     )
 }
 
+#[path = "urdf_checks.rs"]
+mod checks;
+pub use checks::{MAX_ARM_SHAPES, MAX_CHAIN_JOINTS, MAX_URDF_JOINTS, MAX_URDF_LINKS};
+use checks::{number_problem, structure_problem};
+
+#[path = "urdf_shapes.rs"]
+mod shapes;
+use shapes::collision_shapes;
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::world::arm::ShapeGeometry;
 
     #[test]
     fn embedded_yumi_has_seven_limited_joints_in_chain_order() {
