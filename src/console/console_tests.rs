@@ -109,6 +109,13 @@ fn model_of(snapshot: Snapshot) -> Model {
     model
 }
 
+/// Types `text` into the model, one key per character.
+fn typed(model: &mut Model, text: &str) {
+    for c in text.chars() {
+        let _ = model.update(Message::Key(Key::Char(c)));
+    }
+}
+
 fn render(model: &mut Model, width: u16, height: u16) -> Buffer {
     let mut terminal = Terminal::new(TestBackend::new(width, height)).unwrap();
     let mut drawn = view::Drawn::default();
@@ -179,18 +186,14 @@ fn whole_screens_running_paused_help_save_as_load_and_too_small() {
     let mut model = model_of(snapshot.clone());
     let _ = model.update(Message::Key(Key::Char('S')));
     assert!(matches!(model.mode, Mode::Path(PathPurpose::SaveAs, _, _)));
-    for c in "-as".chars() {
-        let _ = model.update(Message::Key(Key::Char(c)));
-    }
+    typed(&mut model, "-as");
     screens("save_as", &mut model);
 
     let mut unsaved = snapshot.clone();
     unsaved.unsaved = 20;
     let mut model = model_of(unsaved);
     let _ = model.update(Message::Key(Key::Char(':')));
-    for c in "load saves/other.save".chars() {
-        let _ = model.update(Message::Key(Key::Char(c)));
-    }
+    typed(&mut model, "load saves/other.save");
     let commands = model.update(Message::Key(Key::Enter));
     assert!(
         commands.is_empty(),
@@ -207,9 +210,7 @@ fn whole_screens_running_paused_help_save_as_load_and_too_small() {
     saved.unsaved = 0;
     let mut model = model_of(saved);
     let _ = model.update(Message::Key(Key::Char('o')));
-    for c in "saves/other.save --accept-changed".chars() {
-        let _ = model.update(Message::Key(Key::Char(c)));
-    }
+    typed(&mut model, "saves/other.save --accept-changed");
     let commands = model.update(Message::Key(Key::Enter));
     assert_eq!(
         commands,
@@ -748,9 +749,7 @@ fn typed_lines_edit_as_in_a_shell_and_a_paste_is_one_edit() {
     assert!(!line.contains('\n'), "a pasted newline would run the line");
     let _ = model.update(Message::Key(Key::CtrlU));
     assert_eq!(model.mode, Mode::CommandLine(String::new(), None));
-    for c in "save runs/a b".chars() {
-        let _ = model.update(Message::Key(Key::Char(c)));
-    }
+    typed(&mut model, "save runs/a b");
     let _ = model.update(Message::Key(Key::CtrlW));
     assert_eq!(
         model.mode,
@@ -778,9 +777,7 @@ fn an_injection_typed_on_the_command_line_says_what_it_queued() {
     let (snapshot, _dir) = running_snapshot();
     let mut model = model_of(snapshot);
     let _ = model.update(Message::Key(Key::Char(':')));
-    for c in "inject pointing -0.12 0 0.1 0.1".chars() {
-        let _ = model.update(Message::Key(Key::Char(c)));
-    }
+    typed(&mut model, "inject pointing -0.12 0 0.1 0.1");
     let commands = model.update(Message::Key(Key::Enter));
     assert_eq!(commands.len(), 1, "{commands:?}");
     assert_eq!(
@@ -859,11 +856,6 @@ fn a_long_error_wraps_over_the_message_rows_instead_of_running_off() {
 fn home_end_and_the_arrows_move_the_typed_lines_cursor() {
     let mut model = Model::new(false);
     let _ = model.update(Message::Key(Key::Char(':')));
-    let typed = |model: &mut Model, text: &str| {
-        for c in text.chars() {
-            let _ = model.update(Message::Key(Key::Char(c)));
-        }
-    };
     typed(&mut model, "ave runs/b");
     let _ = model.update(Message::Key(Key::Home));
     typed(&mut model, "s");
