@@ -4,7 +4,7 @@
 
 use crate::console::command::Speed;
 use crate::console::command_line_error::CommandLineError;
-use crate::console::load_request::LoadRequest;
+use crate::console::load_request::{ACCEPT_CHANGED, LoadRequest};
 use crate::math::Real;
 use crate::session::{AnswerRule, OperatorAction, ScriptAnswer};
 use crate::teacher::{ProceduralTeacherId, UnknownTeacherError};
@@ -70,7 +70,7 @@ pub fn parse_command(line: &str) -> Result<TypedCommand, CommandLineError> {
             .ok_or_else(|| {
                 bad(
                     command,
-                    "load PATH [--accept-changed]: name the save to load",
+                    format!("load PATH [{ACCEPT_CHANGED}]: name the save to load"),
                 )
             }),
         "budget" => match rest.as_slice() {

@@ -15,7 +15,7 @@ use std::time::{Duration, Instant};
 
 use crate::console::command::{Command, Speed, ViewSelection};
 use crate::console::load_error::LoadError;
-use crate::console::load_request::LoadRequest;
+use crate::console::load_request::{ACCEPT_CHANGED, LoadRequest};
 use crate::console::snapshot::{ErrorPoint, MapGeometry, RunState, Snapshot};
 use crate::math::Real;
 use crate::run::driver::{Driver, Progress};
@@ -273,7 +273,7 @@ impl Worker {
                 // message rows with a run's paths; here the command is named, first.
                 let message = match error.changed_world() {
                     Some(changes) => format!(
-                        "cannot load {path}: its world changed since the save ({changes}); nothing was loaded: `:load {path} --accept-changed` carries on with the files as they are now"
+                        "cannot load {path}: its world changed since the save ({changes}); nothing was loaded: `:load {path} {ACCEPT_CHANGED}` carries on with the files as they are now"
                     ),
                     None => format!("cannot load {path}: {error}"),
                 };
