@@ -340,15 +340,15 @@ impl CollisionModel {
     ) -> Option<Contact> {
         frame_rotations(pose, &mut scratch.rotations);
         scratch.exact.next_step(self.shapes.len());
-        scratch.centres.clear();
+        scratch.centres.resize(self.shapes.len(), Vector3::zeros());
         // Each test runs on the bounding ball and box first (module docs), then on the exact
         // bounds and in parry as it always did.
-        for (index, shape) in self.shapes.iter().enumerate() {
+        for (index, (shape, kept)) in self.shapes.iter().zip(&mut scratch.centres).enumerate() {
             let frame = &pose.frames[shape.frame];
             let rotation = &scratch.rotations[shape.frame];
             let bounding = &shape.bounding;
             let centre = bounding.centre(rotation, &frame.translation.vector);
-            scratch.centres.push(centre);
+            *kept = centre;
             // The exact bounds are exact in z for capsules, balls and boxes.
             if centre.z - bounding.radius() - MARGIN < self.surface_z
                 && scratch.exact.get(index, shape, frame).0.z < self.surface_z
