@@ -1,28 +1,24 @@
 //! The console's worker: it owns the session's driver, applies the UI's commands between
 //! episodes, runs episodes in slices of a few milliseconds (or at the operator's speed),
 //! and makes the snapshots the UI draws from. It can be stepped synchronously (tests, the
-//! console benchmark) or on its own thread ([`spawn`]), where a panic is caught and
-//! reported, the last save kept.
+//! console benchmark) or on its own thread ([`spawn`], in the child `worker_thread.rs`),
+//! where a panic is caught and reported, the last save kept. The snapshots are made in the
+//! child `worker_snapshot.rs`.
 
 use std::cell::{Cell, RefCell};
 use std::collections::VecDeque;
-use std::panic::AssertUnwindSafe;
-use std::path::{Path, PathBuf};
-use std::sync::mpsc::{Receiver, RecvTimeoutError, Sender, TryRecvError};
-use std::sync::{Arc, Mutex};
-use std::thread::JoinHandle;
+use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
 use crate::console::command::{Command, Speed, ViewSelection};
 use crate::console::load_error::LoadError;
 use crate::console::load_request::{ACCEPT_CHANGED, LoadRequest};
-use crate::console::snapshot::{ErrorPoint, MapGeometry, RunState, Snapshot};
+use crate::console::snapshot::RunState;
 use crate::math::Real;
 use crate::run::driver::{Driver, Progress};
 use crate::run::run_summary::RunSummary;
 use crate::session::answer_preview::AnswerPreview;
 use crate::session::episode_view::EpisodeView;
-use crate::session::interest_view::InterestView;
 use crate::session::{OperatorAction, SessionEvent};
 use crate::world::World;
 
@@ -409,46 +405,9 @@ impl Worker {
         }
     }
 
-    /// The share of each strategy (by column) among the recent episodes.
-    fn recent_shares(&self, strategies: usize) -> Vec<Real> {
-        let mut shares = vec![0.0; strategies];
-        for column in &self.recent {
-            if let Some(share) = shares.get_mut(*column) {
-                *share += 1.0;
-            }
-        }
-        let total = self.recent.len().max(1) as Real;
-        shares.iter_mut().for_each(|s| *s /= total);
-        shares
-    }
-
-    /// The recent pace; none after a second without an episode (paused, waiting).
-    fn episodes_per_second(&self) -> Real {
-        match (self.rate.front(), self.rate.back()) {
-            (_, Some((t1, _))) if t1.elapsed() > Duration::from_secs(1) => 0.0,
-            (Some((t0, n0)), Some((t1, n1))) if t1 > t0 => {
-                (n1 - n0) as Real / t1.duration_since(*t0).as_secs_f64()
-            }
-            _ => 0.0,
-        }
-    }
-
     /// Previews up to `most` inbox requests not previewed yet ([`Driver::preview_inbox`]).
     pub fn preview_inbox(&mut self, most: usize) -> usize {
         self.driver.as_mut().map_or(0, |d| d.preview_inbox(most))
-    }
-
-    /// The view of the last episode, made only when the last episode is another than the
-    /// one last made (a copy of the kept one otherwise).
-    fn last_episode_view(&self) -> Option<EpisodeView> {
-        let number = self.last_episode?;
-        let mut kept = self.episode_view.borrow_mut();
-        if kept.as_ref().is_none_or(|view| view.number != number) {
-            *kept = self.driver.as_ref()?.episode_view(number);
-            self.episode_views_made
-                .set(self.episode_views_made.get() + 1);
-        }
-        kept.clone()
     }
 
     /// How many episode views the worker has made (one per episode drawn, however many
@@ -456,220 +415,11 @@ impl Worker {
     pub fn episode_views_made(&self) -> usize {
         self.episode_views_made.get()
     }
-
-    /// A copy of the state for drawing.
-    pub fn snapshot(&self) -> Snapshot {
-        let episode = self.last_episode_view();
-        let Some(driver) = &self.driver else {
-            return Snapshot {
-                state: RunState::Finished,
-                ..Snapshot::default()
-            };
-        };
-        let session = driver.session();
-        let scenario = session.scenario();
-        let learner = session.learner();
-        let spaces = session.world().spaces().to_vec();
-        let strategies: Vec<String> = learner
-            .strategies()
-            .iter()
-            .map(|s| learner.strategy_name(*s))
-            .collect();
-        let shares = self.recent_shares(strategies.len());
-        let episodes_per_second = self.episodes_per_second();
-        let state = match self.state {
-            RunState::Running if self.paused => RunState::Paused,
-            RunState::Running if session.evaluation_due() => RunState::Evaluating,
-            other => other,
-        };
-        Snapshot {
-            scenario: scenario.name.clone(),
-            algorithm: scenario.algorithm.name().to_string(),
-            seed: scenario.seed,
-            state,
-            paused: self.paused,
-            speed: Some(self.speed),
-            episodes: learner.memory().len(),
-            budget: session.budget(),
-            episodes_per_second,
-            save_path: driver.save_path().map(Path::to_path_buf),
-            saved_ago_s: self.saved_at.map(|t| t.elapsed().as_secs_f64()),
-            unsaved: learner.memory().len().saturating_sub(self.saved_episodes),
-            out: driver.out().to_path_buf(),
-            rule: driver.rule().clone(),
-            timeout_s: scenario.operator_timeout_s,
-            request: driver.pending_request(),
-            inbox: driver.inbox().to_vec(),
-            episode,
-            map: session.world().yumi().map(|yumi| MapGeometry {
-                table: yumi.table().clone(),
-                base: yumi.table().to_table(0.0, 0.0),
-            }),
-            interest: InterestView::of(
-                learner,
-                &spaces,
-                self.view.space,
-                self.view.filter,
-                self.view.dims,
-            ),
-            recent_goals: self
-                .recent_goals
-                .iter()
-                .filter(|(space, _)| *space == self.view.space)
-                .rev()
-                .take(RECENT_GOALS)
-                .map(|(_, point)| point.clone())
-                .collect(),
-            spaces,
-            view: self.view,
-            strategies,
-            strategy_ids: learner.strategies().to_vec(),
-            counts: self.counts.clone(),
-            recent_shares: shares,
-            errors: session
-                .evaluations()
-                .iter()
-                .map(|e| ErrorPoint {
-                    episode: e.episode,
-                    global: e.global,
-                    per_space: e.per_space.clone(),
-                })
-                .collect(),
-            panic: None,
-        }
-    }
 }
 
-/// The UI's end of a worker thread.
-pub struct WorkerHandle {
-    /// Commands to the worker.
-    pub commands: Sender<Command>,
-    /// Events from the worker.
-    pub events: Receiver<WorkerEvent>,
-    /// The latest snapshot (taken by the UI; the worker replaces it).
-    pub snapshot: Arc<Mutex<Option<Snapshot>>>,
-    pub thread: JoinHandle<()>,
-}
+#[path = "worker_snapshot.rs"]
+mod snapshot_of;
 
-/// Runs `worker` on its own thread; snapshots at most every `frame` (every 100 ms at full
-/// speed, where heavy panels need not follow each episode; every [`IDLE_SNAPSHOT`] while
-/// idle, once the inbox is previewed), and at once after a request, an evaluation, a
-/// command, or when the worker goes idle or wakes.
-pub fn spawn(worker: Worker, frame: Duration) -> std::io::Result<WorkerHandle> {
-    let (commands, command_rx) = std::sync::mpsc::channel();
-    let (event_tx, events) = std::sync::mpsc::channel();
-    let snapshot = Arc::new(Mutex::new(None));
-    let slot = Arc::clone(&snapshot);
-    let body = move || {
-        let panic_tx = event_tx.clone();
-        let result = std::panic::catch_unwind(AssertUnwindSafe(move || {
-            worker_loop(worker, &command_rx, &event_tx, &slot, frame);
-        }));
-        if let Err(payload) = result {
-            let message = payload
-                .downcast_ref::<&str>()
-                .map(|s| s.to_string())
-                .or_else(|| payload.downcast_ref::<String>().cloned())
-                .unwrap_or_else(|| "the worker panicked".to_string());
-            let _ = panic_tx.send(WorkerEvent::Panicked(message));
-        }
-    };
-    let thread = std::thread::Builder::new()
-        .name(WORKER_THREAD.to_string())
-        .spawn(body)?;
-    Ok(WorkerHandle {
-        commands,
-        events,
-        snapshot,
-        thread,
-    })
-}
-
-fn worker_loop(
-    mut worker: Worker,
-    commands: &Receiver<Command>,
-    events: &Sender<WorkerEvent>,
-    slot: &Mutex<Option<Snapshot>>,
-    frame: Duration,
-) {
-    let mut out = Vec::new();
-    let mut published = Instant::now() - frame * 4;
-    let mut was_idle = worker.idle();
-    // Whether the last snapshot previewed an inbox request (more may wait their turn).
-    let mut previewing = false;
-    loop {
-        let mut urgent = false;
-        let first = if worker.idle() {
-            match commands.recv_timeout(frame) {
-                Ok(command) => Some(command),
-                Err(RecvTimeoutError::Timeout) => None,
-                Err(RecvTimeoutError::Disconnected) => return,
-            }
-        } else {
-            match commands.try_recv() {
-                Ok(command) => Some(command),
-                Err(TryRecvError::Empty) => None,
-                Err(TryRecvError::Disconnected) => return,
-            }
-        };
-        if let Some(command) = first {
-            urgent = true;
-            worker.handle(command, &mut out);
-            while let Ok(command) = commands.try_recv() {
-                worker.handle(command, &mut out);
-            }
-        }
-        if worker.ended() {
-            publish(&mut worker, slot);
-            for event in out.drain(..) {
-                let _ = events.send(event);
-            }
-            // Wait for a load or the UI to go away.
-            match commands.recv() {
-                Ok(command) => {
-                    worker.handle(command, &mut out);
-                    continue;
-                }
-                Err(_) => return,
-            }
-        }
-        worker.work(SLICE, &mut out);
-        urgent |= out.iter().any(|e| {
-            matches!(
-                e,
-                WorkerEvent::Session(event)
-                    if matches!(**event, SessionEvent::RequestOpened(_) | SessionEvent::Evaluated(_))
-            )
-        });
-        for event in out.drain(..) {
-            let _ = events.send(event);
-        }
-        // Going idle or waking is shown at once; idle, nothing changes but the clocks.
-        let idle = worker.idle();
-        urgent |= idle != was_idle;
-        was_idle = idle;
-        let interval = if idle && !previewing {
-            IDLE_SNAPSHOT.max(frame)
-        } else if worker.speed == Speed::Max && !idle {
-            frame.max(Duration::from_millis(100))
-        } else {
-            frame
-        };
-        if urgent || published.elapsed() >= interval {
-            previewing = publish(&mut worker, slot);
-            published = Instant::now();
-        }
-    }
-}
-
-/// Publishes a snapshot; whether it previewed an inbox request.
-fn publish(worker: &mut Worker, slot: &Mutex<Option<Snapshot>>) -> bool {
-    // One request previewed per snapshot: what the person sees is previewed within a few
-    // frames, and the learner's pace does not depend on how often it files.
-    let previewed = worker.preview_inbox(1) > 0;
-    let snapshot = worker.snapshot();
-    if let Ok(mut slot) = slot.lock() {
-        *slot = Some(snapshot);
-    }
-    previewed
-}
+#[path = "worker_thread.rs"]
+mod thread;
+pub use thread::{WorkerHandle, spawn};
