@@ -8,7 +8,8 @@ use rand_chacha::ChaCha8Rng;
 use super::*;
 use crate::learner::interest::InterestPoint;
 use crate::learner::{
-    Departure, Episode, InboxEvent, InverseRule, LearnerRecord, OperatorSettings, ProcedureStep,
+    AnswerError, Departure, Episode, InboxEvent, InverseRule, LearnerRecord, OperatorAnswer,
+    OperatorSettings, ProcedureStep,
 };
 use crate::space::OutcomeSpace;
 use crate::world::planar_arm::{PlanarArm, PlanarArmSettings};

@@ -6,7 +6,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 /// The binary's files and folder: they stand on every layer and are not in the list.
-const BINARY: [&str; 4] = ["main.rs", "cli.rs", "commands", "lib.rs"];
+const BINARY: [&str; 5] = ["main.rs", "cli.rs", "cli_args.rs", "commands", "lib.rs"];
 
 /// The layer of each top-level module, read from the first `text` block of the
 /// architecture page.
