@@ -295,6 +295,11 @@ pub enum BenchTarget {
         /// Episodes per timed segment.
         #[arg(long, default_value_t = all_bench::DEFAULT_SEGMENT)]
         segment: usize,
+        /// Runs of the whole benchmark, each from a fresh session (at most 100): the
+        /// figures are the median run's, with every run's microseconds per episode and the
+        /// least of them (`runs_us_per_episode`, `min_us_per_episode`).
+        #[arg(long, default_value_t = 1)]
+        repeat: usize,
         /// Print one JSON object instead of text.
         #[arg(long)]
         json: bool,

@@ -16,6 +16,8 @@ pub mod world_bench;
 
 pub use all_bench::{AllBenchReport, BenchSizes, bench_all};
 pub use bench_figure::BenchFigure;
-pub use learner_bench::{LearnerBenchReport, bench_learner};
+pub use learner_bench::{
+    LearnerBenchReport, MAX_REPEATS, RepeatedLearnerBench, bench_learner, bench_learner_repeated,
+};
 pub use save_bench::{SaveBenchReport, bench_save};
 pub use world_bench::{WorldBenchReport, bench_world};

@@ -6,7 +6,7 @@ use std::path::Path;
 
 use crate::cli::AllBenchArgs;
 use crate::cli::BenchTarget;
-use sgim::bench::{bench_learner, bench_save, bench_world};
+use sgim::bench::{MAX_REPEATS, bench_learner_repeated, bench_save, bench_world};
 
 /// Refuses sizes beyond what any benchmark needs before one starts (issue 21: work that
 /// grows without bound): episodes beyond [`sgim::range::MAX_EPISODES`], primitives beyond
@@ -27,11 +27,24 @@ fn check_sizes(episodes: Option<usize>, primitives: Option<usize>) -> Result<()>
     Ok(())
 }
 
+/// Refuses a `--repeat` of none or beyond [`MAX_REPEATS`].
+fn check_repeats(repeat: usize) -> Result<()> {
+    if !(1..=MAX_REPEATS).contains(&repeat) {
+        anyhow::bail!("--repeat {repeat}: the learner benchmark runs 1 to {MAX_REPEATS} times");
+    }
+    Ok(())
+}
+
 /// `sgim bench [TARGET]`: every benchmark without a target, else that one.
 pub(crate) fn bench(target: Option<BenchTarget>, all: AllBenchArgs) -> Result<()> {
     match &target {
         None => check_sizes(all.episodes, Some(all.primitives))?,
-        Some(BenchTarget::Learner { episodes, .. }) => check_sizes(*episodes, None)?,
+        Some(BenchTarget::Learner {
+            episodes, repeat, ..
+        }) => {
+            check_sizes(*episodes, None)?;
+            check_repeats(*repeat)?;
+        }
         Some(BenchTarget::Console { episodes, .. }) => check_sizes(Some(*episodes), None)?,
         Some(BenchTarget::World { primitives, .. }) => check_sizes(None, Some(*primitives))?,
         Some(BenchTarget::Save { .. }) => {}
@@ -51,8 +64,9 @@ pub(crate) fn bench(target: Option<BenchTarget>, all: AllBenchArgs) -> Result<()
             scenario,
             episodes,
             segment,
+            repeat,
             json,
-        }) => bench_learner_command(scenario.as_deref(), episodes, segment, json),
+        }) => bench_learner_command(scenario.as_deref(), episodes, segment, repeat, json),
         Some(BenchTarget::Console {
             scenario,
             episodes,
@@ -72,15 +86,17 @@ fn bench_learner_command(
     scenario: Option<&Path>,
     episodes: Option<usize>,
     segment: usize,
+    repeat: usize,
     json: bool,
 ) -> Result<()> {
     let scenario = super::load(scenario)?;
     let episodes = episodes.unwrap_or(scenario.episodes);
-    let report = bench_learner(scenario, episodes, segment)?;
+    let repeated = bench_learner_repeated(&scenario, episodes, segment, repeat)?;
     if json {
-        say!("{}", serde_json::to_string(&report)?);
+        say!("{}", serde_json::to_string(&repeated)?);
         return Ok(());
     }
+    let report = &repeated.median;
     say!(
         "sgim bench learner: {} ({}), {} episodes, {} evaluations, one thread",
         report.scenario,
@@ -107,6 +123,18 @@ fn bench_learner_command(
             segment.from,
             segment.to,
             segment.us_per_episode
+        );
+    }
+    if repeated.runs_us_per_episode.len() > 1 {
+        let runs: Vec<String> = repeated
+            .runs_us_per_episode
+            .iter()
+            .map(|us| format!("{us:.2}"))
+            .collect();
+        say!(
+            "runs                    {} us per episode (the median run above; least {:.2})",
+            runs.join(" "),
+            repeated.min_us_per_episode
         );
     }
     Ok(())

@@ -176,6 +176,54 @@ fn bench_without_a_target_reports_every_benchmark_under_its_key() {
 }
 
 #[test]
+fn a_repeated_learner_benchmark_reports_every_run_and_the_median_one() {
+    let args = [
+        "bench",
+        "learner",
+        "scenarios/quick.ron",
+        "--episodes",
+        "40",
+        "--segment",
+        "20",
+        "--repeat",
+        "3",
+    ];
+    let output = sgim(&[&args[..], &["--json"]].concat());
+    assert!(output.status.success(), "{}", stderr(&output));
+    let report: serde_json::Value = serde_json::from_str(stdout(&output).trim()).unwrap();
+    let runs: Vec<f64> = report["runs_us_per_episode"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r.as_f64().unwrap())
+        .collect();
+    assert_eq!(runs.len(), 3, "{report}");
+    let mut sorted = runs.clone();
+    sorted.sort_by(f64::total_cmp);
+    assert_eq!(
+        report["us_per_episode"].as_f64(),
+        Some(sorted[1]),
+        "{report}"
+    );
+    assert_eq!(report["min_us_per_episode"].as_f64(), Some(sorted[0]));
+    assert_eq!(report["episodes"], 40);
+    assert_eq!(report["segments"].as_array().unwrap().len(), 2);
+
+    let text = stdout(&sgim(&args));
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("runs "))
+        .unwrap_or_else(|| panic!("no line of runs in:\n{text}"));
+    let figures: Vec<f64> = line
+        .split_whitespace()
+        .skip(1)
+        .take_while(|word| *word != "us")
+        .map(|word| word.parse().unwrap())
+        .collect();
+    assert_eq!(figures.len(), 3, "{line}");
+}
+
+#[test]
 fn bench_without_a_target_prints_one_line_per_figure() {
     let text = stdout(&bench_all(false));
     let lines: Vec<Vec<&str>> = text

@@ -386,6 +386,15 @@ fn benchmark_sizes_beyond_their_bounds_are_refused_within_the_deadline() {
             vec!["bench", "--episodes", most.as_str()],
             "--episodes 18446744073709551615",
         ),
+        // Each repetition is a whole run of the scenario.
+        (
+            vec!["bench", "learner", "--repeat", "101"],
+            "--repeat 101: the learner benchmark runs 1 to 100 times",
+        ),
+        (
+            vec!["bench", "learner", "--repeat", "0"],
+            "--repeat 0: the learner benchmark runs 1 to 100 times",
+        ),
     ] {
         let args: Vec<&std::ffi::OsStr> = args.iter().map(std::ffi::OsStr::new).collect();
         let output = bounded(&args, expected);
