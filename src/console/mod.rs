@@ -24,6 +24,8 @@ pub mod map_hit;
 pub mod message;
 pub mod mode;
 pub mod model;
+mod model_actions;
+mod model_events;
 pub mod panels;
 pub mod pasted_text;
 pub mod replay;

@@ -2,8 +2,9 @@
 //! becomes a change of the model and, perhaps, commands for the worker. Pure: no terminal,
 //! no thread, no clock (ticks carry the time that passed), so tests drive it directly.
 //! Keys reach it as actions of their mode (`keymap.rs`); the keys of the form and of the
-//! typed lines are applied in `form_keys.rs`, the words of the log come from
-//! `event_wording.rs`.
+//! typed lines are applied in `form_keys.rs`, the normal mode's actions in
+//! `model_actions.rs`, what the worker says in `model_events.rs`; the words of the log come
+//! from `event_wording.rs`.
 
 use std::collections::VecDeque;
 
@@ -11,24 +12,17 @@ use ratatui::layout::Rect;
 
 use crate::console::command::{Command, Speed, ViewSelection};
 use crate::console::countdown::Countdown;
-use crate::console::event_wording::{preview_line, session_line};
-use crate::console::form::{Form, FormKind, FormPurpose};
-use crate::console::form_keys::decline_action;
 use crate::console::keymap::{
-    CONFIRM_KEYS, ConfirmAction, HELP_CLOSE_KEYS, NORMAL_KEYS, NormalAction, action_of,
+    CONFIRM_KEYS, ConfirmAction, HELP_CLOSE_KEYS, NORMAL_KEYS, action_of,
 };
-use crate::console::load_request::LoadRequest;
 use crate::console::map_hit;
 use crate::console::message::{Key, Message, MouseKind};
-use crate::console::mode::{Confirm, Mode, Panel, PathPurpose};
+use crate::console::mode::{Confirm, Mode, Panel};
 use crate::console::pasted_text::{MAX_TYPED_LINE, PastedText};
 use crate::console::replay::Replay;
-use crate::console::snapshot::{RunState, Snapshot};
-use crate::console::worker::WorkerEvent;
-use crate::learner::{Departure, Strategy};
+use crate::console::snapshot::Snapshot;
 use crate::math::Real;
-use crate::session::interest_view::StrategyFilter;
-use crate::session::{AnswerRule, OperatorAction, RequestView, SessionEvent};
+use crate::session::{AnswerRule, OperatorAction};
 use crate::teacher::ProceduralTeacherId;
 use crate::world::table::TablePoint;
 
@@ -128,7 +122,7 @@ impl Model {
     /// A routine message (an autosave done): shown unless a complaint is still showing, so
     /// that an error the person just caused is not replaced before it is read (the events
     /// panel has both).
-    fn note(&mut self, text: impl Into<String>) {
+    pub(super) fn note(&mut self, text: impl Into<String>) {
         let complaining = matches!(self.message, Some((_, true)));
         if !complaining {
             self.say(text);
@@ -287,148 +281,6 @@ impl Model {
         }
     }
 
-    fn normal(&mut self, action: NormalAction, commands: &mut Vec<Command>) {
-        let request_open = self.chosen_request().is_some();
-        match action {
-            NormalAction::TogglePause => {
-                self.paused = !self.paused;
-                self.say(if self.paused {
-                    "paused (space resumes)"
-                } else {
-                    "running"
-                });
-                commands.push(Command::Pause(self.paused));
-            }
-            NormalAction::StepOnce => {
-                self.paused = true;
-                commands.push(Command::StepOnce);
-            }
-            NormalAction::Faster => self.set_speed(true, commands),
-            NormalAction::Slower => self.set_speed(false, commands),
-            NormalAction::Answer if request_open => self.open_answer_form(false),
-            NormalAction::Answer => self.complain("no request is open: i or p injects instead"),
-            NormalAction::AnswerWithSuggestion if request_open => self.open_answer_form(true),
-            NormalAction::AnswerWithSuggestion => {
-                self.complain("no request is open: the teacher's suggestion answers one")
-            }
-            NormalAction::Decline if request_open => {
-                let id = self.chosen_request().and_then(RequestView::id);
-                commands.push(Command::Act(decline_action(FormPurpose::Answer(id))));
-            }
-            NormalAction::NextRequest => self.select_request(1),
-            NormalAction::PreviousRequest => self.select_request(-1),
-            NormalAction::Decline => self.complain("no request is open"),
-            NormalAction::InjectProcedure => {
-                self.mode = Mode::Form(Form::new(FormPurpose::Inject, FormKind::Procedure));
-            }
-            NormalAction::InjectPointing => {
-                self.mode = Mode::Form(Form::new(FormPurpose::Inject, FormKind::Pointing));
-            }
-            NormalAction::CycleRule => self.mode = Mode::RuleMenu,
-            NormalAction::Save if self.snapshot.save_path.is_some() => {
-                commands.push(Command::Act(OperatorAction::Save(None)));
-                self.say("saving");
-            }
-            NormalAction::Save | NormalAction::SaveAs => {
-                let text = self
-                    .snapshot
-                    .save_path
-                    .as_ref()
-                    .map(|p| p.display().to_string())
-                    .unwrap_or_default();
-                self.mode = Mode::Path(PathPurpose::SaveAs, text, None);
-            }
-            NormalAction::Load => self.mode = Mode::Path(PathPurpose::Load, String::new(), None),
-            NormalAction::Quit => self.quit(commands, false),
-            NormalAction::Help => self.mode = Mode::Help,
-            NormalAction::CommandLine => self.mode = Mode::CommandLine(String::new(), None),
-            NormalAction::NextPanel => self.panel = self.panel.next(),
-            NormalAction::PreviousPanel => self.panel = self.panel.previous(),
-            NormalAction::ShowSpace(space) => {
-                if space < self.snapshot.spaces.len().max(1) {
-                    self.view.space = space;
-                    self.view.dims = [0, 1];
-                    commands.push(Command::View(self.view));
-                }
-            }
-            NormalAction::NextStrategy => self.cycle_strategy(1, commands),
-            NormalAction::PreviousStrategy => self.cycle_strategy(-1, commands),
-            NormalAction::NextDimensions => self.cycle_dims(1, commands),
-            NormalAction::PreviousDimensions => self.cycle_dims(-1, commands),
-            NormalAction::ToggleLogScale => self.log_scale = !self.log_scale,
-            NormalAction::ClearMessage => self.message = None,
-        }
-    }
-
-    fn set_speed(&mut self, faster: bool, commands: &mut Vec<Command>) {
-        let now = self.speed.unwrap_or(Speed::Max);
-        let speed = if faster { now.faster() } else { now.slower() };
-        self.speed = Some(speed);
-        self.say(format!("speed {speed}"));
-        commands.push(Command::Speed(speed));
-    }
-
-    fn cycle_strategy(&mut self, step: i64, commands: &mut Vec<Command>) {
-        let strategies: &[Strategy] = &self.snapshot.strategy_ids;
-        // Position 0 is "best over strategies".
-        let count = strategies.len() as i64 + 1;
-        let now = match self.view.filter {
-            StrategyFilter::Best => 0,
-            StrategyFilter::Only(s) => strategies
-                .iter()
-                .position(|x| *x == s)
-                .map_or(0, |i| i as i64 + 1),
-        };
-        let next = (now + step).rem_euclid(count);
-        self.view.filter = if next == 0 {
-            StrategyFilter::Best
-        } else {
-            StrategyFilter::Only(strategies[next as usize - 1])
-        };
-        commands.push(Command::View(self.view));
-    }
-
-    fn cycle_dims(&mut self, step: i64, commands: &mut Vec<Command>) {
-        let dims = self
-            .snapshot
-            .spaces
-            .get(self.view.space)
-            .map_or(2, |s| s.dims());
-        let pairs: Vec<[usize; 2]> = (0..dims)
-            .flat_map(|a| ((a + 1)..dims).map(move |b| [a, b]))
-            .collect();
-        if pairs.len() <= 1 {
-            return;
-        }
-        let now = pairs.iter().position(|p| *p == self.view.dims).unwrap_or(0) as i64;
-        self.view.dims = pairs[(now + step).rem_euclid(pairs.len() as i64) as usize];
-        commands.push(Command::View(self.view));
-    }
-
-    pub(super) fn load(&mut self, request: LoadRequest, commands: &mut Vec<Command>) {
-        if self.snapshot.unsaved > 0 {
-            self.mode = Mode::Confirm(Confirm::Load(request));
-        } else {
-            commands.push(Command::Load(request));
-        }
-    }
-
-    pub(super) fn quit(&mut self, commands: &mut Vec<Command>, confirmed: bool) {
-        if self.quitting || self.snapshot.state == RunState::Finished && self.snapshot.episodes == 0
-        {
-            // A second quit while the run finishes forces the exit.
-            self.exit = true;
-            return;
-        }
-        if !confirmed && self.snapshot.unsaved > 0 {
-            self.mode = Mode::Confirm(Confirm::Quit);
-            return;
-        }
-        self.quitting = true;
-        self.say("finishing the run (last evaluation, save, figures); q again quits at once, keeping the last save");
-        commands.push(Command::Quit);
-    }
-
     fn mouse(&mut self, kind: MouseKind, column: u16, row: u16) {
         let point = self.table_point(column, row);
         self.pointer = point;
@@ -450,101 +302,6 @@ impl Model {
     pub fn table_point(&self, column: u16, row: u16) -> Option<TablePoint> {
         let map = self.snapshot.map.as_ref()?;
         map_hit::table_point(self.map_area?, map, column, row)
-    }
-
-    fn worker_event(&mut self, event: WorkerEvent) {
-        match event {
-            WorkerEvent::Session(event) => self.session_event(*event),
-            WorkerEvent::Preview(result) => {
-                if let Mode::Form(form) = &mut self.mode {
-                    match result {
-                        Ok(preview) => {
-                            form.preview = Some(preview_line(&preview));
-                            form.error = None;
-                        }
-                        Err(message) => {
-                            form.error = Some(message);
-                            form.preview = None;
-                        }
-                    }
-                }
-            }
-            WorkerEvent::Refused(message) => {
-                if let Mode::Form(form) = &mut self.mode {
-                    form.error = Some(message.clone());
-                }
-                self.log_line(format!("refused: {message}"));
-                self.complain(message);
-            }
-            WorkerEvent::Loaded(path) => {
-                self.log_line(format!("loaded {}", path.display()));
-                self.say(format!("loaded {}", path.display()));
-                self.quitting = false;
-            }
-            WorkerEvent::Ended(result) => {
-                match result {
-                    Ok(closing) => {
-                        self.log_line(format!("run finished; {closing}"));
-                        self.closing = Some(closing);
-                    }
-                    Err(message) => {
-                        self.log_line(format!("the run's files could not be written: {message}"))
-                    }
-                }
-                if self.quitting {
-                    self.exit = true;
-                }
-            }
-            WorkerEvent::Replay(view) => self.replay = Some(Replay::of(*view)),
-            WorkerEvent::Panicked(message) => {
-                self.log_line(format!(
-                    "the learner stopped: {message}; the last save is kept"
-                ));
-                self.complain(format!("the learner stopped: {message}"));
-                self.snapshot.panic = Some(message);
-            }
-        }
-    }
-
-    fn session_event(&mut self, event: SessionEvent) {
-        match &event {
-            SessionEvent::Saved(report) => self.note(format!("saved {}", report.path.display())),
-            SessionEvent::Error(message) => self.complain(message.clone()),
-            SessionEvent::RequestLeft {
-                id,
-                departure: Departure::Replaced(by),
-            } => self.follow_replacement(*id, *by),
-            SessionEvent::RequestLeft {
-                departure: Departure::Expired,
-                ..
-            } => self.expired += 1,
-            _ => {}
-        }
-        // Filings and the inbox's own churn (a newer request for a region, a full inbox,
-        // an expiry) happen every few episodes, evaluations several times a second at full
-        // speed: the inbox panel and the errors chart show them; the log keeps what the
-        // person did and what it did.
-        let churn = matches!(
-            event,
-            SessionEvent::RequestFiled(_)
-                | SessionEvent::Evaluated(_)
-                | SessionEvent::RequestLeft {
-                    departure: Departure::Replaced(_) | Departure::PushedOut | Departure::Expired,
-                    ..
-                }
-        );
-        // An answer's episode is said once, by what it did (`AnswerLanded`, which follows).
-        if let SessionEvent::Answered { episode } = &event {
-            self.answered_episode = Some(*episode);
-        }
-        let said_by_its_effect = matches!(
-            &event,
-            SessionEvent::Episode(report) if self.answered_episode == Some(report.number)
-        );
-        if !churn && !said_by_its_effect {
-            let line = session_line(&event, &self.snapshot.spaces);
-            self.log_line(line);
-        }
     }
 }
 
