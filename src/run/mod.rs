@@ -20,7 +20,6 @@ pub mod path_collision;
 pub mod prepare_error;
 pub mod prepared_run;
 pub mod request_tally;
-mod resume_checks;
 pub mod resume_run;
 pub mod run_outputs;
 pub mod run_provenance;

@@ -1,13 +1,14 @@
 //! The checks of a resume before its first episode: the operator's script against the
-//! saved learner and the branch, and the paths written against the run's inputs.
+//! saved learner and the branch, and the paths written against the run's inputs. A child
+//! of `resume_run.rs`, whose [`ResumeRun`] it reads.
 
 use std::path::Path;
 
+use super::ResumeRun;
 use crate::learner::Strategy;
 use crate::run::branch::Branch;
 use crate::run::path_collision::check_save_targets;
 use crate::run::prepare_error::PrepareError;
-use crate::run::resume_run::ResumeRun;
 use crate::session::Session;
 
 /// The operator's script checked against the saved learner (a script that answers needs

@@ -22,7 +22,6 @@ use crate::run::branch_error::BranchError;
 use crate::run::path_collision::same_path;
 use crate::run::prepare_error::PrepareError;
 use crate::run::prepared_run::{PreparedRun, default_out};
-use crate::run::resume_checks::{check_paths, check_script};
 use crate::run::run_outputs::{OutputStart, RunOutputs};
 use crate::run::{BranchOrigin, DriverSettings, RunProvenance};
 use crate::session::save::SAVE_FORMAT_VERSION;
@@ -32,6 +31,7 @@ use crate::session::save::segment_frame::TornTail;
 use crate::session::{
     LoadOptions, OperatorScript, OutputMarks, Restored, SaveWriter, Session, SourceChange,
 };
+use checks::{check_paths, check_script};
 
 /// What a resumed run is made from.
 pub struct ResumeRun<'a> {
@@ -246,3 +246,6 @@ fn destination(
         }
     }
 }
+
+#[path = "resume_checks.rs"]
+mod checks;
