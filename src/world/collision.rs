@@ -1,6 +1,7 @@
-//! With its child `collision_parry.rs`, the only user of parry: the arm's shapes against
-//! the work surface, the torso, the left arm, the scenario's box obstacles and one another
-//! (SPEC 1.3).
+//! With its children (`collision_parry.rs`, `collision_obstacles.rs`, `collision_pairs.rs`,
+//! `collision_scratch.rs`), the only user of parry: the arm's shapes against the work
+//! surface, the torso, the left arm, the scenario's box obstacles and one another (SPEC
+//! 1.3).
 //!
 //! The work surface is the plane `z = surface_z` and every shape is tested first against
 //! axis-aligned bounds, in closed form on nalgebra values; parry's exact intersection test
@@ -30,16 +31,13 @@
 //! only reject pairs the exact tests would find apart, so every result is the same.
 
 use parry3d_f64::math::Pose;
-use parry3d_f64::shape::{Cuboid, Shape};
+use parry3d_f64::shape::Shape;
 
-use serde::{Deserialize, Serialize};
-
-use crate::math::{Isometry3, Point3, Real, Vector3};
-use crate::range;
+use crate::math::{Isometry3, Real, Vector3};
 use crate::world::arm::{ArmModel, ShapeGeometry};
 use crate::world::kinematics::{ArmPose, pose_at};
 use crate::world::shape_bounds::{
-    BoundingBox, MARGIN, PlacedBox, Rotation, ball_outside, boxes_overlap, exact_bounds as bounds,
+    BoundingBox, MARGIN, PlacedBox, ball_outside, boxes_overlap, exact_bounds as bounds,
     frame_rotations,
 };
 
@@ -51,18 +49,6 @@ pub const SHOULDER_FRAMES: usize = 2;
 pub const NEVER_SAMPLES: usize = 10_000;
 /// Seed of that sample, fixed so that every build of a world tests the same pairs.
 const NEVER_SEED: u64 = 0x5eed_c011;
-
-/// A box obstacle a scenario declares, axis-aligned in the base frame.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct BoxObstacle {
-    /// Centre (metres, base frame).
-    #[serde(deserialize_with = "range::finite_vector")]
-    pub centre: Vector3,
-    /// Half of each side.
-    #[serde(deserialize_with = "range::positive_vector")]
-    pub half_extents: Vector3,
-}
 
 /// What a shape hit.
 #[derive(Clone, Debug, PartialEq)]
@@ -82,25 +68,6 @@ pub struct CollisionSettings {
     /// Whether the arm's mirror image through the base's xz plane, standing at the start
     /// posture, is an obstacle (the YuMi's left arm).
     pub left_arm: bool,
-}
-
-/// What a static obstacle is, for the pair rules.
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum ObstacleKind {
-    Torso,
-    LeftArm,
-    Scenario,
-}
-
-/// A static obstacle: its bounds, the oriented box around it, its parry shape and pose.
-struct Obstacle {
-    name: String,
-    kind: ObstacleKind,
-    lower: Vector3,
-    upper: Vector3,
-    bounding: PlacedBox,
-    pose: Pose,
-    shape: Box<dyn Shape>,
 }
 
 /// A moving shape of the arm, its parry shape built once in its frame, and the obstacles
@@ -129,48 +96,6 @@ impl MovingShape {
     }
 }
 
-/// Buffers of [`CollisionModel::first_contact_in`], kept by the caller between steps.
-#[derive(Clone, Debug, Default)]
-pub struct CollisionScratch {
-    /// Each frame's rotation matrix at this step.
-    rotations: Vec<Rotation>,
-    /// Each shape's bounding centre at this step.
-    centres: Vec<Vector3>,
-    /// Each shape's exact bounds at this step, when a test has needed them.
-    exact: ExactBounds,
-}
-
-/// Each shape's exact bounds, computed when a test first needs them, and the step they
-/// were computed at (`bounds[i]` holds this step's bounds when `stamps[i] == step`). A
-/// field of its own, so that the step's rotations can be read while it is filled.
-#[derive(Clone, Debug, Default)]
-struct ExactBounds {
-    bounds: Vec<(Vector3, Vector3)>,
-    stamps: Vec<u64>,
-    step: u64,
-}
-
-impl ExactBounds {
-    /// A new step for `shapes` shapes: every bound computed before is stale.
-    fn next_step(&mut self, shapes: usize) {
-        // Stamps start at 0 and steps count from 1, so no stale bounds are ever used.
-        self.step += 1;
-        self.bounds
-            .resize(shapes, (Vector3::zeros(), Vector3::zeros()));
-        self.stamps.resize(shapes, 0);
-    }
-
-    /// The exact bounds of `shape` (the `index`-th) with its frame at `frame`, computed once
-    /// per step.
-    fn get(&mut self, index: usize, shape: &MovingShape, frame: &Isometry3) -> (Vector3, Vector3) {
-        if self.stamps[index] != self.step {
-            self.bounds[index] = bounds(&shape.geometry, frame);
-            self.stamps[index] = self.step;
-        }
-        self.bounds[index]
-    }
-}
-
 /// A contact at the start posture that no rule allows: the scenario cannot be run.
 #[derive(Clone, Debug, PartialEq)]
 pub struct StartContact(pub Contact);
@@ -184,52 +109,6 @@ pub struct CollisionModel {
     /// with the square of the distance between their bounding centres beyond which they
     /// are apart (the radii and [`MARGIN`]).
     self_pairs: Vec<(usize, usize, Real)>,
-}
-
-/// Every static obstacle: the base shapes (the torso), the left arm mirrored at the start
-/// posture when the settings want it, and the scenario's boxes.
-fn gather_obstacles(
-    arm: &ArmModel,
-    start: &ArmPose,
-    settings: &CollisionSettings,
-    boxes: &[BoxObstacle],
-) -> Vec<Obstacle> {
-    let mut obstacles = Vec::new();
-    for base in &arm.base_shapes {
-        obstacles.push(static_obstacle(
-            "torso",
-            ObstacleKind::Torso,
-            &base.geometry,
-            &Isometry3::identity(),
-        ));
-    }
-    if settings.left_arm {
-        for shape in &arm.link_shapes {
-            let mirrored = mirror(&shape.geometry, &start.frames[shape.frame]);
-            obstacles.push(static_obstacle(
-                "left arm",
-                ObstacleKind::LeftArm,
-                &mirrored,
-                &Isometry3::identity(),
-            ));
-        }
-    }
-    for (index, obstacle) in boxes.iter().enumerate() {
-        let geometry = ShapeGeometry::Cuboid {
-            pose: Isometry3::translation(obstacle.centre.x, obstacle.centre.y, obstacle.centre.z),
-            half_extents: obstacle.half_extents,
-        };
-        obstacles.push(Obstacle {
-            name: format!("obstacle {}", index + 1),
-            kind: ObstacleKind::Scenario,
-            lower: obstacle.centre - obstacle.half_extents,
-            upper: obstacle.centre + obstacle.half_extents,
-            bounding: placed_static(&geometry, &Isometry3::identity()),
-            pose: Pose::from_translation(to_vector(&obstacle.centre)),
-            shape: Box::new(Cuboid::new(to_vector(&obstacle.half_extents))),
-        });
-    }
-    obstacles
 }
 
 impl CollisionModel {
@@ -432,71 +311,6 @@ impl CollisionModel {
     }
 }
 
-/// A static obstacle from a shape attached to `frame`.
-fn static_obstacle(
-    name: &str,
-    kind: ObstacleKind,
-    geometry: &ShapeGeometry,
-    frame: &Isometry3,
-) -> Obstacle {
-    let (lower, upper) = bounds(geometry, frame);
-    let (pose, shape) = parry_shape(geometry, frame);
-    Obstacle {
-        name: name.to_string(),
-        kind,
-        lower,
-        upper,
-        bounding: placed_static(geometry, frame),
-        pose,
-        shape,
-    }
-}
-
-/// The oriented box around a shape attached to `frame`, in the base frame.
-fn placed_static(geometry: &ShapeGeometry, frame: &Isometry3) -> PlacedBox {
-    let (local_pose, _) = local_shape(geometry);
-    let bounding = BoundingBox::new(geometry, &local_pose);
-    let rotation = frame.rotation.to_rotation_matrix().into_inner();
-    bounding.placed(
-        &rotation,
-        &bounding.centre(&rotation, &frame.translation.vector),
-    )
-}
-
-/// The mirror image through the base's xz plane (y -> -y) of a shape attached to `frame`,
-/// in the base frame. A box's mirrored rotation M R M (M = diag(1, -1, 1)) is a rotation.
-fn mirror(geometry: &ShapeGeometry, frame: &Isometry3) -> ShapeGeometry {
-    let flip = |p: Point3| Point3::new(p.x, -p.y, p.z);
-    match geometry {
-        ShapeGeometry::Capsule { a, b, radius } => ShapeGeometry::Capsule {
-            a: flip(frame * a),
-            b: flip(frame * b),
-            radius: *radius,
-        },
-        ShapeGeometry::Ball { centre, radius } => ShapeGeometry::Ball {
-            centre: flip(frame * centre),
-            radius: *radius,
-        },
-        ShapeGeometry::Hull { points } => ShapeGeometry::Hull {
-            points: points.iter().map(|p| flip(frame * p)).collect(),
-        },
-        ShapeGeometry::Cuboid { pose, half_extents } => {
-            let world = frame * pose;
-            let m = nalgebra::Matrix3::from_diagonal(&Vector3::new(1.0, -1.0, 1.0));
-            let rotation = m * world.rotation.to_rotation_matrix().into_inner() * m;
-            let rotation = nalgebra::Rotation3::from_matrix_unchecked(rotation);
-            let centre = flip(Point3::from(world.translation.vector));
-            ShapeGeometry::Cuboid {
-                pose: Isometry3::from_parts(
-                    centre.coords.into(),
-                    nalgebra::UnitQuaternion::from_rotation_matrix(&rotation),
-                ),
-                half_extents: *half_extents,
-            }
-        }
-    }
-}
-
 /// Whether a moving shape whose frame is at `frame` intersects a static obstacle.
 fn hits_obstacle(shape: &MovingShape, frame: &Isometry3, obstacle: &Obstacle) -> bool {
     intersects(
@@ -525,10 +339,19 @@ fn hits_each_other(
 #[path = "collision_parry.rs"]
 mod parry_shapes;
 pub use parry_shapes::{MAX_FULL_HULL_INPUT, MAX_HULL_VERTICES, convex_hull};
-use parry_shapes::{intersects, local_shape, parry_shape, to_pose, to_vector};
+use parry_shapes::{intersects, local_shape, parry_shape, to_pose};
 
 #[path = "collision_pairs.rs"]
 mod pairs;
+
+#[path = "collision_obstacles.rs"]
+mod obstacles;
+pub use obstacles::BoxObstacle;
+use obstacles::{Obstacle, ObstacleKind, gather_obstacles};
+
+#[path = "collision_scratch.rs"]
+mod scratch;
+pub use scratch::CollisionScratch;
 
 #[cfg(test)]
 #[path = "collision_tests.rs"]

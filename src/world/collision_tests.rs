@@ -7,8 +7,10 @@ use parry3d_f64::math::Vector;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use super::parry_shapes::support_points;
+use super::obstacles::{mirror, placed_static};
+use super::parry_shapes::{support_points, to_vector};
 use super::*;
+use crate::math::Point3;
 use crate::world::kinematics::pose_at;
 use crate::world::test_arm::{start_posture as start, yumi};
 
