@@ -3,14 +3,12 @@
 //! the interactive table; `execute` turns a complex policy into an outcome in the five
 //! spaces, with its robot time.
 
-use crate::math::{Point3, Real};
+use crate::math::Real;
 use crate::space::OutcomeSpace;
 use crate::world::arm::ArmModel;
-use crate::world::collision::{
-    BoxObstacle, CollisionModel, CollisionScratch, CollisionSettings, Contact,
-};
-use crate::world::dmp::{DmpConstants, DmpRollout};
-use crate::world::kinematics::{ArmPose, forward_kinematics, pose_at};
+use crate::world::collision::{BoxObstacle, CollisionModel, CollisionSettings};
+use crate::world::dmp::DmpConstants;
+use crate::world::kinematics::pose_at;
 use crate::world::table::Table;
 use crate::world::table_state::{TableState, TouchEffect};
 use crate::world::trace::{ExecutionTrace, PrimitiveTrace, SurfaceTouch};
@@ -25,70 +23,6 @@ pub const YUMI_SPACE_NAMES: [&str; 5] = ["omega0", "omega1", "omega2", "omega3",
 pub const CROSSING_TOLERANCE: Real = 1e-5;
 /// Most bisection steps for a crossing (2^-40 of a step is far below the tolerance).
 const CROSSING_ITERATIONS: usize = 40;
-
-/// Buffers one execution reuses between steps, so that the hot loop allocates nothing.
-struct Scratch {
-    pose: ArmPose,
-    collision: CollisionScratch,
-    rollout: DmpRollout,
-    goal: Vec<Real>,
-    weight: Vec<Real>,
-    previous: Vec<Real>,
-    /// Each joint's largest change in one step of the current primitive.
-    largest_step: Vec<Real>,
-    crossing: Vec<Real>,
-    end: Vec<Real>,
-    /// Where the current primitive starts (`YumiWorld::run_in`).
-    posture: Vec<Real>,
-}
-
-impl Scratch {
-    fn new(dof: usize) -> Self {
-        let zeros = vec![0.0; dof];
-        Self {
-            pose: ArmPose::new(dof),
-            collision: CollisionScratch::default(),
-            rollout: DmpRollout::default(),
-            goal: Vec::with_capacity(dof),
-            weight: Vec::with_capacity(dof),
-            previous: zeros.clone(),
-            largest_step: zeros.clone(),
-            crossing: zeros.clone(),
-            end: zeros.clone(),
-            posture: zeros,
-        }
-    }
-
-    /// A spare from this thread's last execution when there is one of the right size, or
-    /// new buffers. What a spare holds is overwritten before it is read, so reusing one
-    /// changes no result; it saves a dozen allocations per execution.
-    fn take(dof: usize) -> Self {
-        SPARE_SCRATCH
-            .with_borrow_mut(Option::take)
-            .filter(|spare| spare.previous.len() == dof)
-            .unwrap_or_else(|| Self::new(dof))
-    }
-
-    /// Leaves these buffers for this thread's next execution.
-    fn give_back(self) {
-        SPARE_SCRATCH.with_borrow_mut(|spare| *spare = Some(self));
-    }
-}
-
-thread_local! {
-    /// The buffers of this thread's last execution ([`Scratch::take`]).
-    static SPARE_SCRATCH: std::cell::RefCell<Option<Scratch>> = const { std::cell::RefCell::new(None) };
-}
-
-/// How one primitive's approach ended.
-struct Approach {
-    /// Where the tip reached the surface, if it did without colliding (base frame).
-    touch: Option<Point3>,
-    /// What it hit, if it collided.
-    contact: Option<Contact>,
-    /// Robot time of the primitive, seconds (SPEC 1.3).
-    duration: Real,
-}
 
 /// The YuMi arm on its work surface, with the interactive table.
 pub struct YumiWorld {
@@ -337,140 +271,6 @@ impl YumiWorld {
         outcome
     }
 
-    /// Integrates one primitive from `from` until it ends, collides or reaches the surface
-    /// (the crossing found by bisection, SPEC 1.3). The posture it ends in (when it does not
-    /// touch) is left in `scratch.end`.
-    fn approach(
-        &self,
-        from: &[Real],
-        primitive: &[Real],
-        scratch: &mut Scratch,
-        mut record: Option<&mut PrimitiveTrace>,
-        keep_postures: bool,
-    ) -> Approach {
-        self.dmp_parameters_into(primitive, &mut scratch.goal, &mut scratch.weight);
-        // Taken out of `scratch` for the loop (an empty rollout allocates nothing), so that
-        // the crossing's bisection can borrow the rest.
-        let mut rollout = std::mem::take(&mut scratch.rollout);
-        rollout.restart(from, &scratch.goal, &scratch.weight);
-        let surface = self.collisions.surface_z();
-        scratch.previous.copy_from_slice(from);
-        scratch.largest_step.clear();
-        scratch.largest_step.resize(from.len(), 0.0);
-        let mut steps_taken = 0.0;
-        let mut touch = None;
-        let mut contact = None;
-        for _ in 0..self.dmp.steps {
-            rollout.step(&self.lower, &self.upper);
-            let next = rollout.position();
-            forward_kinematics(&self.arm, next, &mut scratch.pose);
-            for ((largest, angle), previous) in scratch
-                .largest_step
-                .iter_mut()
-                .zip(next)
-                .zip(&scratch.previous)
-            {
-                *largest = largest.max((angle - previous).abs());
-            }
-            let mut fraction = 1.0;
-            let reached_surface = scratch.pose.tip.z <= surface;
-            if reached_surface {
-                // Every primitive starts above the surface (the start posture is, a tap
-                // returns to where its primitive started, and a primitive that does not
-                // touch stayed above): the crossing lies within this step.
-                fraction = self.crossing(next, scratch);
-                touch = Some(Point3::new(scratch.pose.tip.x, scratch.pose.tip.y, surface));
-            }
-            steps_taken += fraction;
-            if let Some(record) = record.as_deref_mut() {
-                record.tip_path.push(scratch.pose.tip);
-                if keep_postures {
-                    let angles = if reached_surface {
-                        &scratch.crossing[..]
-                    } else {
-                        next
-                    };
-                    record.postures.push(angles.to_vec());
-                }
-            }
-            if let Some(found) = self
-                .collisions
-                .first_contact_in(&scratch.pose, &mut scratch.collision)
-            {
-                contact = Some(found);
-                touch = None;
-                break;
-            }
-            if reached_surface {
-                break;
-            }
-            scratch.previous.copy_from_slice(next);
-        }
-        scratch.end.copy_from_slice(rollout.position());
-        scratch.rollout = rollout;
-        // Robot time: the simulated path, slowed (tau stretched) until the fastest joint
-        // keeps within its velocity limit; a tap follows the same path back.
-        // Each joint's fastest step, divided once: division by a positive number is
-        // monotonic, so this is the largest of the per-step speeds, to the bit.
-        let fastest =
-            self.arm.joints.iter().zip(&scratch.largest_step).fold(
-                0.0,
-                |fastest: Real, (joint, largest)| {
-                    fastest.max(largest / self.dmp.dt / joint.max_speed)
-                },
-            );
-        let stretch = fastest.max(1.0);
-        let taps = if touch.is_some() { 2.0 } else { 1.0 };
-        Approach {
-            touch,
-            contact,
-            duration: stretch * steps_taken * self.dmp.dt * taps,
-        }
-    }
-
-    /// Bisects the joint-space step from `scratch.previous` (tip above the surface) to
-    /// `next` (tip on or below it) for the posture whose tip is on the surface within
-    /// [`CROSSING_TOLERANCE`] (on or just below it); leaves that posture in
-    /// `scratch.crossing` and its pose in `scratch.pose`, and returns the share of the step
-    /// taken.
-    fn crossing(&self, next: &[Real], scratch: &mut Scratch) -> Real {
-        let surface = self.collisions.surface_z();
-        let (mut above, mut below) = (0.0, 1.0);
-        // The tip's height at the `below` end, which is the end kept.
-        let mut below_z = scratch.pose.tip.z;
-        scratch.crossing.copy_from_slice(next);
-        for _ in 0..CROSSING_ITERATIONS {
-            if below_z >= surface - CROSSING_TOLERANCE {
-                break;
-            }
-            let middle = 0.5 * (above + below);
-            for (angle, (a, b)) in scratch
-                .crossing
-                .iter_mut()
-                .zip(scratch.previous.iter().zip(next))
-            {
-                *angle = a + (b - a) * middle;
-            }
-            forward_kinematics(&self.arm, &scratch.crossing, &mut scratch.pose);
-            if scratch.pose.tip.z > surface {
-                above = middle;
-            } else {
-                below = middle;
-                below_z = scratch.pose.tip.z;
-            }
-        }
-        // Leave the pose at the accepted (on or below) end of the interval.
-        for (angle, (a, b)) in scratch
-            .crossing
-            .iter_mut()
-            .zip(scratch.previous.iter().zip(next))
-        {
-            *angle = a + (b - a) * below;
-        }
-        forward_kinematics(&self.arm, &scratch.crossing, &mut scratch.pose);
-        below
-    }
-
     fn outcome_of(&self, state: &TableState) -> Outcome {
         let mut points = vec![None; self.spaces.len()];
         points[0] = state.last_touch().map(|p| p.to_vec());
@@ -505,6 +305,13 @@ impl World for YumiWorld {
         self.run(policy, None)
     }
 }
+
+#[path = "yumi_approach.rs"]
+mod approach;
+
+#[path = "yumi_scratch.rs"]
+mod scratch;
+use scratch::Scratch;
 
 /// The five outcome spaces of SPEC 1.4 for a table.
 pub fn yumi_spaces(table: &Table) -> Vec<OutcomeSpace> {
