@@ -1,5 +1,6 @@
 //! The driver's part of the operator's script (`Driver` in `driver.rs`): the timed actions
-//! due at an episode, applied in order, and the checks of a save an action names.
+//! due at an episode, applied in order, those whose episode has passed dropped, and the
+//! checks of a save an action names.
 
 use std::path::{Path, PathBuf};
 
@@ -174,5 +175,23 @@ impl Driver {
             .collect();
         PathCollision::check(path, &named, &self.out)?;
         Ok(())
+    }
+
+    /// Drops scripted actions whose episode has passed, saying which and why: an answer
+    /// whose request never opened (the script no longer matches the run), or another
+    /// action left behind by one that waited.
+    pub(super) fn drop_stale(&mut self, done: usize, events: &mut Vec<SessionEvent>) {
+        while let Some(front) = self.queue.front().filter(|a| a.episode < done) {
+            let why = if front.action.answers() {
+                "found no request to answer there"
+            } else {
+                "came after an answer that waited for a request that never opened"
+            };
+            events.push(SessionEvent::Error(format!(
+                "operator script, episode {}: {:?} {why}; dropped",
+                front.episode, front.action
+            )));
+            self.queue.pop_front();
+        }
     }
 }
