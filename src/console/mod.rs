@@ -17,6 +17,7 @@ pub mod event_wording;
 pub mod form;
 mod form_keys;
 mod inbox_choice;
+pub mod key_help;
 pub mod keymap;
 pub mod load_error;
 pub mod load_request;

@@ -6,7 +6,7 @@ use ratatui::layout::Rect;
 use ratatui::text::Line;
 use ratatui::widgets::{Block, Clear, Paragraph, Wrap};
 
-use crate::console::keymap::help_lines;
+use crate::console::key_help::help_lines;
 
 /// The help below the key lines: the form, the command line, the coordinates.
 pub const MORE_HELP: [&str; 17] = [
