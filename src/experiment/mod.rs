@@ -9,14 +9,16 @@ pub mod experiment_error;
 pub mod experiment_plan;
 pub mod experiment_record;
 pub mod experiment_runner;
+pub mod plan_request;
 pub mod planned_run;
 pub mod planned_run_error;
 pub mod shard;
 pub mod shard_error;
 
 pub use experiment_error::ExperimentError;
-pub use experiment_plan::{BranchRequest, ExperimentPlan, PlanRequest};
+pub use experiment_plan::ExperimentPlan;
 pub use experiment_record::{ExperimentLog, ExperimentRecord, RunOutcome, RunResult, RunTally};
 pub use experiment_runner::run_experiment;
+pub use plan_request::{BranchRequest, PlanRequest};
 pub use planned_run::{PlannedRun, RunSource};
 pub use shard::Shard;
