@@ -25,7 +25,10 @@ pub struct WorldBenchReport {
     pub step_ns: Real,
     /// Nanoseconds of bare forward kinematics of the same postures.
     pub fk_ns: Real,
-    /// `step_ns / fk_ns`.
+    /// `step_ns / fk_ns`. About 2.0-2.5 on the embedded YuMi: issue 20 asked for 1.6, but a
+    /// collision test that only looks at each shape once a step, before testing anything
+    /// near, already measured 1.43-1.82 (`docs/performance.md`, "The step's floor"), so the
+    /// exhaustive test is kept, every outcome unchanged.
     pub step_to_fk_ratio: Real,
     /// Share of primitives that touched the table.
     pub touch_share: Real,
