@@ -8,12 +8,20 @@ use clap::{Parser, Subcommand};
 /// curiosity and from teachers (SGIM-PB).
 #[derive(Debug, Parser)]
 #[command(name = "sgim", version, about, long_about = None)]
+#[command(args_conflicts_with_subcommands = true)]
 pub struct Cli {
     /// What to do; without a command, sgim opens the console on the embedded operator
     /// scenario (the YuMi arm and the table, SGIM-PB with its teachers and the operator's
     /// inbox).
     #[command(subcommand)]
     pub command: Option<Command>,
+    /// Without a command, the console's options: `sgim --save S` is `sgim console --save
+    /// S` (what `cargo run --release -- --save S` leads to).
+    #[command(
+        flatten,
+        next_help_heading = "Console options (without a command, as `sgim console`)"
+    )]
+    pub console: ConsoleOptions,
 }
 
 /// The subcommands.
@@ -292,6 +300,6 @@ mod tests {
 #[path = "cli_args.rs"]
 mod args;
 pub use args::{
-    AllBenchArgs, BenchTarget, ConsoleArgs, ExperimentArgs, ExperimentEvalMode, ReportArgs,
-    ResumeArgs, RunArgs,
+    AllBenchArgs, BenchTarget, ConsoleArgs, ConsoleOptions, ExperimentArgs, ExperimentEvalMode,
+    ReportArgs, ResumeArgs, RunArgs,
 };

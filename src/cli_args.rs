@@ -15,6 +15,15 @@ pub struct ConsoleArgs {
     /// when omitted.
     #[arg(conflicts_with = "resume")]
     pub scenario: Option<PathBuf>,
+    /// Its options, which `sgim` without a command takes too.
+    #[command(flatten)]
+    pub options: ConsoleOptions,
+}
+
+/// The console's options: those of `sgim console`, and of `sgim` without a command (which
+/// takes no scenario, so that a mistyped command is still refused as one).
+#[derive(Debug, Default, clap::Args)]
+pub struct ConsoleOptions {
     /// Continue a save instead (its scenario, its run folder).
     #[arg(long)]
     pub resume: Option<PathBuf>,

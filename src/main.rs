@@ -44,7 +44,12 @@ fn main() -> ExitCode {
 /// One handler per command; each prints its own output.
 fn run(cli: Cli) -> Result<ExitCode> {
     match cli.command {
-        None => return commands::console::console(ConsoleArgs::default()),
+        None => {
+            return commands::console::console(ConsoleArgs {
+                scenario: None,
+                options: cli.console,
+            });
+        }
         Some(Command::Console(args)) => return commands::console::console(args),
         Some(Command::Check {
             scenario,

@@ -35,21 +35,21 @@ fn open_console(args: ConsoleArgs) -> Result<std::process::ExitCode> {
     use sgim::console::{ConsoleExit, Loader, Worker};
     use sgim::run::Driver;
 
-    let operator = match &args.operator {
+    let operator = match &args.options.operator {
         Some(path) => Some(OperatorScript::from_file(path)?),
         None => None,
     };
-    let prepared = match &args.resume {
+    let prepared = match &args.options.resume {
         Some(save) => {
             let prepared = prepare_resume(ResumeRun {
-                out: args.out.clone(),
-                operator: operator.zip(args.operator.as_deref()),
+                out: args.options.out.clone(),
+                operator: operator.zip(args.options.operator.as_deref()),
                 live: true,
-                accept_changed: args.accept_changed,
+                accept_changed: args.options.accept_changed,
                 ..ResumeRun::of(save)
             })?;
             if let Some(resumed) = &prepared.resumed {
-                warn_resumed(args.operator.as_deref(), resumed, save);
+                warn_resumed(args.options.operator.as_deref(), resumed, save);
             }
             prepared
         }
@@ -81,7 +81,7 @@ fn open_console(args: ConsoleArgs) -> Result<std::process::ExitCode> {
     let file = std::fs::File::create(&log)
         .map_err(|e| anyhow::anyhow!("{}: cannot create the console's log: {e}", log.display()))?;
     sgim::warning::log_to_file(file);
-    let exit = sgim::console::run(Worker::new(driver, loader), args.ascii);
+    let exit = sgim::console::run(Worker::new(driver, loader), args.options.ascii);
     sgim::warning::log_to_stderr();
     match exit? {
         ConsoleExit::Quit(closing) => {
@@ -122,19 +122,31 @@ fn new_session(
     let new_run = |save: Option<PathBuf>, out: Option<PathBuf>, overwrite: bool| NewRun {
         scenario: scenario.clone(),
         scenario_path: args.scenario.as_deref(),
-        operator: operator.clone().zip(args.operator.as_deref()),
+        operator: operator.clone().zip(args.options.operator.as_deref()),
         out,
         save,
         save_every: None,
         live: true,
         overwrite,
     };
-    let existing = match prepare_new(new_run(args.save.clone(), args.out.clone(), false)) {
+    let existing = match prepare_new(new_run(
+        args.options.save.clone(),
+        args.options.out.clone(),
+        false,
+    )) {
         Err(PrepareError::WouldReplace(existing)) => existing,
         prepared => return Ok(Some(prepared?)),
     };
-    let save = args.save.clone().unwrap_or_else(|| default_save(&scenario));
-    let out = args.out.clone().unwrap_or_else(|| default_out(&scenario));
+    let save = args
+        .options
+        .save
+        .clone()
+        .unwrap_or_else(|| default_save(&scenario));
+    let out = args
+        .options
+        .out
+        .clone()
+        .unwrap_or_else(|| default_out(&scenario));
     let beside = ExistingRun::beside(&save, &out);
     let choice = ask_about(
         &existing,
@@ -144,7 +156,7 @@ fn new_session(
     )?;
     Ok(Some(match choice {
         ExistingChoice::Resume => prepare_resume(ResumeRun {
-            operator: operator.clone().zip(args.operator.as_deref()),
+            operator: operator.clone().zip(args.options.operator.as_deref()),
             live: true,
             ..ResumeRun::of(&save)
         })?,

@@ -30,6 +30,27 @@ fn help_lists_the_subcommands_and_what_they_do() {
 }
 
 #[test]
+fn without_a_command_a_mistyped_command_or_a_scenario_is_refused_as_a_command() {
+    // `sgim` without a command takes the console's options but no scenario, so that a
+    // mistyped command is refused as one rather than read as a scenario's path.
+    for word in ["rnu", "scenarios/quick.ron"] {
+        let output = sgim(&[word]);
+        assert_eq!(output.status.code(), Some(2), "{word}");
+        let text = stderr(&output);
+        assert!(
+            text.contains(&format!("unrecognized subcommand '{word}'")),
+            "{word}: {text}"
+        );
+    }
+    let output = sgim(&["--help"]);
+    let text = stdout(&output);
+    assert!(
+        text.contains("--save <SAVE>") && text.contains("--resume <RESUME>"),
+        "{text}"
+    );
+}
+
+#[test]
 fn check_of_the_default_scenario_reports_the_table_and_at_least_90_percent_reachability() {
     let output = sgim(&["check"]);
     assert!(output.status.success(), "{}", stderr(&output));

@@ -500,6 +500,35 @@ fn resizing_mid_run_redraws_the_reduced_layout_then_the_too_small_message() {
     console.assert_terminal_given_back();
 }
 
+/// `sgim` without a command takes the console's options (`cargo run --release -- --save S`
+/// is what a newcomer types after the README's first command): the console opens on the
+/// embedded operator scenario and saves where it was told.
+#[test]
+fn sgim_without_a_command_takes_the_consoles_options() {
+    let dir = tempfile::tempdir().unwrap();
+    let (run, save) = (dir.path().join("run"), dir.path().join("mine.save"));
+    let command = format!(
+        "{SGIM} --out '{}' --save '{}'; echo \"{AFTER_CONSOLE} $?\"; sleep 600",
+        run.display(),
+        save.display()
+    );
+    let console = TmuxSession::start("bare", 160, 50, &command);
+    console.wait_for("the console on the embedded operator scenario", |s| {
+        status_line(s).contains("yumi_operator · sgim-pb · seed 0")
+    });
+    let closed = console.quit();
+    assert!(
+        closed.contains(&format!("{AFTER_CONSOLE} 0")),
+        "the console did not exit with 0:\n{closed}"
+    );
+    assert!(save.is_file(), "no save at {}", save.display());
+    assert!(
+        run.join("episodes.csv").is_file(),
+        "no run folder at {}",
+        run.display()
+    );
+}
+
 /// `SGIM_CONSOLE_PANIC_AFTER_MS=N` makes the console's UI thread panic after N ms; the
 /// panic hook must give the terminal back in cooked mode before the message is printed.
 #[test]
@@ -544,8 +573,11 @@ fn without_a_terminal_the_console_points_to_sgim_run() {
         .arg(&run)
         .arg("--save")
         .arg(&save);
-    // `sgim` alone opens the console on the embedded default scenario.
-    for mut sgim in [console, common::command()] {
+    // `sgim` alone opens the console on the embedded default scenario, with its options
+    // too.
+    let mut bare = common::command();
+    bare.arg("--out").arg(&run).arg("--save").arg(&save);
+    for mut sgim in [console, common::command(), bare] {
         let output = sgim
             .stdout(std::process::Stdio::piped())
             .stderr(std::process::Stdio::piped())
