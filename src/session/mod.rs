@@ -10,6 +10,7 @@ pub mod answer_baseline;
 pub mod answer_effect;
 pub mod answer_preview;
 pub mod episode_view;
+pub mod evaluation_settings;
 pub mod interest_view;
 pub mod operator_action;
 pub mod operator_script;
@@ -28,6 +29,7 @@ pub mod suggestion_preview;
 pub mod unknown_evaluation_mode_error;
 pub mod yumi_settings;
 
+pub use evaluation_settings::{EvaluationMode, EvaluationSettings};
 pub use operator_action::{AnswerRule, OperatorAction, ScriptAnswer, TimedAction};
 pub use operator_script::OperatorScript;
 pub use request_view::{RegionView, RequestView};
@@ -36,7 +38,7 @@ pub use save::{
     SaveRecord, SaveSummary, SaveWorld, SaveWorlds, SaveWriter, SourceChange, WriteError, inspect,
     inspect_with, load, load_with, read_header, read_unchecked, save, save_bytes,
 };
-pub use scenario::{EvaluationMode, EvaluationSettings, Scenario, WorldSettings};
+pub use scenario::{Scenario, WorldSettings};
 pub use scenario_changes::ScenarioChanges;
 pub use scenario_error::ScenarioError;
 pub use script_answer_error::ScriptAnswerError;

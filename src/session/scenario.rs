@@ -1,14 +1,14 @@
 //! Scenarios: a RON file naming the world and its settings. Defaults live in code; a file
 //! patches them, and anything it gets wrong is refused with the file, line and column.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use ron::extensions::Extensions;
 use serde::{Deserialize, Serialize};
 
 use crate::learner::{Algorithm, LearnerSettings, OperatorSettings};
+use crate::session::evaluation_settings::EvaluationSettings;
 use crate::session::scenario_error::ScenarioError;
-use crate::session::unknown_evaluation_mode_error::UnknownEvaluationModeError;
 use crate::session::yumi_settings::{SettingsProblem, YumiSettings};
 use crate::teacher::procedural_teacher_id::PROCEDURAL_TEACHER_COUNT;
 use crate::world::planar_arm::{PlanarArm, PlanarArmSettings};
@@ -34,64 +34,6 @@ pub enum WorldSettings {
     Arm(Box<YumiSettings>),
     /// explauto's planar arm.
     PlanarArm(PlanarArmSettings),
-}
-
-/// How evaluations are made (SPEC 2.7); written `"nn"` or `"exec"`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(try_from = "String", into = "String")]
-pub enum EvaluationMode {
-    /// The nearest reached outcome to each benchmark point.
-    Nn,
-    /// Re-executing L(point) for a sample of points.
-    Exec,
-}
-
-impl TryFrom<String> for EvaluationMode {
-    type Error = UnknownEvaluationModeError;
-
-    fn try_from(name: String) -> Result<Self, Self::Error> {
-        match name.as_str() {
-            "nn" => Ok(Self::Nn),
-            "exec" => Ok(Self::Exec),
-            _ => Err(UnknownEvaluationModeError(name)),
-        }
-    }
-}
-
-impl From<EvaluationMode> for String {
-    fn from(mode: EvaluationMode) -> String {
-        match mode {
-            EvaluationMode::Nn => "nn",
-            EvaluationMode::Exec => "exec",
-        }
-        .to_string()
-    }
-}
-
-/// Evaluation settings.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct EvaluationSettings {
-    /// Episodes between evaluations (and one at episode 0).
-    pub every: usize,
-    /// Nearest-neighbour or execution.
-    pub mode: EvaluationMode,
-    /// Benchmark points per space re-executed in `exec` mode.
-    #[serde(deserialize_with = "crate::range::sample_size")]
-    pub exec_sample: usize,
-    /// A CSV benchmark (relative to the scenario's folder) instead of the built-in grids.
-    pub benchmark: Option<PathBuf>,
-}
-
-impl Default for EvaluationSettings {
-    fn default() -> Self {
-        Self {
-            every: 1_000,
-            mode: EvaluationMode::Nn,
-            exec_sample: 200,
-            benchmark: None,
-        }
-    }
 }
 
 impl Default for WorldSettings {

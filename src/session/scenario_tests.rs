@@ -1,5 +1,7 @@
 //! Tests of `scenario.rs`.
 
+use std::path::PathBuf;
+
 use super::*;
 
 /// The defaults in code as the embedded scenario writes them out (the surface and the

@@ -7,9 +7,10 @@ use crate::learner::{
     AnswerError, FiledRequest, InboxEvent, Learner, LearnerState, LearnerStep, OperatorAnswer,
     OperatorRequest,
 };
+use crate::session::evaluation_settings::EvaluationMode;
 use crate::session::save::source_change::SourceChange;
 use crate::session::save::source_digest::SourceDigest;
-use crate::session::scenario::{EvaluationMode, Scenario};
+use crate::session::scenario::Scenario;
 use crate::session::session_error::SessionError;
 use crate::session::session_teachers::teachers;
 use crate::world::{AnyWorld, World};
