@@ -4,6 +4,7 @@
 
 pub mod interest_model;
 pub mod record_log;
+pub mod region;
 pub mod region_tree;
 
 pub use interest_model::{Choice, ChoiceMode, InterestModel};
