@@ -35,21 +35,22 @@ fn open_console(args: ConsoleArgs) -> Result<std::process::ExitCode> {
     use sgim::console::{ConsoleExit, Loader, Worker};
     use sgim::run::Driver;
 
-    let operator = match &args.options.operator {
+    let options = &args.options;
+    let operator = match &options.operator {
         Some(path) => Some(OperatorScript::from_file(path)?),
         None => None,
     };
-    let prepared = match &args.options.resume {
+    let prepared = match &options.resume {
         Some(save) => {
             let prepared = prepare_resume(ResumeRun {
-                out: args.options.out.clone(),
-                operator: operator.zip(args.options.operator.as_deref()),
+                out: options.out.clone(),
+                operator: operator.zip(options.operator.as_deref()),
                 live: true,
-                accept_changed: args.options.accept_changed,
+                accept_changed: options.accept_changed,
                 ..ResumeRun::of(save)
             })?;
             if let Some(resumed) = &prepared.resumed {
-                warn_resumed(args.options.operator.as_deref(), resumed, save);
+                warn_resumed(options.operator.as_deref(), resumed, save);
             }
             prepared
         }
@@ -81,7 +82,7 @@ fn open_console(args: ConsoleArgs) -> Result<std::process::ExitCode> {
     let file = std::fs::File::create(&log)
         .map_err(|e| anyhow::anyhow!("{}: cannot create the console's log: {e}", log.display()))?;
     sgim::warning::log_to_file(file);
-    let exit = sgim::console::run(Worker::new(driver, loader), args.options.ascii);
+    let exit = sgim::console::run(Worker::new(driver, loader), options.ascii);
     sgim::warning::log_to_stderr();
     match exit? {
         ConsoleExit::Quit(closing) => {
@@ -119,21 +120,18 @@ fn new_session(
     if operator.is_some() {
         scenario.learner.operator = true;
     }
+    let options = &args.options;
     let new_run = |save: Option<PathBuf>, out: Option<PathBuf>, overwrite: bool| NewRun {
         scenario: scenario.clone(),
         scenario_path: args.scenario.as_deref(),
-        operator: operator.clone().zip(args.options.operator.as_deref()),
+        operator: operator.clone().zip(options.operator.as_deref()),
         out,
         save,
         save_every: None,
         live: true,
         overwrite,
     };
-    let existing = match prepare_new(new_run(
-        args.options.save.clone(),
-        args.options.out.clone(),
-        false,
-    )) {
+    let existing = match prepare_new(new_run(options.save.clone(), options.out.clone(), false)) {
         Err(PrepareError::WouldReplace(existing)) => existing,
         prepared => return Ok(Some(prepared?)),
     };
@@ -156,7 +154,7 @@ fn new_session(
     )?;
     Ok(Some(match choice {
         ExistingChoice::Resume => prepare_resume(ResumeRun {
-            operator: operator.clone().zip(args.options.operator.as_deref()),
+            operator: operator.clone().zip(options.operator.as_deref()),
             live: true,
             ..ResumeRun::of(&save)
         })?,
