@@ -247,6 +247,38 @@ pub enum Command {
     CliReference,
 }
 
+/// The command line parsed, or refused as clap refuses it; a scenario named without a
+/// command (`sgim scenarios/quick.ron`) is refused like any word that is no command (a
+/// mistyped one must not be read as a path), with a tip naming the commands that take it.
+pub fn parse() -> Cli {
+    Cli::try_parse().unwrap_or_else(|error| {
+        if let Some(tip) = scenario_tip(&error) {
+            // Printing to stderr cannot be done better if it fails: the exit code says it.
+            let _ = error.print();
+            eprintln!("{tip}");
+            std::process::exit(error.exit_code());
+        }
+        error.exit()
+    })
+}
+
+/// The tip for a refused command that names a scenario: a `.ron` file, or a file at all.
+fn scenario_tip(error: &clap::Error) -> Option<String> {
+    use clap::error::{ContextKind, ContextValue, ErrorKind};
+    if error.kind() != ErrorKind::InvalidSubcommand {
+        return None;
+    }
+    let Some(ContextValue::String(word)) = error.get(ContextKind::InvalidSubcommand) else {
+        return None;
+    };
+    let path = std::path::Path::new(word);
+    (path.extension().is_some_and(|e| e == "ron") || path.is_file()).then(|| {
+        format!(
+            "  tip: a scenario opens in the console with `sgim console {word}`, or runs headless with `sgim run {word}`"
+        )
+    })
+}
+
 /// The command reference, `docs/cli.md`: every command's help as `sgim CMD --help` prints
 /// it, at 100 columns, so the document and the program never disagree (a test compares
 /// them; `sgim cli-reference > docs/cli.md` remakes it).

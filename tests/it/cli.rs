@@ -33,12 +33,18 @@ fn help_lists_the_subcommands_and_what_they_do() {
 fn without_a_command_a_mistyped_command_or_a_scenario_is_refused_as_a_command() {
     // `sgim` without a command takes the console's options but no scenario, so that a
     // mistyped command is refused as one rather than read as a scenario's path.
-    for word in ["rnu", "scenarios/quick.ron"] {
+    for (word, scenario) in [("rnu", false), ("scenarios/quick.ron", true)] {
         let output = sgim(&[word]);
         assert_eq!(output.status.code(), Some(2), "{word}");
         let text = stderr(&output);
         assert!(
             text.contains(&format!("unrecognized subcommand '{word}'")),
+            "{word}: {text}"
+        );
+        // A scenario gets a tip naming the commands that take one.
+        assert_eq!(
+            text.contains(&format!("`sgim console {word}`")) && text.contains("`sgim run"),
+            scenario,
             "{word}: {text}"
         );
     }
