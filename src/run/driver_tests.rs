@@ -1,4 +1,7 @@
+use std::path::Path;
+
 use super::*;
+use crate::session::operator_action::ScriptAnswer;
 use crate::session::{Scenario, SessionEvent};
 
 fn driver(dir: &Path, every: usize, live: bool, script: Option<OperatorScript>) -> Driver {
