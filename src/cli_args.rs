@@ -9,7 +9,7 @@ use sgim::learner::{Algorithm, UnknownAlgorithmError};
 use sgim::session::EvaluationMode;
 
 /// Arguments of `sgim console`.
-#[derive(Debug, Default, clap::Args)]
+#[derive(Debug, clap::Args)]
 pub struct ConsoleArgs {
     /// Scenario file (RON); the embedded operator scenario (scenarios/yumi_operator.ron)
     /// when omitted.
@@ -22,7 +22,7 @@ pub struct ConsoleArgs {
 
 /// The console's options: those of `sgim console`, and of `sgim` without a command (which
 /// takes no scenario, so that a mistyped command is still refused as one).
-#[derive(Debug, Default, clap::Args)]
+#[derive(Debug, clap::Args)]
 pub struct ConsoleOptions {
     /// Continue a save instead (its scenario, its run folder).
     #[arg(long)]

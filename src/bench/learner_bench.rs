@@ -77,7 +77,8 @@ pub fn bench_learner_repeated(
     }
     let runs: Vec<Real> = reports.iter().map(|r| r.us_per_episode).collect();
     let mut order: Vec<usize> = (0..runs.len()).collect();
-    order.sort_by(|&a, &b| runs[a].total_cmp(&runs[b]).then(a.cmp(&b)));
+    // Stable: equal runs keep the order they ran in.
+    order.sort_by(|&a, &b| runs[a].total_cmp(&runs[b]));
     let median = order[(order.len() - 1) / 2];
     let min_us_per_episode = runs[order[0]];
     Ok(RepeatedLearnerBench {
